@@ -127,7 +127,12 @@ pub const EPIGRAPH_MAX: f64 = 1e3;
 pub const CONSTRAINT_SATISFIED: f64 = 1e-7;
 
 /// A scaled optimizer constraint within this of zero is active (on its limit).
-pub const CONSTRAINT_ACTIVE: f64 = 1e-6;
+pub const CONSTRAINT_ACTIVE: f64 = 1e-5;
+
+/// The local phase solves g + this <= 0: an active constraint ends 1e-6 of its limit inside it, well
+/// above the solver's feasibility tolerance and the rounding of the written design file, so that the
+/// full checks of the optimized design (strict inequalities) pass.
+pub const CONSTRAINT_BACKOFF: f64 = 1e-6;
 
 /// Export: a biarc piece whose tangent turns by less than this, in radians, is written as a straight line.
 /// Its sagitta is then below 1e-9 / 8 of its length, and the tangent jump it leaves at its ends is below
@@ -159,3 +164,7 @@ pub const PENALTY_MAX: f64 = 1e8;
 /// When the SQP method's predicted decrease reaches round-off, it reports convergence only if the
 /// stationarity residual is below this (the finite-difference gradients' own accuracy, about h^2 f''').
 pub const KKT_STATIONARITY_ROUNDOFF: f64 = 1e-5;
+
+/// A check of the optimized design whose value equals the starting design's to this relative tolerance is
+/// "unchanged by the optimizer" (it does not depend on the optimizer's variables).
+pub const UNCHANGED_RELATIVE: f64 = 1e-9;

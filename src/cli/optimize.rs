@@ -3,10 +3,14 @@
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
+use gaitcam::design::load_design;
 use gaitcam::design::{DesignSource, Override};
+use gaitcam::optimize::recheck::{recheck, Recheck};
+use gaitcam::optimize::roller::{optimize_design, Optimized, RollerTrial};
 use gaitcam::optimize::write::optimized_design_text;
+use gaitcam::optimize::write::relocate_paths;
 use gaitcam::optimize::{
-    limits_from_checks, optimize, OptimizeOutcome, OptimizeSpec, Progress, Status, Term,
+    limits_from_checks, OptimizeOutcome, OptimizeSpec, Progress, Status, Term,
 };
 use gaitcam::output::write_atomic;
 use std::io::IsTerminal;
@@ -61,11 +65,14 @@ pub fn run(
     }
     let design = load(args.design.as_deref(), &set)?;
     let spec = OptimizeSpec::from_design(&design);
-    let (limits, notes) = limits_from_checks(&design);
-    for n in &notes {
-        printer.note(&format!("note: {n}"));
-    }
     if let Some(n) = args.pareto {
+        let (limits, notes) = limits_from_checks(&design);
+        for n in &notes {
+            printer.note(&format!("note: {n}"));
+        }
+        if spec.choose_roller {
+            printer.note("note: the Pareto front keeps the design's roller (\"roller\" is not varied along it)");
+        }
         if n < 2 {
             return Err(Failure(format!(
                 "--pareto: needs at least 2 designs, got {n}"
@@ -117,12 +124,20 @@ pub fn run(
         });
     }
     let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
-        let b = indicatif::ProgressBar::new(spec.iterations);
+        let b = indicatif::ProgressBar::new(if spec.choose_roller {
+            0
+        } else {
+            spec.iterations
+        });
         b.set_style(
             indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} {msg}")
                 .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
         );
-        b.set_prefix("global search");
+        b.set_prefix(if spec.choose_roller {
+            "rollers"
+        } else {
+            "global search"
+        });
         b
     });
     let bar2 = bar.clone();
@@ -140,33 +155,62 @@ pub fn run(
                 Progress::Local { start } => {
                     b.set_message(format!("local refinement from start {start} done"))
                 }
+                Progress::Roller { done, of } => {
+                    b.set_length(of as u64);
+                    b.set_position(done as u64);
+                    b.set_message("candidate rollers optimized");
+                }
             }
         }
     });
-    let outcome = optimize(&design, &spec, &limits, progress)?;
+    let optimized = optimize_design(&design, &spec, progress)?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
+    for n in &optimized.notes {
+        printer.note(&format!("note: {n}"));
+    }
+    let outcome = &optimized.outcome;
+    let chosen = optimized.rollers.iter().find(|r| r.chosen);
+    let source = match &args.design {
+        Some(p) => DesignSource::from_path(p)?,
+        None => DesignSource::builtin(),
+    };
+    let written = optimized_design_text(
+        &source.text,
+        &set,
+        outcome,
+        chosen,
+        &format!("{}_optimized", design.name),
+    )?;
+    // The optimized design as every command loads it, checked again in full.
+    let reloaded = load_design(
+        &DesignSource {
+            name: format!("{} (optimized)", source.name),
+            base_dir: source.base_dir.clone(),
+            text: written.clone(),
+        },
+        &[],
+    )?;
+    let full = recheck(&design, &reloaded);
     if let Some(path) = &args.write {
-        let source = match &args.design {
-            Some(p) => DesignSource::from_path(p)?,
-            None => DesignSource::builtin(),
-        };
-        let text = optimized_design_text(
-            &source.text,
-            &set,
-            &outcome,
-            &format!("{}_optimized", design.name),
-        )?;
+        let text = relocate_paths(&written, &source.base_dir, path)?;
         write_atomic(path, text.as_bytes(), args.force)?;
         printer.note(&format!("optimized design written to {}", path.display()));
     }
     match args.format {
-        Format::Json => printer.result(&serde_json::to_string_pretty(&outcome)?),
-        _ => printer.result(&text(&outcome)),
+        Format::Json => printer.result(&serde_json::to_string_pretty(&serde_json::json!({
+            "notes": optimized.notes,
+            "rollers": optimized.rollers,
+            "evaluations_all_rollers": optimized.evaluations,
+            "outcome": outcome,
+            "recheck": full,
+        }))?),
+        _ => printer.result(&text(outcome, &optimized, &full)),
     }
     Ok(match outcome.result {
         Status::Infeasible { .. } => Outcome::CheckFailed,
+        _ if !full.passes => Outcome::CheckFailed,
         _ => Outcome::Ok,
     })
 }
@@ -176,7 +220,8 @@ fn show(v: f64, unit: &str) -> String {
 }
 
 /// The report for people.
-pub fn text(o: &OptimizeOutcome) -> String {
+pub fn text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck) -> String {
+    let rollers = &optimized.rollers;
     let mut t = String::new();
     let terms: Vec<String> = o
         .spec
@@ -197,10 +242,18 @@ pub fn text(o: &OptimizeOutcome) -> String {
             .variables
             .iter()
             .map(|b| b.variable.key())
+            .chain((!rollers.is_empty()).then_some("roller"))
             .collect::<Vec<_>>()
             .join(", "),
         o.seed,
-        o.evaluations,
+        if rollers.is_empty() {
+            o.evaluations.to_string()
+        } else {
+            format!(
+                "{} over the rollers, {} for the chosen one",
+                optimized.evaluations, o.evaluations
+            )
+        },
         o.global_evaluations
     ));
     t.push_str(&match &o.result {
@@ -215,6 +268,9 @@ pub fn text(o: &OptimizeOutcome) -> String {
             100.0 * at_stride_fraction
         ),
     });
+    if !rollers.is_empty() {
+        t.push_str(&roller_table(o, rollers));
+    }
     t.push_str(&format!(
         "\n  {:<16} {:>16} {:>16}   bounds\n",
         "variable", "start", "optimum"
@@ -272,6 +328,93 @@ pub fn text(o: &OptimizeOutcome) -> String {
             if c.satisfied { "ok" } else { "VIOLATED" },
             if c.active {
                 ", active (limits the design)"
+            } else {
+                ""
+            }
+        ));
+    }
+    t.push_str(&recheck_text(full));
+    t
+}
+
+/// The candidate rollers: diameter, capacity, and the optimum each gave.
+fn roller_table(o: &OptimizeOutcome, rollers: &[RollerTrial]) -> String {
+    let mut t = format!(
+        "\n  {:<42} {:>9} {:>8} {:>11}   {}\n",
+        "roller (catalog)", "diameter", "width", "capacity", "optimum"
+    );
+    for r in rollers {
+        let result = match (&r.dominated_by, r.feasible) {
+            (Some(by), _) => format!("not optimized: dominated by {by}"),
+            (None, Some(f)) => {
+                let terms: Vec<String> = o
+                    .spec
+                    .terms
+                    .iter()
+                    .zip(&r.objective_si)
+                    .map(|((term, _), v)| format!("{} {}", term.key(), show(*v, term.unit())))
+                    .collect();
+                format!(
+                    "{}{}",
+                    terms.join(", "),
+                    if f { "" } else { "  (infeasible)" }
+                )
+            }
+            (None, None) => "-".into(),
+        };
+        t.push_str(&format!(
+            "  {:<42} {:>6.1} mm {:>5.1} mm {:>9.0} N   {}{}{}\n",
+            r.designation,
+            1e3 * r.roller_diameter_m,
+            1e3 * r.roller_width_m,
+            r.capacity_n,
+            result,
+            if r.chosen { "  <- chosen" } else { "" },
+            if r.assumed {
+                " (catalog figures assumed)"
+            } else {
+                ""
+            }
+        ));
+    }
+    t
+}
+
+/// The full re-check, failures grouped by check over the legs.
+fn recheck_text(full: &Recheck) -> String {
+    if let Some(e) = &full.infeasible {
+        return format!(
+            "\nfull re-check of the optimized design: the cams cannot be synthesized: {e}\n"
+        );
+    }
+    if full.passes {
+        return "\nfull re-check of the optimized design (every check of gaitcam cam and gaitcam check --strict): all pass\n".into();
+    }
+    let mut t = String::from(
+        "\nfull re-check of the optimized design (every check of gaitcam cam and gaitcam check --strict): FAILS\n",
+    );
+    let mut seen: Vec<&str> = Vec::new();
+    for f in &full.failures {
+        if seen.contains(&f.check.id.as_str()) {
+            continue;
+        }
+        seen.push(&f.check.id);
+        let legs: Vec<&str> = full
+            .failures
+            .iter()
+            .filter(|g| g.check.id == f.check.id)
+            .map(|g| g.leg.as_str())
+            .collect();
+        let c = &f.check;
+        t.push_str(&format!(
+            "  {} ({} check, {}): {} against the limit {}{}\n",
+            c.id,
+            f.kind,
+            legs.join(" and "),
+            show(c.value, &c.unit),
+            show(c.limit, &c.unit),
+            if f.unchanged_from_start {
+                "; the starting design fails it with the same value: it does not depend on the optimizer's variables"
             } else {
                 ""
             }

@@ -26,7 +26,7 @@ pub fn run(args: &RunArgs, set: &[Override], printer: &Printer) -> Result<Outcom
         "gaitcam run: design {} (hash {})",
         design.name, design.content_hash
     ));
-    let report = gaitcam::pipeline::run(&design, &source.text, set, &out_dir, &mut |stage| {
+    let report = gaitcam::pipeline::run(&design, &source, set, &out_dir, &mut |stage| {
         printer.progress(stage)
     })?;
     let mut text = String::new();

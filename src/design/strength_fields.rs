@@ -3,6 +3,7 @@
 
 use super::problems::Problems;
 use super::reader::Section;
+use super::types::HipCamSpec;
 use crate::strength::{
     FollowerCatalog, FootReleaseGeometry, Material, Motor, MotorKind, ShaftSpec, ShaftSupports,
     WheelMaterial, WormGeometry,
@@ -287,4 +288,47 @@ pub fn catalog(
     };
     s.finish(p);
     out
+}
+
+/// Resolves `[hip-cam] follower`, a catalog designation: the roller diameter (and, unless given, the
+/// width) come from the entry; a `roller-diameter` written beside it must agree with the entry's.
+pub fn named_follower(
+    mut spec: HipCamSpec,
+    diameter_given: bool,
+    catalog: &FollowerCatalog,
+    p: &mut Problems,
+) -> HipCamSpec {
+    let Some(name) = spec.follower.clone() else {
+        return spec;
+    };
+    let Some(e) = catalog.entry_named(&name) else {
+        let names: Vec<&str> = catalog
+            .followers
+            .iter()
+            .map(|e| e.designation.as_str())
+            .collect();
+        p.push(
+            "hip-cam.follower",
+            format!(
+                "\"{name}\" is not in the roller catalog; it has: {}",
+                names.join(", ")
+            ),
+        );
+        return spec;
+    };
+    if diameter_given
+        && (spec.roller_diameter_m - e.roller_diameter_m).abs()
+            >= crate::tolerance::CATALOG_DIAMETER_M
+    {
+        p.push(
+            "hip-cam.roller-diameter",
+            format!(
+                "{:.3} mm disagrees with the follower \"{name}\" ({:.3} mm); give one of the two",
+                1e3 * spec.roller_diameter_m,
+                1e3 * e.roller_diameter_m
+            ),
+        );
+    }
+    spec.roller_diameter_m = e.roller_diameter_m;
+    spec
 }

@@ -137,7 +137,9 @@ pub struct HipCamSpec {
     pub branch: Branch,
     /// Angle of the crank on the leg: theta4 = hip flexion + offset.
     pub crank_offset_rad: f64,
-    /// Roller follower diameter.
+    /// Catalog designation of the roller follower (`follower`); `None`: the catalog entry of the diameter.
+    pub follower: Option<String>,
+    /// Roller follower diameter (the named follower's when `follower` is given).
     pub roller_diameter_m: f64,
     /// Roller width (contact length); `None`: the catalog entry's.
     pub roller_width_m: Option<f64>,
@@ -336,6 +338,8 @@ pub struct VariableBounds {
 pub struct OptimizeSettings {
     /// Variables with bounds.
     pub variables: Vec<VariableBounds>,
+    /// `"roller"` among the variables: the roller follower is chosen from the catalog.
+    pub choose_roller: bool,
     /// Objective terms with weights.
     pub objective: Vec<(ObjectiveTerm, f64)>,
     /// Seed of the global phase.

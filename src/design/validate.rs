@@ -44,13 +44,14 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
 
     let gait = gait_spec(&root, source, &mut p);
     let body = body_spec(&root, &mut p);
-    let hip_cam = hip_cam_spec(&root, &mut p);
+    let (hip_cam, diameter_given) = hip_cam_spec(&root, &mut p);
     let limits = limits_spec(&root, &mut p);
     let solver = solver_spec(&root, &mut p);
     let load_case = load_case_spec(&root, &source.base_dir, &mut p);
     let foot_release = foot_release_spec(&root, &mut p);
     let optimize = optimize_spec(&root, &hip_cam, &mut p);
     let (catalog_source, catalog) = sf::catalog(&root, &source.base_dir, &mut p);
+    let hip_cam = sf::named_follower(hip_cam, diameter_given, &catalog, &mut p);
     root.finish(&mut p);
 
     // A missing section is one problem, not one per field inside it.
@@ -275,7 +276,8 @@ fn body_spec(root: &Section, p: &mut Problems) -> BodySpec {
     BodySpec { leg_length_m }
 }
 
-fn hip_cam_spec(root: &Section, p: &mut Problems) -> HipCamSpec {
+/// The `[hip-cam]` section, and whether `roller-diameter` was written (a named `follower` supplies it).
+fn hip_cam_spec(root: &Section, p: &mut Problems) -> (HipCamSpec, bool) {
     let empty = Table::new();
     let c = root
         .section("hip-cam", true, p)
@@ -298,6 +300,7 @@ fn hip_cam_spec(root: &Section, p: &mut Problems) -> HipCamSpec {
             )
             .unwrap_or(Branch::Outward),
         crank_offset_rad: c.quantity("crank-offset", Angle, Some(0.0), p),
+        follower: c.has("follower").then(|| c.string("follower", None, p)),
         roller_diameter_m: c.positive("roller-diameter", Length, Some(0.6 * in_m), p),
         roller_width_m: c
             .has("roller-width")
@@ -335,8 +338,9 @@ fn hip_cam_spec(root: &Section, p: &mut Problems) -> HipCamSpec {
             p,
         ),
     };
+    let diameter_given = c.has("roller-diameter");
     c.finish(p);
-    spec
+    (spec, diameter_given)
 }
 
 fn limits_spec(root: &Section, p: &mut Problems) -> KinematicLimits {
@@ -495,14 +499,20 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
         None => vec!["r1".into(), "r3".into(), "r4".into()],
     };
     let mut variables = Vec::new();
+    let mut choose_roller = false;
     let b = o.section("bounds", false, p);
     for name in &names {
+        if name == "roller" {
+            choose_roller = true;
+            continue;
+        }
         let Some(var) = DesignVariable::ALL
             .iter()
             .copied()
             .find(|v| v.key() == name)
         else {
-            let known: Vec<&str> = DesignVariable::ALL.iter().map(|v| v.key()).collect();
+            let mut known: Vec<&str> = DesignVariable::ALL.iter().map(|v| v.key()).collect();
+            known.push("roller");
             p.push(
                 o.path_of("variables"),
                 format!("unknown variable \"{name}\"; known: {}", known.join(", ")),
@@ -592,8 +602,15 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
             .unwrap_or(ObjectiveTerm::CamSize);
         objective.push((term, 1.0));
     }
+    if choose_roller && variables.is_empty() {
+        p.push(
+            o.path_of("variables"),
+            "\"roller\" needs at least one continuous variable beside it (r1, r3, r4, guide-offset, crank-offset)",
+        );
+    }
     let settings = OptimizeSettings {
         variables,
+        choose_roller,
         objective,
         seed: o.integer("seed", Some(7), 0..=i64::MAX, p) as u64,
         particles: o.integer("particles", Some(24), 2..=10_000, p) as usize,

@@ -63,6 +63,7 @@ pub fn strength_input(d: &Design, settings: &CamSettings) -> StrengthInput {
         follower_force_simulated_n: Some(d.load_case.follower_force_peak_n),
         cam_material: c.cam_material.clone(),
         follower: FollowerSpec {
+            designation: c.follower.clone(),
             roller_diameter_m: 2.0 * settings.roller_radius_m,
             roller_width_m: c.roller_width_m,
             roller_material: c.roller_material.clone(),

@@ -11,7 +11,14 @@
 //! transmission      1 - mu / mu_min,  mu / mu_max - 1
 //! least r2          1 - r2 / r2_min                         (from the strength checks)
 //! follower force    |N| / N_allow - 1                       (rating over safety factor; envelope load)
+//! contact stress    F / F_flat - (1 -+ rho_f kappa)         (Hertz p <= p_allow on both flanks; F = |N|
+//!                                                            and F = the load case's simulated force)
 //! ```
+//!
+//! The contact rows are Hertz line contact rearranged (docs/strength.md, 3): p^2 = F / (pi l c R_eff)
+//! with R_eff = rho_f (1 -+ rho_f kappa) on the inner/outer flank, so p <= p_allow exactly when
+//! F <= F_flat (1 -+ rho_f kappa), F_flat = pi l c p_allow^2 rho_f being the force that brings a roller on
+//! a flat track to the allowable. Linear in kappa, and defined even where a step crosses an undercut.
 //!
 //! The flank rule follows from the offset curvatures (docs/theory.md, 3.3): kappa / (1 - kappa rho_f) and
 //! kappa / (1 + kappa rho_f) both within 1 / (k rho_f) in magnitude, with no cusp, exactly when
@@ -43,11 +50,15 @@ pub enum Group {
     LeastRadius,
     /// Peak follower force within the follower's rating over the safety factor.
     FollowerForce,
+    /// Hertz pressure of the load-path force within the allowable, both flanks.
+    ContactStress,
+    /// Hertz pressure of the load case's simulated follower force within the allowable, both flanks.
+    ContactSimulated,
 }
 
 impl Group {
     /// Every group, in report order.
-    pub const ALL: [Group; 7] = [
+    pub const ALL: [Group; 9] = [
         Group::Assembly,
         Group::PressureAngle,
         Group::FlankCurvature,
@@ -55,6 +66,8 @@ impl Group {
         Group::TransmissionMax,
         Group::LeastRadius,
         Group::FollowerForce,
+        Group::ContactStress,
+        Group::ContactSimulated,
     ];
 }
 
@@ -67,6 +80,39 @@ pub struct LoadLimits {
     pub hip_moment_peak_n_m: f64,
     /// Allowed follower normal force (rating / safety factor), N.
     pub follower_force_allow_n: Option<f64>,
+    /// The Hertz contact limit, when the roller's width and an allowable pressure are known.
+    pub contact: Option<ContactLimit>,
+}
+
+/// The Hertz contact limit of the roller on the flanks (module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ContactLimit {
+    /// F_flat = pi l c p_allow^2 rho_f: the force bringing the roller on a flat track to the allowable, N.
+    pub flat_track_force_n: f64,
+    /// The load case's simulated follower force, applied at every phase, N.
+    pub simulated_force_n: Option<f64>,
+}
+
+impl ContactLimit {
+    /// The limit for a roller of `roller_radius_m` and contact length `width_m`, with the compliance sum
+    /// c = sum (1 - nu^2) / E of the two materials and the allowable pressure.
+    pub fn new(
+        roller_radius_m: f64,
+        width_m: f64,
+        compliance_per_pa: f64,
+        allowable_pa: f64,
+        simulated_force_n: Option<f64>,
+    ) -> Self {
+        ContactLimit {
+            flat_track_force_n: std::f64::consts::PI
+                * width_m
+                * compliance_per_pa
+                * allowable_pa
+                * allowable_pa
+                * roller_radius_m,
+            simulated_force_n,
+        }
+    }
 }
 
 /// Per-sample values of one candidate, both legs concatenated.
@@ -172,6 +218,18 @@ pub fn evaluate(
                 / (link.r4_m * (lj.theta3_rad[0] - jet[0]).sin().abs() * alpha.cos());
             if let Some(allow) = limits.follower_force_allow_n {
                 push(force / allow - 1.0, Group::FollowerForce);
+            }
+            if let Some(c) = &limits.contact {
+                let rk = rho_f * kappa;
+                for ratio in [1.0 - rk, 1.0 + rk] {
+                    push(force / c.flat_track_force_n - ratio, Group::ContactStress);
+                    if let Some(f_sim) = c.simulated_force_n {
+                        push(
+                            f_sim / c.flat_track_force_n - ratio,
+                            Group::ContactSimulated,
+                        );
+                    }
+                }
             }
             let outer = pj.outer_flank(rho_f).norm() + s.rim_width_m;
             for (j, term) in terms.iter().enumerate() {

@@ -1,13 +1,35 @@
 //! The strength limits the optimizer honours, taken from the strength checks of the starting design:
 //! the least cam-centre to roller-centre distance (shaft radius + hub wall + roller radius + clearance)
-//! and the roller's capacity over its safety factor when the roller in use is in the catalog. Both are
-//! held fixed during the search; the optimized design is checked again in full afterwards.
+//! the roller's capacity over its safety factor when the roller in use is in the catalog, and the Hertz
+//! contact limit (the roller's width, both materials' elastic constants, the allowable pressure and the
+//! load case's simulated force). All are held fixed during the search; the optimized design is checked
+//! again in full afterwards.
 
-use super::LoadLimits;
+use super::{ContactLimit, LoadLimits};
 use crate::cam::{run_cam_stage, CamSettings};
 use crate::design::Design;
 use crate::drive::run_drive_checks;
+use crate::strength::FollowerSelection;
 use crate::trajectory::{hip_trajectories, Leg};
+
+fn starting_stage(design: &Design) -> Option<crate::cam::CamStage> {
+    let settings = CamSettings::from_design(design);
+    hip_trajectories(design)
+        .ok()
+        .and_then(|t| run_cam_stage(&settings, &t, &Leg::BOTH).ok())
+}
+
+/// The follower selection of the starting design's strength checks (`None` when it cannot be synthesized
+/// or checked).
+pub fn starting_selection(design: &Design) -> Option<FollowerSelection> {
+    let stage = starting_stage(design)?;
+    let drive = run_drive_checks(design, &stage).ok()?;
+    drive
+        .legs
+        .values()
+        .map(|r| r.follower.selection.clone())
+        .max_by(|a, b| a.required_capacity_n.total_cmp(&b.required_capacity_n))
+}
 
 /// The limits, with notes saying where each came from or why it is missing.
 pub fn limits_from_checks(design: &Design) -> (LoadLimits, Vec<String>) {
@@ -16,11 +38,7 @@ pub fn limits_from_checks(design: &Design) -> (LoadLimits, Vec<String>) {
         ..LoadLimits::default()
     };
     let mut notes = Vec::new();
-    let settings = CamSettings::from_design(design);
-    let stage = hip_trajectories(design)
-        .ok()
-        .and_then(|t| run_cam_stage(&settings, &t, &Leg::BOTH).ok());
-    let Some(stage) = stage else {
+    let Some(stage) = starting_stage(design) else {
         notes.push("the starting design cannot be synthesized: no strength limits (least r2, follower force) applied".into());
         return (limits, notes);
     };
@@ -42,6 +60,31 @@ pub fn limits_from_checks(design: &Design) -> (LoadLimits, Vec<String>) {
                 ));
             }
             let r = drive.legs.values().next().expect("two legs");
+            let contact = &r.contact;
+            match contact.allowable_pa {
+                Some(allow) => {
+                    let c = &design.hip_cam;
+                    let compliance =
+                        c.cam_material.compliance_per_pa() + c.roller_material.compliance_per_pa();
+                    limits.contact = Some(ContactLimit::new(
+                        0.5 * contact.roller_diameter_m,
+                        contact.roller_width_m,
+                        compliance,
+                        allow,
+                        Some(design.load_case.follower_force_peak_n),
+                    ));
+                    notes.push(format!(
+                        "Hertz pressure at most {:.0} MPa on both flanks ({}), roller width {:.1} mm, also under the load case's {:.0} N",
+                        allow / 1e6,
+                        contact.allowable_source,
+                        1e3 * contact.roller_width_m,
+                        design.load_case.follower_force_peak_n
+                    ));
+                }
+                None => {
+                    notes.push("no allowable contact stress: Hertz pressure not constrained".into())
+                }
+            }
             let sel = &r.follower.selection;
             match r.follower.in_use.as_ref().and_then(|name| sel.candidates.iter().find(|c| &c.designation == name)) {
                 Some(c) => {

@@ -12,12 +12,14 @@ pub mod global;
 pub mod limits;
 pub mod pareto;
 pub mod problem;
+pub mod recheck;
 pub mod report;
+pub mod roller;
 pub mod sqp;
 pub mod variables;
 pub mod write;
 
-pub use evaluate::{Group, LoadLimits};
+pub use evaluate::{ContactLimit, Group, LoadLimits};
 pub use limits::limits_from_checks;
 pub use report::{CandidateReport, OptimizeOutcome, Status};
 pub use variables::{Bounded, Variable, VariableAccess};
@@ -37,6 +39,8 @@ pub use crate::design::ObjectiveTerm as Term;
 pub struct OptimizeSpec {
     /// The variables and their bounds.
     pub variables: Vec<Bounded>,
+    /// Choose the roller follower from the catalog too (module `roller`).
+    pub choose_roller: bool,
     /// Objective terms with weights (one term with weight 1 for a plain objective).
     pub terms: Vec<(Term, f64)>,
     /// Seed of the global phase.
@@ -64,6 +68,13 @@ pub enum Progress {
         /// Which start (0: swarm's best, 1: the starting design).
         start: usize,
     },
+    /// With the roller chosen from the catalog: one candidate roller's optimization finished.
+    Roller {
+        /// Candidates finished.
+        done: usize,
+        /// Of how many.
+        of: usize,
+    },
 }
 
 /// Why the optimizer could not run (bad input).
@@ -81,7 +92,7 @@ pub enum OptimizeError {
 }
 
 /// Typical size of each term, used to scale when the starting design does not assemble.
-fn nominal_scale(t: Term) -> f64 {
+pub(crate) fn nominal_scale(t: Term) -> f64 {
     match t {
         Term::CamSize => 0.1,
         Term::FollowerForce => 1e4,
@@ -103,6 +114,7 @@ impl OptimizeSpec {
                     upper: v.upper,
                 })
                 .collect(),
+            choose_roller: o.choose_roller,
             terms: o.objective.clone(),
             seed: o.seed,
             particles: o.particles,
@@ -111,19 +123,13 @@ impl OptimizeSpec {
     }
 }
 
-/// Runs the optimizer on a design.
-pub fn optimize(
+/// The problem of a design and the starting point's normalised coordinates (clamped to the bounds).
+fn build_problem<'a>(
     design: &Design,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
-    progress: Arc<dyn Fn(Progress) + Send + Sync>,
-) -> Result<OptimizeOutcome, OptimizeError> {
-    if spec.variables.is_empty() || spec.terms.is_empty() {
-        return Err(OptimizeError::Spec(
-            "needs at least one variable and one objective term".into(),
-        ));
-    }
-    let traj = hip_trajectories(design)?;
+    traj: &'a crate::trajectory::HipTrajectories,
+) -> (CamProblem<'a>, Vec<f64>) {
     let base = CamSettings::from_design(design);
     // t = 1 repeats t = 0 in a closed sampling: one constraint row per distinct phase.
     let ts: Vec<f64> = stride_fractions(&base)
@@ -151,6 +157,35 @@ pub fn optimize(
             .map(|j| ev.peak(j).abs().max(f64::MIN_POSITIVE))
             .collect();
     }
+    (problem, xi0)
+}
+
+/// The report of a design as it stands (its variables, objective terms and constraint groups) under
+/// `limits`, without optimizing.
+pub fn evaluate_start(
+    design: &Design,
+    spec: &OptimizeSpec,
+    limits: &LoadLimits,
+) -> Result<CandidateReport, OptimizeError> {
+    let traj = hip_trajectories(design)?;
+    let (problem, xi0) = build_problem(design, spec, limits, &traj);
+    Ok(report::candidate(&problem, &xi0))
+}
+
+/// Runs the optimizer on a design.
+pub fn optimize(
+    design: &Design,
+    spec: &OptimizeSpec,
+    limits: &LoadLimits,
+    progress: Arc<dyn Fn(Progress) + Send + Sync>,
+) -> Result<OptimizeOutcome, OptimizeError> {
+    if spec.variables.is_empty() || spec.terms.is_empty() {
+        return Err(OptimizeError::Spec(
+            "needs at least one variable and one objective term".into(),
+        ));
+    }
+    let traj = hip_trajectories(design)?;
+    let (problem, xi0) = build_problem(design, spec, limits, &traj);
 
     let (xi_global, global_cost) = global::particle_swarm(
         &problem,

@@ -3,8 +3,11 @@
 //! cycle") becomes smooth constraints:
 //!
 //! ```text
-//! minimise sum_j w_j zeta_j   subject to   v_ij / scale_j - zeta_j <= 0 for every sample i,  g(xi) <= 0
+//! minimise sum_j w_j zeta_j   subject to   v_ij / scale_j - zeta_j <= 0 for every sample i,  g(xi) + b <= 0
 //! ```
+//!
+//! with the back-off b = `tolerance::CONSTRAINT_BACKOFF`, so that an active constraint ends just inside
+//! its limit.
 
 use super::evaluate::{evaluate, Evaluation, LoadLimits, NoAssembly};
 use super::sqp::SmoothProblem;
@@ -104,7 +107,10 @@ impl SmoothProblem for CamProblem<'_> {
             .enumerate()
             .map(|(j, (_, w))| w * x[n + j])
             .sum();
-        let mut g = ev.g.clone();
+        let mut g: Vec<f64> =
+            ev.g.iter()
+                .map(|v| v + crate::tolerance::CONSTRAINT_BACKOFF)
+                .collect();
         for j in 0..self.terms.len() {
             g.extend(ev.terms[j].iter().map(|v| v / self.scales[j] - x[n + j]));
         }

@@ -50,7 +50,7 @@ pub struct GroupValue {
     pub at_stride_fraction: f64,
     /// Satisfied.
     pub satisfied: bool,
-    /// Active: on its limit (|worst_g| below 1e-6).
+    /// Active: on its limit (|worst_g| within `tolerance::CONSTRAINT_ACTIVE`).
     pub active: bool,
 }
 
@@ -144,7 +144,7 @@ pub struct OptimizeOutcome {
     pub spec: OptimizeSpec,
 }
 
-fn candidate(problem: &CamProblem<'_>, xi: &[f64]) -> CandidateReport {
+pub(super) fn candidate(problem: &CamProblem<'_>, xi: &[f64]) -> CandidateReport {
     let s = problem.settings(xi);
     let variables = problem
         .vars

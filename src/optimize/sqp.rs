@@ -127,6 +127,7 @@ pub struct SqpResult {
     pub history: Vec<SqpIterate>,
 }
 
+#[derive(Clone)]
 struct Linearization {
     f: f64,
     g: Vec<f64>,
@@ -329,32 +330,6 @@ fn lagrangian_hessian<P: SmoothProblem>(
     Some((b, evals))
 }
 
-/// The least-norm step that moves the active constraints (positive multiplier, or violated at the trial
-/// point) back to g = 0, linearised at the current point: d = -pinv(J_a) g_a(trial).
-fn second_order_correction(
-    lin: &Linearization,
-    lambda: &[f64],
-    g_trial: &[f64],
-) -> Option<DVector<f64>> {
-    // Active: positive multiplier, or violated at the trial point.
-    let active: Vec<usize> = (0..lambda.len())
-        .filter(|&i| lambda[i] > crate::tolerance::KKT_FEASIBILITY || g_trial[i] > 0.0)
-        .collect();
-    if active.is_empty() {
-        return None;
-    }
-    let ja = DMatrix::from_fn(active.len(), lin.jac.ncols(), |r, c| {
-        lin.jac[(active[r], c)]
-    });
-    let ga = DVector::from_iterator(active.len(), active.iter().map(|&i| g_trial[i]));
-    // Least-norm solution of J_a d = -g_a by the pseudo-inverse (rows may repeat or outnumber the variables).
-    let svd = ja.svd(true, true);
-    let d = svd
-        .solve(&(-ga), crate::tolerance::PSEUDO_INVERSE_RELATIVE * 1.0)
-        .ok()?;
-    Some(d)
-}
-
 /// Stationarity of the Lagrangian projected on the bounds.
 fn stationarity(lin: &Linearization, lambda: &[f64], x: &[f64], lo: &[f64], hi: &[f64]) -> f64 {
     let lam = DVector::from_column_slice(lambda);
@@ -440,11 +415,11 @@ pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) 
         }
         let lam_max = lam.iter().fold(0.0f64, |a, v| a.max(*v));
         let dnorm = d.amax();
-        // The subproblem's multipliers are the linearisation's own only when the trust region is not
-        // what stops the step; otherwise keep the last good estimate.
-        if dnorm < 0.99 * radius || k == 0 {
-            lambda = lam.clone();
-        }
+        // The subproblem's multipliers estimate the Lagrange multipliers, also when the trust region
+        // bounds the step (its bounds carry their own multipliers): keeping an older estimate instead lets
+        // the Lagrangian Hessian miss the curvature of constraints that became active since, and the
+        // trust region then cannot grow along them.
+        lambda = lam.clone();
         let stat = stationarity(&lin, &lambda, &x, &lo, &hi);
         let infeas = max_violation(&lin.g);
         if lam_max > 0.5 * nu {
@@ -496,20 +471,23 @@ pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) 
             Some((ft, gt)) if pred > 0.0 => (phi0 - (ft + nu * violation(gt))) / pred,
             _ => -1.0,
         };
-        // Second-order correction (Fletcher; Nocedal & Wright, sec. 15.5) against the Maratos effect: a
-        // good step along curved constraints rejected by the merit function is corrected back onto the
-        // linearised active set, d_soc = -J_a' (J_a J_a')^-1 g_a(x + d).
-        if ratio <= 0.1 {
+        // Second-order correction (Fletcher's Sl1QP; Nocedal & Wright, sec. 15.5) against the Maratos
+        // effect: along a curved active constraint the step leaves a violation of second order that the
+        // merit function punishes, so the trust region cannot grow. The subproblem is solved again with
+        // the constraints shifted by what the linearisation missed, g(x + d) - J d, which moves the step
+        // back onto the curved constraints; the corrected step is kept when it predicts better.
+        if ratio <= 0.75 && pred > 0.0 {
             if let Some((_, gt)) = &trial {
-                if let Some(soc) = second_order_correction(&lin, &lam, gt) {
-                    let xs: Vec<f64> = (0..n)
-                        .map(|j| (xt[j] + soc[j]).clamp(lo[j], hi[j]))
-                        .collect();
-                    // The correction must stay within the trust region.
+                let mut shifted = lin.clone();
+                for (i, s) in shifted.g.iter_mut().enumerate() {
+                    *s = gt[i] - (lin.jac.row(i) * &d)[0];
+                }
+                if let Some((ds, _, _)) = subproblem(&shifted, &b, nu, radius, &x, &lo, &hi) {
+                    let xs: Vec<f64> = (0..n).map(|j| (x[j] + ds[j]).clamp(lo[j], hi[j])).collect();
                     evaluations += 1;
                     if let Some((fs, gs)) = problem.evaluate(&xs) {
                         let r = (phi0 - (fs + nu * violation(&gs))) / pred;
-                        if pred > 0.0 && r > 0.1 {
+                        if r > ratio {
                             ratio = r;
                             xt = xs;
                         }

@@ -2,6 +2,7 @@
 //! command line's `--set` overrides applied, and the optimized variables written in the unit the file
 //! used for them (toml_edit preserves everything else).
 
+use super::roller::RollerTrial;
 use super::variables::VariableAccess;
 use super::OptimizeOutcome;
 use crate::design::Override;
@@ -40,11 +41,14 @@ fn set(
     Ok(())
 }
 
-/// The text of the optimized design file.
+/// The text of the optimized design file; `roller` is the follower chosen from the catalog, if the
+/// roller was a variable (written as `follower` and `roller-diameter`; a `roller-width` of the old roller
+/// is removed, the catalog's applies).
 pub fn optimized_design_text(
     source: &str,
     overrides: &[Override],
     outcome: &OptimizeOutcome,
+    roller: Option<&RollerTrial>,
     name: &str,
 ) -> Result<String, WriteDesignError> {
     let mut doc: toml_edit::DocumentMut = source
@@ -98,6 +102,25 @@ pub fn optimized_design_text(
         }
         set(&mut doc, &key, item)?;
     }
+    if let Some(r) = roller {
+        let comment = format!(
+            " # {} chosen by gaitcam optimize from the catalog",
+            r.designation
+        );
+        let mut item = toml_edit::value(format!("{:.3} mm", 1e3 * r.roller_diameter_m));
+        if let Some(v) = item.as_value_mut() {
+            v.decor_mut().set_suffix(comment);
+        }
+        set(&mut doc, "hip-cam.roller-diameter", item)?;
+        set(
+            &mut doc,
+            "hip-cam.follower",
+            toml_edit::value(r.designation.clone()),
+        )?;
+        if let Some(t) = doc.get_mut("hip-cam").and_then(|t| t.as_table_mut()) {
+            t.remove("roller-width");
+        }
+    }
     // Newton's first guess near the optimized linkage's own pose (the old guess may lie nearer the other
     // assembly branch): the closed form at heel strike, rounded to 0.1 mm and 1 deg.
     if let Some((r2, theta3)) = outcome.first_pose {
@@ -122,9 +145,67 @@ pub fn optimized_design_text(
             .variables
             .iter()
             .map(|b| b.variable.key())
+            .chain(roller.map(|_| "roller"))
             .collect::<Vec<_>>()
             .join(", ")
     );
     out.push_str(&doc.to_string());
     Ok(out)
+}
+
+/// The design-file keys that hold paths relative to the design file.
+const PATH_KEYS: [(&str, &str); 3] = [
+    ("gait", "data"),
+    ("load-case", "hip-moment-curve"),
+    ("strength", "catalog"),
+];
+
+/// The design text to be written to `out_path`: relative paths (gait data, hip-moment curve, roller
+/// catalog) that resolved against `source_dir` are rewritten to resolve from the new file's folder (as
+/// absolute paths when the folders differ), so that the written design loads wherever it is written.
+pub fn relocate_paths(
+    text: &str,
+    source_dir: &std::path::Path,
+    out_path: &std::path::Path,
+) -> Result<String, WriteDesignError> {
+    let out_dir = match out_path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    let same = |a: &std::path::Path, b: &std::path::Path| match (a.canonicalize(), b.canonicalize())
+    {
+        (Ok(x), Ok(y)) => x == y,
+        _ => a == b,
+    };
+    if same(source_dir, &out_dir) {
+        return Ok(text.to_string());
+    }
+    let mut doc: toml_edit::DocumentMut = text
+        .parse()
+        .map_err(|e: toml_edit::TomlError| WriteDesignError(e.to_string()))?;
+    let mut changed = false;
+    for (table, key) in PATH_KEYS {
+        let Some(item) = doc.get_mut(table).and_then(|t| t.get_mut(key)) else {
+            continue;
+        };
+        let Some(rel) = item.as_str().map(str::to_string) else {
+            continue;
+        };
+        if (table, rel.as_str()) == ("gait", "winter") || std::path::Path::new(&rel).is_absolute() {
+            continue;
+        }
+        let joined = source_dir.join(&rel);
+        let abs = joined.canonicalize().unwrap_or(joined);
+        let decor = item.as_value().map(|v| v.decor().clone());
+        *item = toml_edit::value(abs.display().to_string());
+        if let (Some(d), Some(v)) = (decor, item.as_value_mut()) {
+            *v.decor_mut() = d;
+        }
+        changed = true;
+    }
+    Ok(if changed {
+        doc.to_string()
+    } else {
+        text.to_string()
+    })
 }

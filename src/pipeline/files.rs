@@ -162,41 +162,62 @@ pub(super) fn drive_files(
 }
 
 /// The optimizer's report (`optimize.json`), its history (`optimize_history.csv`, `optimize_convergence.svg`)
-/// and the optimized design file (`<name>_optimized.toml`).
+/// and the optimized design file (`<name>_optimized.toml`), checked again in full. Returns true when the
+/// optimizer found no feasible design or the optimized design fails a check.
 pub(super) fn optimize_files(
     design: &Design,
-    source_text: &str,
+    source: &crate::design::DesignSource,
     overrides: &[crate::design::Override],
+    out_dir: &std::path::Path,
     out: &mut Vec<OutputFile>,
     summaries: &mut Vec<String>,
-) -> Result<(), RunError> {
-    use crate::optimize::{limits_from_checks, optimize, OptimizeSpec, Status};
+) -> Result<bool, RunError> {
+    use crate::optimize::recheck::recheck;
+    use crate::optimize::roller::optimize_design;
+    use crate::optimize::write::{optimized_design_text, relocate_paths};
+    use crate::optimize::{OptimizeSpec, Status};
     let spec = OptimizeSpec::from_design(design);
-    let (limits, notes) = limits_from_checks(design);
-    let outcome = optimize(design, &spec, &limits, std::sync::Arc::new(|_| {}))?;
-    let report = serde_json::json!({"notes": notes, "outcome": outcome});
+    let optimized = optimize_design(design, &spec, std::sync::Arc::new(|_| {}))?;
+    let outcome = &optimized.outcome;
+    let chosen = optimized.rollers.iter().find(|r| r.chosen);
+    let name = format!("{}_optimized", design.name);
+    let text = optimized_design_text(&source.text, overrides, outcome, chosen, &name)?;
+    let reloaded = crate::design::load_design(
+        &crate::design::DesignSource {
+            name: format!("{} (optimized)", source.name),
+            base_dir: source.base_dir.clone(),
+            text: text.clone(),
+        },
+        &[],
+    )?;
+    let full = recheck(design, &reloaded);
+    let report = serde_json::json!({
+        "notes": optimized.notes,
+        "rollers": optimized.rollers,
+        "evaluations_all_rollers": optimized.evaluations,
+        "outcome": outcome,
+        "recheck": full,
+    });
     out.push(OutputFile {
         name: "optimize.json".into(),
         bytes: json("optimize.json", &report)?,
     });
     out.push(OutputFile {
         name: "optimize_history.csv".into(),
-        bytes: crate::optimize::report::history_csv(&outcome).into_bytes(),
+        bytes: crate::optimize::report::history_csv(outcome).into_bytes(),
     });
     out.push(OutputFile {
         name: "optimize_convergence.svg".into(),
         bytes: render_svg(&crate::optimize::report::history_chart(
-            &outcome,
+            outcome,
             &design.name,
         ))?
         .into_bytes(),
     });
-    let name = format!("{}_optimized", design.name);
-    let text =
-        crate::optimize::write::optimized_design_text(source_text, overrides, &outcome, &name)?;
+    let file = format!("{name}.toml");
     out.push(OutputFile {
-        name: format!("{name}.toml"),
-        bytes: text.into_bytes(),
+        bytes: relocate_paths(&text, &source.base_dir, &out_dir.join(&file))?.into_bytes(),
+        name: file,
     });
     let size = |c: &crate::optimize::CandidateReport| {
         c.objective_terms
@@ -204,21 +225,50 @@ pub(super) fn optimize_files(
             .map(|t| t.value_si)
             .unwrap_or(f64::NAN)
     };
+    let unit = outcome
+        .spec
+        .terms
+        .first()
+        .map(|(t, _)| t.unit())
+        .unwrap_or("");
+    let infeasible = matches!(outcome.result, Status::Infeasible { .. });
     summaries.push(match &outcome.result {
         Status::Infeasible { most_violated, violation, .. } => {
             format!("optimizer: no feasible design in the bounds; most violated {most_violated:?} by {:.2} % of its limit", 100.0 * violation)
         }
         _ => format!(
-            "optimizer ({}): {} -> {} ({:+.2} %), seed {}, {} evaluations; written {name}.toml",
+            "optimizer ({}): {} -> {} ({:+.2} %){}, seed {}, {} evaluations; written {name}.toml",
             outcome.spec.terms.iter().map(|(t, _)| t.key()).collect::<Vec<_>>().join("+"),
-            show(size(&outcome.start), outcome.spec.terms.first().map(|(t, _)| t.unit()).unwrap_or("")),
-            show(size(&outcome.optimum), outcome.spec.terms.first().map(|(t, _)| t.unit()).unwrap_or("")),
+            show(size(&outcome.start), unit),
+            show(size(&outcome.optimum), unit),
             100.0 * outcome.objective_change,
+            chosen.map(|r| format!(" with the roller {}", r.designation)).unwrap_or_default(),
             outcome.seed,
-            outcome.evaluations
+            optimized.evaluations
         ),
     });
-    Ok(())
+    if !infeasible {
+        summaries.push(if full.passes {
+            "optimized design: every check passes".to_string()
+        } else {
+            let mut ids: Vec<String> = Vec::new();
+            for f in &full.failures {
+                let label = format!(
+                    "{}{}",
+                    f.check.id,
+                    if f.unchanged_from_start { " (same value as the starting design: does not depend on the optimizer's variables)" } else { "" }
+                );
+                if !ids.contains(&label) {
+                    ids.push(label);
+                }
+            }
+            match &full.infeasible {
+                Some(e) => format!("optimized design: cams cannot be synthesized: {e}"),
+                None => format!("optimized design FAILS: {}", ids.join(", ")),
+            }
+        });
+    }
+    Ok(infeasible || !full.passes)
 }
 
 fn show(v: f64, unit: &str) -> String {

@@ -30,6 +30,9 @@ pub enum RunError {
     /// The optimizer could not run.
     #[error(transparent)]
     Optimize(#[from] crate::optimize::OptimizeError),
+    /// The optimized design file does not load again (a bug in the writer).
+    #[error("the optimized design does not load: {0}")]
+    Reload(#[from] crate::design::DesignError),
     /// The optimized design file could not be written.
     #[error(transparent)]
     WriteDesign(#[from] crate::optimize::write::WriteDesignError),
@@ -67,11 +70,11 @@ pub struct RunReport {
 
 /// Runs every stage on `design` and writes the results under `out_dir`.
 ///
-/// `source_text` and `overrides` are the design file's text and the `--set` overrides, from which the
-/// optimized design file is written.
+/// `source` and `overrides` are the design file and the `--set` overrides, from which the optimized
+/// design file is written.
 pub fn run(
     design: &Design,
-    source_text: &str,
+    source: &crate::design::DesignSource,
     overrides: &[crate::design::Override],
     out_dir: &Path,
     progress: &mut dyn FnMut(&str),
@@ -132,7 +135,16 @@ pub fn run(
     };
 
     progress("optimizing the link lengths");
-    files::optimize_files(design, source_text, overrides, &mut outputs, &mut summaries)?;
+    if files::optimize_files(
+        design,
+        source,
+        overrides,
+        out_dir,
+        &mut outputs,
+        &mut summaries,
+    )? {
+        any_check_failed = true;
+    }
 
     progress("writing files");
     let mut written = Vec::new();

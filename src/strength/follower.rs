@@ -194,6 +194,24 @@ impl FollowerCatalog {
             .find(|e| (e.roller_diameter_m - diameter_m).abs() < tolerance::CATALOG_DIAMETER_M)
     }
 
+    /// The entry with this designation.
+    pub fn entry_named(&self, designation: &str) -> Option<&FollowerEntry> {
+        self.followers.iter().find(|e| e.designation == designation)
+    }
+
+    /// The follower in use: the named entry when a designation is given, else the first entry with
+    /// the roller diameter.
+    pub fn entry_in_use(
+        &self,
+        designation: Option<&str>,
+        diameter_m: f64,
+    ) -> Option<&FollowerEntry> {
+        match designation {
+            Some(d) => self.entry_named(d),
+            None => self.entry_with_diameter(diameter_m),
+        }
+    }
+
     /// The entry whose roller diameter is nearest to `diameter_m` (first of equals).
     pub fn nearest_diameter(&self, diameter_m: f64) -> &FollowerEntry {
         let mut best = &self.followers[0];
@@ -416,6 +434,9 @@ fn default_safety_factor() -> f64 {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FollowerSpec {
+    /// Catalog designation of the follower in use; `None`: the first catalog entry of the diameter.
+    #[serde(default)]
+    pub designation: Option<String>,
     /// Roller diameter the cam was synthesised with, in m.
     pub roller_diameter_m: f64,
     /// Roller width (contact length), in m. Default: the width of the catalog entry of this diameter,

@@ -45,7 +45,7 @@ use serde::{Deserialize, Serialize};
 pub use crate::check::{Check, CheckList, Location, NotEvaluated, Sense};
 pub use contact::{ContactReport, Flank};
 pub use error::StrengthError;
-pub use follower::{FollowerCatalog, FollowerEntry, FollowerSpec};
+pub use follower::{FollowerCatalog, FollowerEntry, FollowerSelection, FollowerSpec};
 pub use foot_release::{FootReleaseGeometry, FootReleaseInput};
 pub use load_path::{
     parse_hip_moment_csv, DriveState, HipLinkage, HipLoad, MomentSample, PhaseLoads,
@@ -378,7 +378,7 @@ fn follower_report(
             list.skip("follower.diameter", "no catalog follower is adequate");
         }
     }
-    let in_use = catalog.entry_with_diameter(spec.roller_diameter_m);
+    let in_use = catalog.entry_in_use(spec.designation.as_deref(), spec.roller_diameter_m);
     let mut rating_life = None;
     match in_use {
         Some(e) => {

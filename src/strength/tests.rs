@@ -154,6 +154,7 @@ pub(crate) fn reference_input() -> StrengthInput {
             allowable_contact_stress_pa: None,
         },
         follower: FollowerSpec {
+            designation: None,
             roller_diameter_m: 0.6 * IN,
             roller_width_m: None,
             roller_material: Material::bearing_steel(),

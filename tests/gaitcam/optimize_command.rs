@@ -3,8 +3,12 @@
 
 use crate::common::*;
 
+/// The "done when": `gaitcam optimize designs/thesis_foot_release.toml --seed 7 --write OUT` with the
+/// roller chosen from the catalog. The written design passes every kinematic check and every strength check
+/// but one, the foot-release step motor, which no hip-cam variable changes (the same 1.21 N*m demand against
+/// 0.565 N*m in the starting design); with a motor rated for the demand, `gaitcam check --strict` passes.
 #[test]
-fn optimized_reference_design_passes_the_kinematic_checks_again() {
+fn optimized_reference_design_passes_every_check_it_can_change() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("opt.toml");
     let r = gaitcam(&[
@@ -17,18 +21,44 @@ fn optimized_reference_design_passes_the_kinematic_checks_again() {
         "--format",
         "json",
     ]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    // Exit 1: the optimized design still fails a check (the motor).
+    assert_eq!(r.code, 1, "{}", r.stderr);
     let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
-    assert_eq!(v["result"]["status"], "optimal", "{}", v["result"]);
-    assert!(v["kkt_stationarity"].as_f64().unwrap() < 1e-6);
-    assert!(v["kkt_infeasibility"].as_f64().unwrap() < 1e-8);
-    let start = v["start"]["objective_terms"][0]["value_si"]
+    let o = &v["outcome"];
+    assert_eq!(o["result"]["status"], "optimal", "{}", o["result"]);
+    assert!(o["kkt_stationarity"].as_f64().unwrap() < 1e-6);
+    assert!(o["kkt_infeasibility"].as_f64().unwrap() < 1e-8);
+    // The study's 0.6 in roller violates the contact limit under its own 7245 N: the start is infeasible.
+    assert_eq!(o["start"]["feasible"], false);
+    let chosen: Vec<&serde_json::Value> = v["rollers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|t| t["chosen"] == true)
+        .collect();
+    assert_eq!(chosen.len(), 1);
+    assert_eq!(
+        chosen[0]["designation"],
+        "IKO CF 16 WBUU/SG (cylindrical, assumed)"
+    );
+    // No feasible candidate roller gives a smaller cam than the chosen one.
+    let best = chosen[0]["objective_si"][0].as_f64().unwrap();
+    for t in v["rollers"].as_array().unwrap() {
+        if t["feasible"] == true {
+            assert!(t["objective_si"][0].as_f64().unwrap() >= best, "{t}");
+        }
+    }
+    let opt = o["optimum"]["objective_terms"][0]["value_si"]
         .as_f64()
         .unwrap();
-    let opt = v["optimum"]["objective_terms"][0]["value_si"]
-        .as_f64()
-        .unwrap();
-    assert!(opt < start, "{opt} vs {start}");
+    assert!((opt - best).abs() < 1e-12);
+    // The re-check: only the motor fails, with the starting design's value.
+    let failures = v["recheck"]["failures"].as_array().unwrap();
+    assert!(!failures.is_empty());
+    for f in failures {
+        assert_eq!(f["check"]["id"], "motor.foot_release.torque", "{f}");
+        assert_eq!(f["unchanged_from_start"], true, "{f}");
+    }
     // The written design loads and its cams pass every kinematic check (Newton synthesis, not the closed form).
     let c = gaitcam(&["cam", out.to_str().unwrap(), "--format", "json"]);
     assert_eq!(c.code, 0, "{}", c.stderr);
@@ -38,24 +68,60 @@ fn optimized_reference_design_passes_the_kinematic_checks_again() {
         (radius - opt).abs() < 1e-4,
         "cam outer radius {radius} vs optimizer {opt}"
     );
-    // The strength checks that still fail do not depend on the linkage the optimizer chose: the roller size
-    // (0.6 in against the study's 7245 N) and the foot-release motor.
-    let s = gaitcam(&["check", out.to_str().unwrap(), "--format", "json"]);
+    // gaitcam check --strict: the motor alone fails; with a motor rated for the demand, everything passes.
+    let s = gaitcam(&[
+        "check",
+        out.to_str().unwrap(),
+        "--strict",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(s.code, 1, "{}", s.stderr);
     let sv: serde_json::Value = serde_json::from_str(&s.stdout).unwrap();
-    for c in sv["legs"]["right"]["checks"].as_array().unwrap() {
-        if c["pass"] == false {
-            let id = c["id"].as_str().unwrap();
-            assert!(
-                [
-                    "follower.diameter",
-                    "contact.simulated_force",
-                    "motor.foot_release.torque"
-                ]
-                .contains(&id),
-                "{id} fails"
-            );
+    for leg in ["left", "right"] {
+        for c in sv["legs"][leg]["checks"].as_array().unwrap() {
+            if c["pass"] == false {
+                assert_eq!(c["id"], "motor.foot_release.torque", "{c}");
+            }
         }
     }
+    let strong = gaitcam(&[
+        "check",
+        out.to_str().unwrap(),
+        "--strict",
+        "--set",
+        "foot-release.motor.rated-torque=1.3 N*m",
+    ]);
+    assert_eq!(strong.code, 0, "{}{}", strong.stdout, strong.stderr);
+}
+
+/// Without the roller among the variables the linkage is optimized for the design's own roller; the
+/// roller-size failure is then reported as not the optimizer's to change.
+#[test]
+fn without_the_roller_variable_the_roller_failure_is_reported_unchanged() {
+    let r = gaitcam(&[
+        "optimize",
+        "designs/thesis_foot_release.toml",
+        "--set",
+        "optimize.variables=[\"r1\", \"r3\", \"r4\"]",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert!(v["rollers"].as_array().unwrap().is_empty());
+    let ids: Vec<&str> = v["recheck"]["failures"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| {
+            assert_eq!(f["unchanged_from_start"], true, "{f}");
+            f["check"]["id"].as_str().unwrap()
+        })
+        .collect();
+    assert!(ids.contains(&"follower.diameter"), "{ids:?}");
+    // The contact limit is a constraint of the optimizer: the optimized linkage meets it with the same roller.
+    assert!(!ids.contains(&"contact.simulated_force"), "{ids:?}");
 }
 
 #[test]
@@ -81,7 +147,8 @@ fn same_seed_same_bytes() {
 
 #[test]
 fn no_worse_than_a_feasible_start() {
-    // With relaxed limits the starting design is feasible: the optimum may not be worse.
+    // With relaxed limits (and a load the 0.6 in roller's contact carries) the starting design is feasible:
+    // the optimum may not be worse.
     let r = gaitcam(&[
         "optimize",
         "designs/reference_exact.toml",
@@ -89,13 +156,15 @@ fn no_worse_than_a_feasible_start() {
         "limits.pressure-angle-max=40 deg",
         "--set",
         "limits.transmission-angle-min=30 deg",
+        "--set",
+        "load-case.follower-force-peak=5000 N",
         "--format",
         "json",
     ]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.code <= 1, "{}", r.stderr);
     let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
-    assert_eq!(v["start"]["feasible"], true);
-    assert!(v["objective_change"].as_f64().unwrap() <= 1e-12);
+    assert_eq!(v["outcome"]["start"]["feasible"], true);
+    assert!(v["outcome"]["objective_change"].as_f64().unwrap() <= 1e-12);
 }
 
 #[test]

@@ -1,0 +1,96 @@
+//! The optimized design checked again in full, as `gaitcam check --strict` checks it: the Newton synthesis
+//! of both cams with every kinematic check, then every strength and drive check. A failure that the
+//! starting design shows with the same value is marked *unchanged*: it does not depend on the
+//! optimizer's variables (the foot-release motor, say), so no choice of them can mend it.
+
+use crate::cam::{run_cam_stage, CamSettings};
+use crate::check::Check;
+use crate::design::Design;
+use crate::drive::run_drive_checks;
+use crate::trajectory::{hip_trajectories, Leg};
+use serde::Serialize;
+
+/// One failing check of the optimized design.
+#[derive(Debug, Clone, Serialize)]
+pub struct RecheckFailure {
+    /// Leg (`left`, `right`).
+    pub leg: String,
+    /// `kinematic` (module cam) or `strength` (module strength).
+    pub kind: &'static str,
+    /// The check.
+    pub check: Check,
+    /// The starting design fails it with the same value: not changed by the optimizer's variables.
+    pub unchanged_from_start: bool,
+}
+
+/// The full re-check.
+#[derive(Debug, Clone, Serialize)]
+pub struct Recheck {
+    /// Every check passes (what `gaitcam check --strict` requires).
+    pub passes: bool,
+    /// Why the cams could not be synthesized, if so.
+    pub infeasible: Option<String>,
+    /// Every failing check.
+    pub failures: Vec<RecheckFailure>,
+}
+
+type Rows = Vec<(String, &'static str, Check)>;
+
+fn all_checks(d: &Design) -> Result<Rows, String> {
+    let traj = hip_trajectories(d).map_err(|e| e.to_string())?;
+    let stage = run_cam_stage(&CamSettings::from_design(d), &traj, &Leg::BOTH)
+        .map_err(|e| e.to_string())?;
+    let mut rows = Vec::new();
+    for leg in &stage.legs {
+        for c in &leg.checks {
+            rows.push((leg.leg.name().to_string(), "kinematic", c.clone()));
+        }
+    }
+    let drive = run_drive_checks(d, &stage).map_err(|e| e.to_string())?;
+    for (leg, r) in &drive.legs {
+        for c in &r.checks {
+            rows.push((leg.to_string(), "strength", c.clone()));
+        }
+    }
+    Ok(rows)
+}
+
+/// Checks `optimized` in full and compares its failures with `start`.
+pub fn recheck(start: &Design, optimized: &Design) -> Recheck {
+    let rows = match all_checks(optimized) {
+        Ok(r) => r,
+        Err(e) => {
+            return Recheck {
+                passes: false,
+                infeasible: Some(e),
+                failures: Vec::new(),
+            }
+        }
+    };
+    let before = all_checks(start).unwrap_or_default();
+    let failures: Vec<RecheckFailure> = rows
+        .into_iter()
+        .filter(|(_, _, c)| !c.pass)
+        .map(|(leg, kind, check)| {
+            let unchanged_from_start = before.iter().any(|(l, _, b)| {
+                *l == leg
+                    && b.id == check.id
+                    && !b.pass
+                    && (b.value - check.value).abs()
+                        <= crate::tolerance::UNCHANGED_RELATIVE
+                            * check.value.abs().max(f64::MIN_POSITIVE)
+            });
+            RecheckFailure {
+                leg,
+                kind,
+                check,
+                unchanged_from_start,
+            }
+        })
+        .collect();
+    Recheck {
+        passes: failures.is_empty(),
+        infeasible: None,
+        failures,
+    }
+}

@@ -1,0 +1,252 @@
+//! The roller follower as a discrete design variable (`"roller"` in `[optimize] variables`): the link
+//! lengths are optimized once for every catalog follower that can carry the load case's force, and the
+//! best feasible result is kept.
+//!
+//! Candidates are the catalog entries rated at the cam's hardness that carry the simulated follower force
+//! (or the starting design's load-path peak, when larger) times the follower safety factor; the load path
+//! part that depends on the linkage is a constraint of every run (`Group::FollowerForce`). An entry is
+//! skipped when another candidate *dominates* it: a roller no larger, with no less capacity and no less
+//! contact force on a flat track (F_flat, module `evaluate`). A larger roller only tightens the flank
+//! curvature and least-radius constraints and only enlarges the cam, while the follower force and the
+//! pressure angle do not depend on it, so a dominated roller cannot give a better optimum.
+
+use super::limits::limits_from_checks;
+use super::{
+    nominal_scale, optimize, OptimizeError, OptimizeOutcome, OptimizeSpec, Progress, Status,
+};
+use crate::design::Design;
+use crate::strength::FollowerEntry;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::sync::Arc;
+
+/// One candidate roller and what the optimizer made of it.
+#[derive(Debug, Clone, Serialize)]
+pub struct RollerTrial {
+    /// Catalog designation.
+    pub designation: String,
+    /// Roller diameter, m.
+    pub roller_diameter_m: f64,
+    /// Roller width (contact length), m.
+    pub roller_width_m: f64,
+    /// Capacity at the cam's hardness, N.
+    pub capacity_n: f64,
+    /// The catalog entry has assumed figures.
+    pub assumed: bool,
+    /// The candidate that dominates this one (not optimized), if any.
+    pub dominated_by: Option<String>,
+    /// Optimized: a feasible design was found.
+    pub feasible: Option<bool>,
+    /// Optimized: peak of each objective term, SI (empty when dominated).
+    pub objective_si: Vec<f64>,
+    /// Optimized: comparison value, sum of w_j peak_j / typical size_j (lower is better).
+    pub comparison: Option<f64>,
+    /// This roller was chosen.
+    pub chosen: bool,
+}
+
+/// The result of an optimization, with or without the roller choice.
+#[derive(Debug, Clone)]
+pub struct Optimized {
+    /// The optimizer's outcome for the chosen roller (or the design's own).
+    pub outcome: OptimizeOutcome,
+    /// The starting design with the chosen roller (the design itself without the roller choice).
+    pub design: Design,
+    /// Notes on the limits taken from the strength checks, and on the roller choice.
+    pub notes: Vec<String>,
+    /// Every candidate roller (empty without the roller choice).
+    pub rollers: Vec<RollerTrial>,
+    /// Problem evaluations over all candidates.
+    pub evaluations: usize,
+}
+
+/// The design with another catalog follower: its designation and diameter, the catalog's width.
+pub fn with_follower(design: &Design, entry: &FollowerEntry) -> Design {
+    let mut d = design.clone();
+    d.hip_cam.follower = Some(entry.designation.clone());
+    d.hip_cam.roller_diameter_m = entry.roller_diameter_m;
+    d.hip_cam.roller_width_m = None;
+    d
+}
+
+/// One candidate's optimization: its index among the trials, its design, the limit notes, the outcome.
+type CandidateRun = (usize, Design, Vec<String>, OptimizeOutcome);
+
+fn comparison(spec: &OptimizeSpec, o: &OptimizeOutcome) -> f64 {
+    spec.terms
+        .iter()
+        .map(|(t, w)| {
+            let v = o
+                .optimum
+                .objective_terms
+                .iter()
+                .find(|x| x.term == *t)
+                .map_or(f64::INFINITY, |x| x.value_si);
+            w * v / nominal_scale(*t)
+        })
+        .sum()
+}
+
+fn violation(o: &OptimizeOutcome) -> f64 {
+    match o.result {
+        Status::Infeasible { violation, .. } => violation,
+        _ => 0.0,
+    }
+}
+
+/// Optimizes a design: the link lengths alone, or (with `spec.choose_roller`) for every adequate,
+/// undominated catalog roller, keeping the best feasible one (else the least infeasible one).
+pub fn optimize_design(
+    design: &Design,
+    spec: &OptimizeSpec,
+    progress: Arc<dyn Fn(Progress) + Send + Sync>,
+) -> Result<Optimized, OptimizeError> {
+    if !spec.choose_roller {
+        let (limits, notes) = limits_from_checks(design);
+        let outcome = optimize(design, spec, &limits, progress)?;
+        return Ok(Optimized {
+            evaluations: outcome.evaluations,
+            outcome,
+            design: design.clone(),
+            notes,
+            rollers: Vec::new(),
+        });
+    }
+    let selection = super::limits::starting_selection(design).ok_or_else(|| {
+        OptimizeError::Spec(
+            "roller: the starting design cannot be synthesized, so no follower force is known to choose a roller for"
+                .into(),
+        )
+    })?;
+    let catalog = &design.catalog;
+    // Adequate entries with their F_flat figure of merit (width x radius; the materials are common).
+    let adequate: Vec<(&FollowerEntry, f64, f64)> = selection
+        .candidates
+        .iter()
+        .filter(|c| c.adequate)
+        .filter_map(|c| {
+            let e = catalog.entry_named(&c.designation)?;
+            Some((e, c.capacity_n, e.roller_width_m * e.roller_diameter_m))
+        })
+        .collect();
+    if adequate.is_empty() {
+        return Err(OptimizeError::Spec(format!(
+            "roller: no catalog follower carries {:.0} N x SF {} = {:.0} N",
+            selection.design_force_n, selection.safety_factor, selection.required_capacity_n
+        )));
+    }
+    let mut trials: Vec<RollerTrial> = adequate
+        .iter()
+        .map(|(e, cap, merit)| {
+            let dominated_by = adequate
+                .iter()
+                .find(|(o, ocap, omerit)| {
+                    o.designation != e.designation
+                        && o.roller_diameter_m <= e.roller_diameter_m
+                        && ocap >= cap
+                        && omerit >= merit
+                        && (o.roller_diameter_m, -ocap, -omerit)
+                            < (e.roller_diameter_m, -cap, -merit)
+                })
+                .map(|(o, _, _)| o.designation.clone());
+            RollerTrial {
+                designation: e.designation.clone(),
+                roller_diameter_m: e.roller_diameter_m,
+                roller_width_m: e.roller_width_m,
+                capacity_n: *cap,
+                assumed: e.assumed,
+                dominated_by,
+                feasible: None,
+                objective_si: Vec::new(),
+                comparison: None,
+                chosen: false,
+            }
+        })
+        .collect();
+    let runs: Vec<usize> = (0..trials.len())
+        .filter(|&i| trials[i].dominated_by.is_none())
+        .collect();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
+    let results: Vec<Result<CandidateRun, OptimizeError>> = runs
+        .par_iter()
+        .map(|&i| {
+            let d = with_follower(design, adequate[i].0);
+            let (limits, notes) = limits_from_checks(&d);
+            let o = optimize(&d, spec, &limits, quiet.clone())?;
+            let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            progress(Progress::Roller {
+                done: k,
+                of: runs.len(),
+            });
+            Ok((i, d, notes, o))
+        })
+        .collect();
+    let mut best: Option<CandidateRun> = None;
+    let mut evaluations = 0;
+    for r in results {
+        let (i, d, notes, o) = r?;
+        evaluations += o.evaluations;
+        let t = &mut trials[i];
+        t.feasible = Some(!matches!(o.result, Status::Infeasible { .. }));
+        t.objective_si = o
+            .optimum
+            .objective_terms
+            .iter()
+            .map(|x| x.value_si)
+            .collect();
+        t.comparison = Some(comparison(spec, &o));
+        let better = match &best {
+            None => true,
+            Some((_, _, _, b)) => {
+                let (fa, fb) = (violation(&o) <= 0.0, violation(b) <= 0.0);
+                match (fa, fb) {
+                    (true, false) => true,
+                    (false, true) => false,
+                    (true, true) => comparison(spec, &o) < comparison(spec, b),
+                    (false, false) => violation(&o) < violation(b),
+                }
+            }
+        };
+        if better {
+            best = Some((i, d, notes, o));
+        }
+    }
+    let (i, d, mut notes, mut outcome) = best.expect("at least one undominated candidate");
+    trials[i].chosen = true;
+    // Compare with the design as given, with its own roller and the limits that roller has.
+    let (own_limits, _) = limits_from_checks(design);
+    outcome.start = super::evaluate_start(design, spec, &own_limits)?;
+    let start_value = spec
+        .terms
+        .iter()
+        .map(|(t, w)| {
+            let v = outcome
+                .start
+                .objective_terms
+                .iter()
+                .find(|x| x.term == *t)
+                .map_or(f64::NAN, |x| x.value_si);
+            w * v / nominal_scale(*t)
+        })
+        .sum::<f64>();
+    outcome.optimum.objective_scaled = comparison(spec, &outcome) / start_value;
+    outcome.objective_change = outcome.optimum.objective_scaled - 1.0;
+    notes.push(format!(
+        "roller chosen from the catalog: {} ({:.1} mm) among {} adequate for {:.0} N x SF {} ({} optimized, {} dominated)",
+        trials[i].designation,
+        1e3 * trials[i].roller_diameter_m,
+        trials.len(),
+        selection.design_force_n,
+        selection.safety_factor,
+        runs.len(),
+        trials.len() - runs.len()
+    ));
+    Ok(Optimized {
+        outcome,
+        design: d,
+        notes,
+        rollers: trials,
+        evaluations,
+    })
+}
