@@ -286,4 +286,58 @@ mod tests {
             );
         }
     }
+
+    /// The contact rows are the strength module's Hertz check rearranged: with the allowable set to the
+    /// strength report's peak pressure on a leg, the largest contact row is zero (the peak sits exactly on
+    /// the limit), for the load-path force and for the load case's simulated force alike.
+    #[test]
+    fn contact_rows_agree_with_the_hertz_check() {
+        let d = load_design(
+            &DesignSource::builtin(),
+            &["hip-cam.guide-offset=3 mm".parse().unwrap()],
+        )
+        .unwrap();
+        let s = CamSettings::from_design(&d);
+        let traj = hip_trajectories(&d).unwrap();
+        let stage = run_cam_stage(&s, &traj, &Leg::BOTH).unwrap();
+        let drive = run_drive_checks(&d, &stage).unwrap();
+        let ts: Vec<f64> = stride_fractions(&s)
+            .into_iter()
+            .filter(|&t| t < 1.0)
+            .collect();
+        let c = &d.hip_cam;
+        let compliance = c.cam_material.compliance_per_pa() + c.roller_material.compliance_per_pa();
+        for leg in Leg::BOTH {
+            let r = drive.leg(leg).unwrap();
+            let peak = [&r.contact.inner_flank, &r.contact.outer_flank]
+                .iter()
+                .filter_map(|p| p.as_ref().map(|p| p.max_pressure_pa))
+                .fold(0.0, f64::max);
+            let simulated = r.check("contact.simulated_force").unwrap().value;
+            for (allow, group) in [
+                (peak, Group::ContactStress),
+                (simulated, Group::ContactSimulated),
+            ] {
+                let limits = LoadLimits {
+                    hip_moment_peak_n_m: d.load_case.hip_moment_peak_n_m,
+                    contact: Some(ContactLimit::new(
+                        s.roller_radius_m,
+                        r.contact.roller_width_m,
+                        compliance,
+                        allow,
+                        Some(d.load_case.follower_force_peak_n),
+                    )),
+                    ..LoadLimits::default()
+                };
+                let ev = evaluate(&s, &[traj.leg(leg)], &ts, &limits, &[Term::CamSize]).unwrap();
+                let worst =
+                    ev.g.iter()
+                        .zip(&ev.groups)
+                        .filter(|(_, g)| **g == group)
+                        .map(|(v, _)| *v)
+                        .fold(f64::NEG_INFINITY, f64::max);
+                assert!(worst.abs() < 1e-9, "{leg:?} {group:?}: {worst}");
+            }
+        }
+    }
 }

@@ -94,3 +94,44 @@ pub fn recheck(start: &Design, optimized: &Design) -> Recheck {
         failures,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{load_design, DesignSource};
+
+    /// The reference design against itself: every failure is unchanged; against another crank length, the
+    /// linkage-dependent failures are changed and the foot-release motor is not.
+    #[test]
+    fn unchanged_failures_are_the_ones_the_variables_do_not_reach() {
+        let start = load_design(&DesignSource::builtin(), &[]).unwrap();
+        let same = recheck(&start, &start);
+        assert!(!same.passes);
+        assert!(same.failures.iter().all(|f| f.unchanged_from_start));
+        let ids: Vec<&str> = same.failures.iter().map(|f| f.check.id.as_str()).collect();
+        for id in [
+            "pressure_angle",
+            "follower.diameter",
+            "motor.foot_release.torque",
+        ] {
+            assert!(ids.contains(&id), "{id} in {ids:?}");
+        }
+        let other = load_design(
+            &DesignSource::builtin(),
+            &["hip-cam.r4=2.7 in".parse().unwrap()],
+        )
+        .unwrap();
+        let moved = recheck(&start, &other);
+        for f in &moved.failures {
+            match f.check.id.as_str() {
+                "motor.foot_release.torque" | "follower.diameter" => {
+                    assert!(f.unchanged_from_start, "{}", f.check.id)
+                }
+                "pressure_angle" | "contact.simulated_force" => {
+                    assert!(!f.unchanged_from_start, "{}", f.check.id)
+                }
+                _ => {}
+            }
+        }
+    }
+}

@@ -163,6 +163,18 @@ pub fn optimize_design(
             }
         })
         .collect();
+    // Name an undominated dominator (dominance is transitive, so following the chain ends at one).
+    for i in 0..trials.len() {
+        let mut by = trials[i].dominated_by.clone();
+        while let Some(next) = by
+            .as_ref()
+            .and_then(|b| trials.iter().find(|t| &t.designation == b))
+            .and_then(|t| t.dominated_by.clone())
+        {
+            by = Some(next);
+        }
+        trials[i].dominated_by = by;
+    }
     let runs: Vec<usize> = (0..trials.len())
         .filter(|&i| trials[i].dominated_by.is_none())
         .collect();
@@ -249,4 +261,60 @@ pub fn optimize_design(
         rollers: trials,
         evaluations,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{load_design, DesignSource};
+
+    /// On the reference design (roller among its variables): the chosen roller has the least objective of
+    /// the feasible candidates, and a dominated roller, optimized anyway, is no better than the roller that
+    /// dominates it (the argument for skipping it).
+    #[test]
+    fn chosen_roller_is_best_and_dominated_ones_are_no_better() {
+        let d = load_design(&DesignSource::builtin(), &[]).unwrap();
+        let spec = OptimizeSpec::from_design(&d);
+        assert!(spec.choose_roller);
+        let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
+        let o = optimize_design(&d, &spec, quiet.clone()).unwrap();
+        let chosen = o.rollers.iter().find(|t| t.chosen).unwrap();
+        assert_eq!(
+            o.design.hip_cam.follower.as_deref(),
+            Some(chosen.designation.as_str())
+        );
+        for t in o.rollers.iter().filter(|t| t.feasible == Some(true)) {
+            assert!(
+                t.comparison.unwrap() >= chosen.comparison.unwrap(),
+                "{}",
+                t.designation
+            );
+        }
+        let dominated: Vec<&RollerTrial> = o
+            .rollers
+            .iter()
+            .filter(|t| t.dominated_by.is_some())
+            .collect();
+        assert!(!dominated.is_empty());
+        for t in dominated {
+            let by = o
+                .rollers
+                .iter()
+                .find(|b| Some(&b.designation) == t.dominated_by.as_ref())
+                .unwrap();
+            assert!(by.roller_diameter_m <= t.roller_diameter_m && by.capacity_n >= t.capacity_n);
+            let entry = d.catalog.entry_named(&t.designation).unwrap();
+            let dd = with_follower(&d, entry);
+            let (limits, _) = limits_from_checks(&dd);
+            let run = optimize(&dd, &spec, &limits, quiet.clone()).unwrap();
+            let mine = comparison(&spec, &run);
+            let theirs = by.comparison.unwrap();
+            assert!(
+                violation(&run) > 0.0 || mine >= theirs - 1e-9,
+                "{}: {mine} against {} {theirs}",
+                t.designation,
+                by.designation
+            );
+        }
+    }
 }

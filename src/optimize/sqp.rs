@@ -547,6 +547,40 @@ pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) 
 mod tests {
     use super::*;
 
+    /// Powell's example of the Maratos effect (Nocedal & Wright, Example 15.4): min 2 (x^2 + y^2 - 1) - x
+    /// on the unit circle (two inequalities), optimum (1, 0), multiplier of the circle 3/2. Started on the
+    /// circle far from the optimum, steps along the circle leave a second-order violation that the merit
+    /// function punishes; a bound (y >= -0.2, active nowhere near the optimum) is there so that the
+    /// correction has bounds to respect.
+    struct Maratos;
+    impl SmoothProblem for Maratos {
+        fn dimension(&self) -> usize {
+            2
+        }
+        fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+            (vec![-2.0, -0.2], vec![2.0, 2.0])
+        }
+        fn evaluate(&self, x: &[f64]) -> Option<(f64, Vec<f64>)> {
+            let c = x[0] * x[0] + x[1] * x[1] - 1.0;
+            Some((2.0 * c - x[0], vec![c, -c]))
+        }
+    }
+
+    /// The second-order correction lets the trust region grow along the circle: the optimum is reached
+    /// in few iterations (without the correction the radius stays small and the run takes many times more).
+    #[test]
+    fn maratos_example_converges_quickly() {
+        let t = 2.0f64;
+        let r = solve(&Maratos, &[t.cos(), t.sin()], &SqpSettings::default());
+        assert_eq!(r.stop, SqpStop::Converged, "{r:?}");
+        assert!(
+            (r.x[0] - 1.0).abs() < 1e-6 && r.x[1].abs() < 1e-6,
+            "{:?}",
+            r.x
+        );
+        assert!(r.iterations <= 25, "{} iterations", r.iterations);
+    }
+
     /// min x + y s.t. x^2 + y^2 <= 1: optimum (-1/sqrt 2, -1/sqrt 2), multiplier 1/sqrt 2.
     struct Disc;
     impl SmoothProblem for Disc {

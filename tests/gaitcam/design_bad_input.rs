@@ -234,3 +234,40 @@ fn validate_json_reports_problems_by_path() {
     assert_eq!(v["valid"], false);
     assert_eq!(v["error"]["problems"][0]["path"], "hip-cam.r1");
 }
+
+#[test]
+fn named_follower_must_be_in_the_catalog_and_agree_with_the_diameter() {
+    rejects(
+        &thesis_with("roller-diameter = \"0.6 in\"", "follower = \"IKO CF 99\""),
+        &[
+            "hip-cam.follower",
+            "\"IKO CF 99\" is not in the roller catalog",
+            "IKO CF 16 WBUUR/SG",
+        ],
+    );
+    rejects(
+        &thesis_with(
+            "roller-diameter = \"0.6 in\"",
+            "roller-diameter = \"0.6 in\"\nfollower = \"IKO CF 16 WBUUR/SG\"",
+        ),
+        &[
+            "hip-cam.roller-diameter",
+            "15.240 mm disagrees with the follower",
+            "35.000 mm",
+        ],
+    );
+}
+
+#[test]
+fn roller_variable_needs_a_continuous_one() {
+    rejects(
+        &thesis_with(
+            "variables = [\"r1\", \"r3\", \"r4\", \"roller\"]",
+            "variables = [\"roller\"]",
+        ),
+        &[
+            "optimize.variables",
+            "\"roller\" needs at least one continuous variable",
+        ],
+    );
+}

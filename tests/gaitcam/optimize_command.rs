@@ -213,3 +213,39 @@ fn pareto_front_trades_cam_size_for_follower_force() {
         .unwrap()
         .contains("peak follower force (N)"));
 }
+
+/// A design with a relative path (its own roller catalog) written to another folder still loads: the
+/// writer makes the path resolve from the new file.
+#[test]
+fn written_design_loads_from_another_folder() {
+    let src = tempfile::tempdir().unwrap();
+    std::fs::copy(
+        repo().join("designs/catalogs/rollers.toml"),
+        src.path().join("my_rollers.toml"),
+    )
+    .unwrap();
+    let design = src.path().join("d.toml");
+    std::fs::write(
+        &design,
+        format!(
+            "{}\n[strength]\ncatalog = \"my_rollers.toml\"\n",
+            thesis_text()
+        ),
+    )
+    .unwrap();
+    let elsewhere = tempfile::tempdir().unwrap();
+    let out = elsewhere.path().join("opt.toml");
+    let r = gaitcam(&[
+        "optimize",
+        design.to_str().unwrap(),
+        "--quiet",
+        "--write",
+        out.to_str().unwrap(),
+    ]);
+    assert!(r.code <= 1, "{}", r.stderr);
+    let v = gaitcam(&["validate", out.to_str().unwrap()]);
+    assert_eq!(v.code, 0, "{}", v.stderr);
+    assert!(std::fs::read_to_string(&out)
+        .unwrap()
+        .contains("my_rollers.toml"));
+}
