@@ -1,5 +1,5 @@
 //! Benchmark of the link-length optimizer (GitHub issue 6): the whole `optimize` call on the built-in
-//! reference design (`designs/thesis_foot_release.toml`, its `[optimize]` defaults: r1, r3, r4 within
+//! reference design (`designs/thesis_foot_release.toml`, its `[optimize]` settings with its own roller: r1, r3, r4 within
 //! 0.6x..1.6x, objective cam-size, seed 7, 24 particles x 40 iterations), i.e. the particle swarm, then the
 //! SQP method from the swarm's best point and from the starting design, then the report. The strength
 //! limits (`limits_from_checks`) are computed once, outside the timed call.
@@ -8,26 +8,27 @@
 //! - the evaluation counts of the call (`evaluations`, `global_evaluations`);
 //! - where the time goes: the call's phases timed through its progress callback (median of 7 calls);
 //! - the SQP method from the starting design alone (the independent scipy SLSQP run of
-//!   `benches/optimize_scipy.py` starts there too): its point, evaluations and stop reason. This part
-//!   rebuilds `optimize`'s problem from the public `optimize::problem` and `optimize::sqp` items (as
-//!   `optimize` does in `src/optimize/mod.rs`), and is benchmarked separately as `sqp_from_start`.
+//!   `benches/optimize_scipy.py` starts there too): its point, evaluations and stop reason, on the
+//!   problem `optimize::build_problem` builds; benchmarked separately as `sqp_from_start`.
+//!
+//! - `reference_seed7_roller_choice`: the whole work of `gaitcam optimize` on the reference design, whose
+//!   `[optimize]` section puts the roller among the variables (`optimize::roller::optimize_design`).
 //!
 //! Run: `cargo bench --bench optimize` (about 40 s once built). Results: `docs/performance.md`, "Optimizer".
 
 use std::hint::black_box;
-use std::sync::atomic::AtomicUsize;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, Criterion, SamplingMode};
-use gaitcam::cam::{stride_fractions, CamSettings};
 use gaitcam::design::{load_design, Design, DesignSource};
 use gaitcam::optimize::problem::CamProblem;
+use gaitcam::optimize::roller::optimize_design;
 use gaitcam::optimize::sqp::{self, SqpResult, SqpSettings};
 use gaitcam::optimize::{
-    limits_from_checks, optimize, LoadLimits, OptimizeSpec, Progress, VariableAccess,
+    build_problem, limits_from_checks, optimize, LoadLimits, OptimizeSpec, Progress,
 };
-use gaitcam::trajectory::{hip_trajectories, HipTrajectories, Leg};
+use gaitcam::trajectory::hip_trajectories;
 
 /// The seed of issue 6 (also the design's default).
 const SEED: u64 = 7;
@@ -43,41 +44,6 @@ fn setup() -> (Design, OptimizeSpec, LoadLimits) {
 
 fn no_progress() -> Arc<dyn Fn(Progress) + Send + Sync> {
     Arc::new(|_| {})
-}
-
-/// `optimize`'s problem with its scales, and the starting design's normalised point, built as in
-/// `optimize` (src/optimize/mod.rs).
-fn problem<'a>(
-    design: &Design,
-    spec: &OptimizeSpec,
-    limits: &LoadLimits,
-    traj: &'a HipTrajectories,
-) -> (CamProblem<'a>, Vec<f64>) {
-    let base = CamSettings::from_design(design);
-    let ts: Vec<f64> = stride_fractions(&base)
-        .into_iter()
-        .filter(|&t| t < 1.0)
-        .collect();
-    let xi0: Vec<f64> = spec
-        .variables
-        .iter()
-        .map(|b| b.normalised(b.variable.get(&base)).clamp(0.0, 1.0))
-        .collect();
-    let mut p = CamProblem {
-        base,
-        vars: spec.variables.clone(),
-        legs: vec![traj.leg(Leg::Right), traj.leg(Leg::Left)],
-        ts,
-        limits: limits.clone(),
-        terms: spec.terms.clone(),
-        scales: vec![1.0; spec.terms.len()],
-        evaluations: AtomicUsize::new(0),
-    };
-    let ev = p
-        .evaluate_design(&xi0)
-        .expect("the starting design assembles");
-    p.scales = (0..spec.terms.len()).map(|j| ev.peak(j).abs()).collect();
-    (p, xi0)
 }
 
 /// The SQP method alone from the starting design (lifted to its epigraph point, as `optimize` does).
@@ -96,7 +62,7 @@ fn report(design: &Design, spec: &OptimizeSpec, limits: &LoadLimits) {
     };
     let vars: Vec<String> = o.optimum.variables.iter().map(value).collect();
     println!(
-        "optimize (seed {}): {} evaluations ({} in the global phase, {} in the two SQP runs), \
+        "optimize (seed {}): {} evaluations ({} in the global phase, {} in the SQP runs), \
          status {:?}, local stop {:?} after {} iterations",
         o.seed,
         o.evaluations,
@@ -115,7 +81,7 @@ fn report(design: &Design, spec: &OptimizeSpec, limits: &LoadLimits) {
     );
 
     // Phases through the progress callback: the last swarm iteration, then the end of each SQP run.
-    let mut splits: Vec<[f64; 4]> = Vec::new();
+    let mut splits: Vec<[f64; 5]> = Vec::new();
     for _ in 0..7 {
         let marks: Arc<Mutex<Vec<(bool, Instant)>>> = Arc::default();
         let m = marks.clone();
@@ -129,13 +95,14 @@ fn report(design: &Design, spec: &OptimizeSpec, limits: &LoadLimits) {
         let marks = marks.lock().unwrap();
         let global_end = marks.iter().rfind(|(l, _)| !l).expect("swarm ran").1;
         let locals: Vec<Instant> = marks.iter().filter(|(l, _)| *l).map(|(_, t)| *t).collect();
-        assert_eq!(locals.len(), 2, "two SQP runs");
         let s = |a: Instant, b: Instant| (b - a).as_secs_f64();
+        // The second SQP run (from the starting design) is skipped when the first settles the question.
         splits.push([
             total,
             s(t0, global_end),
             s(global_end, locals[0]),
-            s(locals[0], locals[1]),
+            locals.get(1).map_or(0.0, |&l| s(locals[0], l)),
+            locals.len() as f64,
         ]);
     }
     let median = |k: usize| {
@@ -145,15 +112,16 @@ fn report(design: &Design, spec: &OptimizeSpec, limits: &LoadLimits) {
     };
     println!(
         "  phases (median of 7 calls): total {:.1} ms = setup + swarm {:.1} ms, SQP from the swarm's best {:.1} ms, \
-         SQP from the starting design {:.1} ms (+ report)",
+         SQP from the starting design {:.1} ms (+ report); SQP runs per call: {}",
         median(0),
         median(1),
         median(2),
-        median(3)
+        median(3),
+        splits[0][4]
     );
 
     let traj = hip_trajectories(design).expect("the built-in design fits");
-    let (p, xi0) = problem(design, spec, limits, &traj);
+    let (p, xi0) = build_problem(design, spec, limits, &traj);
     let r = sqp_from_start(&p, &xi0);
     let s = p.settings(&r.x);
     let objective = p.evaluate_design(&r.x).expect("assembles").peak(0);
@@ -192,9 +160,21 @@ fn bench_optimize(c: &mut Criterion) {
         b.iter(|| optimize(black_box(&design), &spec, &limits, no_progress()).expect("runs"))
     });
     let traj = hip_trajectories(&design).expect("the built-in design fits");
-    let (p, xi0) = problem(&design, &spec, &limits, &traj);
+    let (p, xi0) = build_problem(&design, &spec, &limits, &traj);
     group.bench_function("sqp_from_start", |b| {
         b.iter(|| sqp_from_start(black_box(&p), &xi0))
+    });
+    // The whole `gaitcam optimize` of the reference design: the roller chosen from the catalog, i.e. the
+    // optimization above once for every adequate, undominated roller (in parallel), then the best.
+    let choice = optimize_design(&design, &spec, no_progress()).expect("runs");
+    println!(
+        "optimize_design (roller among the variables): {} candidate rollers optimized, {} evaluations in all, chosen {}",
+        choice.rollers.iter().filter(|t| t.dominated_by.is_none()).count(),
+        choice.evaluations,
+        choice.rollers.iter().find(|t| t.chosen).map_or("-", |t| t.designation.as_str())
+    );
+    group.bench_function("reference_seed7_roller_choice", |b| {
+        b.iter(|| optimize_design(black_box(&design), &spec, no_progress()).expect("runs"))
     });
     group.finish();
 }

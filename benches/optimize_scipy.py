@@ -2,17 +2,24 @@
 """The link-length optimization of `gaitcam optimize` as an independent numpy/scipy implementation:
 the baseline of GitHub issue 6.
 
-Problem (the reference design designs/thesis_foot_release.toml with its [optimize] defaults): minimise the
-cam's outer radius, the largest outer-flank radius over both legs' samples + the rim (5 mm), over
-r1, r3, r4 within 0.6x .. 1.6x of the design's values, subject at every sample of both legs to
+Problem (the reference design designs/thesis_foot_release.toml with its own 0.6 in roller, i.e. its
+[optimize] section without "roller": `gaitcam optimize ... --set 'optimize.variables=["r1","r3","r4"]'`):
+minimise the cam's outer radius, the largest outer-flank radius over both legs' samples + the rim (5 mm),
+over r1, r3, r4 within 0.6x .. 1.6x of the design's values, subject at every sample of both legs to
 
   assembly          (c / r3)^2 - (1 - m)^2 <= 0                 m = 1e-3 (gaitcam's ASSEMBLY_MARGIN)
   pressure angle    +-alpha / 30 deg - 1 <= 0
   flank curvature   +-kappa rho_f (1.5 + 1) - 1 <= 0            rho_f = roller radius 0.3 in
   transmission      1 - mu / 40 deg <= 0,  mu / 140 deg - 1 <= 0
   least r2          1 - r2 / r2_min <= 0                        r2_min from the shaft check (22.04 mm)
+  contact stress    F / F_flat - (1 -+ rho_f kappa) <= 0         Hertz line contact on both flanks, for
+                                                                 F = |N| and F = the simulated 7245 N
+  where |N| = M |cos(theta3 - theta2)| / (r4 |sin(theta3 - theta4)| cos(alpha)), M = 77.5 N*m (the load
+  envelope), F_flat = pi l c p_allow^2 rho_f with the roller width l and the allowable p_allow from
+  `gaitcam check` (11 mm, 2055 MPa) and c = sum (1 - nu^2) / E of the default cam and roller materials
 
-in the epigraph form of gaitcam (src/optimize/problem.rs): variables xi in [0, 1]^3 (r = lower +
+solved as g + 1e-6 <= 0 (gaitcam's back-off, so that an active limit ends just inside), in the epigraph
+form of gaitcam (src/optimize/problem.rs): variables xi in [0, 1]^3 (r = lower +
 (upper - lower) xi) and zeta in [0, 1e3]; minimise zeta subject to the rows above and
 outer_i / scale - zeta <= 0 at every sample i, scale = the starting design's outer radius. Start: the
 design's r1, r3, r4 normalised (xi = 0.4 each) and zeta = 1, as gaitcam's second SQP start.
@@ -75,15 +82,23 @@ DESIGN = ROOT / "designs" / "thesis_foot_release.toml"
 TAU = 2.0 * np.pi
 
 # Exact unit factors (as gaitcam's src/units/table.rs) for the quantities of the design file.
-UNITS = {"m": 1.0, "mm": 1e-3, "in": 0.0254, "rad": 1.0, "deg": np.pi / 180.0, "s": 1.0}
+UNITS = {"m": 1.0, "mm": 1e-3, "in": 0.0254, "rad": 1.0, "deg": np.pi / 180.0, "s": 1.0, "N": 1.0}
 
 ASSEMBLY_MARGIN = 1e-3   # gaitcam's tolerance::ASSEMBLY_MARGIN: |c| / r3 <= 1 - m
 RIM_WIDTH_M = 0.005      # hip-cam.rim-width default (src/design/validate.rs)
 EPIGRAPH_MAX = 1e3       # upper bound of zeta (gaitcam's tolerance::EPIGRAPH_MAX)
+BACKOFF = 1e-6           # gaitcam's tolerance::CONSTRAINT_BACKOFF: the rows are solved as g + b <= 0
 # Least r2 if gaitcam is not run: the larger of the two legs' shaft-check bounds (`gaitcam check
 # designs/thesis_foot_release.toml --format json`, legs.*.shaft.r2_lower_bound_m; gaitcam's
 # limits_from_checks takes the larger).
 R2_MIN_FALLBACK_M = 0.022042986763305662
+# Contact figures if gaitcam is not run: legs.*.contact.roller_width_m and allowable_pa of `gaitcam check`.
+WIDTH_FALLBACK_M = 0.011
+ALLOWABLE_FALLBACK_PA = 298.0e3 * 6894.757293168361  # 298 ksi, RBC's allowable at HRC 58
+# The default materials of docs/design-file.md: AISI 8620 cam (Shigley A-5: 207 GPa, 0.292) and an SAE
+# 52100 roller (208 GPa, 0.3).
+COMPLIANCE_PER_PA = (1 - 0.292**2) / 207e9 + (1 - 0.3**2) / 208e9
+VARIABLES = '["r1","r3","r4"]'  # the design's own roller (no "roller" variable)
 
 REPEATS = 5
 AGREEMENT = 1e-6         # relative, optimum variables and outer radius
@@ -105,7 +120,9 @@ def load_design(path):
     assert g["hip"].get("method", "least-squares") == "least-squares"
     assert g["opposite-leg"]["method"] == "sample-shift"
     assert c.get("branch", "outward") == "outward" and c["sampling"] == "closed"
-    assert "optimize" not in d, "only the [optimize] defaults are implemented here"
+    o = d.get("optimize", {})
+    assert set(o) <= {"variables"} and set(o.get("variables", [])) <= {"r1", "r3", "r4", "roller"}, \
+        "only the default bounds, objective and seed are implemented here"
     assert quantity(c.get("crank-offset", "0 deg")) == 0.0
     out = {
         "column": g["hip"]["column"],
@@ -122,6 +139,8 @@ def load_design(path):
         "k1": lim["flank-curvature-ratio-min"] + 1.0,
         "mu_min": quantity(lim["transmission-angle-min"]),
         "mu_max": quantity(lim["transmission-angle-max"]),
+        "moment": quantity(d["load-case"]["hip-moment-peak"].replace("N*m", "N")),
+        "f_sim": quantity(d["load-case"]["follower-force-peak"]),
     }
     start = np.array([quantity(c[k]) for k in ("r1", "r3", "r4")])
     out["start"] = start
@@ -162,9 +181,11 @@ def theta4_jets(design, table_deg):
 class Model:
     """Per-sample constraint rows and outer radii of a design point, both legs."""
 
-    def __init__(self, design, table_deg, r2_min):
+    def __init__(self, design, table_deg, r2_min, contact):
         self.d = design
         self.r2_min = r2_min
+        width, allowable = contact
+        self.f_flat = np.pi * width * COMPLIANCE_PER_PA * allowable**2 * design["rho_f"]
         (self.th0, self.th1, self.th2), self.t = theta4_jets(design, table_deg)
         dd = self.th0 - design["theta2"]
         self.sd, self.cd = np.sin(dd), np.cos(dd)  # depend on theta4 only, not on r1, r3, r4
@@ -215,6 +236,9 @@ class Model:
         # Outer flank: P - rho_f J T, T = P' / |P'|, J (x, y) = (-y, x).
         ox, oy = px - rho_f * (-dpy / speed), py - rho_f * (dpx / speed)
         outer = np.hypot(ox, oy) + d["rim"]
+        force = d["moment"] * np.abs(np.cos(theta3 - th2g)) / (
+            r4 * np.abs(np.sin(theta3 - self.th0)) * np.cos(alpha))
+        rk = rho_f * kappa
         rows = {
             "assembly": (c / r3) ** 2 - margin**2,
             "pressure-angle": np.concatenate([alpha / d["alpha_max"] - 1.0, -alpha / d["alpha_max"] - 1.0]),
@@ -222,6 +246,9 @@ class Model:
             "transmission-min": 1.0 - mu / d["mu_min"],
             "transmission-max": mu / d["mu_max"] - 1.0,
             "least-radius": 1.0 - r2 / self.r2_min,
+            "contact-stress": np.concatenate([force / self.f_flat - (1 - rk), force / self.f_flat - (1 + rk)]),
+            "contact-simulated": np.concatenate([d["f_sim"] / self.f_flat - (1 - rk),
+                                                 d["f_sim"] / self.f_flat - (1 + rk)]),
         }
         return rows, outer, assembles
 
@@ -254,7 +281,7 @@ class Epigraph:
     def constraints(self, x):
         """scipy's form: every entry >= 0."""
         g, outer = self.rows(x[:3])
-        return -np.concatenate([g, outer - x[3]])
+        return -np.concatenate([g + BACKOFF, outer - x[3]])
 
     def x0(self):
         return np.append(self.xi0(), 1.0)
@@ -273,17 +300,17 @@ def slsqp(problem, x0, ftol):
     )
 
 
-def solve(design, table_deg, r2_min, ftol):
+def solve(design, table_deg, r2_min, contact, ftol):
     """Builds the problem (fit included) and runs SLSQP from the starting design."""
-    model = Model(design, table_deg, r2_min)
+    model = Model(design, table_deg, r2_min, contact)
     problem = Epigraph(model)
     return slsqp(problem, problem.x0(), ftol), model, problem
 
 
-def random_starts(design, table_deg, r2_min, ftol, count, seed):
+def random_starts(design, table_deg, r2_min, contact, ftol, count, seed):
     """SLSQP from `count` random points of the box where the loop assembles (zeta lifted to the peak):
     how often it converges, and to which cam outer radii. What gaitcam's global phase is for."""
-    model = Model(design, table_deg, r2_min)
+    model = Model(design, table_deg, r2_min, contact)
     problem = Epigraph(model)
     rng = np.random.default_rng(seed)
     found, failed, tried = [], 0, 0
@@ -339,14 +366,19 @@ def main():
     table = winter_column(design["column"])
     if args.no_compare:
         r2_min, ref = R2_MIN_FALLBACK_M, None
+        contact = (WIDTH_FALLBACK_M, ALLOWABLE_FALLBACK_PA)
     else:
         check = gaitcam_json(args.gaitcam, ["check", str(DESIGN), "--format", "json"])
         r2_min = max(leg["shaft"]["r2_lower_bound_m"] for leg in check["legs"].values())
-        ref = gaitcam_json(args.gaitcam, ["optimize", str(DESIGN), "--seed", "7", "--format", "json"])
-    print(f"least r2 {1e3 * r2_min:.6f} mm")
+        legs = list(check["legs"].values())
+        contact = (legs[0]["contact"]["roller_width_m"], legs[0]["contact"]["allowable_pa"])
+        ref = gaitcam_json(args.gaitcam, ["optimize", str(DESIGN), "--seed", "7", "--format", "json",
+                                          "--set", f"optimize.variables={VARIABLES}"])["outcome"]
+    print(f"least r2 {1e3 * r2_min:.6f} mm; contact: roller width {1e3 * contact[0]:.3f} mm, "
+          f"allowable {contact[1] / 1e6:.1f} MPa")
 
     for ftol in (1e-6, args.ftol):
-        result, model, problem = solve(design, table, r2_min, ftol)
+        result, model, problem = solve(design, table, r2_min, contact, ftol)
         xi = np.clip(result.x[:3], 0.0, 1.0)
         r = model.lengths(xi)
         evaluations = model.evaluations
@@ -362,7 +394,7 @@ def main():
     times = []
     for _ in range(REPEATS):
         t0 = time.perf_counter()
-        solve(design, table, r2_min, args.ftol)
+        solve(design, table, r2_min, contact, args.ftol)
         times.append(time.perf_counter() - t0)
     per_eval = []
     for _ in range(REPEATS):
@@ -376,7 +408,7 @@ def main():
           f"of it and scipy's SLSQP (its QP subproblems, {len(problem.constraints(result.x))} rows) the rest")
 
     if args.starts:
-        found, failed = random_starts(design, table, r2_min, args.ftol, args.starts, seed=1)
+        found, failed = random_starts(design, table, r2_min, contact, args.ftol, args.starts, seed=1)
         radii = ", ".join(f"{v:.6f}" for v in sorted(set(np.round(found, 6))))
         print(f"\nSLSQP from {args.starts} random starts (seed 1): {len(found)} converged to a feasible point "
               f"(cam outer radius {radii} mm), {failed} stopped infeasible or failed")

@@ -168,3 +168,7 @@ pub const KKT_STATIONARITY_ROUNDOFF: f64 = 1e-5;
 /// A check of the optimized design whose value equals the starting design's to this relative tolerance is
 /// "unchanged by the optimizer" (it does not depend on the optimizer's variables).
 pub const UNCHANGED_RELATIVE: f64 = 1e-9;
+
+/// The optimum counts as no worse than the starting design when its scaled objective (1 = the start)
+/// exceeds the start's by at most this.
+pub const OBJECTIVE_NO_WORSE: f64 = 1e-12;

@@ -3,7 +3,8 @@
 //!
 //! Method (docs/optimize.md): a seeded global phase with argmin's particle swarm on an exact-penalty cost
 //! (`global`), then a trust-region SQP method whose quadratic subproblems clarabel solves (`sqp`), started
-//! from the swarm's best point and from the starting design, converging to a KKT point; the result reports
+//! from the swarm's best point (and from the starting design when that run does not end at a feasible
+//! KKT point at least as good as the starting design), converging to a KKT point; the result reports
 //! its feasibility and optimality residuals. The problem (`problem`, `evaluate`) uses the closed form of
 //! the vector loop at the design's samples; the optimized design is then re-checked by the full synthesis.
 
@@ -123,8 +124,9 @@ impl OptimizeSpec {
     }
 }
 
-/// The problem of a design and the starting point's normalised coordinates (clamped to the bounds).
-fn build_problem<'a>(
+/// The problem of a design and the starting point's normalised coordinates (clamped to the bounds), as
+/// `optimize` builds it (public for the benchmark).
+pub fn build_problem<'a>(
     design: &Design,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
@@ -198,8 +200,29 @@ pub fn optimize(
     let global_evaluations = problem.evaluations.load(Ordering::Relaxed);
 
     let settings = sqp::SqpSettings::default();
-    let mut runs = Vec::new();
+    let tol = settings.feasibility_tol * 1e3;
+    // The starting design's scaled objective when it is feasible: the optimum may not be worse.
+    let start_objective = problem
+        .evaluate_design(&xi0)
+        .ok()
+        .filter(|ev| {
+            ev.g.iter()
+                .all(|g| *g <= crate::tolerance::CONSTRAINT_SATISFIED)
+        })
+        .map(|ev| problem.objective(&ev));
+    let mut runs: Vec<(usize, sqp::SqpResult)> = Vec::new();
     for (k, start) in [xi_global.clone(), xi0.clone()].into_iter().enumerate() {
+        // The second start, the design itself, is needed only when the first run did not end at a
+        // feasible KKT point at least as good as the starting design.
+        if let Some((_, first)) = runs.first() {
+            let settled = first.stop == sqp::SqpStop::Converged
+                && first.infeasibility <= tol
+                && start_objective
+                    .is_none_or(|f0| first.objective <= f0 + crate::tolerance::OBJECTIVE_NO_WORSE);
+            if settled {
+                break;
+            }
+        }
         let Ok(ev) = problem.evaluate_design(&start) else {
             continue;
         };
@@ -209,7 +232,6 @@ pub fn optimize(
         runs.push((k, r));
     }
     // Best: feasible with the least objective; otherwise the least infeasible.
-    let tol = settings.feasibility_tol * 1e3;
     runs.sort_by(|a, b| {
         let fa = a.1.infeasibility <= tol;
         let fb = b.1.infeasibility <= tol;
