@@ -236,7 +236,7 @@ pub fn text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck) -> Strin
         })
         .collect();
     t.push_str(&format!(
-        "optimize: minimise {} over {} (seed {}, {} evaluations, {} in the global phase)\n",
+        "optimize: minimise {} over {} (seed {}, {}, {} in the global phase)\n",
         terms.join(" + "),
         o.spec
             .variables
@@ -247,10 +247,10 @@ pub fn text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck) -> Strin
             .join(", "),
         o.seed,
         if rollers.is_empty() {
-            o.evaluations.to_string()
+            format!("{} evaluations", o.evaluations)
         } else {
             format!(
-                "{} over the rollers, {} for the chosen one",
+                "{} evaluations over the rollers, {} for the chosen one",
                 optimized.evaluations, o.evaluations
             )
         },

@@ -330,6 +330,15 @@ fn lagrangian_hessian<P: SmoothProblem>(
     Some((b, evals))
 }
 
+/// Complementarity max |lambda_i g_i|.
+fn complementarity(lambda: &[f64], g: &[f64]) -> f64 {
+    lambda
+        .iter()
+        .zip(g)
+        .map(|(l, g)| (l * g).abs())
+        .fold(0.0, f64::max)
+}
+
 /// Stationarity of the Lagrangian projected on the bounds.
 fn stationarity(lin: &Linearization, lambda: &[f64], x: &[f64], lo: &[f64], hi: &[f64]) -> f64 {
     let lam = DVector::from_column_slice(lambda);
@@ -422,11 +431,15 @@ pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) 
         lambda = lam.clone();
         let stat = stationarity(&lin, &lambda, &x, &lo, &hi);
         let infeas = max_violation(&lin.g);
+        // The multipliers belong to the linearisation at x + d: at a KKT point of x itself the rows they
+        // weigh are on their limits at x (complementarity), not only after the step.
+        let comp = complementarity(&lambda, &lin.g);
         if lam_max > 0.5 * nu {
             nu = 2.0 * lam_max;
         }
         if infeas <= settings.feasibility_tol
-            && (stat <= settings.stationarity_tol || dnorm <= crate::tolerance::STEP_NEGLIGIBLE)
+            && ((stat <= settings.stationarity_tol && comp <= settings.stationarity_tol)
+                || dnorm <= crate::tolerance::STEP_NEGLIGIBLE)
         {
             history.push(SqpIterate {
                 iteration: k,
@@ -523,11 +536,7 @@ pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) 
         }
     }
     let stat = stationarity(&lin, &lambda, &x, &lo, &hi);
-    let comp = lambda
-        .iter()
-        .zip(&lin.g)
-        .map(|(l, g)| (l * g).abs())
-        .fold(0.0, f64::max);
+    let comp = complementarity(&lambda, &lin.g);
     SqpResult {
         objective: lin.f,
         infeasibility: max_violation(&lin.g),
