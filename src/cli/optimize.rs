@@ -308,6 +308,27 @@ pub fn text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck) -> Strin
             100.0 * o.objective_change
         ));
     }
+    if o.start.assembles && !o.start.feasible {
+        let violated: Vec<String> = o
+            .start
+            .constraints
+            .iter()
+            .filter(|c| !c.satisfied)
+            .map(|c| format!("{:?}", c.group))
+            .collect();
+        t.push_str(&format!(
+            "  the starting design is infeasible (violates {}): a larger objective is the price of meeting every limit\n",
+            violated.join(", ")
+        ));
+    }
+    if let Some(r) = rollers.iter().find(|r| r.chosen) {
+        t.push_str(&format!(
+            "  roller: {:.2} mm at the start, {} ({:.1} mm) at the optimum\n",
+            1e3 * optimized.start_roller_diameter_m,
+            r.designation,
+            1e3 * r.roller_diameter_m
+        ));
+    }
     t.push_str(&format!(
         "\n  {:<18} {:>12} {:>12}   (scaled: g <= 0 is satisfied, 0 is on the limit)\n",
         "constraint", "start", "optimum"

@@ -58,6 +58,8 @@ pub struct Optimized {
     pub rollers: Vec<RollerTrial>,
     /// Problem evaluations over all candidates.
     pub evaluations: usize,
+    /// The starting design's roller diameter, m.
+    pub start_roller_diameter_m: f64,
 }
 
 /// The design with another catalog follower: its designation and diameter, the catalog's width.
@@ -110,6 +112,7 @@ pub fn optimize_design(
             design: design.clone(),
             notes,
             rollers: Vec::new(),
+            start_roller_diameter_m: design.hip_cam.roller_diameter_m,
         });
     }
     let selection = super::limits::starting_selection(design).ok_or_else(|| {
@@ -260,6 +263,7 @@ pub fn optimize_design(
         notes,
         rollers: trials,
         evaluations,
+        start_roller_diameter_m: design.hip_cam.roller_diameter_m,
     })
 }
 
