@@ -124,25 +124,28 @@ fn without_the_roller_variable_the_roller_failure_is_reported_unchanged() {
     assert!(!ids.contains(&"contact.simulated_force"), "{ids:?}");
 }
 
+/// The same seed gives the same bytes, also with the candidate rollers optimized in parallel.
 #[test]
 fn same_seed_same_bytes() {
-    let run = |dir: &std::path::Path| {
-        let out = dir.join("o.toml");
-        let r = gaitcam(&[
-            "optimize",
-            "designs/reference_exact.toml",
-            "--seed",
-            "3",
-            "--format",
-            "json",
-            "--write",
-            out.to_str().unwrap(),
-        ]);
-        assert!(r.code <= 1, "{}", r.stderr);
-        (r.stdout, std::fs::read(out).unwrap())
-    };
-    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
-    assert_eq!(run(a.path()), run(b.path()));
+    for design in ["designs/reference_exact.toml", "designs/thesis_foot_release.toml"] {
+        let run = |dir: &std::path::Path| {
+            let out = dir.join("o.toml");
+            let r = gaitcam(&[
+                "optimize",
+                design,
+                "--seed",
+                "3",
+                "--format",
+                "json",
+                "--write",
+                out.to_str().unwrap(),
+            ]);
+            assert!(r.code <= 1, "{}", r.stderr);
+            (r.stdout, std::fs::read(out).unwrap())
+        };
+        let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+        assert_eq!(run(a.path()), run(b.path()), "{design}");
+    }
 }
 
 #[test]
