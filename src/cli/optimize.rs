@@ -66,19 +66,31 @@ pub fn run(
     let design = load(args.design.as_deref(), &set)?;
     let spec = OptimizeSpec::from_design(&design);
     if let Some(n) = args.pareto {
-        let (limits, notes) = limits_from_checks(&design);
-        for n in &notes {
-            printer.note(&format!("note: {n}"));
-        }
-        if spec.choose_roller {
-            printer.note("note: the Pareto front keeps the design's roller (\"roller\" is not varied along it)");
-        }
         if n < 2 {
             return Err(Failure(format!(
                 "--pareto: needs at least 2 designs, got {n}"
             )));
         }
-        let front = gaitcam::optimize::pareto::pareto_front(&design, &spec, &limits, n)?;
+        // With the roller among the variables, the front is drawn for the roller the optimizer chooses
+        // (the roller is not varied along the front).
+        let front_design = if spec.choose_roller {
+            let chosen = optimize_design(&design, &spec, Arc::new(|_| {}))?;
+            if let Some(r) = chosen.rollers.iter().find(|r| r.chosen) {
+                printer.note(&format!(
+                    "note: the front is drawn for the roller the optimizer chooses, {} ({:.1} mm)",
+                    r.designation,
+                    1e3 * r.roller_diameter_m
+                ));
+            }
+            chosen.design
+        } else {
+            design.clone()
+        };
+        let (limits, notes) = limits_from_checks(&front_design);
+        for n in &notes {
+            printer.note(&format!("note: {n}"));
+        }
+        let front = gaitcam::optimize::pareto::pareto_front(&front_design, &spec, &limits, n)?;
         if let Some(path) = &args.plot {
             let svg = gaitcam::plot::render_svg(&gaitcam::optimize::pareto::pareto_chart(
                 &front,
