@@ -3,11 +3,9 @@
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
-use gaitcam::design::load_design;
 use gaitcam::design::{DesignSource, Override};
-use gaitcam::optimize::recheck::{recheck, Recheck};
+use gaitcam::optimize::recheck::{write_and_recheck, Recheck};
 use gaitcam::optimize::roller::{optimize_design, Optimized, RollerTrial};
-use gaitcam::optimize::write::optimized_design_text;
 use gaitcam::optimize::write::relocate_paths;
 use gaitcam::optimize::{
     limits_from_checks, OptimizeOutcome, OptimizeSpec, Progress, Status, Term,
@@ -183,28 +181,11 @@ pub fn run(
         printer.note(&format!("note: {n}"));
     }
     let outcome = &optimized.outcome;
-    let chosen = optimized.rollers.iter().find(|r| r.chosen);
     let source = match &args.design {
         Some(p) => DesignSource::from_path(p)?,
         None => DesignSource::builtin(),
     };
-    let written = optimized_design_text(
-        &source.text,
-        &set,
-        outcome,
-        chosen,
-        &format!("{}_optimized", design.name),
-    )?;
-    // The optimized design as every command loads it, checked again in full.
-    let reloaded = load_design(
-        &DesignSource {
-            name: format!("{} (optimized)", source.name),
-            base_dir: source.base_dir.clone(),
-            text: written.clone(),
-        },
-        &[],
-    )?;
-    let full = recheck(&design, &reloaded);
+    let (written, full) = write_and_recheck(&design, &source, &set, &optimized)?;
     if let Some(path) = &args.write {
         let text = relocate_paths(&written, &source.base_dir, path)?;
         write_atomic(path, text.as_bytes(), args.force)?;

@@ -251,14 +251,15 @@ pub fn evaluate(
 mod tests {
     use super::*;
     use crate::cam::{run_cam_stage, stride_fractions};
+    use crate::design::Design;
     use crate::design::{load_design, DesignSource};
     use crate::drive::run_drive_checks;
-    use crate::trajectory::{hip_trajectories, Leg};
+    use crate::drive::DriveStage;
+    use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
 
-    /// The optimizer's one-line follower force equals the peak normal force of the strength module's
-    /// vector statics (strength::load_path) on the synthesized cams, to 1e-9 relative.
-    #[test]
-    fn follower_force_agrees_with_the_strength_statics() {
+    /// The reference design with a 3 mm guide offset (so that the offset terms count), its settings,
+    /// trajectories, strength checks on the synthesized cams and the distinct stride fractions.
+    fn offset_reference() -> (Design, CamSettings, HipTrajectories, DriveStage, Vec<f64>) {
         let d = load_design(
             &DesignSource::builtin(),
             &["hip-cam.guide-offset=3 mm".parse().unwrap()],
@@ -268,14 +269,22 @@ mod tests {
         let traj = hip_trajectories(&d).unwrap();
         let stage = run_cam_stage(&s, &traj, &Leg::BOTH).unwrap();
         let drive = run_drive_checks(&d, &stage).unwrap();
-        let limits = LoadLimits {
-            hip_moment_peak_n_m: d.load_case.hip_moment_peak_n_m,
-            ..LoadLimits::default()
-        };
         let ts: Vec<f64> = stride_fractions(&s)
             .into_iter()
             .filter(|&t| t < 1.0)
             .collect();
+        (d, s, traj, drive, ts)
+    }
+
+    /// The optimizer's one-line follower force equals the peak normal force of the strength module's
+    /// vector statics (strength::load_path) on the synthesized cams, to 1e-9 relative.
+    #[test]
+    fn follower_force_agrees_with_the_strength_statics() {
+        let (d, s, traj, drive, ts) = offset_reference();
+        let limits = LoadLimits {
+            hip_moment_peak_n_m: d.load_case.hip_moment_peak_n_m,
+            ..LoadLimits::default()
+        };
         for leg in Leg::BOTH {
             let ev = evaluate(&s, &[traj.leg(leg)], &ts, &limits, &[Term::FollowerForce]).unwrap();
             let statics = drive.leg(leg).unwrap().hip_drive.normal_force_peak_n.value;
@@ -292,19 +301,7 @@ mod tests {
     /// the limit), for the load-path force and for the load case's simulated force alike.
     #[test]
     fn contact_rows_agree_with_the_hertz_check() {
-        let d = load_design(
-            &DesignSource::builtin(),
-            &["hip-cam.guide-offset=3 mm".parse().unwrap()],
-        )
-        .unwrap();
-        let s = CamSettings::from_design(&d);
-        let traj = hip_trajectories(&d).unwrap();
-        let stage = run_cam_stage(&s, &traj, &Leg::BOTH).unwrap();
-        let drive = run_drive_checks(&d, &stage).unwrap();
-        let ts: Vec<f64> = stride_fractions(&s)
-            .into_iter()
-            .filter(|&t| t < 1.0)
-            .collect();
+        let (d, s, traj, drive, ts) = offset_reference();
         let c = &d.hip_cam;
         let compliance = c.cam_material.compliance_per_pa() + c.roller_material.compliance_per_pa();
         for leg in Leg::BOTH {

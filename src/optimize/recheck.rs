@@ -95,6 +95,44 @@ pub fn recheck(start: &Design, optimized: &Design) -> Recheck {
     }
 }
 
+/// Why the optimized design could not be written or loaded again.
+#[derive(Debug, thiserror::Error)]
+pub enum RecheckError {
+    /// The design text could not be rewritten.
+    #[error(transparent)]
+    Write(#[from] super::write::WriteDesignError),
+    /// The rewritten design does not load (a bug in the writer).
+    #[error("the optimized design does not load: {0}")]
+    Reload(#[from] crate::design::DesignError),
+}
+
+/// The optimized design file's text (as read from `source`'s folder; relocate its paths with
+/// `write::relocate_paths` before writing it elsewhere), and its full re-check against `start`: the
+/// text is loaded again exactly as every command loads a design file.
+pub fn write_and_recheck(
+    start: &Design,
+    source: &crate::design::DesignSource,
+    overrides: &[crate::design::Override],
+    optimized: &super::roller::Optimized,
+) -> Result<(String, Recheck), RecheckError> {
+    let text = super::write::optimized_design_text(
+        &source.text,
+        overrides,
+        &optimized.outcome,
+        optimized.rollers.iter().find(|r| r.chosen),
+        &format!("{}_optimized", start.name),
+    )?;
+    let reloaded = crate::design::load_design(
+        &crate::design::DesignSource {
+            name: format!("{} (optimized)", source.name),
+            base_dir: source.base_dir.clone(),
+            text: text.clone(),
+        },
+        &[],
+    )?;
+    Ok((text, recheck(start, &reloaded)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -12,7 +12,8 @@
 
 use super::limits::limits_from_checks;
 use super::{
-    nominal_scale, optimize, OptimizeError, OptimizeOutcome, OptimizeSpec, Progress, Status,
+    nominal_scale, optimize, CandidateReport, OptimizeError, OptimizeOutcome, OptimizeSpec,
+    Progress, Status,
 };
 use crate::design::Design;
 use crate::strength::FollowerEntry;
@@ -74,19 +75,24 @@ pub fn with_follower(design: &Design, entry: &FollowerEntry) -> Design {
 /// One candidate's optimization: its index among the trials, its design, the limit notes, the outcome.
 type CandidateRun = (usize, Design, Vec<String>, OptimizeOutcome);
 
-fn comparison(spec: &OptimizeSpec, o: &OptimizeOutcome) -> f64 {
+/// The weighted objective of a design point with every term over its typical size (not over the
+/// starting design's value, which differs between candidate rollers): comparable across candidates.
+fn weighted(spec: &OptimizeSpec, c: &CandidateReport) -> f64 {
     spec.terms
         .iter()
         .map(|(t, w)| {
-            let v = o
-                .optimum
+            let v = c
                 .objective_terms
                 .iter()
                 .find(|x| x.term == *t)
-                .map_or(f64::INFINITY, |x| x.value_si);
+                .map_or(f64::NAN, |x| x.value_si);
             w * v / nominal_scale(*t)
         })
         .sum()
+}
+
+fn comparison(spec: &OptimizeSpec, o: &OptimizeOutcome) -> f64 {
+    weighted(spec, &o.optimum)
 }
 
 fn violation(o: &OptimizeOutcome) -> f64 {
@@ -232,19 +238,7 @@ pub fn optimize_design(
     // Compare with the design as given, with its own roller and the limits that roller has.
     let (own_limits, _) = limits_from_checks(design);
     outcome.start = super::evaluate_start(design, spec, &own_limits)?;
-    let start_value = spec
-        .terms
-        .iter()
-        .map(|(t, w)| {
-            let v = outcome
-                .start
-                .objective_terms
-                .iter()
-                .find(|x| x.term == *t)
-                .map_or(f64::NAN, |x| x.value_si);
-            w * v / nominal_scale(*t)
-        })
-        .sum::<f64>();
+    let start_value = weighted(spec, &outcome.start);
     outcome.optimum.objective_scaled = comparison(spec, &outcome) / start_value;
     outcome.objective_change = outcome.optimum.objective_scaled - 1.0;
     notes.push(format!(

@@ -172,25 +172,16 @@ pub(super) fn optimize_files(
     out: &mut Vec<OutputFile>,
     summaries: &mut Vec<String>,
 ) -> Result<bool, RunError> {
-    use crate::optimize::recheck::recheck;
+    use crate::optimize::recheck::write_and_recheck;
     use crate::optimize::roller::optimize_design;
-    use crate::optimize::write::{optimized_design_text, relocate_paths};
+    use crate::optimize::write::relocate_paths;
     use crate::optimize::{OptimizeSpec, Status};
     let spec = OptimizeSpec::from_design(design);
     let optimized = optimize_design(design, &spec, std::sync::Arc::new(|_| {}))?;
     let outcome = &optimized.outcome;
     let chosen = optimized.rollers.iter().find(|r| r.chosen);
     let name = format!("{}_optimized", design.name);
-    let text = optimized_design_text(&source.text, overrides, outcome, chosen, &name)?;
-    let reloaded = crate::design::load_design(
-        &crate::design::DesignSource {
-            name: format!("{} (optimized)", source.name),
-            base_dir: source.base_dir.clone(),
-            text: text.clone(),
-        },
-        &[],
-    )?;
-    let full = recheck(design, &reloaded);
+    let (text, full) = write_and_recheck(design, source, overrides, &optimized)?;
     let report = serde_json::json!({
         "notes": optimized.notes,
         "rollers": optimized.rollers,

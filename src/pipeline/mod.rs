@@ -30,9 +30,9 @@ pub enum RunError {
     /// The optimizer could not run.
     #[error(transparent)]
     Optimize(#[from] crate::optimize::OptimizeError),
-    /// The optimized design file does not load again (a bug in the writer).
-    #[error("the optimized design does not load: {0}")]
-    Reload(#[from] crate::design::DesignError),
+    /// The optimized design file could not be written or loaded again.
+    #[error(transparent)]
+    Recheck(#[from] crate::optimize::recheck::RecheckError),
     /// The optimized design file could not be written.
     #[error(transparent)]
     WriteDesign(#[from] crate::optimize::write::WriteDesignError),

@@ -127,7 +127,10 @@ fn without_the_roller_variable_the_roller_failure_is_reported_unchanged() {
 /// The same seed gives the same bytes, also with the candidate rollers optimized in parallel.
 #[test]
 fn same_seed_same_bytes() {
-    for design in ["designs/reference_exact.toml", "designs/thesis_foot_release.toml"] {
+    for design in [
+        "designs/reference_exact.toml",
+        "designs/thesis_foot_release.toml",
+    ] {
         let run = |dir: &std::path::Path| {
             let out = dir.join("o.toml");
             let r = gaitcam(&[
