@@ -52,6 +52,11 @@ impl<'a> Section<'a> {
         self.table.get(key)
     }
 
+    /// The key's value if it is a string (and marks it read).
+    pub fn str_value(&self, key: &str) -> Option<&'a str> {
+        self.get(key).and_then(Value::as_str)
+    }
+
     /// True if the key is present (and marks it read).
     pub fn has(&self, key: &str) -> bool {
         self.get(key).is_some()

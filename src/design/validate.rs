@@ -489,6 +489,14 @@ fn foot_release_spec(root: &Section, p: &mut Problems) -> Option<FootRelease> {
     })
 }
 
+/// The objective an engineer may ask for that the linkage cannot change.
+const MOTOR_TORQUE: &str = "motor-torque";
+const MOTOR_TORQUE_FIXED: &str = "the peak motor torque cannot be an objective of the link lengths: by \
+    virtual work the cam torque is T = M dtheta4/dphi (docs/optimize.md), fixed by the hip trajectory and \
+    the load case whatever r1, r3, r4, guide offset or crank offset (the motor torque is T over the \
+    reducer's ratio and efficiency); minimise follower-force or cam-size, or change the gait, the load or \
+    the reducer";
+
 fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> OptimizeSettings {
     let empty = Table::new();
     let o = root
@@ -570,6 +578,9 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
     }
     let mut objective = Vec::new();
     if let Some(w) = o.section("weights", false, p) {
+        if w.has(MOTOR_TORQUE) {
+            p.push(w.path_of(MOTOR_TORQUE), MOTOR_TORQUE_FIXED);
+        }
         for term in ObjectiveTerm::ALL {
             if w.has(term.key()) {
                 let v = w.number(term.key(), None, p);
@@ -594,6 +605,8 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
         if objective.is_empty() {
             p.push("optimize.weights", "needs at least one positive weight");
         }
+    } else if o.str_value("objective") == Some(MOTOR_TORQUE) {
+        p.push(o.path_of("objective"), MOTOR_TORQUE_FIXED);
     } else {
         let options: Vec<(&str, ObjectiveTerm)> =
             ObjectiveTerm::ALL.iter().map(|t| (t.key(), *t)).collect();

@@ -255,3 +255,30 @@ fn written_design_loads_from_another_folder() {
         .unwrap()
         .contains("my_rollers.toml"));
 }
+
+/// "motor-torque" is refused as an objective, and rightly: the peak cam torque of the strength checks
+/// (vector statics) is the same for two different linkages, as virtual work says (T = M dtheta4/dphi).
+#[test]
+fn motor_torque_is_not_an_objective_of_the_linkage() {
+    let r = gaitcam(&["optimize", "--objective", "motor-torque", "--quiet"]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("optimize.objective") && r.stderr.contains("T = M dtheta4/dphi"),
+        "{}",
+        r.stderr
+    );
+    let peak = |set: &[&str]| {
+        let mut args = vec!["check", "--format", "json"];
+        for s in set {
+            args.extend(["--set", s]);
+        }
+        let c = gaitcam(&args);
+        let v: serde_json::Value = serde_json::from_str(&c.stdout).unwrap();
+        v["legs"]["right"]["hip_drive"]["cam_torque_peak_n_m"]["value"]
+            .as_f64()
+            .unwrap()
+    };
+    let a = peak(&[]);
+    let b = peak(&["hip-cam.r4=2.9 in", "hip-cam.r1=5.3 in", "hip-cam.guide-offset=4 mm"]);
+    assert!((a - b).abs() <= 1e-9 * a, "{a} vs {b}");
+}
