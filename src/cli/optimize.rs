@@ -25,6 +25,10 @@ pub struct OptimizeArgs {
     /// Seed of the global phase (overrides optimize.seed).
     #[arg(long)]
     seed: Option<u64>,
+    /// Variables, comma-separated: r1, r3, r4, guide-offset, crank-offset, roller (overrides
+    /// optimize.variables), e.g. --variables r1,r3,r4,roller
+    #[arg(long, value_delimiter = ',')]
+    variables: Option<Vec<String>>,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
@@ -53,6 +57,13 @@ pub fn run(
         set.push(Override {
             path: "optimize.seed".into(),
             value: seed.to_string(),
+        });
+    }
+    if let Some(v) = &args.variables {
+        let list: Vec<String> = v.iter().map(|x| format!("\"{}\"", x.trim())).collect();
+        set.push(Override {
+            path: "optimize.variables".into(),
+            value: format!("[{}]", list.join(", ")),
         });
     }
     if let Some(o) = &args.objective {

@@ -102,8 +102,8 @@ fn without_the_roller_variable_the_roller_failure_is_reported_unchanged() {
     let r = gaitcam(&[
         "optimize",
         "designs/thesis_foot_release.toml",
-        "--set",
-        "optimize.variables=[\"r1\", \"r3\", \"r4\"]",
+        "--variables",
+        "r1,r3,r4",
         "--format",
         "json",
     ]);
@@ -279,6 +279,10 @@ fn motor_torque_is_not_an_objective_of_the_linkage() {
             .unwrap()
     };
     let a = peak(&[]);
-    let b = peak(&["hip-cam.r4=2.9 in", "hip-cam.r1=5.3 in", "hip-cam.guide-offset=4 mm"]);
+    let b = peak(&[
+        "hip-cam.r4=2.9 in",
+        "hip-cam.r1=5.3 in",
+        "hip-cam.guide-offset=4 mm",
+    ]);
     assert!((a - b).abs() <= 1e-9 * a, "{a} vs {b}");
 }
