@@ -120,6 +120,7 @@ pub fn write_and_recheck(
         overrides,
         &optimized.outcome,
         optimized.rollers.iter().find(|r| r.chosen),
+        optimized.evaluations,
         &format!("{}_optimized", start.name),
     )?;
     let reloaded = crate::design::load_design(

@@ -49,6 +49,7 @@ pub fn optimized_design_text(
     overrides: &[Override],
     outcome: &OptimizeOutcome,
     roller: Option<&RollerTrial>,
+    evaluations: usize,
     name: &str,
 ) -> Result<String, WriteDesignError> {
     let mut doc: toml_edit::DocumentMut = source
@@ -136,18 +137,26 @@ pub fn optimized_design_text(
         )?;
     }
     set(&mut doc, "name", toml_edit::value(name))?;
+    let chosen: Vec<&str> = outcome
+        .spec
+        .variables
+        .iter()
+        .map(|b| b.variable.key())
+        .chain(roller.map(|_| "roller"))
+        .collect();
+    let description = doc
+        .get("description")
+        .and_then(|d| d.as_str())
+        .filter(|d| !d.is_empty())
+        .map_or_else(
+            || format!("optimized by gaitcam ({})", chosen.join(", ")),
+            |d| format!("{d}, optimized by gaitcam ({})", chosen.join(", ")),
+        );
+    set(&mut doc, "description", toml_edit::value(description))?;
     let mut out = format!(
-        "# Optimized by gaitcam optimize (seed {}, {} evaluations): {}\n",
+        "# Optimized by gaitcam optimize (seed {}, {evaluations} evaluations): {}\n",
         outcome.seed,
-        outcome.evaluations,
-        outcome
-            .spec
-            .variables
-            .iter()
-            .map(|b| b.variable.key())
-            .chain(roller.map(|_| "roller"))
-            .collect::<Vec<_>>()
-            .join(", ")
+        chosen.join(", ")
     );
     out.push_str(&doc.to_string());
     Ok(out)
