@@ -139,10 +139,22 @@ pub fn optimize_design(
         })
         .collect();
     if adequate.is_empty() {
-        return Err(OptimizeError::Spec(format!(
-            "roller: no catalog follower carries {:.0} N x SF {} = {:.0} N",
+        // Nothing to choose: the link lengths alone, with the design's roller; the re-check then names
+        // the follower check that fails.
+        let (limits, mut notes) = limits_from_checks(design);
+        notes.push(format!(
+            "roller: no catalog follower carries {:.0} N x SF {} = {:.0} N; the design's own roller is kept",
             selection.design_force_n, selection.safety_factor, selection.required_capacity_n
-        )));
+        ));
+        let outcome = optimize(design, spec, &limits, progress)?;
+        return Ok(Optimized {
+            evaluations: outcome.evaluations,
+            outcome,
+            design: design.clone(),
+            notes,
+            rollers: Vec::new(),
+            start_roller_diameter_m: design.hip_cam.roller_diameter_m,
+        });
     }
     let mut trials: Vec<RollerTrial> = adequate
         .iter()

@@ -286,3 +286,25 @@ fn motor_torque_is_not_an_objective_of_the_linkage() {
     ]);
     assert!((a - b).abs() <= 1e-9 * a, "{a} vs {b}");
 }
+
+/// No catalog roller carries the load: the design's own roller is kept, the report says why, and the
+/// re-check names the failing follower check (exit 1, not a crash or a bad-input exit).
+#[test]
+fn no_adequate_roller_is_reported_not_fatal() {
+    let r = gaitcam(&[
+        "optimize",
+        "--set",
+        "load-case.follower-force-peak=30000 N",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let notes = v["notes"].to_string();
+    assert!(notes.contains("no catalog follower carries 30000 N"), "{notes}");
+    assert!(v["recheck"]["failures"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|f| f["check"]["id"] == "follower.selection"));
+}
