@@ -121,12 +121,16 @@ pub fn optimize_design(
             start_roller_diameter_m: design.hip_cam.roller_diameter_m,
         });
     }
-    let selection = super::limits::starting_selection(design).ok_or_else(|| {
-        OptimizeError::Spec(
-            "roller: the starting design cannot be synthesized, so no follower force is known to choose a roller for"
-                .into(),
+    // The starting design's selection (load case and load-path peak); when it cannot be synthesized,
+    // the load case's simulated force alone.
+    let selection = super::limits::starting_selection(design).unwrap_or_else(|| {
+        crate::strength::follower::select_follower(
+            &design.catalog,
+            design.load_case.follower_force_peak_n,
+            design.hip_cam.follower_safety_factor,
+            &design.hip_cam.cam_material,
         )
-    })?;
+    });
     let catalog = &design.catalog;
     // Adequate entries with their F_flat figure of merit (width x radius; the materials are common).
     let adequate: Vec<(&FollowerEntry, f64, f64)> = selection

@@ -188,6 +188,15 @@ fn an_infeasible_problem_names_the_most_violated_constraint() {
         "{}",
         r.stdout
     );
+    // A starting design that does not even assemble (r3 far too short; the bounds follow it): the
+    // rollers are chosen for the load case's force alone, and the diagnostic still comes.
+    let r = gaitcam(&["optimize", "--set", "hip-cam.r3=1 in", "--quiet"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stdout.contains("NO FEASIBLE DESIGN") && r.stdout.contains("(infeasible)  <- chosen"),
+        "{}",
+        r.stdout
+    );
 }
 
 #[test]
