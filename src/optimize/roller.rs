@@ -102,6 +102,26 @@ fn violation(o: &OptimizeOutcome) -> f64 {
     }
 }
 
+/// The link lengths alone, with the design's own roller (and a note on why, if any).
+fn with_own_roller(
+    design: &Design,
+    spec: &OptimizeSpec,
+    progress: Arc<dyn Fn(Progress) + Send + Sync>,
+    note: Option<String>,
+) -> Result<Optimized, OptimizeError> {
+    let (limits, mut notes) = limits_from_checks(design);
+    notes.extend(note);
+    let outcome = optimize(design, spec, &limits, progress)?;
+    Ok(Optimized {
+        evaluations: outcome.evaluations,
+        outcome,
+        design: design.clone(),
+        notes,
+        rollers: Vec::new(),
+        start_roller_diameter_m: design.hip_cam.roller_diameter_m,
+    })
+}
+
 /// Optimizes a design: the link lengths alone, or (with `spec.choose_roller`) for every adequate,
 /// undominated catalog roller, keeping the best feasible one (else the least infeasible one).
 pub fn optimize_design(
@@ -110,16 +130,7 @@ pub fn optimize_design(
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
 ) -> Result<Optimized, OptimizeError> {
     if !spec.choose_roller {
-        let (limits, notes) = limits_from_checks(design);
-        let outcome = optimize(design, spec, &limits, progress)?;
-        return Ok(Optimized {
-            evaluations: outcome.evaluations,
-            outcome,
-            design: design.clone(),
-            notes,
-            rollers: Vec::new(),
-            start_roller_diameter_m: design.hip_cam.roller_diameter_m,
-        });
+        return with_own_roller(design, spec, progress, None);
     }
     // The starting design's selection (load case and load-path peak); when it cannot be synthesized,
     // the load case's simulated force alone.
@@ -145,20 +156,11 @@ pub fn optimize_design(
     if adequate.is_empty() {
         // Nothing to choose: the link lengths alone, with the design's roller; the re-check then names
         // the follower check that fails.
-        let (limits, mut notes) = limits_from_checks(design);
-        notes.push(format!(
+        let note = format!(
             "roller: no catalog follower carries {:.0} N x SF {} = {:.0} N; the design's own roller is kept",
             selection.design_force_n, selection.safety_factor, selection.required_capacity_n
-        ));
-        let outcome = optimize(design, spec, &limits, progress)?;
-        return Ok(Optimized {
-            evaluations: outcome.evaluations,
-            outcome,
-            design: design.clone(),
-            notes,
-            rollers: Vec::new(),
-            start_roller_diameter_m: design.hip_cam.roller_diameter_m,
-        });
+        );
+        return with_own_roller(design, spec, progress, Some(note));
     }
     let mut trials: Vec<RollerTrial> = adequate
         .iter()

@@ -310,7 +310,10 @@ fn no_adequate_roller_is_reported_not_fatal() {
     assert_eq!(r.code, 1, "{}", r.stderr);
     let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
     let notes = v["notes"].to_string();
-    assert!(notes.contains("no catalog follower carries 30000 N"), "{notes}");
+    assert!(
+        notes.contains("no catalog follower carries 30000 N"),
+        "{notes}"
+    );
     assert!(v["recheck"]["failures"]
         .as_array()
         .unwrap()
