@@ -143,9 +143,6 @@ pub const ARC_DEGENERATE_RAD: f64 = 1e-9;
 /// a periodic series closes to round-off, about 1e-16 m; anything larger is a real gap).
 pub const CURVE_CLOSURE_M: f64 = 1e-9;
 
-/// Singular values below this fraction of the largest are dropped in the optimizer's pseudo-inverse.
-pub const PSEUDO_INVERSE_RELATIVE: f64 = 1e-12;
-
 /// The optimizer's Hessian is made positive definite by raising its eigenvalues to at least this
 /// fraction of the largest one.
 pub const HESSIAN_EIGEN_MIN: f64 = 1e-8;
