@@ -24,6 +24,7 @@ pub mod cam;
 pub mod check;
 pub mod design;
 pub mod drive;
+pub mod dynamics;
 pub mod export;
 pub mod gait;
 pub mod kinematics;

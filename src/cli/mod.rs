@@ -10,6 +10,7 @@ mod fit;
 mod optimize;
 mod printer;
 mod run;
+mod simulate;
 mod study;
 mod validate;
 
@@ -51,6 +52,8 @@ enum Command {
     Optimize(optimize::OptimizeArgs),
     /// Studies of a given cam: step length for changed links, forward solve, four-bar drive.
     Study(study::StudyArgs),
+    /// Walking dynamics: the body walking its gait on the ground (ground forces, timing, joint loads).
+    Simulate(simulate::SimulateArgs),
 }
 
 /// Output format of a report.
@@ -99,6 +102,7 @@ pub fn main() -> ExitCode {
         Command::Export(a) => export::run(a, &cli.set, &printer),
         Command::Check(a) => check::run(a, &cli.set, &printer),
         Command::Study(a) => study::run(a, &cli.set, &printer),
+        Command::Simulate(a) => simulate::run(a, &cli.set, &printer),
         Command::Optimize(a) => optimize::run(a, &cli.set, &printer, cli.quiet),
     };
     match result {

@@ -8,6 +8,7 @@
 //! The field reference is `docs/design-file.md`.
 
 mod builtin;
+mod dynamics_fields;
 mod overrides;
 mod problems;
 mod reader;

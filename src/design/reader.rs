@@ -57,6 +57,11 @@ impl<'a> Section<'a> {
         self.get(key).and_then(Value::as_str)
     }
 
+    /// The key's raw value (and marks it read).
+    pub fn raw_value(&self, key: &str) -> Option<&'a Value> {
+        self.get(key)
+    }
+
     /// True if the key is present (and marks it read).
     pub fn has(&self, key: &str) -> bool {
         self.get(key).is_some()

@@ -31,6 +31,8 @@ pub struct Design {
     pub foot_release: Option<FootRelease>,
     /// Optimizer settings.
     pub optimize: OptimizeSettings,
+    /// The walking model (`[dynamics]`).
+    pub dynamics: crate::dynamics::settings::DynamicsSettings,
     /// Where the roller catalog came from.
     pub catalog_source: String,
     /// The roller follower catalog.
@@ -82,6 +84,10 @@ pub struct GaitSpec {
     pub toe_off_fraction: f64,
     /// The hip trajectory.
     pub hip: JointFit,
+    /// The knee trajectory (the walking model's; default: Winter's knee, harmonics 1-6 and 8).
+    pub knee: JointFit,
+    /// The ankle trajectory (the walking model's; default: Winter's ankle, harmonics 1-5, 7 and 9).
+    pub ankle: JointFit,
     /// How the opposite leg's hip series is made.
     pub opposite_leg: OppositeLeg,
 }

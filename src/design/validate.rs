@@ -50,6 +50,7 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
     let load_case = load_case_spec(&root, &source.base_dir, &mut p);
     let foot_release = foot_release_spec(&root, &mut p);
     let optimize = optimize_spec(&root, &hip_cam, &mut p);
+    let dynamics = super::dynamics_fields::dynamics_spec(&root, &mut p);
     let (catalog_source, catalog) = sf::catalog(&root, &source.base_dir, &mut p);
     let hip_cam = sf::named_follower(hip_cam, diameter_given, &catalog, &mut p);
     root.finish(&mut p);
@@ -78,6 +79,7 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
         load_case,
         foot_release,
         optimize,
+        dynamics,
         catalog_source,
         catalog,
         content_hash: String::new(),
@@ -128,27 +130,31 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
         );
     }
 
-    let hip = joint_fit(&g, "hip", "hip_deg", p);
+    let hip = joint_fit(&g, "hip", "hip_deg", None, p);
+    let knee = joint_fit(&g, "knee", "knee_deg", Some(&[1, 2, 3, 4, 5, 6, 8]), p);
+    let ankle = joint_fit(&g, "ankle", "ankle_deg", Some(&[1, 2, 3, 4, 5, 7, 9]), p);
     let opposite_leg = opposite_leg(&g, p);
     g.finish(p);
 
     let table = table?;
-    let (period, hip) = (period?, hip?);
+    let (period, hip, knee, ankle) = (period?, hip?, knee?, ankle?);
     // Checks that need the data: the column exists, harmonics are below N/2.
     let n = match period {
         PeriodConvention::Thesis => table.len(),
         PeriodConvention::Exact => table.len().saturating_sub(1),
     };
-    if let Err(e) = table.column(&hip.column) {
-        p.push("gait.hip.column", e.to_string());
-    }
-    if let HarmonicSelection::Explicit(ks) = &hip.selection {
-        for &k in ks {
-            if 2 * k as usize >= n {
-                p.push(
-                    "gait.hip.harmonics",
-                    format!("harmonic {k} is at or above N/2 = {} for N = {n} samples ({period} convention)", n as f64 / 2.0),
-                );
+    for (key, fit) in [("hip", &hip), ("knee", &knee), ("ankle", &ankle)] {
+        if let Err(e) = table.column(&fit.column) {
+            p.push(format!("gait.{key}.column"), e.to_string());
+        }
+        if let HarmonicSelection::Explicit(ks) = &fit.selection {
+            for &k in ks {
+                if 2 * k as usize >= n {
+                    p.push(
+                        format!("gait.{key}.harmonics"),
+                        format!("harmonic {k} is at or above N/2 = {} for N = {n} samples ({period} convention)", n as f64 / 2.0),
+                    );
+                }
             }
         }
     }
@@ -167,14 +173,34 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
         stride_period_s,
         toe_off_fraction,
         hip,
+        knee,
+        ankle,
         opposite_leg,
     })
 }
 
-fn joint_fit(g: &Section, key: &str, default_column: &str, p: &mut Problems) -> Option<JointFit> {
-    let j = g.section(key, true, p)?;
+/// A joint's fit. With `default_harmonics` the section is optional (absent: that column, those harmonics).
+fn joint_fit(
+    g: &Section,
+    key: &str,
+    default_column: &str,
+    default_harmonics: Option<&[u32]>,
+    p: &mut Problems,
+) -> Option<JointFit> {
+    let Some(j) = g.section(key, default_harmonics.is_none(), p) else {
+        return default_harmonics.map(|ks| JointFit {
+            column: default_column.to_string(),
+            selection: HarmonicSelection::Explicit(ks.to_vec()),
+            method: FitMethod::LeastSquares,
+            negate: false,
+        });
+    };
     let column = j.string("column", Some(default_column), p);
-    let harmonics = j.integer_list("harmonics", p);
+    let harmonics = j.integer_list("harmonics", p).or_else(|| {
+        (!j.has("max-error"))
+            .then(|| default_harmonics.map(<[u32]>::to_vec))
+            .flatten()
+    });
     let max_error = j
         .has("max-error")
         .then(|| j.positive("max-error", Angle, None, p));

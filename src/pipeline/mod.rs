@@ -21,6 +21,9 @@ pub enum RunError {
     /// The gait data could not be fitted.
     #[error("gait stage: {0}")]
     Gait(#[from] crate::gait::GaitError),
+    /// The walking model could not be built.
+    #[error("walking dynamics: {0}")]
+    Dynamics(#[from] crate::dynamics::DynamicsError),
     /// The strength checks could not run (bad input).
     #[error("strength checks: {0}")]
     Strength(#[from] crate::strength::StrengthError),
@@ -83,12 +86,33 @@ pub fn run(
     let trajectories = hip_trajectories(design)?;
     let mut outputs = Vec::new();
     let mut summaries = Vec::new();
+    let mut any_check_failed = false;
     files::design_files(design, &mut outputs)?;
     files::trajectory_files(design, &trajectories, &mut outputs, &mut summaries)?;
 
+    progress("walking dynamics");
+    match crate::dynamics::simulate(design)? {
+        crate::dynamics::Outcome::Walked(sim) => {
+            let f = &sim.figures;
+            summaries.push(format!(
+                "walking dynamics (normal walking): peak vertical ground force {:.1} N, stance {:.1} %, step {:.1} mm, stride {:.1} mm, slip {:.1} mm per stance, vertical force {:.3} body weights RMS from Winter's",
+                f.peak_vertical_force_n, f.stance_percent, 1e3 * f.step_length_m, 1e3 * f.stride_length_m, 1e3 * f.slip_per_stance_m, f.vertical_force_rms_vs_winter_bw
+            ));
+            for (name, bytes) in crate::dynamics::report::files(&design.name, &sim)? {
+                outputs.push(OutputFile {
+                    name: format!("dynamics/{name}"),
+                    bytes,
+                });
+            }
+        }
+        crate::dynamics::Outcome::Diverged(d) => {
+            any_check_failed = true;
+            summaries.push(format!("walking dynamics: DIVERGED: {d}"));
+        }
+    }
+
     progress("synthesizing the hip cams");
     let settings = CamSettings::from_design(design);
-    let mut any_check_failed = false;
     let cams = match run_cam_stage(&settings, &trajectories, &Leg::BOTH) {
         Ok(stage) => {
             any_check_failed |= !stage.all_pass();

@@ -15,6 +15,9 @@ pub enum Mark {
     Points,
     /// A dashed line (limits).
     Dashed,
+    /// Separate straight segments, the points taken in pairs (start, end): bars of a timeline, links
+    /// of a stick figure. One colour and one legend entry for all.
+    Segments,
 }
 
 /// One named series of (x, y) points.
@@ -43,6 +46,14 @@ impl Series {
             label: label.into(),
             points,
             mark: Mark::Points,
+        }
+    }
+    /// Separate segments from consecutive point pairs.
+    pub fn segments(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Series {
+            label: label.into(),
+            points,
+            mark: Mark::Segments,
         }
     }
     /// A dashed series (for limits).
@@ -186,20 +197,26 @@ fn draw(
             .copied()
             .filter(|(x, y)| x.is_finite() && y.is_finite())
             .collect();
-        let anno = match s.mark {
-            Mark::Line => ctx
-                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
-                .map_err(|e| err(&e))?,
-            Mark::Dashed => ctx
-                .draw_series(DashedLineSeries::new(pts, 8, 6, color.stroke_width(1)))
-                .map_err(|e| err(&e))?,
-            Mark::Points => ctx
-                .draw_series(
-                    pts.into_iter()
-                        .map(|p| Circle::new(p, 3, color.stroke_width(1))),
-                )
-                .map_err(|e| err(&e))?,
-        };
+        let anno =
+            match s.mark {
+                Mark::Line => ctx
+                    .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                    .map_err(|e| err(&e))?,
+                Mark::Dashed => ctx
+                    .draw_series(DashedLineSeries::new(pts, 8, 6, color.stroke_width(1)))
+                    .map_err(|e| err(&e))?,
+                Mark::Points => ctx
+                    .draw_series(
+                        pts.into_iter()
+                            .map(|p| Circle::new(p, 3, color.stroke_width(1))),
+                    )
+                    .map_err(|e| err(&e))?,
+                Mark::Segments => ctx
+                    .draw_series(pts.chunks_exact(2).map(|pair| {
+                        PathElement::new(vec![pair[0], pair[1]], color.stroke_width(3))
+                    }))
+                    .map_err(|e| err(&e))?,
+            };
         anno.label(s.label.clone()).legend(move |(x, y)| {
             PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
         });

@@ -104,14 +104,15 @@ pub fn shift_in_period(data: &[f64], convention: PeriodConvention, shift: isize)
     shifted
 }
 
-/// Fits one period of samples by the chosen method.
-pub fn fit_samples(
+/// Fits one period of samples by `method` in the design's period convention.
+pub fn fit_joint_samples(
     samples: &[f64],
     design: &Design,
+    method: FitMethod,
     selection: &HarmonicSelection,
 ) -> Result<Fit, GaitError> {
     let period = design.gait.period;
-    match design.gait.hip.method {
+    match method {
         FitMethod::LeastSquares => fit_least_squares(samples, period, selection),
         FitMethod::Minimax => {
             // Minimax needs a harmonic set: for automatic selection use the least-squares choice.
@@ -128,12 +129,21 @@ pub fn fit_samples(
 
 /// Builds both legs' hip trajectories from a checked design.
 pub fn hip_trajectories(design: &Design) -> Result<HipTrajectories, GaitError> {
-    let hip = &design.gait.hip;
+    joint_trajectories(design, &design.gait.hip)
+}
+
+/// Builds both legs' trajectories of one joint (hip, knee or ankle fit of the design) by the design's
+/// period convention and opposite-leg rule. The result's `sign` maps the series back to the data's sign
+/// convention (flexion, or dorsiflexion, positive).
+pub fn joint_trajectories(
+    design: &Design,
+    hip: &crate::design::JointFit,
+) -> Result<HipTrajectories, GaitError> {
     let raw = design.gait.table.column(&hip.column)?;
     let sign = if hip.negate { -1.0 } else { 1.0 };
     let data: Vec<f64> = raw.iter().map(|x| sign * x).collect();
     let period = design.gait.period;
-    let right_fit = fit_samples(&data, design, &hip.selection)?;
+    let right_fit = fit_joint_samples(&data, design, hip.method, &hip.selection)?;
     let negated = if hip.negate { "negated " } else { "" };
     let right = LegTrajectory {
         leg: Leg::Right,
@@ -149,7 +159,7 @@ pub fn hip_trajectories(design: &Design) -> Result<HipTrajectories, GaitError> {
     let left = match design.gait.opposite_leg {
         OppositeLeg::SampleShift { shift_samples } => {
             let shifted = shift_in_period(&data, period, shift_samples as isize);
-            let fit = fit_samples(&shifted, design, &hip.selection)?;
+            let fit = fit_joint_samples(&shifted, design, hip.method, &hip.selection)?;
             LegTrajectory {
                 leg: Leg::Left,
                 samples_deg: period.period(&shifted).to_vec(),

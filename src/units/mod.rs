@@ -10,7 +10,10 @@
 
 mod table;
 
-pub use table::{unit_names, Dimension};
+pub use table::{unit_names, Dimension, INCH_M, LBF_N};
+
+/// Standard gravity, m/s^2 (exact by definition, CGPM 1901).
+pub const STANDARD_GRAVITY_M_PER_S2: f64 = 9.806_65;
 
 use std::fmt;
 

@@ -24,6 +24,12 @@ pub enum Dimension {
     Pressure,
     /// Angular speed, SI unit rad/s.
     AngularSpeed,
+    /// Linear speed, SI unit m/s.
+    Speed,
+    /// Contact or spring stiffness, SI unit N/m.
+    Stiffness,
+    /// Viscous damping coefficient, SI unit N*s/m.
+    Damping,
 }
 
 impl Dimension {
@@ -39,6 +45,9 @@ impl Dimension {
             Dimension::Mass => "kg",
             Dimension::Pressure => "Pa",
             Dimension::AngularSpeed => "rad/s",
+            Dimension::Speed => "m/s",
+            Dimension::Stiffness => "N/m",
+            Dimension::Damping => "N*s/m",
         }
     }
 
@@ -54,6 +63,9 @@ impl Dimension {
             Dimension::Mass => "73.5 kg",
             Dimension::Pressure => "200 GPa",
             Dimension::AngularSpeed => "100 rpm",
+            Dimension::Speed => "1e-5 m/s",
+            Dimension::Stiffness => "25000 N/m",
+            Dimension::Damping => "200 N*s/m",
         }
     }
 }
@@ -70,14 +82,18 @@ impl fmt::Display for Dimension {
             Dimension::Mass => "mass",
             Dimension::Pressure => "pressure",
             Dimension::AngularSpeed => "angular speed",
+            Dimension::Speed => "speed",
+            Dimension::Stiffness => "stiffness",
+            Dimension::Damping => "damping coefficient",
         };
         f.write_str(name)
     }
 }
 
-const INCH_M: f64 = 0.0254;
+/// One inch in metres (exact by definition).
+pub const INCH_M: f64 = 0.0254;
 /// International avoirdupois pound-force: 0.45359237 kg * 9.80665 m/s^2 (exact by definition).
-const LBF_N: f64 = 4.448_221_615_260_5;
+pub const LBF_N: f64 = 4.448_221_615_260_5;
 const DEG_RAD: f64 = std::f64::consts::PI / 180.0;
 
 /// (unit, dimension, factor to SI, offset to SI). Matching is exact; a few spellings are listed twice.
@@ -128,6 +144,16 @@ const UNITS: &[(&str, Dimension, f64, f64)] = &[
         2.0 * std::f64::consts::PI / 60.0,
         0.0,
     ),
+    ("m/s", Dimension::Speed, 1.0, 0.0),
+    ("mm/s", Dimension::Speed, 0.001, 0.0),
+    ("km/h", Dimension::Speed, 1.0 / 3.6, 0.0),
+    ("N/m", Dimension::Stiffness, 1.0, 0.0),
+    ("kN/m", Dimension::Stiffness, 1000.0, 0.0),
+    ("N/mm", Dimension::Stiffness, 1000.0, 0.0),
+    ("lbf/in", Dimension::Stiffness, LBF_N / INCH_M, 0.0),
+    ("N*s/m", Dimension::Damping, 1.0, 0.0),
+    ("kN*s/m", Dimension::Damping, 1000.0, 0.0),
+    ("lbf*s/in", Dimension::Damping, LBF_N / INCH_M, 0.0),
 ];
 
 /// Looks a unit up: its dimension, factor and offset to SI.

@@ -1,0 +1,64 @@
+//! `gaitcam simulate [DESIGN]`: the walking dynamics of a design (normal walking).
+
+use super::{load, Failure, Format, Outcome};
+use crate::cli::printer::Printer;
+use clap::{Args, ValueEnum};
+use gaitcam::design::Override;
+use gaitcam::dynamics::{report, simulate, Outcome as Walk};
+use gaitcam::output::write_atomic;
+use std::path::PathBuf;
+
+/// The walking variant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Variant {
+    /// Normal walking, no orthosis.
+    Normal,
+}
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// The design file (TOML); without it, the built-in reference design.
+    design: Option<PathBuf>,
+    /// What walks.
+    #[arg(long, value_enum, default_value = "normal")]
+    variant: Variant,
+    /// Strides to simulate (the first is discarded); overrides dynamics.strides.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(2..=50))]
+    strides: Option<u32>,
+    /// Output format: text, json (dynamics.json) or csv (the time series).
+    #[arg(long, value_enum, default_value = "text")]
+    format: Format,
+    /// Write dynamics.json, dynamics.csv and the SVG charts into this folder.
+    #[arg(long, value_name = "DIR")]
+    plot: Option<PathBuf>,
+}
+
+pub fn run(args: &SimulateArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
+    let mut design = load(args.design.as_deref(), set)?;
+    if let Some(n) = args.strides {
+        design.dynamics.strides = n as usize;
+    }
+    printer.progress("walking");
+    let sim = match simulate(&design)? {
+        Walk::Walked(s) => s,
+        Walk::Diverged(d) => {
+            printer.error(&d.to_string());
+            return Ok(Outcome::CheckFailed);
+        }
+    };
+    if let Some(dir) = &args.plot {
+        for (name, bytes) in report::files(&design.name, &sim)? {
+            write_atomic(&dir.join(&name), &bytes, true)?;
+        }
+        printer.note(&format!("dynamics files written to {}", dir.display()));
+    }
+    match args.format {
+        Format::Text => printer.result(&report::text(&design.name, &sim)),
+        Format::Json => printer.result(&serde_json::to_string_pretty(&report::json(
+            &design.name,
+            &sim,
+        ))?),
+        Format::Csv => printer.result(&report::csv(&sim)),
+    }
+    Ok(Outcome::Ok)
+}

@@ -1,0 +1,211 @@
+//! SVG charts of a run: ground forces against Winter's measured curves, the contact timeline, joint moments
+//! and powers, the centre-of-mass path and a stick figure of one stride.
+
+use super::figures::{winter_grf, JOINTS};
+use super::inverse::Sample;
+use super::model::LEGS;
+use super::Simulation;
+use crate::plot::{render_svg, Chart, PlotError, Series};
+
+/// The samples of the last stride and, per leg, their stride fraction in % of that leg's own cycle.
+fn last_stride(sim: &Simulation) -> Vec<&Sample> {
+    let t = sim.model.stride_s;
+    let end = sim.settings.strides as f64 * t;
+    sim.samples
+        .iter()
+        .filter(|s| s.t_s >= end - t - 1e-9 && s.t_s < end - 1e-9)
+        .collect()
+}
+
+fn per_leg(sim: &Simulation, l: usize, value: impl Fn(&Sample) -> f64) -> Vec<(f64, f64)> {
+    let t = sim.model.stride_s;
+    let mut pts: Vec<(f64, f64)> = last_stride(sim)
+        .into_iter()
+        .map(|s| {
+            (
+                100.0 * (s.t_s / t - sim.model.leg_phase[l]).rem_euclid(1.0),
+                value(s),
+            )
+        })
+        .collect();
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    pts
+}
+
+fn chart(title: String, y: &str, series: Vec<Series>) -> Chart {
+    Chart {
+        title,
+        x_label: "stride (% from the leg's heel strike in the gait data)".into(),
+        y_label: y.into(),
+        series,
+        equal_aspect: false,
+    }
+}
+
+/// Every chart, as (file name, SVG text).
+pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, PlotError> {
+    let weight = sim.model.mass_kg() * crate::units::STANDARD_GRAVITY_M_PER_S2;
+    let winter = winter_grf();
+    let mut out = Vec::new();
+    for (name, axis, pick, wi) in [
+        ("grf_vertical.svg", "vertical", 1usize, 2usize),
+        ("grf_fore_aft.svg", "fore-aft (forward +)", 0, 1),
+    ] {
+        let mut series: Vec<Series> = (0..2)
+            .map(|l| {
+                Series::line(
+                    format!("{} foot, gaitcam", LEGS[l]),
+                    per_leg(sim, l, |s| s.legs[l].ground_force_n[pick] / weight),
+                )
+            })
+            .collect();
+        let w: Vec<(f64, f64)> = winter
+            .iter()
+            .map(|r| (100.0 * r.0, if wi == 1 { r.1 } else { r.2 }))
+            .collect();
+        series.push(Series::points("Winter (1991), measured", w));
+        out.push((
+            name.to_string(),
+            render_svg(&chart(
+                format!("{design}: {axis} ground force"),
+                "force (body weights)",
+                series,
+            ))?,
+        ));
+    }
+    // Contact timeline: stances as thick bars, scuffs as bars below them.
+    let bar = |leg: usize, level: f64, list: &[super::figures::Contact]| -> Vec<(f64, f64)> {
+        list.iter()
+            .filter(|c| c.leg == LEGS[leg])
+            .flat_map(|c| [(c.start_s, level), (c.end_s, level)])
+            .collect()
+    };
+    let mut series = Vec::new();
+    for l in 0..2 {
+        let level = 2.0 - l as f64;
+        series.push(Series::segments(
+            format!("{} stance", LEGS[l]),
+            bar(l, level, &sim.stances),
+        ));
+        if sim
+            .stances
+            .iter()
+            .chain(&sim.scuffs)
+            .any(|c| c.leg == LEGS[l])
+        {
+            series.push(Series::segments(
+                format!("{} scuffs", LEGS[l]),
+                bar(l, level - 0.2, &sim.scuffs),
+            ));
+        }
+    }
+    out.push((
+        "contact_timeline.svg".into(),
+        render_svg(&Chart {
+            title: format!("{design}: contact timeline (steady strides; 2 = right, 1 = left)"),
+            x_label: "time (s)".into(),
+            y_label: "foot".into(),
+            series,
+            equal_aspect: false,
+        })?,
+    ));
+    for (name, what, unit, moment) in [
+        (
+            "joint_moments.svg",
+            "joint moments (flexor / dorsiflexor +)",
+            "moment (N*m)",
+            true,
+        ),
+        ("joint_powers.svg", "joint powers", "power (W)", false),
+    ] {
+        let mut series = Vec::new();
+        for l in 0..2 {
+            for (j, joint) in JOINTS.iter().enumerate() {
+                series.push(Series::line(
+                    format!("{} {joint}", LEGS[l]),
+                    per_leg(sim, l, |s| {
+                        if moment {
+                            s.legs[l].moments_n_m[j]
+                        } else {
+                            s.legs[l].powers_w[j]
+                        }
+                    }),
+                ));
+            }
+        }
+        out.push((
+            name.into(),
+            render_svg(&chart(format!("{design}: {what}"), unit, series))?,
+        ));
+    }
+    let steady: Vec<&Sample> = sim
+        .samples
+        .iter()
+        .filter(|s| s.t_s >= sim.model.stride_s)
+        .collect();
+    out.push((
+        "com_path.svg".into(),
+        render_svg(&Chart {
+            title: format!("{design}: centre of mass path (steady strides)"),
+            x_label: "forward (m)".into(),
+            y_label: "height (mm)".into(),
+            series: vec![Series::line(
+                "centre of mass",
+                steady
+                    .iter()
+                    .map(|s| (s.com_m.x, 1e3 * s.com_m.y))
+                    .collect(),
+            )],
+            equal_aspect: false,
+        })?,
+    ));
+    // Stick figure: 12 instants of the last stride, legs only, true proportions.
+    let stride = last_stride(sim);
+    let mut links = [Vec::new(), Vec::new()];
+    for k in 0..12 {
+        let Some(s) = stride.get(k * stride.len() / 12) else {
+            continue;
+        };
+        let h = nalgebra::Vector2::new(s.hip.x_m, s.hip.y_m);
+        for (l, pose) in s.poses.iter().enumerate() {
+            let np = sim.model.points();
+            let (knee, ankle) = (h + pose.knee.p, h + pose.ankle.p);
+            let (heel, toe) = (
+                s.points[l * np].position,
+                s.points[l * np + np - 1].position,
+            );
+            for (a, b) in [
+                (h, knee),
+                (knee, ankle),
+                (ankle, heel),
+                (heel, toe),
+                (toe, ankle),
+            ] {
+                links[l].push((a.x, a.y));
+                links[l].push((b.x, b.y));
+            }
+        }
+    }
+    let [right, left] = links;
+    out.push((
+        "stick_figure.svg".into(),
+        render_svg(&Chart {
+            title: format!("{design}: the legs at 12 instants of the last stride"),
+            x_label: "forward (m)".into(),
+            y_label: "height (m)".into(),
+            series: vec![
+                Series::segments("right leg", right),
+                Series::segments("left leg", left),
+                Series::line(
+                    "ground",
+                    vec![
+                        (stride.first().map(|s| s.hip.x_m - 0.6).unwrap_or(0.0), 0.0),
+                        (stride.last().map(|s| s.hip.x_m + 0.6).unwrap_or(1.0), 0.0),
+                    ],
+                ),
+            ],
+            equal_aspect: true,
+        })?,
+    ));
+    Ok(out)
+}

@@ -1,0 +1,242 @@
+//! Walking dynamics: the whole body walking with its prescribed gait, and the loads that follow from it
+//! (brief section 7; equations in `docs/dynamics.md`).
+//!
+//! Every joint follows the design's Fourier series, the torso is held upright, and the body is free only
+//! to translate: the hip's x and y, driven by the ground forces at points along each sole. From the run
+//! come the ground forces, contact timing, step and stride, slip and penetration, the centre of mass path,
+//! joint moments and powers (Newton-Euler), the balance torque and the study's power ratio.
+//!
+//! Layers: `settings` (every parameter and its default) -> `body` (Hanavan table, scaled) -> `motion`
+//! (prescribed limb kinematics) -> `contact` (normal and friction laws) -> `model` (equations of motion)
+//! -> `integrate` (semi-implicit fixed step; Radau reference) -> `inverse` (joint moments, balance torque,
+//! energy) -> `figures` -> `report` (JSON, CSV, text) and `charts` (SVG). Nothing here prints.
+
+pub mod body;
+pub mod charts;
+pub mod contact;
+pub mod figures;
+pub mod integrate;
+pub mod inverse;
+pub mod model;
+pub mod motion;
+pub mod report;
+pub mod settings;
+
+use crate::design::{Design, OppositeLeg};
+use crate::gait::{GaitError, PeriodConvention};
+use crate::trajectory::joint_trajectories;
+use figures::{Contact, Figures, JointFigures};
+use integrate::{integrate, Divergence};
+use inverse::{sample, Sample};
+use model::WalkingModel;
+use motion::{flat_foot_inclination, LegSeries};
+use serde::Serialize;
+use settings::{DynamicsSettings, FrictionLaw};
+
+/// Why the walking model could not be built (bad input).
+#[derive(Debug, thiserror::Error)]
+pub enum DynamicsError {
+    /// A gait fit failed.
+    #[error("gait: {0}")]
+    Gait(#[from] GaitError),
+    /// The body table or its scaling.
+    #[error("{0}")]
+    Body(#[from] body::BodyError),
+}
+
+/// The study's window from rest.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StudyWindow {
+    /// Window length, s.
+    pub duration_s: f64,
+    /// Hip advance over the window, m.
+    pub distance_m: f64,
+    /// Mean of the sum of |joint power| over six joints, W.
+    pub mean_power_w: f64,
+    /// mean power / distance, W/m.
+    pub power_ratio_w_per_m: f64,
+}
+
+/// Slip and forces of a run with another friction law, for comparison.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FrictionRun {
+    /// The law's name.
+    pub law: &'static str,
+    /// The law and its coefficients.
+    pub settings: FrictionLaw,
+    /// Force-weighted sliding distance per stance, m.
+    pub slip_per_stance_m: f64,
+    /// Peak braking force, N.
+    pub peak_braking_force_n: f64,
+    /// Peak propulsive force, N.
+    pub peak_propulsive_force_n: f64,
+    /// Peak vertical force, N.
+    pub peak_vertical_force_n: f64,
+}
+
+/// A finished run.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    /// The model walked.
+    pub model: WalkingModel,
+    /// The settings.
+    pub settings: DynamicsSettings,
+    /// Gait figures over the steady window.
+    pub figures: Figures,
+    /// Every stance (main contact) in the steady window.
+    pub stances: Vec<Contact>,
+    /// Every scuff in the steady window.
+    pub scuffs: Vec<Contact>,
+    /// Joint moments and powers.
+    pub joints: Vec<JointFigures>,
+    /// The study's window from rest.
+    pub study_window: StudyWindow,
+    /// The same walk with each friction law.
+    pub friction_runs: Vec<FrictionRun>,
+    /// Every output sample of the run.
+    pub samples: Vec<Sample>,
+    /// Integration steps taken.
+    pub steps: usize,
+    /// The fixed step, s (`None` for the adaptive reference).
+    pub step_s: Option<f64>,
+}
+
+/// The outcome of a walk: it walked, or it diverged (with when and why).
+#[derive(Debug, Clone)]
+pub enum Outcome {
+    /// The run finished.
+    Walked(Box<Simulation>),
+    /// The run stopped early.
+    Diverged(Divergence),
+}
+
+/// The walking model of a design: body, gait series of both legs, sole and friction.
+pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
+    let s = &design.dynamics;
+    let body = body::hanavan_body(s.body_mass_kg, s.stature_m)?;
+    let gait = &design.gait;
+    let [hip, knee, ankle] =
+        [&gait.hip, &gait.knee, &gait.ankle].map(|f| joint_trajectories(design, f));
+    let (hip, knee, ankle) = (hip?, knee?, ankle?);
+    let rad = |t: &crate::trajectory::LegTrajectory| t.fit.series.scaled(t.sign.to_radians());
+    let legs = [
+        LegSeries {
+            hip: rad(&hip.right),
+            knee: rad(&knee.right),
+            ankle: rad(&ankle.right),
+        },
+        LegSeries {
+            hip: rad(&hip.left),
+            knee: rad(&knee.left),
+            ankle: rad(&ankle.left),
+        },
+    ];
+    let n = match gait.period {
+        PeriodConvention::Thesis => gait.table.len(),
+        PeriodConvention::Exact => gait.table.len().saturating_sub(1),
+    };
+    let left_phase = match gait.opposite_leg {
+        OppositeLeg::SampleShift { shift_samples } => shift_samples as f64 / n.max(1) as f64,
+        OppositeLeg::PhaseShift { phase_shift } => phase_shift,
+    };
+    let inclination = s
+        .sole
+        .inclination_rad
+        .unwrap_or_else(|| flat_foot_inclination(&legs[0], gait.stride_period_s));
+    Ok(WalkingModel {
+        body,
+        legs,
+        leg_phase: [0.0, left_phase],
+        sole: s.sole.clone(),
+        inclination_rad: inclination,
+        friction: s.friction,
+        stride_s: gait.stride_period_s,
+    })
+}
+
+/// Walks `model` for the settings' strides and measures it.
+pub fn walk(model: &WalkingModel, settings: &DynamicsSettings) -> Result<Simulation, Divergence> {
+    let duration = settings.strides as f64 * model.stride_s;
+    let history = integrate(model, settings, model.start(false), duration)?;
+    let samples: Vec<Sample> = history
+        .times_s
+        .iter()
+        .zip(&history.states)
+        .map(|(t, s)| sample(model, *t, s))
+        .collect();
+    let (figures, stances, scuffs, joints) = figures::figures(model, &samples);
+    let window = integrate(model, settings, model.start(true), settings.study_window_s)?;
+    let window_samples: Vec<Sample> = window
+        .times_s
+        .iter()
+        .zip(&window.states)
+        .map(|(t, s)| sample(model, *t, s))
+        .collect();
+    let distance = window_samples.last().map(|s| s.hip.x_m).unwrap_or(0.0);
+    let study_window = StudyWindow {
+        duration_s: settings.study_window_s,
+        distance_m: distance,
+        mean_power_w: window_samples
+            .iter()
+            .map(figures::absolute_power_w)
+            .sum::<f64>()
+            / window_samples.len().max(1) as f64,
+        power_ratio_w_per_m: figures::power_ratio_w_per_m(&window_samples),
+    };
+    Ok(Simulation {
+        model: model.clone(),
+        settings: settings.clone(),
+        figures,
+        stances,
+        scuffs,
+        joints,
+        study_window,
+        friction_runs: Vec::new(),
+        samples,
+        steps: history.steps,
+        step_s: history.step_s,
+    })
+}
+
+/// Walks the design: the design's friction law, then (for comparison) the other law with its defaults.
+pub fn simulate(design: &Design) -> Result<Outcome, DynamicsError> {
+    let model = walking_model(design)?;
+    let settings = &design.dynamics;
+    let mut sim = match walk(&model, settings) {
+        Ok(s) => s,
+        Err(d) => return Ok(Outcome::Diverged(d)),
+    };
+    let other = match settings.friction {
+        FrictionLaw::PseudoCoulomb { .. } => FrictionLaw::LUGRE,
+        FrictionLaw::LuGre { .. } => FrictionLaw::STUDY,
+    };
+    let mut runs = vec![friction_run(settings.friction, &sim.figures)];
+    let quick = DynamicsSettings {
+        friction: other,
+        integrator: settings::Integrator::SemiImplicit,
+        ..settings.clone()
+    };
+    let other_model = WalkingModel {
+        friction: other,
+        ..model
+    };
+    if let Ok(o) = walk(&other_model, &quick) {
+        runs.push(friction_run(other, &o.figures));
+    }
+    sim.friction_runs = runs;
+    Ok(Outcome::Walked(Box::new(sim)))
+}
+
+fn friction_run(law: FrictionLaw, f: &Figures) -> FrictionRun {
+    FrictionRun {
+        law: law.name(),
+        settings: law,
+        slip_per_stance_m: f.slip_per_stance_m,
+        peak_braking_force_n: f.peak_braking_force_n,
+        peak_propulsive_force_n: f.peak_propulsive_force_n,
+        peak_vertical_force_n: f.peak_vertical_force_n,
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,263 @@
+//! Prescribed motion of the limbs relative to the hip joint: every joint angle follows its Fourier series,
+//! so every point of a leg is a known function of time, with analytic velocity and acceleration.
+//!
+//! Sagittal plane, x forward, y up, angles counter-clockwise. The torso stands upright; a limb segment
+//! at absolute angle 0 points straight down. Absolute angles of one leg:
+//!
+//! ```text
+//! thigh = hip,   shank = hip - knee,   foot = hip - knee + ankle
+//! ```
+//! (hip flexion, knee flexion and ankle dorsiflexion positive). A vector fixed in a segment at angle phi,
+//! w = R(phi) w0, moves as w' = phi' J w and w'' = phi'' J w - phi'^2 w, with J the quarter turn.
+
+use super::body::Body;
+use super::settings::Sole;
+use crate::gait::FourierSeries;
+use nalgebra::Vector2;
+use serde::Serialize;
+
+/// A planar vector.
+pub type V2 = Vector2<f64>;
+
+/// Position, velocity and acceleration of a point (relative to the hip), m, m/s, m/s^2.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Kinematic {
+    /// Position.
+    pub p: V2,
+    /// Velocity.
+    pub v: V2,
+    /// Acceleration.
+    pub a: V2,
+}
+
+impl std::ops::Add for Kinematic {
+    type Output = Kinematic;
+    fn add(self, o: Kinematic) -> Kinematic {
+        Kinematic {
+            p: self.p + o.p,
+            v: self.v + o.v,
+            a: self.a + o.a,
+        }
+    }
+}
+
+/// An angle and its first two time derivatives, rad, rad/s, rad/s^2.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Angle {
+    /// Value, rad.
+    pub value_rad: f64,
+    /// Rate, rad/s.
+    pub rate_rad_per_s: f64,
+    /// Acceleration, rad/s^2.
+    pub acceleration_rad_per_s2: f64,
+}
+
+impl Angle {
+    fn combine(terms: &[(f64, Angle)]) -> Angle {
+        let mut a = Angle::default();
+        for (c, x) in terms {
+            a.value_rad += c * x.value_rad;
+            a.rate_rad_per_s += c * x.rate_rad_per_s;
+            a.acceleration_rad_per_s2 += c * x.acceleration_rad_per_s2;
+        }
+        a
+    }
+}
+
+/// The vector `w0` fixed in a segment at absolute angle `phi`, with its derivatives.
+pub fn rotating(phi: Angle, w0: V2) -> Kinematic {
+    let (s, c) = phi.value_rad.sin_cos();
+    let w = V2::new(c * w0.x - s * w0.y, s * w0.x + c * w0.y);
+    let jw = V2::new(-w.y, w.x);
+    let (r, acc) = (phi.rate_rad_per_s, phi.acceleration_rad_per_s2);
+    Kinematic {
+        p: w,
+        v: r * jw,
+        a: acc * jw - r * r * w,
+    }
+}
+
+/// One leg's joint angle series, in radians of flexion (hip, knee) and dorsiflexion (ankle), as functions of
+/// the stride fraction.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LegSeries {
+    /// Hip flexion, rad.
+    pub hip: FourierSeries,
+    /// Knee flexion, rad.
+    pub knee: FourierSeries,
+    /// Ankle dorsiflexion, rad.
+    pub ankle: FourierSeries,
+}
+
+/// Joint angles of one leg at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct JointAngles {
+    /// Hip flexion.
+    pub hip: Angle,
+    /// Knee flexion.
+    pub knee: Angle,
+    /// Ankle dorsiflexion.
+    pub ankle: Angle,
+}
+
+impl LegSeries {
+    /// The joint angles at time `t_s` for a stride of `stride_s` seconds.
+    pub fn angles(&self, t_s: f64, stride_s: f64) -> JointAngles {
+        let f = (t_s / stride_s).rem_euclid(1.0);
+        let one = |s: &FourierSeries| {
+            let d = s.derivatives(f);
+            Angle {
+                value_rad: d[0],
+                rate_rad_per_s: d[1] / stride_s,
+                acceleration_rad_per_s2: d[2] / (stride_s * stride_s),
+            }
+        };
+        JointAngles {
+            hip: one(&self.hip),
+            knee: one(&self.knee),
+            ankle: one(&self.ankle),
+        }
+    }
+}
+
+/// Absolute segment angles of one leg.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmentAngles {
+    /// Thigh.
+    pub thigh: Angle,
+    /// Shank.
+    pub shank: Angle,
+    /// Foot.
+    pub foot: Angle,
+}
+
+impl JointAngles {
+    /// thigh = hip, shank = hip - knee, foot = hip - knee + ankle.
+    pub fn segments(&self) -> SegmentAngles {
+        SegmentAngles {
+            thigh: self.hip,
+            shank: Angle::combine(&[(1.0, self.hip), (-1.0, self.knee)]),
+            foot: Angle::combine(&[(1.0, self.hip), (-1.0, self.knee), (1.0, self.ankle)]),
+        }
+    }
+}
+
+/// Every point of one leg the model needs, relative to the hip joint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LegPose {
+    /// Joint angles.
+    pub joints: JointAngles,
+    /// Absolute segment angles.
+    pub segments: SegmentAngles,
+    /// Knee joint.
+    pub knee: Kinematic,
+    /// Ankle joint.
+    pub ankle: Kinematic,
+    /// Centres of mass of thigh, shank and foot.
+    pub com: [Kinematic; 3],
+    /// Contact points, heel first.
+    pub contacts: Vec<Kinematic>,
+}
+
+/// A contact point's position in the foot frame (x along the foot axis, y up), m.
+pub fn sole_point(body: &Body, along_sole_m: f64, inclination_rad: f64) -> V2 {
+    V2::new(
+        along_sole_m * inclination_rad.cos(),
+        -body.ankle_height_m + along_sole_m * inclination_rad.sin(),
+    )
+}
+
+/// The pose of one leg.
+pub fn leg_pose(body: &Body, sole: &Sole, inclination_rad: f64, joints: JointAngles) -> LegPose {
+    let seg = joints.segments();
+    let down = |l: f64| V2::new(0.0, -l);
+    let knee = rotating(seg.thigh, down(body.thigh.length_m));
+    let ankle = knee + rotating(seg.shank, down(body.shank.length_m));
+    let com = [
+        rotating(seg.thigh, down(body.thigh.com_from_proximal_m)),
+        knee + rotating(seg.shank, down(body.shank.com_from_proximal_m)),
+        ankle
+            + rotating(
+                seg.foot,
+                V2::new(body.foot.com_ahead_of_ankle_m, -body.foot.com_below_ankle_m),
+            ),
+    ];
+    let contacts = sole
+        .points
+        .iter()
+        .map(|c| ankle + rotating(seg.foot, sole_point(body, c.along_sole_m, inclination_rad)))
+        .collect();
+    LegPose {
+        joints,
+        segments: seg,
+        knee,
+        ankle,
+        com,
+        contacts,
+    }
+}
+
+/// Stride fractions over which the stance foot is flat in normal walking (Winter 1991: foot flat from
+/// about 8 to 40 % of the stride; the window keeps clear of both transitions).
+pub const FOOT_FLAT_WINDOW: (f64, f64) = (0.15, 0.40);
+
+/// The sole inclination (toe up, rad) that makes the sole line level on average over the foot-flat window
+/// of `leg`: minus the mean absolute foot angle there (26 samples).
+pub fn flat_foot_inclination(leg: &LegSeries, stride_s: f64) -> f64 {
+    let n = 26;
+    let (a, b) = FOOT_FLAT_WINDOW;
+    let sum: f64 = (0..n)
+        .map(|i| {
+            let f = a + (b - a) * i as f64 / (n - 1) as f64;
+            leg.angles(f * stride_s, stride_s).segments().foot.value_rad
+        })
+        .sum();
+    -sum / n as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gait::Harmonic;
+
+    fn series(mean: f64, a: f64, b: f64, k: u32) -> FourierSeries {
+        FourierSeries {
+            mean,
+            terms: vec![Harmonic { k, cos: a, sin: b }],
+        }
+    }
+
+    /// Velocities and accelerations of every leg point against central differences of the positions.
+    #[test]
+    fn leg_points_derivatives_match_finite_differences() {
+        let body = crate::dynamics::body::hanavan_body(73.5, 1.755).unwrap();
+        let sole = crate::dynamics::settings::DynamicsSettings::default().sole;
+        let leg = LegSeries {
+            hip: series(0.05, 0.3, 0.1, 1),
+            knee: series(0.4, -0.3, 0.2, 2),
+            ankle: series(0.0, 0.1, -0.05, 3),
+        };
+        let pose = |t: f64| leg_pose(&body, &sole, 0.08, leg.angles(t, 1.1));
+        let h = 1e-5;
+        for i in 0..11 {
+            let t = 0.1 * i as f64;
+            let (m, c, p) = (pose(t - h), pose(t), pose(t + h));
+            let pts = |x: &LegPose| {
+                let mut v = vec![x.knee, x.ankle];
+                v.extend(x.com);
+                v.extend(x.contacts.iter().copied());
+                v
+            };
+            for ((a, b), d) in pts(&m).iter().zip(pts(&c)).zip(pts(&p)) {
+                let v_fd = (d.p - a.p) / (2.0 * h);
+                let a_fd = (d.p - 2.0 * b.p + a.p) / (h * h);
+                assert!((v_fd - b.v).norm() < 1e-7, "velocity at t = {t}");
+                assert!(
+                    (a_fd - b.a).norm() < 2e-4,
+                    "acceleration at t = {t}: {a_fd} vs {}",
+                    b.a
+                );
+            }
+        }
+    }
+}
