@@ -23,7 +23,7 @@ pub struct SimulateArgs {
     #[arg(long, value_enum, default_value = "normal")]
     variant: Variant,
     /// Strides to simulate (the first is discarded); overrides dynamics.strides.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(2..=50))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(3..=50))]
     strides: Option<u32>,
     /// Output format: text, json (dynamics.json) or csv (the time series).
     #[arg(long, value_enum, default_value = "text")]

@@ -10,6 +10,8 @@ use toml::Value;
 
 /// Most contact points a sole may have.
 pub const MAX_POINTS: i64 = 50;
+/// Fewest strides a run may simulate: the first is discarded, and a stance ends in the stride after it starts.
+pub const MIN_STRIDES: i64 = 3;
 /// Most strides a run may simulate.
 pub const MAX_STRIDES: i64 = 50;
 /// Smallest and largest fixed step, s.
@@ -107,7 +109,12 @@ pub(super) fn dynamics_spec(root: &Section, p: &mut Problems) -> DynamicsSetting
         "from 1e-14 to 1e-3",
         p,
     );
-    let strides = d.integer("strides", Some(d0.strides as i64), 2..=MAX_STRIDES, p) as usize;
+    let strides = d.integer(
+        "strides",
+        Some(d0.strides as i64),
+        MIN_STRIDES..=MAX_STRIDES,
+        p,
+    ) as usize;
     let window = d.positive("study-window", Time, Some(d0.study_window_s), p);
     in_range(
         &d,

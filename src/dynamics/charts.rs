@@ -159,21 +159,26 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
             equal_aspect: false,
         })?,
     ));
-    // Stick figure: 12 instants of the last stride, legs only, true proportions.
+    // Stick figure: INSTANTS instants of the last stride, legs only, true proportions, each instant drawn
+    // STROBE_M further forward than the body was, so that they do not overlap.
+    const INSTANTS: usize = 8;
+    const STROBE_M: f64 = 0.35;
     let stride = last_stride(sim);
     let mut links = [Vec::new(), Vec::new()];
-    for k in 0..12 {
-        let Some(s) = stride.get(k * stride.len() / 12) else {
+    let x0 = stride.first().map(|s| s.hip.x_m).unwrap_or(0.0);
+    let mut x_end = 0.0;
+    for k in 0..INSTANTS {
+        let Some(s) = stride.get(k * stride.len() / INSTANTS) else {
             continue;
         };
-        let h = nalgebra::Vector2::new(s.hip.x_m, s.hip.y_m);
+        let shift = nalgebra::Vector2::new(k as f64 * STROBE_M - x0, 0.0);
+        let h = nalgebra::Vector2::new(s.hip.x_m, s.hip.y_m) + shift;
+        x_end = h.x;
+        let np = sim.model.points();
         for (l, pose) in s.poses.iter().enumerate() {
-            let np = sim.model.points();
             let (knee, ankle) = (h + pose.knee.p, h + pose.ankle.p);
-            let (heel, toe) = (
-                s.points[l * np].position,
-                s.points[l * np + np - 1].position,
-            );
+            let heel = s.points[l * np].position + shift;
+            let toe = s.points[l * np + np - 1].position + shift;
             for (a, b) in [
                 (h, knee),
                 (knee, ankle),
@@ -190,19 +195,19 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
     out.push((
         "stick_figure.svg".into(),
         render_svg(&Chart {
-            title: format!("{design}: the legs at 12 instants of the last stride"),
-            x_label: "forward (m)".into(),
+            title: format!(
+                "{design}: the legs at {} instants of the last stride",
+                INSTANTS
+            ),
+            x_label: format!(
+                "forward from the hip at the stride's start, each instant {} m further apart (m)",
+                STROBE_M
+            ),
             y_label: "height (m)".into(),
             series: vec![
                 Series::segments("right leg", right),
                 Series::segments("left leg", left),
-                Series::line(
-                    "ground",
-                    vec![
-                        (stride.first().map(|s| s.hip.x_m - 0.6).unwrap_or(0.0), 0.0),
-                        (stride.last().map(|s| s.hip.x_m + 0.6).unwrap_or(1.0), 0.0),
-                    ],
-                ),
+                Series::line("ground", vec![(-0.6, 0.0), (x_end + 0.6, 0.0)]),
             ],
             equal_aspect: true,
         })?,

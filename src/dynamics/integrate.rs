@@ -172,6 +172,13 @@ pub fn semi_implicit(
     let mut q = V2::new(start.x_m, start.y_m);
     let mut v = V2::new(start.vx_m_per_s, start.vy_m_per_s);
     let mut z = vec![0.0; 2 * np];
+    let coulomb = match model.friction {
+        super::settings::FrictionLaw::PseudoCoulomb {
+            coefficient,
+            regularization_speed_m_per_s,
+        } => Some((coefficient, regularization_speed_m_per_s)),
+        super::settings::FrictionLaw::LuGre { .. } => None,
+    };
     let mut hist = StateHistory {
         times_s: Vec::with_capacity(total / every + 1),
         states: Vec::with_capacity(total / every + 1),
@@ -192,17 +199,29 @@ pub fn semi_implicit(
         let mut f = V2::zeros();
         let (mut jxx, mut jxy, mut jyy) = (0.0, 0.0, 0.0);
         for k in 0..2 * np {
-            let c = &points[k % np];
             let pen = -(q.y + table.contact_p[j0 + k].y);
             if pen <= 0.0 {
                 continue;
             }
             let vc = v + table.contact_v[j1 + k];
-            let (fy, dfy) = normal_force(c, pen, vc.y);
+            let (fy, dfy) = normal_force(&points[k % np], pen, vc.y);
             if fy == 0.0 {
                 continue;
             }
-            let (fr, _) = friction_step(&model.friction, fy, vc.x, z[k], h);
+            let fr = match coulomb {
+                // The study's law inline: the hot loop of a walk.
+                Some((gamma, eps)) => {
+                    let d = vc.x.abs() + eps;
+                    let ratio = vc.x / d;
+                    super::contact::Friction {
+                        fx_n: -gamma * fy * ratio,
+                        dfx_dvx: -gamma * fy * eps / (d * d),
+                        dfx_dfn: -gamma * ratio,
+                        bristle_rate_m_per_s: 0.0,
+                    }
+                }
+                None => friction_step(&model.friction, fy, vc.x, z[k], h).0,
+            };
             f += V2::new(fr.fx_n, fy);
             jxx += fr.dfx_dvx;
             jxy += fr.dfx_dfn * dfy;

@@ -66,7 +66,11 @@ impl Angle {
 
 /// The vector `w0` fixed in a segment at absolute angle `phi`, with its derivatives.
 pub fn rotating(phi: Angle, w0: V2) -> Kinematic {
-    let (s, c) = phi.value_rad.sin_cos();
+    rotating_sc(phi.value_rad.sin_cos(), phi, w0)
+}
+
+/// [`rotating`] with (sin phi, cos phi) given (shared by every point of one segment).
+pub fn rotating_sc((s, c): (f64, f64), phi: Angle, w0: V2) -> Kinematic {
     let w = V2::new(c * w0.x - s * w0.y, s * w0.x + c * w0.y);
     let jw = V2::new(-w.y, w.x);
     let (r, acc) = (phi.rate_rad_per_s, phi.acceleration_rad_per_s2);
@@ -171,21 +175,29 @@ pub fn sole_point(body: &Body, along_sole_m: f64, inclination_rad: f64) -> V2 {
 pub fn leg_pose(body: &Body, sole: &Sole, inclination_rad: f64, joints: JointAngles) -> LegPose {
     let seg = joints.segments();
     let down = |l: f64| V2::new(0.0, -l);
-    let knee = rotating(seg.thigh, down(body.thigh.length_m));
-    let ankle = knee + rotating(seg.shank, down(body.shank.length_m));
+    let (st, ss, sf) = (
+        seg.thigh.value_rad.sin_cos(),
+        seg.shank.value_rad.sin_cos(),
+        seg.foot.value_rad.sin_cos(),
+    );
+    let thigh = |w0| rotating_sc(st, seg.thigh, w0);
+    let shank = |w0| rotating_sc(ss, seg.shank, w0);
+    let foot = |w0| rotating_sc(sf, seg.foot, w0);
+    let knee = thigh(down(body.thigh.length_m));
+    let ankle = knee + shank(down(body.shank.length_m));
     let com = [
-        rotating(seg.thigh, down(body.thigh.com_from_proximal_m)),
-        knee + rotating(seg.shank, down(body.shank.com_from_proximal_m)),
+        thigh(down(body.thigh.com_from_proximal_m)),
+        knee + shank(down(body.shank.com_from_proximal_m)),
         ankle
-            + rotating(
-                seg.foot,
-                V2::new(body.foot.com_ahead_of_ankle_m, -body.foot.com_below_ankle_m),
-            ),
+            + foot(V2::new(
+                body.foot.com_ahead_of_ankle_m,
+                -body.foot.com_below_ankle_m,
+            )),
     ];
     let contacts = sole
         .points
         .iter()
-        .map(|c| ankle + rotating(seg.foot, sole_point(body, c.along_sole_m, inclination_rad)))
+        .map(|c| ankle + foot(sole_point(body, c.along_sole_m, inclination_rad)))
         .collect();
     LegPose {
         joints,

@@ -18,6 +18,7 @@ pub enum FrictionLaw {
     /// z' = v - sigma0 |v| z / g(v), g(v) = mu_k + (mu_s - mu_k) exp(-(v/v_s)^2),
     /// F_x = -F_n (sigma0 z + sigma1 z' + sigma2 v). A true stick phase: while |F_x| < mu_s F_n the
     /// bristle deflects elastically instead of sliding.
+    #[serde(rename = "lugre")]
     LuGre {
         /// mu_s, static coefficient (default 0.4).
         static_coefficient: f64,
@@ -159,7 +160,7 @@ pub struct DynamicsSettings {
     pub absolute_tolerance: f64,
     /// Output sample interval, s (default 0.002; rounded to a whole number of steps).
     pub output_interval_s: f64,
-    /// Strides simulated (default 5; the first is discarded).
+    /// Strides simulated (default 5, at least 3; the first is discarded).
     pub strides: usize,
     /// The study's window from rest for the power ratio, s (default 2).
     pub study_window_s: f64,

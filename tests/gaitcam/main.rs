@@ -10,4 +10,5 @@ mod fit_command;
 mod golden;
 mod optimize_command;
 mod run_command;
+mod simulate_command;
 mod study_command;

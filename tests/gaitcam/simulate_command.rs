@@ -1,0 +1,206 @@
+//! `gaitcam simulate`: the walking dynamics as a user runs it: figures beside the study's, formats, files,
+//! bad input and a walk that diverges.
+
+use crate::common::*;
+
+fn exact_with(from: &str, to: &str) -> String {
+    let text = std::fs::read_to_string(repo().join("designs/reference_exact.toml")).unwrap();
+    assert_eq!(text.matches(from).count(), 1, "{from:?} must occur once");
+    text.replace(from, to)
+}
+
+#[test]
+fn builtin_design_prints_the_figures_beside_the_studys_and_winters() {
+    let r = gaitcam(&["simulate"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    for needle in [
+        "study (sim)",
+        "measured",
+        "peak vertical ground force",
+        "849.5",
+        "795.3",
+        "step length at heel strike",
+        "0.4673",
+        "stride length",
+        "1.0429",
+        "power ratio",
+        "friction lugre",
+        "hip",
+    ] {
+        assert!(
+            r.stdout.contains(needle),
+            "missing {needle:?} in\n{}",
+            r.stdout
+        );
+    }
+}
+
+#[test]
+fn json_carries_units_in_every_figure_name_and_csv_one_row_per_sample() {
+    let r = gaitcam(&[
+        "simulate",
+        "designs/reference_exact.toml",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let f = v["figures"].as_object().unwrap();
+    for (k, x) in f {
+        assert!(
+            [
+                "_n",
+                "_m",
+                "_percent",
+                "_fraction",
+                "_w",
+                "_n_m",
+                "_m_per_s",
+                "_bw",
+                "scuffs"
+            ]
+            .iter()
+            .any(|s| k.ends_with(s)),
+            "figure {k} has no unit suffix"
+        );
+        assert!(x.as_f64().is_some_and(f64::is_finite), "{k} = {x}");
+    }
+    assert!(v["study_window"]["power_ratio_w_per_m"].as_f64().unwrap() > 0.0);
+    let r = gaitcam(&[
+        "simulate",
+        "designs/reference_exact.toml",
+        "--format",
+        "csv",
+        "--strides",
+        "3",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let lines: Vec<&str> = r.stdout.lines().collect();
+    assert!(lines[0].starts_with("t_s,stride,hip_x_m,hip_y_m"));
+    assert!(lines[0].contains("right_hip_moment_n_m") && lines[0].ends_with("balance_torque_n_m"));
+    // 3 strides of 1.1 s sampled every 2 ms, both ends included.
+    assert_eq!(lines.len() - 1, 1651);
+    let cols = lines[0].split(',').count();
+    assert!(lines[1..].iter().all(|l| l.split(',').count() == cols));
+}
+
+#[test]
+fn plot_writes_the_files_and_the_same_input_gives_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    for d in [&a, &b] {
+        let r = gaitcam(&["simulate", "--quiet", "--plot", d.to_str().unwrap()]);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+    }
+    let mut names: Vec<String> = files_in(&a)
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().to_string())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "com_path.svg",
+            "contact_timeline.svg",
+            "dynamics.csv",
+            "dynamics.json",
+            "grf_fore_aft.svg",
+            "grf_vertical.svg",
+            "joint_moments.svg",
+            "joint_powers.svg",
+            "stick_figure.svg"
+        ]
+    );
+    for n in &names {
+        assert_eq!(
+            std::fs::read(a.join(n)).unwrap(),
+            std::fs::read(b.join(n)).unwrap(),
+            "{n} differs"
+        );
+    }
+    let svg = std::fs::read_to_string(a.join("grf_vertical.svg")).unwrap();
+    assert!(svg.contains("Winter (1991), measured"));
+}
+
+#[test]
+fn bad_dynamics_fields_are_named_and_exit_2() {
+    for (from, to, field) in [
+        (
+            "[limits]",
+            "[dynamics.sole]\nstiffness = \"0 N/m\"\n\n[limits]",
+            "dynamics.sole.stiffness",
+        ),
+        (
+            "[limits]",
+            "[dynamics.sole]\npoints = 0\n\n[limits]",
+            "dynamics.sole.points",
+        ),
+        (
+            "[limits]",
+            "[dynamics.body]\nstature = \"0.9 m\"\n\n[limits]",
+            "dynamics.body.stature",
+        ),
+        (
+            "[limits]",
+            "[dynamics]\nstep = \"5e-324 s\"\n\n[limits]",
+            "dynamics.step",
+        ),
+        (
+            "[limits]",
+            "[dynamics.friction]\nlaw = \"glue\"\n\n[limits]",
+            "dynamics.friction.law",
+        ),
+        (
+            "[limits]",
+            "[dynamics]\nstiffnes = 3\n\n[limits]",
+            "dynamics.stiffnes",
+        ),
+        (
+            "[limits]",
+            "[dynamics.sole]\ndamping = [\"1 N*s/m\"]\n\n[limits]",
+            "dynamics.sole.damping",
+        ),
+    ] {
+        let (_d, path) = temp_file("bad.toml", &exact_with(from, to));
+        let r = gaitcam(&["simulate", path.to_str().unwrap()]);
+        assert_eq!(r.code, 2, "{field}: {}", r.stderr);
+        assert!(
+            r.stderr.contains(field),
+            "{field} not named in: {}",
+            r.stderr
+        );
+        assert!(r.stdout.is_empty());
+    }
+}
+
+#[test]
+fn a_body_that_falls_through_the_floor_exits_1_with_the_time_and_cause() {
+    let (_d, path) = temp_file(
+        "soft.toml",
+        &exact_with(
+            "[limits]",
+            "[dynamics.sole]\nstiffness = \"50 N/m\"\ndamping = \"0 N*s/m\"\n\n[limits]",
+        ),
+    );
+    let r = gaitcam(&["simulate", path.to_str().unwrap()]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("fell through the floor") && r.stderr.contains("t = "),
+        "{}",
+        r.stderr
+    );
+}
+
+#[test]
+fn lugre_friction_and_the_radau_reference_run_from_the_design_file() {
+    let (_d, path) = temp_file(
+        "lugre.toml",
+        &exact_with("[limits]", "[dynamics]\nintegrator = \"radau\"\nstrides = 3\n\n[dynamics.friction]\nlaw = \"lugre\"\n\n[limits]"),
+    );
+    let r = gaitcam(&["simulate", path.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["friction"]["law"], "lugre");
+    assert_eq!(v["integrator"], "radau");
+    assert!(v["figures"]["peak_vertical_force_n"].as_f64().unwrap() > 500.0);
+}
