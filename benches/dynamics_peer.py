@@ -305,7 +305,9 @@ def figures(S, R):
     f["peak_propulsive_force_n"] = np.mean([fx[a:b, l].max() for l, a, b in inside])
     f["peak_braking_force_n"] = np.mean([-fx[a:b, l].min() for l, a, b in inside])
     f["stance_percent"] = np.mean([(b - a) * DT for l, a, b in inside]) / T * 100
-    f["double_support_percent"] = in_main[i0:i1].all(axis=1).mean() * 100
+    # both double-support phases of a stride fall inside each stance: the share of a stance during which
+    # the other foot is in a main contact too, per stride
+    f["double_support_percent"] = np.mean([in_main[a:b, 1 - l].sum() * DT / T for l, a, b in inside]) * 100
     f["step_length_m"] = np.mean([S["heel_x"][a, l] - S["heel_x"][a, 1 - l] for l, a, b in inside])
     strides = [S["heel_x"][c[1], l] - S["heel_x"][p[1], l] for l in range(2)
                for p, c in zip([x for x in inside if x[0] == l], [x for x in inside if x[0] == l][1:])]

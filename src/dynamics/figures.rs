@@ -96,6 +96,8 @@ pub struct Figures {
     pub balance_torque_mean_abs_n_m: f64,
     /// Mean of the sum of |joint power| over six joints, W.
     pub mean_mechanical_power_w: f64,
+    /// The study's power ratio over its window from rest (see [`super::StudyWindow`]), W/m.
+    pub power_ratio_w_per_m: f64,
     /// Mean of the sum of positive joint power over six joints, W.
     pub mean_positive_power_w: f64,
     /// Largest |hip moment| of either leg, N*m.
@@ -280,7 +282,7 @@ pub fn figures(
             let other = if c.leg == LEGS[0] { 1 } else { 0 };
             steady
                 .iter()
-                .filter(|s| s.t_s >= c.start_s && s.t_s <= c.end_s && in_main(s.t_s, other))
+                .filter(|s| s.t_s >= c.start_s && s.t_s < c.end_s && in_main(s.t_s, other))
                 .count() as f64
                 * dt
                 / model.stride_s
@@ -362,6 +364,7 @@ pub fn figures(
                 .fold(0.0, f64::max),
             balance_torque_mean_abs_n_m: mean(steady.iter().map(|s| s.balance_torque_n_m.abs())),
             mean_mechanical_power_w: mean(steady.iter().map(absolute_power_w)),
+            power_ratio_w_per_m: f64::NAN,
             mean_positive_power_w: mean(steady.iter().map(|s| {
                 s.legs
                     .iter()

@@ -1,14 +1,16 @@
 //! Integration of the equations of motion: the fast fixed-step scheme and the adaptive reference.
 //!
-//! **Semi-implicit Euler**, implicit in velocity: with the contact forces linearised in the velocity,
-//! F(q_n, v_n+1) ~ F(q_n, v_n) + J (v_n+1 - v_n), J the 2 x 2 Jacobian dF/dv,
+//! **Semi-implicit midpoint**, implicit in velocity: the contact is evaluated at the half step
+//! q_m = q_n + h/2 v_n, t_m = t_n + h/2, with the forces linearised in the velocity about v_n,
+//! F(q_m, (v_n + v_n+1)/2) ~ F(q_m, v_n) + J (v_n+1 - v_n)/2, J the 2 x 2 Jacobian dF/dv:
 //!
 //! ```text
-//! (I - h J / M) (v_n+1 - v_n) = h a(q_n, v_n, t_n+1),     q_n+1 = q_n + h v_n+1
+//! (I - h J / (2M)) (v_n+1 - v_n) = h a(q_m, v_n, t_m),     q_n+1 = q_m + h/2 v_n+1
 //! ```
-//! which stays stable where the regularised friction law is stiff (dF_x/dv = gamma F_n / eps near zero
-//! slip). The step divides the stride exactly, so the prescribed kinematics are tabulated once per stride
-//! (from the series on a phasor grid) and reused. LuGre bristles are updated implicitly per point after
+//! Second order (a Stormer-Verlet step whose velocity update is the implicit midpoint rule), and
+//! stable where the regularised friction law is stiff (dF_x/dv = gamma F_n / eps near zero slip). The step
+//! divides the stride exactly, so the prescribed kinematics are tabulated once per stride at every half
+//! step (from the series on a phasor grid) and reused. LuGre bristles are updated implicitly per point after
 //! the velocity. **Reference**: Radau IIA of order 5 with adaptive steps (`differential-equations`).
 
 use super::contact::{friction_step, normal_force};
@@ -153,7 +155,7 @@ pub fn grid(settings: &DynamicsSettings, stride_s: f64) -> (usize, usize) {
     (n, every)
 }
 
-/// Integrates from `start` over `duration_s` with the fixed-step scheme, sampling every
+/// Integrates from `start` over `duration_s` with the fixed-step (semi-implicit midpoint) scheme, sampling every
 /// `output_interval_s` (both rounded to whole steps).
 pub fn semi_implicit(
     model: &WalkingModel,
@@ -163,7 +165,8 @@ pub fn semi_implicit(
 ) -> Result<StateHistory, Divergence> {
     let (n, every) = grid(settings, model.stride_s);
     let h = model.stride_s / n as f64;
-    let table = StrideTable::new(model, n);
+    // Kinematics at every half step: the contact is evaluated at the step's midpoint.
+    let table = StrideTable::new(model, 2 * n);
     let total = (duration_s / h).round() as usize;
     let m = model.mass_kg();
     let g = crate::units::STANDARD_GRAVITY_M_PER_S2;
@@ -193,17 +196,17 @@ pub fn semi_implicit(
     };
     record(&mut hist, 0.0, q, v, &z);
     for i in 0..total {
-        let j0 = (i % n) * table.per_step;
-        let j1i = (i + 1) % n;
-        let j1 = j1i * table.per_step;
+        let jm = (2 * i + 1) % (2 * n);
+        let j = jm * table.per_step;
+        let q_eval = q + 0.5 * h * v;
         let mut f = V2::zeros();
         let (mut jxx, mut jxy, mut jyy) = (0.0, 0.0, 0.0);
         for k in 0..2 * np {
-            let pen = -(q.y + table.contact_p[j0 + k].y);
+            let pen = -(q_eval.y + table.contact_p[j + k].y);
             if pen <= 0.0 {
                 continue;
             }
-            let vc = v + table.contact_v[j1 + k];
+            let vc = v + table.contact_v[j + k];
             let (fy, dfy) = normal_force(&points[k % np], pen, vc.y);
             if fy == 0.0 {
                 continue;
@@ -227,16 +230,17 @@ pub fn semi_implicit(
             jxy += fr.dfx_dfn * dfy;
             jyy += dfy;
         }
-        let a = f / m - V2::new(0.0, g) - table.com_a[j1i];
+        let a = f / m - V2::new(0.0, g) - table.com_a[jm];
         // (I - h J / M) dv = h a, J = [[jxx, jxy], [0, jyy]]: upper triangular.
-        let (a11, a12, a22) = (1.0 - h * jxx / m, -h * jxy / m, 1.0 - h * jyy / m);
+        let hj = 0.5 * h;
+        let (a11, a12, a22) = (1.0 - hj * jxx / m, -hj * jxy / m, 1.0 - hj * jyy / m);
         let dvy = h * a.y / a22;
         let dvx = (h * a.x - a12 * dvy) / a11;
         v += V2::new(dvx, dvy);
-        q += h * v;
+        q = q_eval + 0.5 * h * v;
         if matches!(model.friction, super::settings::FrictionLaw::LuGre { .. }) {
             for (k, zk) in z.iter_mut().enumerate() {
-                let vx = v.x + table.contact_v[j1 + k].x;
+                let vx = v.x + table.contact_v[j + k].x;
                 *zk = friction_step(&model.friction, 0.0, vx, *zk, h).1;
             }
         }

@@ -164,7 +164,7 @@ pub fn walk(model: &WalkingModel, settings: &DynamicsSettings) -> Result<Simulat
         .zip(&history.states)
         .map(|(t, s)| sample(model, *t, s))
         .collect();
-    let (figures, stances, scuffs, joints) = figures::figures(model, &samples);
+    let (mut figures, stances, scuffs, joints) = figures::figures(model, &samples);
     let window = integrate(model, settings, model.start(true), settings.study_window_s)?;
     let window_samples: Vec<Sample> = window
         .times_s
@@ -183,6 +183,7 @@ pub fn walk(model: &WalkingModel, settings: &DynamicsSettings) -> Result<Simulat
             / window_samples.len().max(1) as f64,
         power_ratio_w_per_m: figures::power_ratio_w_per_m(&window_samples),
     };
+    figures.power_ratio_w_per_m = study_window.power_ratio_w_per_m;
     Ok(Simulation {
         model: model.clone(),
         settings: settings.clone(),

@@ -152,7 +152,7 @@ pub struct DynamicsSettings {
     pub friction: FrictionLaw,
     /// The integrator (default: semi-implicit).
     pub integrator: Integrator,
-    /// Step of the semi-implicit scheme, s (default 1e-4; rounded to a whole number of steps a stride).
+    /// Step of the semi-implicit scheme, s (default 2e-4; rounded to a whole number of steps a stride).
     pub step_s: f64,
     /// Relative tolerance of the adaptive reference (default 1e-8).
     pub relative_tolerance: f64,
@@ -179,7 +179,7 @@ impl Default for DynamicsSettings {
             ),
             friction: FrictionLaw::STUDY,
             integrator: Integrator::SemiImplicit,
-            step_s: 1e-4,
+            step_s: 2e-4,
             relative_tolerance: 1e-8,
             absolute_tolerance: 1e-10,
             output_interval_s: 0.002,

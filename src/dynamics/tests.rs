@@ -133,10 +133,10 @@ fn impulse_balances_over_a_steady_stride() {
             weight * t
         );
         // The fore-aft force switches sign within microseconds where a loaded point's slip reverses
-        // (regularisation speed 1e-5 m/s): sampled even at every step it aliases, so the horizontal
-        // balance holds to 1 % of M g T rather than the vertical's 0.5 %.
+        // (regularisation speed 1e-5 m/s), which even a sampling at every step aliases: the horizontal
+        // balance holds to about 0.35 % of M g T, the vertical to 1e-7.
         assert!(
-            jx.abs() / (weight * t) < 0.01,
+            jx.abs() / (weight * t) < 0.005,
             "stride {k}: horizontal impulse {jx}"
         );
     }

@@ -204,3 +204,42 @@ fn lugre_friction_and_the_radau_reference_run_from_the_design_file() {
     assert_eq!(v["integrator"], "radau");
     assert!(v["figures"]["peak_vertical_force_n"].as_f64().unwrap() > 500.0);
 }
+
+/// The independent peer (`benches/dynamics_peer.py`: numpy/scipy, LSODA) agrees with `gaitcam simulate` to
+/// 1 % on every figure. Under CI a missing python3/numpy/scipy fails the test; elsewhere it is skipped.
+#[test]
+fn python_peer_agrees_on_every_figure_to_one_percent() {
+    let have = std::process::Command::new("python3")
+        .args(["-c", "import numpy, scipy"])
+        .output()
+        .map(|o| o.status.success())
+        .unwrap_or(false);
+    if !have {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI needs python3 with numpy and scipy"
+        );
+        eprintln!("skipped: python3 with numpy and scipy not found");
+        return;
+    }
+    let r = gaitcam(&[
+        "simulate",
+        "designs/reference_exact.toml",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let (_d, path) = temp_file("dynamics.json", &r.stdout);
+    let out = std::process::Command::new("python3")
+        .arg(repo().join("benches/dynamics_peer.py"))
+        .args(["--check", path.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{text}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(text.contains("0 outside tolerance"), "{text}");
+}
