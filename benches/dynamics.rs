@@ -19,6 +19,10 @@ fn bench(c: &mut Criterion) {
     c.bench_function("walk_3s_semi_implicit", |b| {
         b.iter(|| semi_implicit(black_box(&model), &design.dynamics, start, 3.0).unwrap())
     });
+    // One step: nearly all of it is tabulating a stride of prescribed kinematics.
+    c.bench_function("stride_table", |b| {
+        b.iter(|| semi_implicit(black_box(&model), &design.dynamics, start, 2e-4).unwrap())
+    });
     c.bench_function("walking_model_setup", |b| {
         b.iter(|| walking_model(black_box(&design)).unwrap())
     });

@@ -15,7 +15,7 @@
 
 use super::contact::{friction_step, normal_force};
 use super::model::{HipState, WalkingModel};
-use super::motion::{leg_pose, Angle, JointAngles, LegSeries, V2};
+use super::motion::{leg_contacts_and_mass_acceleration, Angle, JointAngles, LegSeries, V2};
 use super::settings::{DynamicsSettings, Integrator};
 use crate::gait::series::turn_phasors;
 use serde::Serialize;
@@ -82,10 +82,10 @@ fn check_state(model: &WalkingModel, t: f64, s: &[f64]) -> Result<(), Divergence
     Ok(())
 }
 
-/// One stride of prescribed kinematics on the step grid: per step, the contact points' offsets from the
-/// hip and their velocities (leg-major), and the CoM offset's acceleration.
+/// One stride of prescribed kinematics at the mid-steps: per step, the contact points' heights and
+/// velocities relative to the hip (leg-major), and the CoM offset's acceleration.
 struct StrideTable {
-    contact_p: Vec<V2>,
+    contact_y: Vec<f64>,
     contact_v: Vec<V2>,
     com_a: Vec<V2>,
     per_step: usize,
@@ -118,30 +118,45 @@ fn angles_on_grid(
 }
 
 impl StrideTable {
-    fn new(model: &WalkingModel, n: usize) -> StrideTable {
+    /// The table at the n mid-steps t = (i + 1/2) T / n: the series shifted exactly by half a step
+    /// (`phase_shifted`), evaluated on the phasor grid of n.
+    fn at_midsteps(model: &WalkingModel, n: usize) -> StrideTable {
         let phasors = turn_phasors(n);
+        let half = 0.5 / n as f64;
         let grids: Vec<Vec<JointAngles>> = model
             .legs
             .iter()
-            .map(|l| angles_on_grid(l, &phasors, n, model.stride_s))
+            .map(|l| {
+                let shifted = LegSeries {
+                    hip: l.hip.phase_shifted(half),
+                    knee: l.knee.phase_shifted(half),
+                    ankle: l.ankle.phase_shifted(half),
+                };
+                angles_on_grid(&shifted, &phasors, n, model.stride_s)
+            })
             .collect();
         let per_step = 2 * model.points();
+        let frame = model.sole_frame();
         let mut t = StrideTable {
-            contact_p: Vec::with_capacity(n * per_step),
+            contact_y: Vec::with_capacity(n * per_step),
             contact_v: Vec::with_capacity(n * per_step),
             com_a: Vec::with_capacity(n),
             per_step,
         };
+        let m = model.mass_kg();
         for i in 0..n {
-            let poses = [0, 1]
-                .map(|l| leg_pose(&model.body, &model.sole, model.inclination_rad, grids[l][i]));
-            for pose in &poses {
-                for c in &pose.contacts {
-                    t.contact_p.push(c.p);
-                    t.contact_v.push(c.v);
-                }
+            let mut sum = V2::zeros();
+            for grid in &grids {
+                sum += leg_contacts_and_mass_acceleration(
+                    &model.body,
+                    &frame,
+                    &grid[i],
+                    &mut t.contact_y,
+                    &mut t.contact_v,
+                );
             }
-            t.com_a.push(model.com_offset(&poses).a);
+            // The upper body does not rotate: its CoM offset is constant and adds no acceleration.
+            t.com_a.push(sum / m);
         }
         t
     }
@@ -165,8 +180,8 @@ pub fn semi_implicit(
 ) -> Result<StateHistory, Divergence> {
     let (n, every) = grid(settings, model.stride_s);
     let h = model.stride_s / n as f64;
-    // Kinematics at every half step: the contact is evaluated at the step's midpoint.
-    let table = StrideTable::new(model, 2 * n);
+    // Kinematics at every mid-step: the contact is evaluated there.
+    let table = StrideTable::at_midsteps(model, n);
     let total = (duration_s / h).round() as usize;
     let m = model.mass_kg();
     let g = crate::units::STANDARD_GRAVITY_M_PER_S2;
@@ -196,13 +211,13 @@ pub fn semi_implicit(
     };
     record(&mut hist, 0.0, q, v, &z);
     for i in 0..total {
-        let jm = (2 * i + 1) % (2 * n);
+        let jm = i % n;
         let j = jm * table.per_step;
         let q_eval = q + 0.5 * h * v;
         let mut f = V2::zeros();
         let (mut jxx, mut jxy, mut jyy) = (0.0, 0.0, 0.0);
         for k in 0..2 * np {
-            let pen = -(q_eval.y + table.contact_p[j + k].y);
+            let pen = -(q_eval.y + table.contact_y[j + k]);
             if pen <= 0.0 {
                 continue;
             }

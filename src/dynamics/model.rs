@@ -10,7 +10,7 @@
 
 use super::body::Body;
 use super::contact::{friction, normal_force};
-use super::motion::{leg_pose, Kinematic, LegPose, LegSeries, V2};
+use super::motion::{leg_pose, sole_points, Kinematic, LegPose, LegSeries, V2};
 use super::settings::{FrictionLaw, Sole};
 use crate::units::STANDARD_GRAVITY_M_PER_S2;
 use serde::Serialize;
@@ -72,6 +72,11 @@ impl WalkingModel {
         self.body.mass_kg
     }
 
+    /// The contact points in the foot frame.
+    pub fn sole_frame(&self) -> Vec<V2> {
+        sole_points(&self.body, &self.sole, self.inclination_rad)
+    }
+
     /// Contact points per sole.
     pub fn points(&self) -> usize {
         self.sole.points.len()
@@ -79,14 +84,8 @@ impl WalkingModel {
 
     /// Both legs' poses relative to the hip at time `t_s`.
     pub fn poses(&self, t_s: f64) -> [LegPose; 2] {
-        let pose = |leg: &LegSeries| {
-            leg_pose(
-                &self.body,
-                &self.sole,
-                self.inclination_rad,
-                leg.angles(t_s, self.stride_s),
-            )
-        };
+        let frame = self.sole_frame();
+        let pose = |leg: &LegSeries| leg_pose(&self.body, &frame, leg.angles(t_s, self.stride_s));
         [pose(&self.legs[0]), pose(&self.legs[1])]
     }
 

@@ -171,8 +171,16 @@ pub fn sole_point(body: &Body, along_sole_m: f64, inclination_rad: f64) -> V2 {
     )
 }
 
-/// The pose of one leg.
-pub fn leg_pose(body: &Body, sole: &Sole, inclination_rad: f64, joints: JointAngles) -> LegPose {
+/// Every contact point of `sole` in the foot frame (see [`sole_point`]).
+pub fn sole_points(body: &Body, sole: &Sole, inclination_rad: f64) -> Vec<V2> {
+    sole.points
+        .iter()
+        .map(|c| sole_point(body, c.along_sole_m, inclination_rad))
+        .collect()
+}
+
+/// The pose of one leg, its contact points given in the foot frame ([`sole_points`]).
+pub fn leg_pose(body: &Body, sole_frame: &[V2], joints: JointAngles) -> LegPose {
     let seg = joints.segments();
     let down = |l: f64| V2::new(0.0, -l);
     let (st, ss, sf) = (
@@ -194,11 +202,7 @@ pub fn leg_pose(body: &Body, sole: &Sole, inclination_rad: f64, joints: JointAng
                 -body.foot.com_below_ankle_m,
             )),
     ];
-    let contacts = sole
-        .points
-        .iter()
-        .map(|c| ankle + foot(sole_point(body, c.along_sole_m, inclination_rad)))
-        .collect();
+    let contacts = sole_frame.iter().map(|&w| ankle + foot(w)).collect();
     LegPose {
         joints,
         segments: seg,
@@ -207,6 +211,37 @@ pub fn leg_pose(body: &Body, sole: &Sole, inclination_rad: f64, joints: JointAng
         com,
         contacts,
     }
+}
+
+/// What the fixed-step integrator needs of one leg at one instant, without building a [`LegPose`]: each
+/// contact point's height and velocity relative to the hip are pushed onto `heights_m` and `velocities`,
+/// and the mass-weighted sum of the three segments' CoM accelerations, sum m_i a_i (kg*m/s^2), is returned.
+pub fn leg_contacts_and_mass_acceleration(
+    body: &Body,
+    sole_frame: &[V2],
+    joints: &JointAngles,
+    heights_m: &mut Vec<f64>,
+    velocities: &mut Vec<V2>,
+) -> V2 {
+    let seg = joints.segments();
+    let down = |l: f64| V2::new(0.0, -l);
+    let (st, ss, sf) = (
+        seg.thigh.value_rad.sin_cos(),
+        seg.shank.value_rad.sin_cos(),
+        seg.foot.value_rad.sin_cos(),
+    );
+    let knee = rotating_sc(st, seg.thigh, down(body.thigh.length_m));
+    let ankle = knee + rotating_sc(ss, seg.shank, down(body.shank.length_m));
+    let a_thigh = rotating_sc(st, seg.thigh, down(body.thigh.com_from_proximal_m)).a;
+    let a_shank = knee.a + rotating_sc(ss, seg.shank, down(body.shank.com_from_proximal_m)).a;
+    let foot_com = V2::new(body.foot.com_ahead_of_ankle_m, -body.foot.com_below_ankle_m);
+    let a_foot = ankle.a + rotating_sc(sf, seg.foot, foot_com).a;
+    for &w in sole_frame {
+        let c = rotating_sc(sf, seg.foot, w);
+        heights_m.push(ankle.p.y + c.p.y);
+        velocities.push(ankle.v + c.v);
+    }
+    body.thigh.mass_kg * a_thigh + body.shank.mass_kg * a_shank + body.foot.mass_kg * a_foot
 }
 
 /// Stride fractions over which the stance foot is flat in normal walking (Winter 1991: foot flat from
@@ -239,6 +274,29 @@ mod tests {
         }
     }
 
+    /// The integrator's lean evaluation gives what the full pose gives.
+    #[test]
+    fn lean_contacts_match_the_full_pose() {
+        let body = crate::dynamics::body::hanavan_body(73.5, 1.755).unwrap();
+        let sole = crate::dynamics::settings::DynamicsSettings::default().sole;
+        let frame = sole_points(&body, &sole, 0.08);
+        let leg = LegSeries {
+            hip: series(0.05, 0.3, 0.1, 1),
+            knee: series(0.4, -0.3, 0.2, 2),
+            ankle: series(0.0, 0.1, -0.05, 3),
+        };
+        let j = leg.angles(0.37, 1.1);
+        let pose = leg_pose(&body, &frame, j);
+        let (mut h, mut v) = (Vec::new(), Vec::new());
+        let ma = leg_contacts_and_mass_acceleration(&body, &frame, &j, &mut h, &mut v);
+        for (i, c) in pose.contacts.iter().enumerate() {
+            assert!((h[i] - c.p.y).abs() < 1e-15 && (v[i] - c.v).norm() < 1e-15);
+        }
+        let masses = [body.thigh.mass_kg, body.shank.mass_kg, body.foot.mass_kg];
+        let want: V2 = pose.com.iter().zip(masses).map(|(c, m)| m * c.a).sum();
+        assert!((ma - want).norm() < 1e-12);
+    }
+
     /// Velocities and accelerations of every leg point against central differences of the positions.
     #[test]
     fn leg_points_derivatives_match_finite_differences() {
@@ -249,7 +307,8 @@ mod tests {
             knee: series(0.4, -0.3, 0.2, 2),
             ankle: series(0.0, 0.1, -0.05, 3),
         };
-        let pose = |t: f64| leg_pose(&body, &sole, 0.08, leg.angles(t, 1.1));
+        let frame = sole_points(&body, &sole, 0.08);
+        let pose = |t: f64| leg_pose(&body, &frame, leg.angles(t, 1.1));
         let h = 1e-5;
         for i in 0..11 {
             let t = 0.1 * i as f64;
