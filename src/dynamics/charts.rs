@@ -81,20 +81,15 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
             .collect()
     };
     let mut series = Vec::new();
-    for l in 0..2 {
+    for (l, leg) in LEGS.iter().enumerate() {
         let level = 2.0 - l as f64;
         series.push(Series::segments(
-            format!("{} stance", LEGS[l]),
+            format!("{leg} stance"),
             bar(l, level, &sim.stances),
         ));
-        if sim
-            .stances
-            .iter()
-            .chain(&sim.scuffs)
-            .any(|c| c.leg == LEGS[l])
-        {
+        if sim.stances.iter().chain(&sim.scuffs).any(|c| c.leg == *leg) {
             series.push(Series::segments(
-                format!("{} scuffs", LEGS[l]),
+                format!("{leg} scuffs"),
                 bar(l, level - 0.2, &sim.scuffs),
             ));
         }
@@ -119,10 +114,10 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
         ("joint_powers.svg", "joint powers", "power (W)", false),
     ] {
         let mut series = Vec::new();
-        for l in 0..2 {
+        for (l, leg) in LEGS.iter().enumerate() {
             for (j, joint) in JOINTS.iter().enumerate() {
                 series.push(Series::line(
-                    format!("{} {joint}", LEGS[l]),
+                    format!("{leg} {joint}"),
                     per_leg(sim, l, |s| {
                         if moment {
                             s.legs[l].moments_n_m[j]

@@ -256,8 +256,8 @@ pub fn figures(
     };
     let mut steps = Vec::new();
     let mut strides = Vec::new();
-    for l in 0..2 {
-        let own: Vec<&Contact> = stances.iter().filter(|c| c.leg == LEGS[l]).collect();
+    for (l, leg) in LEGS.iter().enumerate() {
+        let own: Vec<&Contact> = stances.iter().filter(|c| c.leg == *leg).collect();
         for c in &own {
             if let Some(s) = at(c.start_s) {
                 steps.push(heel_x(s, l) - heel_x(s, 1 - l));

@@ -99,6 +99,8 @@ pub struct Simulation {
     pub steps: usize,
     /// The fixed step, s (`None` for the adaptive reference).
     pub step_s: Option<f64>,
+    /// What an engineer should know about this run's inputs (conventions that distort the gait).
+    pub notes: Vec<String>,
 }
 
 /// The outcome of a walk: it walked, or it diverged (with when and why).
@@ -131,12 +133,8 @@ pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
             ankle: rad(&ankle.left),
         },
     ];
-    let n = match gait.period {
-        PeriodConvention::Thesis => gait.table.len(),
-        PeriodConvention::Exact => gait.table.len().saturating_sub(1),
-    };
     let left_phase = match gait.opposite_leg {
-        OppositeLeg::SampleShift { shift_samples } => shift_samples as f64 / n.max(1) as f64,
+        OppositeLeg::SampleShift { shift_samples } => model_phase_of(design, shift_samples),
         OppositeLeg::PhaseShift { phase_shift } => phase_shift,
     };
     let inclination = s
@@ -152,6 +150,15 @@ pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
         friction: s.friction,
         stride_s: gait.stride_period_s,
     })
+}
+
+/// The stride fraction a circular shift of `shift` samples amounts to in the design's period convention.
+fn model_phase_of(design: &Design, shift: usize) -> f64 {
+    let n = match design.gait.period {
+        PeriodConvention::Thesis => design.gait.table.len(),
+        PeriodConvention::Exact => design.gait.table.len().saturating_sub(1),
+    };
+    shift as f64 / n.max(1) as f64
 }
 
 /// Walks `model` for the settings' strides and measures it.
@@ -196,6 +203,7 @@ pub fn walk(model: &WalkingModel, settings: &DynamicsSettings) -> Result<Simulat
         samples,
         steps: history.steps,
         step_s: history.step_s,
+        notes: Vec::new(),
     })
 }
 
@@ -225,6 +233,22 @@ pub fn simulate(design: &Design) -> Result<Outcome, DynamicsError> {
         runs.push(friction_run(other, &o.figures));
     }
     sim.friction_runs = runs;
+    if design.gait.period == PeriodConvention::Thesis {
+        sim.notes.push(
+            "the gait series use the study's period convention (all samples of the table as one period): the \
+             repeated 100 % sample holds every joint still for one sample at heel strike, which raises the \
+             impacts; judge the model by the exact convention (designs/reference_exact.toml)"
+                .to_string(),
+        );
+    }
+    if let OppositeLeg::SampleShift { shift_samples } = design.gait.opposite_leg {
+        if (model_phase_of(design, shift_samples) - 0.5).abs() > 1e-9 {
+            sim.notes.push(format!(
+                "the opposite leg is the data shifted by {shift_samples} samples, {:.2} % of a stride off half a stride: the legs land unlike each other",
+                100.0 * (model_phase_of(design, shift_samples) - 0.5).abs()
+            ));
+        }
+    }
     Ok(Outcome::Walked(Box::new(sim)))
 }
 

@@ -187,6 +187,8 @@ pub struct DynamicsJson<'a> {
     pub scuffs: &'a [Contact],
     /// Joint moments and powers.
     pub joints: &'a [JointFigures],
+    /// Notes on the inputs.
+    pub notes: &'a [String],
 }
 
 /// The JSON value of a run.
@@ -212,6 +214,7 @@ pub fn json<'a>(design: &'a str, sim: &'a Simulation) -> DynamicsJson<'a> {
         stances: &sim.stances,
         scuffs: &sim.scuffs,
         joints: &sim.joints,
+        notes: &sim.notes,
     }
 }
 
@@ -306,8 +309,8 @@ pub fn text(design: &str, sim: &Simulation) -> String {
     );
     let _ = writeln!(
         out,
-        "\n{:<34} {:>12} {:>12} {:>12}  {}",
-        "figure", "gaitcam", "study (sim)", "measured", "unit"
+        "\n{:<34} {:>12} {:>12} {:>12}  unit",
+        "figure", "gaitcam", "study (sim)", "measured"
     );
     for c in comparisons(f, &sim.study_window) {
         let dec = if c.unit == "m" || c.unit == "body weights" || c.unit == "m/s" {
@@ -360,6 +363,9 @@ pub fn text(design: &str, sim: &Simulation) -> String {
         sim.study_window.mean_power_w,
         sim.study_window.power_ratio_w_per_m
     );
+    for n in &sim.notes {
+        let _ = writeln!(out, "note: {n}");
+    }
     let _ = writeln!(
         out,
         "\n{:<6} {:<6} {:>14} {:>14} {:>12} {:>12}",
