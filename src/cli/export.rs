@@ -8,7 +8,7 @@ use gaitcam::design::Override;
 use gaitcam::export::{
     export_cams, ContourForm, DrawingUnits, ExportOptions, Formats, KeyStandard,
 };
-use gaitcam::output::write_atomic;
+use gaitcam::output::{check_target, write_atomic};
 use gaitcam::trajectory::{hip_trajectories, Leg};
 use gaitcam::units::{parse_si, Dimension};
 use std::path::PathBuf;
@@ -135,18 +135,10 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
         ));
     }
     let export = export_cams(&design, &traj, &stage, &options)?;
-    // Refuse before writing anything, so a refused export leaves the folder as it was.
-    if !args.force {
-        if let Some((name, _)) = export
-            .files
-            .iter()
-            .find(|(name, _)| out_dir.join(name).exists())
-        {
-            return Err(Failure(format!(
-                "{} exists; pass --force to overwrite it",
-                out_dir.join(name).display()
-            )));
-        }
+    // Refuse before writing anything, so a refused export leaves the folder as it was. A symbolic link
+    // (even a dangling one), a device or a FIFO is refused with --force too.
+    for (name, _) in &export.files {
+        check_target(&out_dir.join(name), args.force)?;
     }
     let mut text = String::new();
     for leg in &export.legs {

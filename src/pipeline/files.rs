@@ -1,20 +1,11 @@
 //! The files of a run, stage by stage, as named byte buffers.
 
-use super::RunError;
+use super::{OutputFile, RunError};
 use crate::cam::{cam_charts, points_csv, CamStage};
 use crate::design::Design;
 use crate::drive::DriveStage;
 use crate::plot::render_svg;
 use crate::trajectory::{fit_csv, hip_chart, FitSummary, HipTrajectories, Leg};
-
-/// One output file: its name inside the output folder and its bytes.
-#[derive(Debug, Clone)]
-pub struct OutputFile {
-    /// File name, relative to the output folder.
-    pub name: String,
-    /// Contents.
-    pub bytes: Vec<u8>,
-}
 
 pub(super) fn json<T: serde::Serialize>(what: &str, value: &T) -> Result<Vec<u8>, RunError> {
     let mut s = serde_json::to_string_pretty(value).map_err(|e| RunError::Serialize {

@@ -1,17 +1,19 @@
 //! The main job (`gaitcam run`): every stage that exists, in data-flow order, on one design, and the
 //! files it writes.
 //!
-//! All results are computed first and written afterwards, each file atomically, so a run that fails
-//! part-way leaves no partial output. Progress is reported through a callback; the library never prints.
+//! All results are computed first and written afterwards as one folder, swapped in whole
+//! ([`crate::output::replace_folder`]): a run that fails or is killed part-way leaves the previous run's
+//! complete folder, and a run never leaves a file of an earlier run beside its own. Progress is reported
+//! through a callback; the library never prints.
 
 mod files;
 
-pub use files::OutputFile;
+pub use crate::output::OutputFile;
 
 use crate::cam::{run_cam_stage, CamSettings, CamStage};
 use crate::design::Design;
 use crate::drive::run_drive_checks;
-use crate::output::{write_atomic, WriteError};
+use crate::output::{check_folder_target, replace_folder, WriteError};
 use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
 use std::path::{Path, PathBuf};
 
@@ -68,7 +70,8 @@ pub struct RunReport {
     pub any_check_failed: bool,
 }
 
-/// Runs every stage on `design` and writes the results under `out_dir`.
+/// Runs every stage on `design` and writes the results as the folder `out_dir`, replacing a previous
+/// run's folder there whole (a folder that is not a gaitcam run folder is refused before any work).
 ///
 /// `source` and `overrides` are the design file and the `--set` overrides, from which the optimized
 /// design file is written.
@@ -79,6 +82,7 @@ pub fn run(
     out_dir: &Path,
     progress: &mut dyn FnMut(&str),
 ) -> Result<RunReport, RunError> {
+    check_folder_target(out_dir)?;
     progress("fitting hip trajectories");
     let trajectories = hip_trajectories(design)?;
     let mut outputs = Vec::new();
@@ -147,12 +151,8 @@ pub fn run(
     }
 
     progress("writing files");
-    let mut written = Vec::new();
-    for f in &outputs {
-        let path = out_dir.join(&f.name);
-        write_atomic(&path, &f.bytes, true)?;
-        written.push(path);
-    }
+    let about = format!("design {}, hash {}", design.name, design.content_hash);
+    let written = replace_folder(out_dir, &outputs, &about)?;
     Ok(RunReport {
         design_name: design.name.clone(),
         out_dir: out_dir.to_path_buf(),

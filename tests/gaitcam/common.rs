@@ -73,3 +73,13 @@ pub fn files_in(dir: &Path) -> Vec<PathBuf> {
     }
     out
 }
+
+/// Makes a FIFO at `path` (with the `mkfifo` program).
+#[cfg(unix)]
+pub fn mkfifo(path: &Path) {
+    let made = Command::new("mkfifo")
+        .arg(path)
+        .status()
+        .expect("mkfifo runs");
+    assert!(made.success(), "mkfifo {}", path.display());
+}

@@ -10,4 +10,6 @@ mod fit_command;
 mod golden;
 mod optimize_command;
 mod run_command;
+mod run_folder;
+mod safe_writes;
 mod study_command;
