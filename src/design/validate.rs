@@ -28,18 +28,7 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
         .map(|s| s.to_string_lossy().to_string())
         .unwrap_or_else(|| "design".to_string());
     let name = root.string("name", Some(&default_name), &mut p);
-    if name.is_empty()
-        || !name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-' || c == '.')
-    {
-        p.push(
-            "name",
-            format!(
-                "must be a non-empty file-name-safe word (letters, digits, _ - .), got \"{name}\""
-            ),
-        );
-    }
+    check_name(&name, &mut p);
     let description = root.string("description", Some(""), &mut p);
 
     let gait = gait_spec(&root, source, &mut p);
@@ -274,6 +263,34 @@ fn body_spec(root: &Section, p: &mut Problems) -> BodySpec {
     let leg_length_m = b.positive("leg-length", Length, Some(default_leg), p);
     b.finish(p);
     BodySpec { leg_length_m }
+}
+
+/// The design's name names its output folder (`outputs/<name>/`, with temporary folders beside it) and
+/// the optimized design file (`<name>_optimized.toml`): a file-name-safe word that stays inside the
+/// outputs folder (not `.` or `..`, nor hidden: a leading `.` is kept for gaitcam's own temporary
+/// folders) and whose derived names fit the file system's 255-byte limit.
+fn check_name(name: &str, p: &mut Problems) {
+    let max_bytes = 255 - crate::output::FOLDER_NAME_EXTRA_BYTES;
+    let message = if name.is_empty()
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-' || c == '.')
+    {
+        "must be a non-empty file-name-safe word (letters, digits, _ - .)".to_string()
+    } else if name.starts_with('.') {
+        "must not start with \".\" (\".\" and \"..\" would leave the outputs folder; a hidden name is kept for gaitcam's temporary folders)".to_string()
+    } else if name.len() > max_bytes {
+        format!(
+            "must be at most {max_bytes} bytes, so that the names derived from it (its output folder and the folders beside it, {name_}_optimized.toml) fit the 255-byte file-name limit; got {} bytes",
+            name.len(),
+            name_ = "<name>"
+        )
+    } else {
+        return;
+    };
+    let shown: String = name.chars().take(40).collect();
+    let ellipsis = if shown.len() < name.len() { "..." } else { "" };
+    p.push("name", format!("{message}, got \"{shown}{ellipsis}\""));
 }
 
 /// The `[hip-cam]` section, and whether `roller-diameter` was written (a named `follower` supplies it).

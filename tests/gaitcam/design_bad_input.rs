@@ -271,3 +271,35 @@ fn roller_variable_needs_a_continuous_one() {
         ],
     );
 }
+
+/// `name = ".."` wrote 26 entries into the current folder (outputs/.. = .); a name too long for the
+/// file system wrote 30 files and failed on the 31st. Both are refused at validation, by field path.
+#[test]
+fn names_that_leave_the_outputs_folder_or_exceed_the_file_name_limit_are_refused() {
+    for bad in ["..", ".", ".hidden"] {
+        rejects(
+            &thesis_with(
+                "name = \"thesis_foot_release\"",
+                &format!("name = \"{bad}\""),
+            ),
+            &["name: must not start with \".\"", &format!("got \"{bad}\"")],
+        );
+    }
+    let longest = "n".repeat(235);
+    let (_dir, ok) = temp_file(
+        "ok.toml",
+        &thesis_with(
+            "name = \"thesis_foot_release\"",
+            &format!("name = \"{longest}\""),
+        ),
+    );
+    let v = gaitcam(&["validate", ok.to_str().unwrap()]);
+    assert_eq!(v.code, 0, "{}", v.stderr);
+    rejects(
+        &thesis_with(
+            "name = \"thesis_foot_release\"",
+            &format!("name = \"{longest}n\""),
+        ),
+        &["name: must be at most 235 bytes", "got 236 bytes"],
+    );
+}
