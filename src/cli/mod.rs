@@ -101,11 +101,20 @@ pub fn main() -> ExitCode {
         Command::Study(a) => study::run(a, &cli.set, &printer),
         Command::Optimize(a) => optimize::run(a, &cli.set, &printer, cli.quiet),
     };
-    match result {
-        Ok(Outcome::Ok) => ExitCode::SUCCESS,
-        Ok(Outcome::CheckFailed) => ExitCode::from(1),
+    let code = match result {
+        Ok(Outcome::Ok) => 0,
+        Ok(Outcome::CheckFailed) => 1,
         Err(Failure(msg)) => {
             printer.error(&msg);
+            2
+        }
+    };
+    // Results that did not reach stdout are a failure, except when the reader closed the pipe
+    // (`| head`): then the command's own outcome stands, quietly.
+    match printer.finish() {
+        printer::Finish::Written | printer::Finish::ClosedPipe => ExitCode::from(code),
+        printer::Finish::Failed(e) => {
+            printer.error(&format!("cannot write the results to standard output: {e}"));
             ExitCode::from(2)
         }
     }

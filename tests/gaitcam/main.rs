@@ -12,4 +12,5 @@ mod optimize_command;
 mod run_command;
 mod run_folder;
 mod safe_writes;
+mod stdout_writes;
 mod study_command;
