@@ -14,6 +14,7 @@
 //! optimize      link lengths: particle swarm (argmin) + SQP (clarabel)
 //! export        manufacturing drawings: DXF, SVG, CSV of the cams
 //! plot, output  SVG charts, atomic file writes
+//! input         bounded reads of regular input files
 //! pipeline      the main job: every stage on one design
 //! ```
 //!
@@ -26,6 +27,7 @@ pub mod design;
 pub mod drive;
 pub mod export;
 pub mod gait;
+pub mod input;
 pub mod kinematics;
 pub mod optimize;
 pub mod output;

@@ -67,7 +67,7 @@ fn study_harmonics(joint: &str) -> Option<Vec<u32>> {
 
 pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
     let table = match &args.data {
-        Some(p) => GaitTable::from_path(p)?,
+        Some(p) => GaitTable::from_path(p).map_err(|e| Failure(format!("--data: {e}")))?,
         None => GaitTable::winter(),
     };
     let selection = match (&args.harmonics, &args.max_error) {

@@ -361,8 +361,12 @@ fn run_forward(
     } else {
         load(args.design.as_deref(), set)?
     };
-    let text = std::fs::read_to_string(&args.cam)
-        .map_err(|e| Failure(format!("{}: {e}", args.cam.display())))?;
+    let text = gaitcam::input::read_text(&args.cam).map_err(|e| {
+        Failure(format!(
+            "--cam: cannot read \"{}\": {e}",
+            args.cam.display()
+        ))
+    })?;
     let base_link = base.hip_cam.linkage();
     let profile = CamProfile::from_csv(&text, base_link.theta2_rad)
         .map_err(|e| Failure(format!("{}: {e}", args.cam.display())))?;

@@ -256,7 +256,7 @@ pub fn catalog(
     let out = if s.has("catalog") {
         let rel = s.string("catalog", None, p);
         let path = base_dir.join(&rel);
-        match std::fs::read_to_string(&path) {
+        match crate::input::read_text(&path) {
             Ok(text) => match FollowerCatalog::from_toml_str(&text) {
                 Ok(c) => (path.display().to_string(), c),
                 Err(e) => {

@@ -435,7 +435,7 @@ fn load_case_spec(root: &Section, base_dir: &std::path::Path, p: &mut Problems) 
     let mut lc = lc;
     if let Some(rel) = &lc.hip_moment_curve {
         let path = base_dir.join(rel);
-        match std::fs::read_to_string(&path) {
+        match crate::input::read_text(&path) {
             Ok(text) => match crate::strength::parse_hip_moment_csv(&text) {
                 Ok(s) => lc.hip_moment_samples = s,
                 Err(e) => p.push(

@@ -94,7 +94,7 @@ impl GaitTable {
 
     /// Reads and parses a CSV file; a missing or unreadable file is an error naming the path.
     pub fn from_path(path: &Path) -> Result<Self, GaitError> {
-        let text = std::fs::read_to_string(path).map_err(|source| GaitError::Io {
+        let text = crate::input::read_text(path).map_err(|source| GaitError::Io {
             path: path.to_path_buf(),
             source,
         })?;

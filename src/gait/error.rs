@@ -13,8 +13,8 @@ pub enum GaitError {
     Io {
         /// The file that was asked for.
         path: PathBuf,
-        /// What the operating system said.
-        source: std::io::Error,
+        /// Why it could not be read (the operating system, not a regular file, too large).
+        source: crate::input::ReadError,
     },
 
     /// The CSV reader itself failed (invalid UTF-8, broken quoting).

@@ -1,6 +1,7 @@
 //! The integration test binary: the `gaitcam` command as a user runs it, and the library's stages
 //! end to end. One module per room.
 
+mod bounded_inputs;
 mod cam_command;
 mod check_command;
 mod common;
