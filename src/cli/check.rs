@@ -16,7 +16,8 @@ pub struct CheckArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
-    /// Exit 1 when any check fails (kinematic checks of the cams included).
+    /// Also exit 1 when a check could not be evaluated (any failed check, kinematic checks of the cams
+    /// included, exits 1 anyway).
     #[arg(long)]
     strict: bool,
 }
@@ -38,11 +39,14 @@ pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outc
         Format::Json => printer.result(&serde_json::to_string_pretty(&stage)?),
         _ => printer.result(&text(&stage, kinematics_pass)),
     }
-    Ok(if args.strict && !(stage.all_pass && kinematics_pass) {
-        Outcome::CheckFailed
-    } else {
-        Outcome::Ok
-    })
+    let not_evaluated = stage.legs.values().any(|r| !r.not_evaluated.is_empty());
+    Ok(
+        if !(stage.all_pass && kinematics_pass) || (args.strict && not_evaluated) {
+            Outcome::CheckFailed
+        } else {
+            Outcome::Ok
+        },
+    )
 }
 
 fn text(s: &DriveStage, kinematics_pass: bool) -> String {

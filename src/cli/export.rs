@@ -134,7 +134,14 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
             1e3 * options.bore_diameter_m
         ));
     }
-    let export = export_cams(&design, &traj, &stage, &options)?;
+    let export = match export_cams(&design, &traj, &stage, &options) {
+        Ok(e) => e,
+        Err(e) if e.is_design_outcome() => {
+            printer.error(&format!("drawings NOT MADE: {e}"));
+            return Ok(Outcome::CheckFailed);
+        }
+        Err(e) => return Err(e.into()),
+    };
     // Refuse before writing anything, so a refused export leaves the folder as it was. A symbolic link
     // (even a dangling one), a device or a FIFO is refused with --force too.
     for (name, _) in &export.files {

@@ -1,7 +1,10 @@
 //! Command-line interface: clap definitions, dispatch and exit codes.
 //!
 //! Exit codes: 0 all good; 1 ran, but a check failed or the design is infeasible; 2 bad input or
-//! internal error.
+//! internal error. One rule for the checking commands (`cam`, `check`, `optimize`): 1 when any check
+//! fails. `export`: 1 when a drawing cannot be made. `run`, the main job and its report: 0 when it made
+//! every output (its summary lists every failed check), 1 when no cam could be made or drawn, and with
+//! `--strict` 1 when any check fails.
 
 mod cam;
 mod check;

@@ -13,6 +13,9 @@ pub struct RunArgs {
     /// Output folder (default: outputs/<design-name>/).
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Exit 1 when any check fails (without it, 1 only when the cams cannot be synthesized or drawn).
+    #[arg(long)]
+    strict: bool,
 }
 
 pub fn run(args: &RunArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
@@ -42,10 +45,19 @@ pub fn run(args: &RunArgs, set: &[Override], printer: &Printer) -> Result<Outcom
     for f in &report.files {
         text.push_str(&format!("\n  {}", f.display()));
     }
+    if report.any_check_failed {
+        text.push_str(if report.complete {
+            "\nsome checks FAILED (listed above); --strict makes that exit 1"
+        } else {
+            "\nNOT every output was made: the cams could not be synthesized or drawn (above)"
+        });
+    }
     printer.result(&text);
-    Ok(if report.any_check_failed {
-        Outcome::CheckFailed
-    } else {
-        Outcome::Ok
-    })
+    Ok(
+        if !report.complete || (args.strict && report.any_check_failed) {
+            Outcome::CheckFailed
+        } else {
+            Outcome::Ok
+        },
+    )
 }

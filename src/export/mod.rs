@@ -221,6 +221,17 @@ pub enum ExportError {
     },
 }
 
+impl ExportError {
+    /// True when the design's cams cannot be drawn as asked (an undercut or cusp in a flank, a bore with
+    /// no wall or no key): an outcome of a valid design, not bad input or a bug.
+    pub fn is_design_outcome(&self) -> bool {
+        matches!(
+            self,
+            ExportError::Fit { .. } | ExportError::BoreTooLarge { .. } | ExportError::NoKey { .. }
+        )
+    }
+}
+
 /// What was exported for one leg.
 #[derive(Debug, Clone, Serialize)]
 pub struct LegExport {

@@ -66,8 +66,10 @@ pub struct RunReport {
     pub trajectories: HipTrajectories,
     /// The cam stage, unless the design was infeasible.
     pub cams: Option<CamStage>,
-    /// True when any check failed or the design is infeasible (exit code 1).
+    /// True when any check failed or the design is infeasible.
     pub any_check_failed: bool,
+    /// True when every output was made: the cams could be synthesized and drawn.
+    pub complete: bool,
 }
 
 /// Runs every stage on `design` and writes the results as the folder `out_dir`, replacing a previous
@@ -93,6 +95,7 @@ pub fn run(
     progress("synthesizing the hip cams");
     let settings = CamSettings::from_design(design);
     let mut any_check_failed = false;
+    let mut complete = true;
     let cams = match run_cam_stage(&settings, &trajectories, &Leg::BOTH) {
         Ok(stage) => {
             any_check_failed |= !stage.all_pass();
@@ -120,6 +123,7 @@ pub fn run(
                 }
                 Err(e) => {
                     any_check_failed = true;
+                    complete = false;
                     summaries.push(format!("cam drawings: NOT MADE: {e}"));
                 }
             }
@@ -128,6 +132,7 @@ pub fn run(
         }
         Err(infeasible) => {
             any_check_failed = true;
+            complete = false;
             summaries.push(format!("cam synthesis: INFEASIBLE: {infeasible}"));
             let diag = serde_json::json!({"design": design.name, "feasible": false, "reason": infeasible.to_string(), "diagnostic": infeasible});
             outputs.push(OutputFile {
@@ -161,5 +166,6 @@ pub fn run(
         trajectories,
         cams,
         any_check_failed,
+        complete,
     })
 }

@@ -1,4 +1,4 @@
-//! `gaitcam check`: the strength report's contract and --strict.
+//! `gaitcam check`: the strength report's contract, exit 1 on any failed check, and --strict.
 
 use crate::common::*;
 
@@ -11,8 +11,8 @@ fn json_has_the_worm_gear_contract() {
         "json",
     ]);
     assert_eq!(
-        r.code, 0,
-        "without --strict a failing check still exits 0: {}",
+        r.code, 1,
+        "a failing check exits 1, as in cam and optimize: {}",
         r.stderr
     );
     let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
@@ -53,12 +53,43 @@ fn json_has_the_worm_gear_contract() {
 }
 
 #[test]
-fn strict_exits_1_when_a_check_fails() {
-    let r = gaitcam(&["check", "designs/thesis_foot_release.toml", "--strict"]);
+fn a_failed_check_exits_1_with_or_without_strict() {
+    for strict in [&[][..], &["--strict"][..]] {
+        let mut args = vec!["check", "designs/thesis_foot_release.toml"];
+        args.extend_from_slice(strict);
+        let r = gaitcam(&args);
+        assert_eq!(r.code, 1, "{strict:?}: {}", r.stderr);
+        assert!(
+            r.stdout.contains("motor.foot_release.torque") && r.stdout.contains("FAIL"),
+            "{}",
+            r.stdout
+        );
+    }
+}
+
+/// The exit-code rule of the checking commands, side by side on one design whose checks fail.
+#[test]
+fn cam_check_and_export_follow_one_exit_code_rule() {
+    let design = "designs/thesis_foot_release.toml";
+    assert_eq!(gaitcam(&["cam", design, "--quiet"]).code, 1);
+    assert_eq!(gaitcam(&["check", design, "--quiet"]).code, 1);
+    // A roller so large that the inner flank has a cusp: export cannot draw it (exit 1, not 2).
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("drawings");
+    let r = gaitcam(&[
+        "export",
+        design,
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "hip-cam.roller-diameter=2 in",
+    ]);
     assert_eq!(r.code, 1, "{}", r.stderr);
     assert!(
-        r.stdout.contains("motor.foot_release.torque") && r.stdout.contains("FAIL"),
+        r.stderr.contains("drawings NOT MADE") && r.stderr.contains("undercut"),
         "{}",
-        r.stdout
+        r.stderr
     );
+    assert!(files_in(&out).is_empty());
 }

@@ -85,14 +85,26 @@ fn optimized_reference_design_passes_every_check_it_can_change() {
             }
         }
     }
-    let strong = gaitcam(&[
-        "check",
-        out.to_str().unwrap(),
-        "--strict",
-        "--set",
-        "foot-release.motor.rated-torque=1.3 N*m",
-    ]);
-    assert_eq!(strong.code, 0, "{}{}", strong.stdout, strong.stderr);
+    let strong = |strict: &[&str]| {
+        let mut args = vec![
+            "check",
+            out.to_str().unwrap(),
+            "--set",
+            "foot-release.motor.rated-torque=1.3 N*m",
+        ];
+        args.extend_from_slice(strict);
+        gaitcam(&args)
+    };
+    let all_pass = strong(&[]);
+    assert_eq!(all_pass.code, 0, "{}{}", all_pass.stdout, all_pass.stderr);
+    // --strict also fails on the checks that could not be evaluated (no hip reducer given, ...).
+    let strict = strong(&["--strict"]);
+    assert_eq!(strict.code, 1, "{}{}", strict.stdout, strict.stderr);
+    assert!(
+        strict.stdout.contains("not evaluated: motor.hip"),
+        "{}",
+        strict.stdout
+    );
 }
 
 /// Without the roller among the variables the linkage is optimized for the design's own roller; the

@@ -7,11 +7,12 @@ fn run_without_a_file_uses_the_reference_design() {
     let dir = tempfile::tempdir().unwrap();
     let r = gaitcam_in(dir.path(), &["run", "--quiet"]);
     // The study's cam exceeds the 30 deg pressure-angle and 40 deg transmission-angle limits: it runs
-    // (all files written) and says so with exit code 1.
-    assert_eq!(r.code, 1, "{}", r.stderr);
+    // (all files written), lists the failed checks and exits 0; --strict makes that exit 1.
+    assert_eq!(r.code, 0, "{}", r.stderr);
     assert!(
         r.stdout
-            .contains("FAILED: pressure_angle, transmission_angle.min"),
+            .contains("FAILED: pressure_angle, transmission_angle.min")
+            && r.stdout.contains("some checks FAILED (listed above)"),
         "{}",
         r.stdout
     );
@@ -57,4 +58,20 @@ fn same_input_same_bytes() {
             f.display()
         );
     }
+}
+
+#[test]
+fn strict_run_exits_1_on_a_failed_check_and_any_run_on_no_cam() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let out = out.to_str().unwrap();
+    let strict = gaitcam(&["run", "--quiet", "--strict", "--out", out]);
+    assert_eq!(strict.code, 1, "{}", strict.stderr);
+    let no_cam = gaitcam(&["run", "--quiet", "--out", out, "--set", "hip-cam.r3=1 in"]);
+    assert_eq!(no_cam.code, 1, "{}", no_cam.stderr);
+    assert!(
+        no_cam.stdout.contains("NOT every output was made"),
+        "{}",
+        no_cam.stdout
+    );
 }

@@ -56,7 +56,7 @@ fn killed_then_infeasible_reruns_leave_one_complete_folder() {
     let out = dir.path().join("study");
     let design = "designs/thesis_foot_release.toml";
     let first = gaitcam(&run_args(design, &out, &[]));
-    assert_eq!(first.code, 1, "{}", first.stderr);
+    assert_eq!(first.code, 0, "{}", first.stderr);
     let complete = contents(&out);
     assert_eq!(
         complete.keys().cloned().collect::<Vec<_>>(),
