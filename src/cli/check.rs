@@ -1,6 +1,6 @@
 //! `gaitcam check DESIGN`: strength and drive checks of both legs.
 
-use super::{load, Failure, Format, Outcome};
+use super::{load, Failure, Outcome, ReportFormat as Format};
 use crate::cli::printer::{check_table, location, Printer};
 use clap::Args;
 use gaitcam::cam::{run_cam_stage, CamSettings};
@@ -37,7 +37,7 @@ pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outc
     let kinematics_pass = cams.all_pass();
     match args.format {
         Format::Json => printer.result(&serde_json::to_string_pretty(&stage)?),
-        _ => printer.result(&text(&stage, kinematics_pass)),
+        Format::Text => printer.result(&text(&stage, kinematics_pass)),
     }
     let not_evaluated = stage.legs.values().any(|r| !r.not_evaluated.is_empty());
     Ok(

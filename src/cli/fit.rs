@@ -89,9 +89,10 @@ pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
             })?)
         }
     };
-    if !args.phase_shift.is_finite() {
+    // The same range as the design file's gait.opposite-leg.phase-shift.
+    if !(0.0..1.0).contains(&args.phase_shift) {
         return Err(Failure(format!(
-            "--phase-shift: must be a finite stride fraction, got {}",
+            "--phase-shift: must be a stride fraction in [0, 1), got {}",
             args.phase_shift
         )));
     }

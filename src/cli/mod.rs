@@ -67,6 +67,16 @@ pub enum Format {
     Csv,
 }
 
+/// Output format of a report that has no table form (`validate`, `check`): `--format csv` is refused
+/// there, not silently printed as text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ReportFormat {
+    /// Human-readable text.
+    Text,
+    /// JSON (stable, unit-suffixed field names).
+    Json,
+}
+
 /// What a command ended with.
 pub enum Outcome {
     /// Everything passed.
@@ -97,6 +107,9 @@ pub fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Run(a) => run::run(a, &cli.set, &printer),
         Command::Validate(a) => validate::run(a, &cli.set, &printer),
+        Command::Fit(_) if !cli.set.is_empty() => Err(Failure(
+            "--set: fit reads no design file, so there is no field to override; give the fit's own options (--data, --joint, --harmonics, ...)".into(),
+        )),
         Command::Fit(a) => fit::run(a, &printer),
         Command::Cam(a) => cam::run(a, &cli.set, &printer),
         Command::Export(a) => export::run(a, &cli.set, &printer),

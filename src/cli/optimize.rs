@@ -29,20 +29,20 @@ pub struct OptimizeArgs {
     /// optimize.variables), e.g. --variables r1,r3,r4,roller
     #[arg(long, value_delimiter = ',')]
     variables: Option<Vec<String>>,
-    /// Output format.
+    /// Output format (csv: only for the Pareto front).
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
     /// Write the optimized design file here.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "pareto")]
     write: Option<PathBuf>,
     /// Overwrite an existing --write file.
-    #[arg(long)]
+    #[arg(long, requires = "write")]
     force: bool,
     /// Instead: a Pareto front of cam size against peak follower force with this many designs.
     #[arg(long, value_name = "N")]
     pareto: Option<usize>,
     /// With --pareto: draw the front to this SVG file.
-    #[arg(long)]
+    #[arg(long, requires = "pareto")]
     plot: Option<PathBuf>,
 }
 
@@ -71,6 +71,12 @@ pub fn run(
             path: "optimize.objective".into(),
             value: format!("\"{o}\""),
         });
+    }
+    if args.format == Format::Csv && args.pareto.is_none() {
+        return Err(Failure(
+            "--format csv: only the Pareto front (--pareto N) has a table form; use text or json"
+                .into(),
+        ));
     }
     let design = load(args.design.as_deref(), &set)?;
     let spec = OptimizeSpec::from_design(&design);

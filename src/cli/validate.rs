@@ -1,6 +1,6 @@
 //! `gaitcam validate FILE`: check a design and print it resolved in SI units.
 
-use super::{load, Failure, Format, Outcome};
+use super::{load, Failure, Outcome, ReportFormat as Format};
 use crate::cli::printer::Printer;
 use clap::Args;
 use gaitcam::design::{Design, Override};
@@ -32,7 +32,7 @@ pub fn run(args: &ValidateArgs, set: &[Override], printer: &Printer) -> Result<O
             let v = serde_json::json!({"valid": true, "design": design});
             printer.result(&serde_json::to_string_pretty(&v)?);
         }
-        Format::Text | Format::Csv => printer.result(&text(&design)),
+        Format::Text => printer.result(&text(&design)),
     }
     printer.note(&format!("{}: valid", args.file.display()));
     Ok(Outcome::Ok)

@@ -2,7 +2,6 @@
 //! `/dev/zero` (which grew past 4 GB) are refused at once, with the field or option that named them.
 
 use crate::common::*;
-use std::path::Path;
 
 /// Refused with exit 2 and every fragment in the message.
 fn refused(args: &[&str], fragments: &[&str]) {

@@ -10,6 +10,7 @@ mod export_command;
 mod fit_command;
 mod golden;
 mod optimize_command;
+mod options_refused;
 mod run_command;
 mod run_folder;
 mod safe_writes;
