@@ -4,6 +4,18 @@
 use super::problems::Problem;
 use toml::{Table, Value};
 
+/// The most keys in a `--set` path. The design file's deepest field has four (`gait.hip.column` is three);
+/// the bound keeps a path of thousands of keys from overflowing the stack (exit 134 before).
+pub const MAX_SET_PATH_KEYS: usize = 8;
+
+/// At most `max` characters of `text`, with "..." when cut: for quoting user input in messages.
+fn excerpt(text: &str, max: usize) -> String {
+    match text.char_indices().nth(max) {
+        Some((i, _)) => format!("{}...", &text[..i]),
+        None => text.to_string(),
+    }
+}
+
 /// One `path=value` override, e.g. `hip-cam.r4=2.7 in`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Override {
@@ -18,10 +30,17 @@ impl std::str::FromStr for Override {
     fn from_str(s: &str) -> Result<Self, String> {
         let (path, value) = s
             .split_once('=')
-            .ok_or_else(|| format!("--set expects path=value, got \"{s}\""))?;
+            .ok_or_else(|| format!("--set expects path=value, got \"{}\"", excerpt(s, 60)))?;
         let path = path.trim();
         if path.is_empty() || path.split('.').any(str::is_empty) {
-            return Err(format!("--set: bad field path \"{path}\""));
+            return Err(format!("--set: bad field path \"{}\"", excerpt(path, 60)));
+        }
+        let keys = path.split('.').count();
+        if keys > MAX_SET_PATH_KEYS {
+            return Err(format!(
+                "--set: the field path \"{}\" has {keys} keys; a design field has at most {MAX_SET_PATH_KEYS}",
+                excerpt(path, 60)
+            ));
         }
         Ok(Override {
             path: path.to_string(),
@@ -30,14 +49,24 @@ impl std::str::FromStr for Override {
     }
 }
 
-/// Parses the override's value as a TOML literal, or takes it as a plain string.
-fn parse_value(text: &str) -> Value {
+/// Parses the override's value as a TOML literal, or takes it as a plain string. A value that is one
+/// literal followed by more TOML (`1\nother = 2`) is refused, not cut to its first literal.
+fn parse_value(text: &str) -> Result<Value, String> {
     let doc = format!("v = {text}");
     match toml::from_str::<Table>(&doc) {
-        Ok(mut t) => t
-            .remove("v")
-            .unwrap_or_else(|| Value::String(text.to_string())),
-        Err(_) => Value::String(text.to_string()),
+        Ok(mut t) => {
+            let v = t.remove("v");
+            match (v, t.keys().next()) {
+                (Some(v), None) => Ok(v),
+                (_, Some(extra)) => Err(format!(
+                    "the value \"{}\" holds more TOML after its first value (a key \"{}\"); give one value, or quote it as a string",
+                    excerpt(text, 40),
+                    excerpt(extra, 40)
+                )),
+                (None, None) => Ok(Value::String(text.to_string())),
+            }
+        }
+        Err(_) => Ok(Value::String(text.to_string())),
     }
 }
 
@@ -47,7 +76,27 @@ pub fn apply_overrides(table: &mut Table, overrides: &[Override]) -> Result<(), 
     let mut problems = Vec::new();
     for o in overrides {
         let keys: Vec<&str> = o.path.split('.').collect();
-        if let Err(depth) = set_path(table, &keys, parse_value(&o.value)) {
+        let parsed = if keys.len() > MAX_SET_PATH_KEYS {
+            Err(format!(
+                "the field path has {} keys; a design field has at most {MAX_SET_PATH_KEYS}",
+                keys.len()
+            ))
+        } else {
+            parse_value(&o.value)
+        };
+        let value = match parsed {
+            Ok(v) => v,
+            Err(message) => {
+                problems.push(Problem {
+                    path: excerpt(&o.path, 60),
+                    message: format!("--set {}: {message}", excerpt(&o.path, 60)),
+                    line: None,
+                    column: None,
+                });
+                continue;
+            }
+        };
+        if let Err(depth) = set_path(table, &keys, value) {
             problems.push(Problem {
                 path: keys[..=depth].join("."),
                 message: format!("--set {}: this field is not a table", o.path),
@@ -78,5 +127,54 @@ fn set_path(table: &mut Table, keys: &[&str], value: Value) -> Result<(), usize>
             Value::Table(t) => set_path(t, rest, value).map_err(|i| i + 1),
             _ => Err(0),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn applied(path: &str, value: &str) -> Result<Table, Vec<Problem>> {
+        let mut t = Table::new();
+        let o = Override {
+            path: path.into(),
+            value: value.into(),
+        };
+        apply_overrides(&mut t, &[o]).map(|()| t)
+    }
+
+    #[test]
+    fn literals_and_plain_strings() {
+        let t = applied("hip-cam.r4", "2.7 in").unwrap();
+        assert_eq!(t["hip-cam"]["r4"].as_str(), Some("2.7 in"));
+        let t = applied("a.b", "[1, 2] # a comment").unwrap();
+        assert_eq!(t["a"]["b"].as_array().unwrap().len(), 2);
+        assert_eq!(
+            applied("a", "\"x = 1\"").unwrap()["a"].as_str(),
+            Some("x = 1")
+        );
+    }
+
+    /// `1\nother = 2` was cut to `1`, silently dropping `other`.
+    #[test]
+    fn trailing_toml_is_refused_not_cut() {
+        for value in ["1\nother = 2", "\"2.7 in\"\n[hip-cam]\nr1 = 5"] {
+            let e = applied("hip-cam.r4", value).unwrap_err();
+            assert_eq!(e[0].path, "hip-cam.r4");
+            assert!(e[0].message.contains("holds more TOML"), "{}", e[0].message);
+        }
+    }
+
+    /// Thousands of keys overflowed the stack (exit 134).
+    #[test]
+    fn deep_paths_are_refused() {
+        let deep = format!("{}b", "a.".repeat(10_000));
+        let e = format!("{deep}=1").parse::<Override>().unwrap_err();
+        assert!(e.contains("has 10001 keys") && e.len() < 200, "{e}");
+        let e = applied(&deep, "1").unwrap_err();
+        assert!(e[0].message.contains("at most 8"), "{}", e[0].message);
+        let limit = vec!["k"; MAX_SET_PATH_KEYS].join(".");
+        assert!(applied(&limit, "1").is_ok());
+        assert!(format!("{limit}=1").parse::<Override>().is_ok());
     }
 }

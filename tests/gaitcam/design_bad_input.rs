@@ -303,3 +303,30 @@ fn names_that_leave_the_outputs_folder_or_exceed_the_file_name_limit_are_refused
         &["name: must be at most 235 bytes", "got 236 bytes"],
     );
 }
+
+/// A `--set` path of thousands of keys overflowed the stack (exit 134); a value with more TOML after
+/// it was silently cut. Both are bad input now, exit 2.
+#[test]
+fn set_with_a_deep_path_or_trailing_toml_is_refused() {
+    let deep = format!("{}b=1", "a.".repeat(5_000));
+    let r = gaitcam(&[
+        "validate",
+        "designs/thesis_foot_release.toml",
+        "--set",
+        &deep,
+    ]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("has 5001 keys"), "{}", r.stderr);
+    let r = gaitcam(&[
+        "validate",
+        "designs/thesis_foot_release.toml",
+        "--set",
+        "hip-cam.r4=\"2.7 in\"\nr1 = \"5 in\"",
+    ]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("hip-cam.r4") && r.stderr.contains("holds more TOML"),
+        "{}",
+        r.stderr
+    );
+}
