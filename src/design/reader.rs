@@ -147,6 +147,38 @@ impl<'a> Section<'a> {
         if v.is_finite() && v <= 0.0 {
             let text = self.raw_text(key);
             p.push(self.path_of(key), format!("must be > 0, got {text}"));
+        } else if v.is_finite() && v < f64::MIN_POSITIVE {
+            // A subnormal value (5e-324 s) passed "> 0" and ended in a non-finite state much later.
+            let text = self.raw_text(key);
+            p.push(
+                self.path_of(key),
+                format!(
+                    "must be > 0 and not vanishingly small (at least {:e} in SI units), got {text}",
+                    f64::MIN_POSITIVE
+                ),
+            );
+        }
+        v
+    }
+
+    /// A positive quantity within a physical range `lo_si ..= hi_si` (SI units); `range` says the range
+    /// in the units people write (`"0.1 s .. 60 s"`).
+    pub fn positive_within(
+        &self,
+        key: &str,
+        dim: Dimension,
+        default: Option<f64>,
+        (lo_si, hi_si): (f64, f64),
+        range: &str,
+        p: &mut Problems,
+    ) -> f64 {
+        let v = self.positive(key, dim, default, p);
+        if v > 0.0 && !(lo_si..=hi_si).contains(&v) {
+            let text = self.raw_text(key);
+            p.push(
+                self.path_of(key),
+                format!("must be within {range}, got {text}"),
+            );
         }
         v
     }

@@ -160,7 +160,17 @@ pub fn worm(w: &Section, p: &mut Problems) -> WormGeometry {
         starts: w.integer("starts", Some(1), 1..=16, p) as u32,
         wheel_pitch_diameter_m: w.positive("wheel-pitch-diameter", Length, None, p),
         worm_pitch_diameter_m: w.positive("worm-pitch-diameter", Length, None, p),
-        normal_pressure_angle_rad: w.positive("pressure-angle", Angle, None, p),
+        // Worm normal pressure angles in use run from 14.5 to 30 deg; 45 deg or more is a typing
+        // error (a value in radians written as degrees, say), refused here by field path rather than
+        // reported later under an internal name.
+        normal_pressure_angle_rad: w.positive_within(
+            "pressure-angle",
+            Angle,
+            None,
+            (f64::MIN_POSITIVE, 45f64.to_radians()),
+            "0 deg .. 45 deg",
+            p,
+        ),
         friction_coefficient: w.number("friction-coefficient", None, p),
         center_distance_m: optional(w, "center-distance", Length, p),
         face_width_m: optional(w, "face-width", Length, p),

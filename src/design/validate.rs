@@ -107,7 +107,16 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
         Some(PeriodConvention::Exact),
         p,
     );
-    let stride_period_s = g.positive("stride-period", Time, Some(1.1), p);
+    // Walking strides last about 1 s; an orthosis walks slower, a test rig faster: anything outside
+    // 0.1 s .. 60 s is a typing error, and a vanishing period makes the velocities infinite.
+    let stride_period_s = g.positive_within(
+        "stride-period",
+        Time,
+        Some(1.1),
+        (0.1, 60.0),
+        "0.1 s .. 60 s",
+        p,
+    );
     // Winter (1991): stance lasts about 62 % of the stride at natural cadence.
     let toe_off_fraction = g.number("toe-off", Some(0.62), p);
     if toe_off_fraction.is_finite() && !(toe_off_fraction > 0.0 && toe_off_fraction < 1.0) {

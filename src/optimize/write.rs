@@ -13,6 +13,27 @@ use crate::units::{from_si, Dimension};
 #[error("cannot write the optimized design: {0}")]
 pub struct WriteDesignError(pub String);
 
+/// A number as the design file writes it: nine decimals (as before) when they hold the value to a
+/// relative 1e-9, else the shortest exponent form that reads back exactly, so that a small positive
+/// value is never written as `0.000000000` (which the loader refuses as not > 0).
+fn number_text(value: f64) -> String {
+    let fixed = format!("{value:.9}");
+    let back: f64 = fixed.parse().unwrap_or(f64::NAN);
+    if (back - value).abs() <= 1e-9 * value.abs() {
+        fixed
+    } else {
+        format!("{value:e}")
+    }
+}
+
+/// Newton's first guess of r2 as written (0.1 mm), when the loader accepts it (> 0): a pose with
+/// r2 <= 0 is not written and the file's own guess stays (the re-check then reports what happens).
+fn first_guess_r2_text(r2_m: f64) -> Option<String> {
+    let text = format!("{:.1} mm", 1e3 * r2_m);
+    let mm: f64 = text.trim_end_matches(" mm").parse().ok()?;
+    (mm > 0.0).then_some(text)
+}
+
 fn unit_of(text: &str) -> Option<String> {
     let t = text.trim();
     let i = t.find(|c: char| c.is_ascii_alphabetic() && c != 'e' && c != 'E')?;
@@ -88,8 +109,9 @@ pub fn optimized_design_text(
                 }
             });
         let value = from_si(v.get(&outcome.settings), &unit, dim)
-            .ok_or_else(|| WriteDesignError(format!("unit {unit}")))?;
-        let text = format!("{value:.9} {unit}");
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| WriteDesignError(format!("{key}: no finite value in {unit}")))?;
+        let text = format!("{} {unit}", number_text(value));
         let mut item = toml_edit::value(text);
         // Keep the line's comment.
         if let Some(old_item) = doc
@@ -124,11 +146,14 @@ pub fn optimized_design_text(
     }
     // Newton's first guess near the optimized linkage's own pose (the old guess may lie nearer the other
     // assembly branch): the closed form at heel strike, rounded to 0.1 mm and 1 deg.
-    if let Some((r2, theta3)) = outcome.first_pose {
+    if let Some((r2_text, theta3)) = outcome
+        .first_pose
+        .and_then(|(r2, theta3)| Some((first_guess_r2_text(r2)?, theta3)))
+    {
         set(
             &mut doc,
             "hip-cam.first-guess-r2",
-            toml_edit::value(format!("{:.1} mm", 1e3 * r2)),
+            toml_edit::value(r2_text),
         )?;
         set(
             &mut doc,
@@ -217,4 +242,57 @@ pub fn relocate_paths(
     } else {
         text.to_string()
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::units::parse_si;
+
+    /// Every number the writer can produce reads back through the loader's parser, to the value, with
+    /// its sign: a subnormal r4 was written as "0.000000000 in".
+    #[test]
+    fn written_numbers_read_back_exactly_enough_and_stay_positive() {
+        let values = [
+            0.06858,
+            0.1 + 0.2,
+            -0.0178,
+            1e-3,
+            4e-10,
+            1e-12,
+            f64::MIN_POSITIVE,
+            5e-324,
+            123456.789,
+            1e300,
+        ];
+        for v_m in values {
+            for unit in ["in", "mm", "m"] {
+                let in_unit = from_si(v_m, unit, Dimension::Length).unwrap();
+                let text = format!("{} {unit}", number_text(in_unit));
+                let back = parse_si(&text, Dimension::Length).unwrap();
+                assert!(
+                    (back - v_m).abs() <= 1e-9 * v_m.abs(),
+                    "{v_m} m: {text} -> {back}"
+                );
+                assert_eq!(back > 0.0, v_m > 0.0, "{v_m} m: {text}");
+            }
+        }
+        assert_eq!(
+            number_text(2.7),
+            "2.700000000",
+            "ordinary values keep their old form"
+        );
+    }
+
+    /// theta2 = 0 deg put the heel-strike pose at r2 = -17.8 mm, written as a first guess that the
+    /// loader refuses (> 0): such a guess is not written.
+    #[test]
+    fn a_first_guess_the_loader_refuses_is_not_written() {
+        assert_eq!(first_guess_r2_text(0.0623).as_deref(), Some("62.3 mm"));
+        for r2_m in [-0.0178, 0.0, 1e-6, f64::NAN] {
+            assert_eq!(first_guess_r2_text(r2_m), None, "{r2_m}");
+        }
+        let text = first_guess_r2_text(0.00005).unwrap();
+        assert!(parse_si(&text, Dimension::Length).unwrap() > 0.0, "{text}");
+    }
 }

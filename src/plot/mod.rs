@@ -164,7 +164,21 @@ fn draw(
         title: chart.title.clone(),
         reason: e.to_string(),
     };
-    let ((x0, x1), (y0, y1)) = bounds(chart).ok_or_else(|| err(&"no finite points"))?;
+    let Some(((x0, x1), (y0, y1))) = bounds(chart) else {
+        // Nothing finite to draw (an optimizer that found no feasible point, say): an empty chart that
+        // says so, not an error that would stop the run whose result it illustrates.
+        let (w, h) = area.dim_in_pixel();
+        area.titled(&chart.title, ("sans-serif", 20))
+            .and_then(|a| {
+                a.draw(&Text::new(
+                    "no finite points to draw",
+                    (w as i32 / 2 - 110, h as i32 / 2 - 40),
+                    ("sans-serif", 18),
+                ))
+            })
+            .map_err(|e| err(&e))?;
+        return Ok(());
+    };
     let mut ctx = ChartBuilder::on(area)
         .caption(&chart.title, ("sans-serif", 20))
         .margin(15)
@@ -211,4 +225,30 @@ fn draw(
         .draw()
         .map_err(|e| err(&e))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A chart whose points are all non-finite stopped `gaitcam run` with "no finite points"; it is
+    /// drawn empty, saying so.
+    #[test]
+    fn a_chart_without_finite_points_is_drawn_empty_with_a_note() {
+        let chart = Chart {
+            title: "convergence".into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            series: vec![Series::line(
+                "objective",
+                vec![(0.0, f64::NAN), (1.0, f64::INFINITY)],
+            )],
+            equal_aspect: false,
+        };
+        let svg = render_svg(&chart).unwrap();
+        assert!(
+            svg.contains("no finite points to draw") && svg.contains("convergence"),
+            "{svg}"
+        );
+    }
 }

@@ -330,3 +330,28 @@ fn set_with_a_deep_path_or_trailing_toml_is_refused() {
         r.stderr
     );
 }
+
+/// Values that passed validation and then ended in exit 2: a subnormal stride period (a non-finite
+/// state with no field path), a worm pressure angle of 89 deg (no range check). Refused at the field.
+#[test]
+fn ranges_are_checked_where_a_later_stage_would_fail() {
+    for (from, to, fragment) in [
+        (
+            "stride-period = \"1.1 s\"",
+            "stride-period = \"5e-324 s\"",
+            "gait.stride-period: must be > 0 and not vanishingly small",
+        ),
+        (
+            "stride-period = \"1.1 s\"",
+            "stride-period = \"1e-9 s\"",
+            "gait.stride-period: must be within 0.1 s .. 60 s",
+        ),
+        (
+            "pressure-angle = \"14.5 deg\"",
+            "pressure-angle = \"89 deg\"",
+            "foot-release.worm.pressure-angle: must be within 0 deg .. 45 deg",
+        ),
+    ] {
+        rejects(&thesis_with(from, to), &[fragment]);
+    }
+}

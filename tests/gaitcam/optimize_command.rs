@@ -332,3 +332,39 @@ fn no_adequate_roller_is_reported_not_fatal() {
         .iter()
         .any(|f| f["check"]["id"] == "follower.selection"));
 }
+
+/// theta2 = 0 deg validates, but the optimizer wrote `first-guess-r2 = "-62.2 mm"`, which its own
+/// loader refuses: optimize and run ended in exit 2. The guess is no longer written; the written file
+/// loads, and both commands end in 0 or 1.
+#[test]
+fn what_the_optimizer_writes_loads_and_a_valid_design_never_exits_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let written = dir.path().join("opt.toml");
+    let design = "designs/thesis_foot_release.toml";
+    let set = "hip-cam.theta2=0 deg";
+    assert_eq!(gaitcam(&["validate", design, "--set", set]).code, 0);
+    let r = gaitcam(&[
+        "optimize",
+        design,
+        "--quiet",
+        "--set",
+        set,
+        "--write",
+        written.to_str().unwrap(),
+    ]);
+    assert!(r.code <= 1, "{}", r.stderr);
+    let v = gaitcam(&["validate", written.to_str().unwrap()]);
+    assert_eq!(v.code, 0, "{}", v.stderr);
+    let out = dir.path().join("run");
+    let r = gaitcam(&[
+        "run",
+        design,
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        set,
+    ]);
+    assert!(r.code <= 1, "{}", r.stderr);
+    assert!(out.join("thesis_foot_release_optimized.toml").is_file());
+}
