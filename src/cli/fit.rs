@@ -3,7 +3,7 @@
 use super::{Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
-use gaitcam::gait::{FitMethod, GaitTable, HarmonicSelection, PeriodConvention};
+use gaitcam::gait::{FitMethod, GaitTable, HarmonicSelection, PeriodConvention, StrideSampling};
 use gaitcam::output::write_atomic;
 use gaitcam::plot::render_svg;
 use gaitcam::trajectory::{fit_chart, fit_csv, run_fit, FitRequest, FitSummary};
@@ -12,9 +12,11 @@ use std::path::PathBuf;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 enum Period {
-    /// The study's: all samples (51 for Winter) as one period.
+    /// Open sampling (also the study's choice for Winter): all samples (51 for Winter) as one period.
+    #[value(alias = "open")]
     Thesis,
-    /// The repeated last sample dropped (50 for Winter).
+    /// Closed sampling: the repeated last sample dropped (50 for Winter).
+    #[value(alias = "closed")]
     Exact,
 }
 
@@ -26,9 +28,10 @@ pub struct FitArgs {
     /// Joint (hip, knee, ankle) or column name.
     #[arg(long, default_value = "hip")]
     joint: String,
-    /// Period convention.
-    #[arg(long, value_enum, default_value = "exact")]
-    period: Period,
+    /// Period convention (open = thesis, closed = exact); default: from the data's cycle_percent
+    /// (closed when the last row repeats the first), else exact.
+    #[arg(long, value_enum)]
+    period: Option<Period>,
     /// Harmonics to keep, e.g. 1,2,3,5,8,10 (default: the study's set for hip, knee and ankle).
     #[arg(long, value_delimiter = ',', conflicts_with = "max_error")]
     harmonics: Option<Vec<u32>>,
@@ -65,6 +68,25 @@ fn study_harmonics(joint: &str) -> Option<Vec<u32>> {
     }
 }
 
+/// The period convention: as given, else the one the data's sampling calls for; "exact" (closed) on
+/// open data would drop a real sample and is refused.
+fn period_of(given: Option<Period>, table: &GaitTable) -> Result<PeriodConvention, Failure> {
+    let sampling = table
+        .sampling()
+        .map_err(|e| Failure(format!("--data: {e}")))?;
+    Ok(match (given, sampling) {
+        (Some(Period::Thesis), _) => PeriodConvention::Thesis,
+        (Some(Period::Exact), Some(StrideSampling::Open)) => {
+            return Err(Failure(format!(
+                "--period exact drops the last row as a repeat of the first, but the data's cycle_percent shows {}: give --period open, or leave it out",
+                StrideSampling::Open
+            )))
+        }
+        (Some(Period::Exact), _) | (None, None) => PeriodConvention::Exact,
+        (None, Some(s)) => s.convention(),
+    })
+}
+
 pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
     let table = match &args.data {
         Some(p) => GaitTable::from_path(p).map_err(|e| Failure(format!("--data: {e}")))?,
@@ -98,10 +120,7 @@ pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
     }
     let req = FitRequest {
         joint: args.joint.clone(),
-        period: match args.period {
-            Period::Thesis => PeriodConvention::Thesis,
-            Period::Exact => PeriodConvention::Exact,
-        },
+        period: period_of(args.period, &table)?,
         selection,
         method: if args.minimax {
             FitMethod::Minimax

@@ -173,7 +173,7 @@ mod tests {
         assert!(e.contains("has 10001 keys") && e.len() < 200, "{e}");
         let e = applied(&deep, "1").unwrap_err();
         assert!(e[0].message.contains("at most 8"), "{}", e[0].message);
-        let limit = vec!["k"; MAX_SET_PATH_KEYS].join(".");
+        let limit = ["k"; MAX_SET_PATH_KEYS].join(".");
         assert!(applied(&limit, "1").is_ok());
         assert!(format!("{limit}=1").parse::<Override>().is_ok());
     }

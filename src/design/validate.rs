@@ -5,7 +5,7 @@ use super::reader::Section;
 use super::strength_fields as sf;
 use super::types::*;
 use super::{DesignSource, SCHEMA_VERSION};
-use crate::gait::{GaitTable, HarmonicSelection, PeriodConvention};
+use crate::gait::{GaitTable, HarmonicSelection, PeriodConvention, StrideSampling};
 use crate::kinematics::Branch;
 use crate::units::Dimension::*;
 use sha2::{Digest, Sha256};
@@ -98,11 +98,15 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
             }
         }
     };
+    // "open" and "closed" say what the conventions do; "thesis" and "exact" are the older names.
+    let period_given = g.has("period");
     let period = g.choice(
         "period",
         &[
-            ("thesis", PeriodConvention::Thesis),
+            ("closed", PeriodConvention::Exact),
+            ("open", PeriodConvention::Thesis),
             ("exact", PeriodConvention::Exact),
+            ("thesis", PeriodConvention::Thesis),
         ],
         Some(PeriodConvention::Exact),
         p,
@@ -131,7 +135,22 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
     g.finish(p);
 
     let table = table?;
-    let (period, hip) = (period?, hip?);
+    let (mut period, hip) = (period?, hip?);
+    // The data say whether their last row repeats the first: without a `period`, the convention that
+    // takes one stride of them; "closed" (exact) on open data would drop a real sample.
+    match table.sampling() {
+        Err(e) => p.push("gait.data", e.to_string()),
+        Ok(Some(sampling)) if !period_given => period = sampling.convention(),
+        Ok(Some(StrideSampling::Open)) if period == PeriodConvention::Exact => p.push(
+            "gait.period",
+            format!(
+                "\"{}\" drops the last row as a repeat of the first, but the data's cycle_percent shows {}: write period = \"open\", or leave it out",
+                g.raw_text("period").trim_matches('"'),
+                StrideSampling::Open
+            ),
+        ),
+        Ok(_) => {}
+    }
     // Checks that need the data: the column exists, harmonics are below N/2.
     let n = match period {
         PeriodConvention::Thesis => table.len(),

@@ -134,10 +134,20 @@ impl GaitTable {
             })
     }
 
-    /// The samples of a joint by its short name (`hip`, `knee`, `ankle`, see [`joint_column`]) or by any
-    /// column name.
+    /// The samples of a joint by any column name, or by its short name (`hip`, `knee`, `ankle`, see
+    /// [`joint_column`]) when no column has that name: a column literally named `hip` is chosen by
+    /// `hip`.
     pub fn joint(&self, name: &str) -> Result<&[f64], GaitError> {
-        self.column(joint_column(name))
+        self.column(self.joint_column(name))
+    }
+
+    /// The column a joint name reads: the column of that name if there is one, else [`joint_column`].
+    pub fn joint_column<'a>(&self, name: &'a str) -> &'a str {
+        if self.columns.iter().any(|c| c == name) {
+            name
+        } else {
+            joint_column(name)
+        }
     }
 }
 
@@ -176,6 +186,16 @@ mod tests {
         assert_eq!(table.column("b").unwrap(), [2.0, 4.0]);
         assert_eq!(joint_column("knee"), "knee_deg");
         assert_eq!(joint_column("elbow_deg"), "elbow_deg");
+    }
+
+    /// `--joint hip` read `hip_deg` even when the file had a column named `hip`.
+    #[test]
+    fn a_column_literally_named_like_a_joint_is_chosen() {
+        let table = GaitTable::from_csv_str("hip,hip_deg\n1,2\n").unwrap();
+        assert_eq!(table.joint("hip").unwrap(), [1.0]);
+        assert_eq!(table.joint("hip_deg").unwrap(), [2.0]);
+        let aliased = GaitTable::from_csv_str("hip_deg\n2\n").unwrap();
+        assert_eq!(aliased.joint("hip").unwrap(), [2.0]);
     }
 
     #[test]

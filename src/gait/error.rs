@@ -102,6 +102,13 @@ pub enum GaitError {
         value: f64,
     },
 
+    /// The `cycle_percent` column does not describe one stride in equal steps.
+    #[error("gait data column cycle_percent: {reason}")]
+    CycleColumn {
+        /// What is wrong with it.
+        reason: String,
+    },
+
     /// Fewer samples in one period than a fit needs.
     #[error("too few samples: {got} in one period ({convention} convention), need at least {min}")]
     TooFewSamples {

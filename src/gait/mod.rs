@@ -2,7 +2,8 @@
 //! series in the stride fraction t (period 1), the study's way (brief section 2) and the exact way.
 //!
 //! Layers, each using only those before it:
-//! `error` -> `data` (CSV gait tables, Winter's embedded) -> `series` (the Fourier series, analytic
+//! `error` -> `data` (CSV gait tables, Winter's embedded), `sampling` (closed or open, from
+//! `cycle_percent`) -> `series` (the Fourier series, analytic
 //! derivatives, phase shift) -> `fit` (least squares by FFT, period conventions, automatic harmonic
 //! selection) -> `minimax` (Chebyshev fit by linear program), `shift` (opposite leg), `bezier` (key-point
 //! curves for the arms). Angles stay in the data's units (degrees for the tables); nothing here prints.
@@ -12,6 +13,7 @@ pub mod data;
 pub mod error;
 pub mod fit;
 pub mod minimax;
+pub mod sampling;
 pub mod series;
 pub mod shift;
 
@@ -23,5 +25,6 @@ pub use fit::{
     MIN_PERIOD_SAMPLES,
 };
 pub use minimax::fit_minimax;
+pub use sampling::{StrideSampling, CYCLE_COLUMN};
 pub use series::{FourierSeries, Harmonic};
 pub use shift::{circular_shift, opposite_leg, study_shift_samples};

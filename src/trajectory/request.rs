@@ -5,7 +5,7 @@ use crate::gait::{
     circular_shift, Fit, FitMethod, FitReport, GaitError, GaitTable, HarmonicSelection,
     PeriodConvention,
 };
-use crate::gait::{fit_least_squares, fit_minimax, joint_column};
+use crate::gait::{fit_least_squares, fit_minimax};
 
 /// What to fit and how.
 #[derive(Debug, Clone)]
@@ -42,7 +42,7 @@ pub struct FitOutcome {
 
 /// Runs a fit request on a table.
 pub fn run_fit(table: &GaitTable, req: &FitRequest) -> Result<FitOutcome, GaitError> {
-    let column = joint_column(&req.joint).to_string();
+    let column = table.joint_column(&req.joint).to_string();
     let sign = if req.negate { -1.0 } else { 1.0 };
     let data: Vec<f64> = table.column(&column)?.iter().map(|x| sign * x).collect();
     let shifted = if req.shift_samples != 0 {

@@ -8,6 +8,7 @@ mod common;
 mod design_bad_input;
 mod export_command;
 mod fit_command;
+mod gait_sampling;
 mod golden;
 mod optimize_command;
 mod options_refused;
