@@ -46,6 +46,9 @@ pub struct OptimizeArgs {
     plot: Option<PathBuf>,
 }
 
+/// The most designs of a Pareto front.
+const MAX_PARETO_POINTS: usize = 100;
+
 pub fn run(
     args: &OptimizeArgs,
     set: &[Override],
@@ -81,9 +84,10 @@ pub fn run(
     let design = load(args.design.as_deref(), &set)?;
     let spec = OptimizeSpec::from_design(&design);
     if let Some(n) = args.pareto {
-        if n < 2 {
+        // Each point of the front is a whole optimization: 1e9 was accepted before.
+        if !(2..=MAX_PARETO_POINTS).contains(&n) {
             return Err(Failure(format!(
-                "--pareto: needs at least 2 designs, got {n}"
+                "--pareto: needs 2 to {MAX_PARETO_POINTS} designs (each one a whole optimization), got {n}"
             )));
         }
         // With the roller among the variables, the front is drawn for the roller the optimizer chooses

@@ -11,6 +11,13 @@ use crate::units::Dimension::*;
 use sha2::{Digest, Sha256};
 use toml::Table;
 
+/// The most synthesis samples per stride (`hip-cam.samples`): see its check for the memory it takes.
+pub const MAX_CAM_SAMPLES: i64 = 100_000;
+
+/// The most particle-swarm evaluations (particles x iterations) per roller candidate; the default is
+/// 24 x 40 = 960. 1e9 was accepted before.
+pub const MAX_SWARM_EVALUATIONS: u64 = 100_000;
+
 /// Builds the checked design from a parsed table.
 pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, DesignError> {
     let mut p = Problems::default();
@@ -329,7 +336,9 @@ fn hip_cam_spec(root: &Section, p: &mut Problems) -> (HipCamSpec, bool) {
         .unwrap_or_else(|| Section::absent(&root.path_of("hip-cam"), &empty));
     let in_m = 0.0254;
     let spec = HipCamSpec {
-        samples: c.integer("samples", Some(360), 8..=1_000_000, p) as usize,
+        // `run` holds about 25 KB a sample (its files about 5 KB a sample) and its optimizer's time grows
+        // with them: 100 000 samples (0.0036 deg of cam angle) need about 2.5 GB; 1 000 000 needed 17 GB.
+        samples: c.integer("samples", Some(360), 8..=MAX_CAM_SAMPLES, p) as usize,
         r1_m: c.positive("r1", Length, None, p),
         r3_m: c.positive("r3", Length, None, p),
         r4_m: c.positive("r4", Length, None, p),
@@ -674,6 +683,16 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
         particles: o.integer("particles", Some(24), 2..=10_000, p) as usize,
         iterations: o.integer("iterations", Some(40), 1..=100_000, p) as u64,
     };
+    let budget = settings.particles as u64 * settings.iterations;
+    if budget > MAX_SWARM_EVALUATIONS {
+        p.push(
+            o.path_of("iterations"),
+            format!(
+                "particles x iterations is {budget} evaluations per roller candidate; at most {MAX_SWARM_EVALUATIONS} (about a minute each in a release build), got {} x {}",
+                settings.particles, settings.iterations
+            ),
+        );
+    }
     o.finish(p);
     settings
 }

@@ -20,6 +20,9 @@ use super::fit::{check_period, validate_harmonics, Fit, FitMethod, FitReport, Pe
 use super::series::{FourierSeries, Harmonic};
 use crate::tolerance::MINIMAX_GAP;
 
+/// The most samples a minimax fit takes: 100 000 need about 240 MB and 3 s (debug build).
+pub const MINIMAX_MAX_SAMPLES: usize = 100_000;
+
 /// Minimax fit of `samples` under `convention` with exactly the harmonics `harmonics` (each >= 1,
 /// distinct, below N/2; output terms sorted by k).
 ///
@@ -33,6 +36,13 @@ pub fn fit_minimax(
     check_samples(samples)?;
     let period = convention.period(samples);
     check_period(period, convention)?;
+    if period.len() > MINIMAX_MAX_SAMPLES {
+        return Err(GaitError::InvalidParameter {
+            name: "the number of samples of a minimax fit",
+            requirement: "at most 100000 (its linear program takes about 2.4 KB a sample; a million passed 4 GB)",
+            value: period.len() as f64,
+        });
+    }
     validate_harmonics(harmonics, period.len())?;
     let mut ks = harmonics.to_vec();
     ks.sort_unstable();
@@ -193,5 +203,13 @@ mod tests {
             e.to_string(),
             "harmonic 25 is at or above N/2 = 25 for 50 samples"
         );
+    }
+
+    /// A million rows passed 4 GB; refused before the linear program is built.
+    #[test]
+    fn minimax_refuses_more_samples_than_its_budget() {
+        let samples = vec![1.0; MINIMAX_MAX_SAMPLES + 1];
+        let e = fit_minimax(&samples, PeriodConvention::Thesis, &[1]).unwrap_err();
+        assert!(e.to_string().contains("at most 100000"), "{e}");
     }
 }

@@ -62,3 +62,33 @@ fn optimize_options_without_the_option_they_modify_are_refused() {
         &["cannot be used with"],
     );
 }
+
+/// Budgets inside the documented ranges stay inside the machine: a million samples needed 17 GB in
+/// `run`, 1e9 swarm evaluations or a Pareto front of 1e9 designs were accepted.
+#[test]
+fn resource_budgets_are_capped_with_a_clear_refusal() {
+    let design = "designs/thesis_foot_release.toml";
+    refused(
+        &["validate", design, "--set", "hip-cam.samples=1000000"],
+        &["hip-cam.samples: must be in 8..=100000"],
+    );
+    assert_eq!(
+        gaitcam(&["validate", design, "--set", "hip-cam.samples=100000"]).code,
+        0
+    );
+    refused(
+        &[
+            "validate",
+            design,
+            "--set",
+            "optimize.particles=10000",
+            "--set",
+            "optimize.iterations=100000",
+        ],
+        &["optimize.iterations: particles x iterations is 1000000000 evaluations"],
+    );
+    refused(
+        &["optimize", design, "--pareto", "1000000000"],
+        &["--pareto: needs 2 to 100 designs"],
+    );
+}
