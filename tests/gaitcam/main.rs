@@ -17,3 +17,4 @@ mod run_folder;
 mod safe_writes;
 mod stdout_writes;
 mod study_command;
+mod validated_designs;
