@@ -92,7 +92,9 @@ impl Layer {
             Layer::Groove | Layer::Outline | Layer::Bore => (7, "#000000", LinePattern::Continuous),
             Layer::Pitch => (3, "#008000", LinePattern::Dashed),
             Layer::Center => (1, "#c00000", LinePattern::Center),
-            Layer::Annotation => (5, "#0000c0", LinePattern::Continuous),
+            // ACI 30 (orange) reads on the black model space of most CAD programs and on white paper;
+            // ACI 5 (dark blue) all but vanished on black.
+            Layer::Annotation => (30, "#0000c0", LinePattern::Continuous),
             Layer::Dimension => (6, "#a000a0", LinePattern::Continuous),
         };
         LayerStyle {

@@ -59,6 +59,13 @@ pub fn dxf_bytes(
     if let Some([lo, hi]) = drawing.extents(&Layer::ALL) {
         d.header.minimum_drawing_extents = Point::new(lo[0], lo[1], 0.0);
         d.header.maximum_drawing_extents = Point::new(hi[0], hi[1], 0.0);
+        // The limits are the sheet: the drawing's extents in model space, a page of its size in paper
+        // space (the crate's default, 12 x 9 units, made LibreCAD print the mm drawing on a 12 x 9 mm
+        // page).
+        d.header.minimum_drawing_limits = Point::new(lo[0], lo[1], 0.0);
+        d.header.maximum_drawing_limits = Point::new(hi[0], hi[1], 0.0);
+        d.header.paperspace_minimum_drawing_limits = Point::origin();
+        d.header.paperspace_maximum_drawing_limits = Point::new(hi[0] - lo[0], hi[1] - lo[1], 0.0);
     }
     let k = drawing.units.per_metre();
     d.add_line_type(line_type(DASHED.0, DASHED.1, &DASHED.2, k));
@@ -94,9 +101,9 @@ pub fn dxf_bytes(
     })
 }
 
-/// Mends three defects of the crate's R2000 output that ezdxf's recovering reader reports and AutoCAD-based
-/// readers may reject: TABLE heads without handle and owner, ENDBLK sharing its BLOCK's handle, and the root
-/// dictionary without its owner (0). New handles continue from $HANDSEED, which is then moved on. Works on
+/// Mends four defects of the crate's R2000 output that ezdxf's recovering reader reports and AutoCAD-based
+/// readers may reject: TABLE heads without handle and owner, table records (APPID, LAYER, ...) without
+/// their table as owner, ENDBLK sharing its BLOCK's handle, and the root dictionary without its owner (0). New handles continue from $HANDSEED, which is then moved on. Works on
 /// the code/value line pairs; everything else passes through unchanged.
 fn finish(bytes: &[u8]) -> Option<Vec<u8>> {
     let text = std::str::from_utf8(bytes).ok()?;
@@ -118,6 +125,9 @@ fn finish(bytes: &[u8]) -> Option<Vec<u8>> {
     let mut out: Vec<(String, String)> = Vec::with_capacity(pairs.len() + 64);
     let mut in_objects = false;
     let mut root_done = false;
+    // The handle of the TABLE being copied: the owner of its records (APPID, LAYER, LTYPE, ...), which
+    // the crate writes without one.
+    let mut table: Option<String> = None;
     let mut i = 0;
     while i < pairs.len() {
         let (code, value) = pairs[i].clone();
@@ -125,8 +135,20 @@ fn finish(bytes: &[u8]) -> Option<Vec<u8>> {
         match (code.as_str(), value.as_str()) {
             ("0", "TABLE") if pairs.get(i + 1).is_some_and(|p| p.0 == "2") => {
                 out.push(pairs[i + 1].clone());
-                out.push(("5".into(), fresh()));
+                let handle = fresh();
+                out.push(("5".into(), handle.clone()));
                 out.push(("330".into(), "0".into()));
+                table = Some(handle);
+                i += 1;
+            }
+            ("0", "ENDTAB") => table = None,
+            ("0", _)
+                if table.is_some()
+                    && pairs.get(i + 1).is_some_and(|p| p.0 == "5")
+                    && pairs.get(i + 2).is_none_or(|p| p.0 != "330") =>
+            {
+                out.push(pairs[i + 1].clone());
+                out.push(("330".into(), table.clone().unwrap_or_default()));
                 i += 1;
             }
             ("0", "ENDBLK") if pairs.get(i + 1).is_some_and(|p| p.0 == "5") => {

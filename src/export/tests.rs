@@ -238,6 +238,72 @@ fn dxf_reads_back_with_units_and_entities() {
     }
 }
 
+/// The reference design's drawing of `leg` with the default options, and its DXF bytes.
+fn default_dxf(leg: Leg) -> (CamSheet, Vec<u8>) {
+    let (design, _, _) = reference();
+    let options = ExportOptions::default();
+    let s = sheet(leg, &options);
+    let bytes = dxf_bytes(&s.drawing, options.contour, &design.content_hash, leg).unwrap();
+    (s, bytes)
+}
+
+/// The limits are the sheet: LibreCAD printed the mm drawing on the crate's default 12 x 9 mm page.
+#[test]
+fn dxf_limits_are_the_sheet() {
+    let (s, bytes) = default_dxf(Leg::Left);
+    let h = dxf::Drawing::load(&mut bytes.as_slice()).unwrap().header;
+    let [lo, hi] = s.drawing.extents(&Layer::ALL).unwrap();
+    let near = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1.0);
+    assert!(near(h.minimum_drawing_limits.x, lo[0]) && near(h.minimum_drawing_limits.y, lo[1]));
+    assert!(near(h.maximum_drawing_limits.x, hi[0]) && near(h.maximum_drawing_limits.y, hi[1]));
+    assert!(near(h.maximum_drawing_extents.x, hi[0]));
+    let page = h.paperspace_maximum_drawing_limits;
+    assert!(near(page.x, hi[0] - lo[0]) && near(page.y, hi[1] - lo[1]));
+    assert!(
+        page.x > 100.0 && page.y > 100.0,
+        "a cam sheet in mm: {page:?}"
+    );
+}
+
+/// Annotation was ACI 5, dark blue, nearly invisible on a CAD program's black background.
+#[test]
+fn annotation_colour_reads_on_dark_and_light_backgrounds() {
+    let aci = Layer::Annotation.style().aci;
+    assert_ne!(aci, 5);
+    let (_, bytes) = default_dxf(Leg::Right);
+    let back = dxf::Drawing::load(&mut bytes.as_slice()).unwrap();
+    let layer = back.layers().find(|l| l.name == "ANNOTATION").unwrap();
+    assert_eq!(layer.color.index(), Some(aci));
+}
+
+/// Every table record (APPID, LAYER, LTYPE, ...) is owned by its table (the crate wrote none).
+#[test]
+fn dxf_table_records_are_owned_by_their_table() {
+    let (_, bytes) = default_dxf(Leg::Right);
+    let text = String::from_utf8(bytes).unwrap();
+    let lines: Vec<&str> = text.split("\r\n").map(str::trim).collect();
+    let pairs: Vec<(&str, &str)> = lines.chunks_exact(2).map(|c| (c[0], c[1])).collect();
+    let (mut table, mut records) = (None, 0);
+    for (i, &(code, value)) in pairs.iter().enumerate() {
+        match (code, value) {
+            ("0", "TABLE") => table = Some(pairs[i + 2].1),
+            ("0", "ENDTAB") => table = None,
+            ("0", kind) if table.is_some() => {
+                records += 1;
+                assert_eq!(pairs[i + 1].0, "5", "{kind}");
+                assert_eq!(
+                    pairs[i + 2],
+                    ("330", table.unwrap()),
+                    "{kind} {}",
+                    pairs[i + 1].1
+                );
+            }
+            _ => {}
+        }
+    }
+    assert!(records >= 20, "{records} table records");
+}
+
 /// The inch drawing is the millimetre drawing divided by 25.4, entity for entity.
 #[test]
 fn inch_drawing_is_the_mm_drawing_scaled() {
