@@ -4,6 +4,7 @@
 //! with axes, grid and legend and returns the SVG text; the caller decides where it goes. The same chart
 //! always gives the same bytes.
 
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 /// How a series is drawn.
@@ -200,23 +201,40 @@ fn draw(
             .copied()
             .filter(|(x, y)| x.is_finite() && y.is_finite())
             .collect();
-        let anno = match s.mark {
-            Mark::Line => ctx
-                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
-                .map_err(|e| err(&e))?,
-            Mark::Dashed => ctx
-                .draw_series(DashedLineSeries::new(pts, 8, 6, color.stroke_width(1)))
-                .map_err(|e| err(&e))?,
-            Mark::Points => ctx
-                .draw_series(
+        // Each legend swatch is drawn as its series is: a line, a dashed line, or a marker.
+        let label = s.label.clone();
+        match s.mark {
+            Mark::Line => {
+                ctx.draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                    .map_err(|e| err(&e))?
+                    .label(label)
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                    });
+            }
+            Mark::Dashed => {
+                ctx.draw_series(DashedLineSeries::new(pts, 8, 6, color.stroke_width(1)))
+                    .map_err(|e| err(&e))?
+                    .label(label)
+                    .legend(move |(x, y)| {
+                        DashedPathElement::new(
+                            vec![(x, y), (x + 22, y)],
+                            5,
+                            4,
+                            color.stroke_width(1),
+                        )
+                    });
+            }
+            Mark::Points => {
+                ctx.draw_series(
                     pts.into_iter()
                         .map(|p| Circle::new(p, 3, color.stroke_width(1))),
                 )
-                .map_err(|e| err(&e))?,
-        };
-        anno.label(s.label.clone()).legend(move |(x, y)| {
-            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-        });
+                .map_err(|e| err(&e))?
+                .label(label)
+                .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.stroke_width(1)));
+            }
+        }
     }
     ctx.configure_series_labels()
         .background_style(WHITE.mix(0.85))
@@ -230,6 +248,38 @@ fn draw(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Legend swatches are drawn like their series: a marker series had a line in the legend.
+    #[test]
+    fn legend_swatches_match_their_series() {
+        let chart = |series: Series| Chart {
+            title: "t".into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            series: vec![series],
+            equal_aspect: false,
+        };
+        let pts = vec![(0.0, 0.0), (1.0, 1.0), (2.0, 0.5)];
+        let markers = render_svg(&chart(Series::points("iterates", pts.clone()))).unwrap();
+        assert_eq!(
+            markers.matches("<circle").count(),
+            pts.len() + 1,
+            "{markers}"
+        );
+        let line = render_svg(&chart(Series::line("objective", pts.clone()))).unwrap();
+        assert_eq!(line.matches("<circle").count(), 0);
+        // The legend follows its label: a dashed swatch is several dashes, a solid one one line.
+        let dashed = render_svg(&chart(Series::dashed("design", pts))).unwrap();
+        let swatch = |svg: &str, label: &str| {
+            let after = svg
+                .split(&format!("{label}\n</text>"))
+                .nth(1)
+                .unwrap_or_default();
+            after.matches("<polyline").count()
+        };
+        assert_eq!(swatch(&line, "objective"), 1, "{line}");
+        assert!(swatch(&dashed, "design") >= 2, "{dashed}");
+    }
 
     /// A chart whose points are all non-finite stopped `gaitcam run` with "no finite points"; it is
     /// drawn empty, saying so.

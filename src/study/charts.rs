@@ -7,7 +7,8 @@ use crate::plot::{render_svg_stack, Chart, PlotError, Series};
 use crate::trajectory::Leg;
 
 /// The step-length study's curves: for each leg, the raw and the aligned hip angle over the stride, one
-/// series per solved offset and the design's curve dashed; four charts stacked in one SVG.
+/// series per solved offset and the design's curve dashed; four charts stacked in one SVG. A zero
+/// offset is the design itself: it is the dashed curve, not drawn a second time.
 pub fn step_length_svg(study: &StepLengthStudy) -> Result<String, PlotError> {
     let mut charts = Vec::new();
     for leg in Leg::BOTH {
@@ -21,7 +22,7 @@ pub fn step_length_svg(study: &StepLengthStudy) -> Result<String, PlotError> {
                     .collect();
                 series.push(Series::dashed("design", design));
             }
-            for v in &study.variants {
+            for v in study.variants.iter().filter(|v| v.offset_m != 0.0) {
                 if let Some(l) = v.leg(leg) {
                     series.push(Series::line(
                         format!("{} {:+.1} mm", study.variable, 1e3 * v.offset_m),

@@ -151,7 +151,11 @@ fn step_length_study_of_r4_reproduces_the_design_and_the_study_findings() {
         svg.to_str().unwrap(),
     ]);
     assert_eq!(run.code, 0, "{}", run.stderr);
-    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    let plot = std::fs::read_to_string(&svg).unwrap();
+    assert!(plot.starts_with("<svg"));
+    // The zero offset is the design's own (dashed) curve: it was drawn twice, as "design" and "+0.0 mm".
+    assert!(!plot.contains("+0.0 mm"), "the design's curve drawn twice");
+    assert!(plot.contains("r4 +5.0 mm") && plot.contains("design"));
     let j = json(&run);
     let variants = j["variants"].as_array().unwrap();
     assert_eq!(variants.len(), 5);
