@@ -82,8 +82,9 @@ fn tagged(name: &OsStr, tag: &str) -> OsString {
 /// Checks, before any work, that `path` can become a run folder: its name is a folder name of
 /// allowed length, and it does not exist or is a folder (not a symbolic link, file or device).
 pub fn check_folder_target(path: &Path) -> Result<(), WriteError> {
-    split(path)?;
-    match std::fs::symlink_metadata(path) {
+    // `dir/link/.` would look through the link: look at `dir/link` itself.
+    let (parent, name) = split(path)?;
+    match std::fs::symlink_metadata(parent.join(name)) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
         Err(e) => Err(WriteError::io(path)(e)),
         Ok(m) if m.file_type().is_dir() => Ok(()),
@@ -122,6 +123,7 @@ pub fn replace_folder(
 ) -> Result<Vec<PathBuf>, WriteError> {
     check_folder_target(path)?;
     let (parent, name) = split(path)?;
+    let target = parent.join(name);
     let names = checked_names(files)?;
     std::fs::create_dir_all(&parent).map_err(WriteError::io(&parent))?;
     let _lock = lock(&parent.join(tagged(name, LOCK_TAG)))?;
@@ -140,7 +142,7 @@ pub fn replace_folder(
         }
         write_new(&p, &f.bytes)?;
     }
-    swap_in(path, &parent, name, new, &names)?;
+    swap_in(&target, &parent, name, new, &names)?;
     Ok(files.iter().map(|f| path.join(&f.name)).collect())
 }
 

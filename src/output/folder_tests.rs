@@ -237,3 +237,29 @@ fn symlinked_or_file_targets_are_refused() {
     assert!(tree(&real).is_empty());
     assert_eq!(std::fs::read(&f).unwrap(), b"x");
 }
+
+/// `dir/x/.` names the folder `dir/x`: it is the one replaced (a rename onto `dir/x/.` fails), and a
+/// symbolic link written as `link/.` is still a link.
+#[cfg(unix)]
+#[test]
+fn a_trailing_dot_names_the_folder_before_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let dotted = dir.path().join("x/.");
+    replace_folder(&dotted, &run_a(), "a").unwrap();
+    replace_folder(&dotted, &run_a(), "a").unwrap();
+    assert!(dir.path().join("x").join(MARKER_FILE).is_file());
+    let real = dir.path().join("real");
+    std::fs::create_dir(&real).unwrap();
+    std::os::unix::fs::symlink(&real, dir.path().join("link")).unwrap();
+    let e = replace_folder(&dir.path().join("link/."), &run_a(), "a").unwrap_err();
+    assert!(
+        matches!(
+            e,
+            WriteError::NotRegular {
+                kind: "a symbolic link",
+                ..
+            }
+        ),
+        "{e}"
+    );
+}
