@@ -1,7 +1,10 @@
 //! Command-line interface: clap definitions, dispatch and exit codes.
 //!
 //! Exit codes: 0 all good; 1 ran, but a check failed or the design is infeasible; 2 bad input or
-//! internal error.
+//! internal error. One rule for the checking commands (`cam`, `check`, `optimize`): 1 when any check
+//! fails. `export`: 1 when a drawing cannot be made. `run`, the main job and its report: 0 when it made
+//! every output (its summary lists every failed check), 1 when no cam could be made or drawn, and with
+//! `--strict` 1 when any check fails.
 
 mod cam;
 mod check;
@@ -67,6 +70,16 @@ pub enum Format {
     Csv,
 }
 
+/// Output format of a report that has no table form (`validate`, `check`): `--format csv` is refused
+/// there, not silently printed as text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ReportFormat {
+    /// Human-readable text.
+    Text,
+    /// JSON (stable, unit-suffixed field names).
+    Json,
+}
+
 /// What a command ended with.
 pub enum Outcome {
     /// Everything passed.
@@ -97,6 +110,9 @@ pub fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Run(a) => run::run(a, &cli.set, &printer),
         Command::Validate(a) => validate::run(a, &cli.set, &printer),
+        Command::Fit(_) if !cli.set.is_empty() => Err(Failure(
+            "--set: fit reads no design file, so there is no field to override; give the fit's own options (--data, --joint, --harmonics, ...)".into(),
+        )),
         Command::Fit(a) => fit::run(a, &printer),
         Command::Cam(a) => cam::run(a, &cli.set, &printer),
         Command::Export(a) => export::run(a, &cli.set, &printer),
@@ -105,11 +121,20 @@ pub fn main() -> ExitCode {
         Command::Simulate(a) => simulate::run(a, &cli.set, &printer),
         Command::Optimize(a) => optimize::run(a, &cli.set, &printer, cli.quiet),
     };
-    match result {
-        Ok(Outcome::Ok) => ExitCode::SUCCESS,
-        Ok(Outcome::CheckFailed) => ExitCode::from(1),
+    let code = match result {
+        Ok(Outcome::Ok) => 0,
+        Ok(Outcome::CheckFailed) => 1,
         Err(Failure(msg)) => {
             printer.error(&msg);
+            2
+        }
+    };
+    // Results that did not reach stdout are a failure, except when the reader closed the pipe
+    // (`| head`): then the command's own outcome stands, quietly.
+    match printer.finish() {
+        printer::Finish::Written | printer::Finish::ClosedPipe => ExitCode::from(code),
+        printer::Finish::Failed(e) => {
+            printer.error(&format!("cannot write the results to standard output: {e}"));
             ExitCode::from(2)
         }
     }

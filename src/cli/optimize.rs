@@ -29,22 +29,25 @@ pub struct OptimizeArgs {
     /// optimize.variables), e.g. --variables r1,r3,r4,roller
     #[arg(long, value_delimiter = ',')]
     variables: Option<Vec<String>>,
-    /// Output format.
+    /// Output format (csv: only for the Pareto front).
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
     /// Write the optimized design file here.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "pareto")]
     write: Option<PathBuf>,
     /// Overwrite an existing --write file.
-    #[arg(long)]
+    #[arg(long, requires = "write")]
     force: bool,
     /// Instead: a Pareto front of cam size against peak follower force with this many designs.
     #[arg(long, value_name = "N")]
     pareto: Option<usize>,
     /// With --pareto: draw the front to this SVG file.
-    #[arg(long)]
+    #[arg(long, requires = "pareto")]
     plot: Option<PathBuf>,
 }
+
+/// The most designs of a Pareto front.
+const MAX_PARETO_POINTS: usize = 100;
 
 pub fn run(
     args: &OptimizeArgs,
@@ -72,12 +75,19 @@ pub fn run(
             value: format!("\"{o}\""),
         });
     }
+    if args.format == Format::Csv && args.pareto.is_none() {
+        return Err(Failure(
+            "--format csv: only the Pareto front (--pareto N) has a table form; use text or json"
+                .into(),
+        ));
+    }
     let design = load(args.design.as_deref(), &set)?;
     let spec = OptimizeSpec::from_design(&design);
     if let Some(n) = args.pareto {
-        if n < 2 {
+        // Each point of the front is a whole optimization: 1e9 was accepted before.
+        if !(2..=MAX_PARETO_POINTS).contains(&n) {
             return Err(Failure(format!(
-                "--pareto: needs at least 2 designs, got {n}"
+                "--pareto: needs 2 to {MAX_PARETO_POINTS} designs (each one a whole optimization), got {n}"
             )));
         }
         // With the roller among the variables, the front is drawn for the roller the optimizer chooses

@@ -5,11 +5,18 @@ use super::reader::Section;
 use super::strength_fields as sf;
 use super::types::*;
 use super::{DesignSource, SCHEMA_VERSION};
-use crate::gait::{GaitTable, HarmonicSelection, PeriodConvention};
+use crate::gait::{GaitTable, HarmonicSelection, PeriodConvention, StrideSampling};
 use crate::kinematics::Branch;
 use crate::units::Dimension::*;
 use sha2::{Digest, Sha256};
 use toml::Table;
+
+/// The most synthesis samples per stride (`hip-cam.samples`): see its check for the memory it takes.
+pub const MAX_CAM_SAMPLES: i64 = 100_000;
+
+/// The most particle-swarm evaluations (particles x iterations) per roller candidate; the default is
+/// 24 x 40 = 960. 1e9 was accepted before.
+pub const MAX_SWARM_EVALUATIONS: u64 = 100_000;
 
 /// Builds the checked design from a parsed table.
 pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, DesignError> {
@@ -28,18 +35,7 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
         .map(|s| s.to_string_lossy().to_string())
         .unwrap_or_else(|| "design".to_string());
     let name = root.string("name", Some(&default_name), &mut p);
-    if name.is_empty()
-        || !name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-' || c == '.')
-    {
-        p.push(
-            "name",
-            format!(
-                "must be a non-empty file-name-safe word (letters, digits, _ - .), got \"{name}\""
-            ),
-        );
-    }
+    check_name(&name, &mut p);
     let description = root.string("description", Some(""), &mut p);
 
     let gait = gait_spec(&root, source, &mut p);
@@ -111,16 +107,29 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
             }
         }
     };
+    // "open" and "closed" say what the conventions do; "thesis" and "exact" are the older names.
+    let period_given = g.has("period");
     let period = g.choice(
         "period",
         &[
-            ("thesis", PeriodConvention::Thesis),
+            ("closed", PeriodConvention::Exact),
+            ("open", PeriodConvention::Thesis),
             ("exact", PeriodConvention::Exact),
+            ("thesis", PeriodConvention::Thesis),
         ],
         Some(PeriodConvention::Exact),
         p,
     );
-    let stride_period_s = g.positive("stride-period", Time, Some(1.1), p);
+    // Walking strides last about 1 s; an orthosis walks slower, a test rig faster: anything outside
+    // 0.1 s .. 60 s is a typing error, and a vanishing period makes the velocities infinite.
+    let stride_period_s = g.positive_within(
+        "stride-period",
+        Time,
+        Some(1.1),
+        (0.1, 60.0),
+        "0.1 s .. 60 s",
+        p,
+    );
     // Winter (1991): stance lasts about 62 % of the stride at natural cadence.
     let toe_off_fraction = g.number("toe-off", Some(0.62), p);
     if toe_off_fraction.is_finite() && !(toe_off_fraction > 0.0 && toe_off_fraction < 1.0) {
@@ -137,7 +146,22 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
     g.finish(p);
 
     let table = table?;
-    let (period, hip, knee, ankle) = (period?, hip?, knee?, ankle?);
+    let (mut period, hip, knee, ankle) = (period?, hip?, knee?, ankle?);
+    // The data say whether their last row repeats the first: without a `period`, the convention that
+    // takes one stride of them; "closed" (exact) on open data would drop a real sample.
+    match table.sampling() {
+        Err(e) => p.push("gait.data", e.to_string()),
+        Ok(Some(sampling)) if !period_given => period = sampling.convention(),
+        Ok(Some(StrideSampling::Open)) if period == PeriodConvention::Exact => p.push(
+            "gait.period",
+            format!(
+                "\"{}\" drops the last row as a repeat of the first, but the data's cycle_percent shows {}: write period = \"open\", or leave it out",
+                g.raw_text("period").trim_matches('"'),
+                StrideSampling::Open
+            ),
+        ),
+        Ok(_) => {}
+    }
     // Checks that need the data: the column exists, harmonics are below N/2.
     let n = match period {
         PeriodConvention::Thesis => table.len(),
@@ -302,6 +326,34 @@ fn body_spec(root: &Section, p: &mut Problems) -> BodySpec {
     BodySpec { leg_length_m }
 }
 
+/// The design's name names its output folder (`outputs/<name>/`, with temporary folders beside it) and
+/// the optimized design file (`<name>_optimized.toml`): a file-name-safe word that stays inside the
+/// outputs folder (not `.` or `..`, nor hidden: a leading `.` is kept for gaitcam's own temporary
+/// folders) and whose derived names fit the file system's 255-byte limit.
+fn check_name(name: &str, p: &mut Problems) {
+    let max_bytes = 255 - crate::output::FOLDER_NAME_EXTRA_BYTES;
+    let message = if name.is_empty()
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-' || c == '.')
+    {
+        "must be a non-empty file-name-safe word (letters, digits, _ - .)".to_string()
+    } else if name.starts_with('.') {
+        "must not start with \".\" (\".\" and \"..\" would leave the outputs folder; a hidden name is kept for gaitcam's temporary folders)".to_string()
+    } else if name.len() > max_bytes {
+        format!(
+            "must be at most {max_bytes} bytes, so that the names derived from it (its output folder and the folders beside it, {name_}_optimized.toml) fit the 255-byte file-name limit; got {} bytes",
+            name.len(),
+            name_ = "<name>"
+        )
+    } else {
+        return;
+    };
+    let shown: String = name.chars().take(40).collect();
+    let ellipsis = if shown.len() < name.len() { "..." } else { "" };
+    p.push("name", format!("{message}, got \"{shown}{ellipsis}\""));
+}
+
 /// The `[hip-cam]` section, and whether `roller-diameter` was written (a named `follower` supplies it).
 fn hip_cam_spec(root: &Section, p: &mut Problems) -> (HipCamSpec, bool) {
     let empty = Table::new();
@@ -310,7 +362,9 @@ fn hip_cam_spec(root: &Section, p: &mut Problems) -> (HipCamSpec, bool) {
         .unwrap_or_else(|| Section::absent(&root.path_of("hip-cam"), &empty));
     let in_m = 0.0254;
     let spec = HipCamSpec {
-        samples: c.integer("samples", Some(360), 8..=1_000_000, p) as usize,
+        // `run` holds about 25 KB a sample (its files about 5 KB a sample) and its optimizer's time grows
+        // with them: 100 000 samples (0.0036 deg of cam angle) need about 2.5 GB; 1 000 000 needed 17 GB.
+        samples: c.integer("samples", Some(360), 8..=MAX_CAM_SAMPLES, p) as usize,
         r1_m: c.positive("r1", Length, None, p),
         r3_m: c.positive("r3", Length, None, p),
         r4_m: c.positive("r4", Length, None, p),
@@ -444,7 +498,7 @@ fn load_case_spec(root: &Section, base_dir: &std::path::Path, p: &mut Problems) 
     let mut lc = lc;
     if let Some(rel) = &lc.hip_moment_curve {
         let path = base_dir.join(rel);
-        match std::fs::read_to_string(&path) {
+        match crate::input::read_text(&path) {
             Ok(text) => match crate::strength::parse_hip_moment_csv(&text) {
                 Ok(s) => lc.hip_moment_samples = s,
                 Err(e) => p.push(
@@ -655,6 +709,16 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
         particles: o.integer("particles", Some(24), 2..=10_000, p) as usize,
         iterations: o.integer("iterations", Some(40), 1..=100_000, p) as u64,
     };
+    let budget = settings.particles as u64 * settings.iterations;
+    if budget > MAX_SWARM_EVALUATIONS {
+        p.push(
+            o.path_of("iterations"),
+            format!(
+                "particles x iterations is {budget} evaluations per roller candidate; at most {MAX_SWARM_EVALUATIONS} (about a minute each in a release build), got {} x {}",
+                settings.particles, settings.iterations
+            ),
+        );
+    }
     o.finish(p);
     settings
 }

@@ -13,8 +13,8 @@ pub enum GaitError {
     Io {
         /// The file that was asked for.
         path: PathBuf,
-        /// What the operating system said.
-        source: std::io::Error,
+        /// Why it could not be read (the operating system, not a regular file, too large).
+        source: crate::input::ReadError,
     },
 
     /// The CSV reader itself failed (invalid UTF-8, broken quoting).
@@ -100,6 +100,13 @@ pub enum GaitError {
         requirement: &'static str,
         /// The value given.
         value: f64,
+    },
+
+    /// The `cycle_percent` column does not describe one stride in equal steps.
+    #[error("gait data column cycle_percent: {reason}")]
+    CycleColumn {
+        /// What is wrong with it.
+        reason: String,
     },
 
     /// Fewer samples in one period than a fit needs.

@@ -271,3 +271,87 @@ fn roller_variable_needs_a_continuous_one() {
         ],
     );
 }
+
+/// `name = ".."` wrote 26 entries into the current folder (outputs/.. = .); a name too long for the
+/// file system wrote 30 files and failed on the 31st. Both are refused at validation, by field path.
+#[test]
+fn names_that_leave_the_outputs_folder_or_exceed_the_file_name_limit_are_refused() {
+    for bad in ["..", ".", ".hidden"] {
+        rejects(
+            &thesis_with(
+                "name = \"thesis_foot_release\"",
+                &format!("name = \"{bad}\""),
+            ),
+            &["name: must not start with \".\"", &format!("got \"{bad}\"")],
+        );
+    }
+    let longest = "n".repeat(235);
+    let (_dir, ok) = temp_file(
+        "ok.toml",
+        &thesis_with(
+            "name = \"thesis_foot_release\"",
+            &format!("name = \"{longest}\""),
+        ),
+    );
+    let v = gaitcam(&["validate", ok.to_str().unwrap()]);
+    assert_eq!(v.code, 0, "{}", v.stderr);
+    rejects(
+        &thesis_with(
+            "name = \"thesis_foot_release\"",
+            &format!("name = \"{longest}n\""),
+        ),
+        &["name: must be at most 235 bytes", "got 236 bytes"],
+    );
+}
+
+/// A `--set` path of thousands of keys overflowed the stack (exit 134); a value with more TOML after
+/// it was silently cut. Both are bad input now, exit 2.
+#[test]
+fn set_with_a_deep_path_or_trailing_toml_is_refused() {
+    let deep = format!("{}b=1", "a.".repeat(5_000));
+    let r = gaitcam(&[
+        "validate",
+        "designs/thesis_foot_release.toml",
+        "--set",
+        &deep,
+    ]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("has 5001 keys"), "{}", r.stderr);
+    let r = gaitcam(&[
+        "validate",
+        "designs/thesis_foot_release.toml",
+        "--set",
+        "hip-cam.r4=\"2.7 in\"\nr1 = \"5 in\"",
+    ]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("hip-cam.r4") && r.stderr.contains("holds more TOML"),
+        "{}",
+        r.stderr
+    );
+}
+
+/// Values that passed validation and then ended in exit 2: a subnormal stride period (a non-finite
+/// state with no field path), a worm pressure angle of 89 deg (no range check). Refused at the field.
+#[test]
+fn ranges_are_checked_where_a_later_stage_would_fail() {
+    for (from, to, fragment) in [
+        (
+            "stride-period = \"1.1 s\"",
+            "stride-period = \"5e-324 s\"",
+            "gait.stride-period: must be > 0 and not vanishingly small",
+        ),
+        (
+            "stride-period = \"1.1 s\"",
+            "stride-period = \"1e-9 s\"",
+            "gait.stride-period: must be within 0.1 s .. 60 s",
+        ),
+        (
+            "pressure-angle = \"14.5 deg\"",
+            "pressure-angle = \"89 deg\"",
+            "foot-release.worm.pressure-angle: must be within 0 deg .. 45 deg",
+        ),
+    ] {
+        rejects(&thesis_with(from, to), &[fragment]);
+    }
+}

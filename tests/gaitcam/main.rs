@@ -1,14 +1,21 @@
 //! The integration test binary: the `gaitcam` command as a user runs it, and the library's stages
 //! end to end. One module per room.
 
+mod bounded_inputs;
 mod cam_command;
 mod check_command;
 mod common;
 mod design_bad_input;
 mod export_command;
 mod fit_command;
+mod gait_sampling;
 mod golden;
 mod optimize_command;
+mod options_refused;
 mod run_command;
+mod run_folder;
+mod safe_writes;
 mod simulate_command;
+mod stdout_writes;
 mod study_command;
+mod validated_designs;

@@ -85,14 +85,26 @@ fn optimized_reference_design_passes_every_check_it_can_change() {
             }
         }
     }
-    let strong = gaitcam(&[
-        "check",
-        out.to_str().unwrap(),
-        "--strict",
-        "--set",
-        "foot-release.motor.rated-torque=1.3 N*m",
-    ]);
-    assert_eq!(strong.code, 0, "{}{}", strong.stdout, strong.stderr);
+    let strong = |strict: &[&str]| {
+        let mut args = vec![
+            "check",
+            out.to_str().unwrap(),
+            "--set",
+            "foot-release.motor.rated-torque=1.3 N*m",
+        ];
+        args.extend_from_slice(strict);
+        gaitcam(&args)
+    };
+    let all_pass = strong(&[]);
+    assert_eq!(all_pass.code, 0, "{}{}", all_pass.stdout, all_pass.stderr);
+    // --strict also fails on the checks that could not be evaluated (no hip reducer given, ...).
+    let strict = strong(&["--strict"]);
+    assert_eq!(strict.code, 1, "{}{}", strict.stdout, strict.stderr);
+    assert!(
+        strict.stdout.contains("not evaluated: motor.hip"),
+        "{}",
+        strict.stdout
+    );
 }
 
 /// Without the roller among the variables the linkage is optimized for the design's own roller; the
@@ -319,4 +331,40 @@ fn no_adequate_roller_is_reported_not_fatal() {
         .unwrap()
         .iter()
         .any(|f| f["check"]["id"] == "follower.selection"));
+}
+
+/// theta2 = 0 deg validates, but the optimizer wrote `first-guess-r2 = "-62.2 mm"`, which its own
+/// loader refuses: optimize and run ended in exit 2. The guess is no longer written; the written file
+/// loads, and both commands end in 0 or 1.
+#[test]
+fn what_the_optimizer_writes_loads_and_a_valid_design_never_exits_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let written = dir.path().join("opt.toml");
+    let design = "designs/thesis_foot_release.toml";
+    let set = "hip-cam.theta2=0 deg";
+    assert_eq!(gaitcam(&["validate", design, "--set", set]).code, 0);
+    let r = gaitcam(&[
+        "optimize",
+        design,
+        "--quiet",
+        "--set",
+        set,
+        "--write",
+        written.to_str().unwrap(),
+    ]);
+    assert!(r.code <= 1, "{}", r.stderr);
+    let v = gaitcam(&["validate", written.to_str().unwrap()]);
+    assert_eq!(v.code, 0, "{}", v.stderr);
+    let out = dir.path().join("run");
+    let r = gaitcam(&[
+        "run",
+        design,
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        set,
+    ]);
+    assert!(r.code <= 1, "{}", r.stderr);
+    assert!(out.join("thesis_foot_release_optimized.toml").is_file());
 }
