@@ -431,13 +431,27 @@ impl<'a> Section<'a> {
         for key in self.table.keys() {
             if !used.iter().any(|u| u == key) {
                 let known = used.join(", ");
+                let hint = nearest_key(key, &used)
+                    .map(|k| format!("did you mean \"{k}\"? "))
+                    .unwrap_or_default();
                 p.push(
                     self.path_of(key),
-                    format!("unknown key; known keys here: {known}"),
+                    format!("unknown key; {hint}known keys here: {known}"),
                 );
             }
         }
     }
+}
+
+/// The known key nearest to a mistyped one, when it is near enough to be what was meant: at most two
+/// edits (Damerau-Levenshtein: a swap of neighbours is one), and fewer than half the key's length.
+fn nearest_key<'k>(key: &str, known: &'k [String]) -> Option<&'k str> {
+    known
+        .iter()
+        .map(|k| (strsim::damerau_levenshtein(key, k), k.as_str()))
+        .filter(|&(d, _)| d <= 2 && 2 * d < key.chars().count())
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, k)| k)
 }
 
 /// A TOML value as the user wrote it, for messages.
@@ -447,5 +461,28 @@ pub fn show(v: &Value) -> String {
         Value::Table(_) => "a table".to_string(),
         Value::Array(_) => format!("the list {v}"),
         other => other.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::nearest_key;
+
+    #[test]
+    fn a_near_miss_names_the_key_and_a_stranger_nothing() {
+        let known: Vec<String> = ["r1", "r3", "roller-diameter", "guide-offset"]
+            .map(String::from)
+            .to_vec();
+        assert_eq!(
+            nearest_key("rollre-diameter", &known),
+            Some("roller-diameter")
+        );
+        assert_eq!(nearest_key("guide-ofset", &known), Some("guide-offset"));
+        assert_eq!(
+            nearest_key("r2", &known),
+            None,
+            "one edit of two letters is a guess"
+        );
+        assert_eq!(nearest_key("safety-factor", &known), None);
     }
 }

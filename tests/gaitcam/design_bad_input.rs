@@ -61,6 +61,14 @@ fn unknown_key_is_an_error() {
         &thesis_with("r3 = \"3.7 in\"", "r3 = \"3.7 in\"\nsafety-factr = 2"),
         &["hip-cam.safety-factr: unknown key"],
     );
+    // A near miss of a known key names it.
+    rejects(
+        &thesis_with(
+            "r3 = \"3.7 in\"",
+            "r3 = \"3.7 in\"\nrollre-diameter = \"1 in\"",
+        ),
+        &["hip-cam.rollre-diameter: unknown key; did you mean \"roller-diameter\"?"],
+    );
 }
 
 #[test]
