@@ -15,6 +15,7 @@ mod printer;
 mod run;
 mod simulate;
 mod study;
+mod study_variants;
 mod validate;
 
 use clap::{Parser, Subcommand, ValueEnum};

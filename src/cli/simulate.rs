@@ -13,15 +13,33 @@ use std::path::PathBuf;
 pub enum Variant {
     /// Normal walking, no orthosis.
     Normal,
+    /// The reference PGO: knee locked, hip cam, footplate released in swing.
+    FootRelease,
+    /// Hip and knee cams, no release.
+    KneeRelease,
+    /// Hip and knee cams and foot release.
+    FootKneeRelease,
+}
+
+impl Variant {
+    fn settings(self) -> gaitcam::dynamics::settings::Variant {
+        use gaitcam::dynamics::settings::Variant as V;
+        match self {
+            Variant::Normal => V::Normal,
+            Variant::FootRelease => V::FootRelease,
+            Variant::KneeRelease => V::KneeRelease,
+            Variant::FootKneeRelease => V::FootKneeRelease,
+        }
+    }
 }
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
     /// The design file (TOML); without it, the built-in reference design.
     design: Option<PathBuf>,
-    /// What walks.
-    #[arg(long, value_enum, default_value = "normal")]
-    variant: Variant,
+    /// What walks (default: the design's dynamics.variant, normal walking unless it says otherwise).
+    #[arg(long, value_enum)]
+    variant: Option<Variant>,
     /// Strides to simulate (the first is discarded); overrides dynamics.strides.
     #[arg(long, value_parser = clap::value_parser!(u32).range(3..=50))]
     strides: Option<u32>,
@@ -35,6 +53,9 @@ pub struct SimulateArgs {
 
 pub fn run(args: &SimulateArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
     let mut design = load(args.design.as_deref(), set)?;
+    if let Some(v) = args.variant {
+        design.dynamics.variant = v.settings();
+    }
     if let Some(n) = args.strides {
         design.dynamics.strides = n as usize;
     }

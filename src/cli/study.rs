@@ -39,6 +39,8 @@ enum StudyCommand {
     Forward(ForwardArgs),
     /// Compare a four-bar hip drive (the older prototype's) with the design's hip trajectory.
     FourBar(FourBarArgs),
+    /// Walk the study's PGO variants side by side: power ratio, forces, timing, hip loads, clearance.
+    Variants(super::study_variants::VariantsArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -161,6 +163,7 @@ pub fn run(args: &StudyArgs, set: &[Override], printer: &Printer) -> Result<Outc
         StudyCommand::StepLength(a) => run_step_length(a, set, printer),
         StudyCommand::Forward(a) => run_forward(a, set, printer),
         StudyCommand::FourBar(a) => run_four_bar(a, set, printer),
+        StudyCommand::Variants(a) => super::study_variants::run(a, set, printer),
     }
 }
 

@@ -4,7 +4,9 @@
 use super::problems::Problems;
 use super::reader::Section;
 use crate::dynamics::body::{HEEL_BEHIND_ANKLE_M, METATARSALS_AHEAD_OF_ANKLE_M, TABLE_STATURE_M};
-use crate::dynamics::settings::{ContactPoint, DynamicsSettings, FrictionLaw, Integrator, Sole};
+use crate::dynamics::settings::{
+    ContactPoint, DynamicsSettings, FrictionLaw, Integrator, Orthosis, Sole, Variant,
+};
 use crate::units::Dimension::*;
 use toml::Value;
 
@@ -26,11 +28,18 @@ fn in_range(s: &Section, key: &str, v: f64, lo: f64, hi: f64, what: &str, p: &mu
     }
 }
 
-/// Reads `[dynamics]` (absent: every default).
-pub(super) fn dynamics_spec(root: &Section, p: &mut Problems) -> DynamicsSettings {
+/// Reads `[dynamics]` and `[pgo]` (absent: every default). The PGO's plate stack, stroke and release
+/// duration are the `[foot-release]` section's; the release must fit in the swing (`swing_fraction`).
+pub(super) fn dynamics_spec(
+    root: &Section,
+    foot_release: Option<&super::types::FootRelease>,
+    swing_fraction: Option<f64>,
+    p: &mut Problems,
+) -> DynamicsSettings {
     let d0 = DynamicsSettings::default();
+    let orthosis = pgo_spec(root, foot_release, swing_fraction, p);
     let Some(d) = root.section("dynamics", false, p) else {
-        return d0;
+        return DynamicsSettings { orthosis, ..d0 };
     };
     let (mass, stature) = match d.section("body", false, p) {
         Some(b) => {
@@ -60,6 +69,19 @@ pub(super) fn dynamics_spec(root: &Section, p: &mut Problems) -> DynamicsSetting
     let scale = stature / TABLE_STATURE_M;
     let sole = sole_spec(&d, scale, p);
     let friction = friction_spec(&d, p);
+    let variant = d
+        .choice(
+            "variant",
+            &[
+                ("normal", Variant::Normal),
+                ("foot-release", Variant::FootRelease),
+                ("knee-release", Variant::KneeRelease),
+                ("foot-knee-release", Variant::FootKneeRelease),
+            ],
+            Some(d0.variant),
+            p,
+        )
+        .unwrap_or(d0.variant);
     let integrator = d.choice(
         "integrator",
         &[
@@ -138,7 +160,59 @@ pub(super) fn dynamics_spec(root: &Section, p: &mut Problems) -> DynamicsSetting
         output_interval_s: output,
         strides,
         study_window_s: window,
+        variant,
+        orthosis,
     }
+}
+
+/// Reads `[pgo]`: the orthosis' masses and when the release starts.
+fn pgo_spec(
+    root: &Section,
+    foot_release: Option<&super::types::FootRelease>,
+    swing_fraction: Option<f64>,
+    p: &mut Problems,
+) -> Orthosis {
+    let o0 = Orthosis::default();
+    let mut o = Orthosis {
+        plate_stack_m: foot_release.map_or(o0.plate_stack_m, |f| f.plate_stack_m),
+        stroke_m: foot_release.map_or(o0.stroke_m, |f| f.stroke_m),
+        release_fraction: foot_release.map_or(o0.release_fraction, |f| f.release_fraction),
+        ..o0
+    };
+    if let Some(s) = root.section("pgo", false, p) {
+        let mass = |key: &str, default: f64, p: &mut Problems| {
+            let v = s.quantity(key, Mass, Some(default), p);
+            in_range(&s, key, v, 0.0, 50.0, "from 0 to 50 kg", p);
+            v
+        };
+        o.thigh_mass_kg = mass("thigh-mass", o0.thigh_mass_kg, p);
+        o.shank_mass_kg = mass("shank-mass", o0.shank_mass_kg, p);
+        o.footplate_mass_kg = mass("footplate-mass", o0.footplate_mass_kg, p);
+        o.drive_mass_kg = mass("drive-mass", o0.drive_mass_kg, p);
+        o.release_start_fraction = s.number("release-start", Some(o0.release_start_fraction), p);
+        in_range(
+            &s,
+            "release-start",
+            o.release_start_fraction,
+            0.0,
+            0.999_999,
+            "a stride fraction in [0, 1)",
+            p,
+        );
+        s.finish(p);
+    }
+    if let Some(swing) = swing_fraction.filter(|w| w.is_finite()) {
+        if o.release_fraction.is_finite() && o.release_fraction > swing {
+            p.push(
+                "foot-release.release-fraction",
+                format!(
+                    "the release ({}) lasts longer than the swing ({swing:.2} of the stride, from gait.toe-off)",
+                    o.release_fraction
+                ),
+            );
+        }
+    }
+    o
 }
 
 /// One value per point: a single quantity for all, or a list of one per point.

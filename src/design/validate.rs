@@ -46,7 +46,12 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
     let load_case = load_case_spec(&root, &source.base_dir, &mut p);
     let foot_release = foot_release_spec(&root, &mut p);
     let optimize = optimize_spec(&root, &hip_cam, &mut p);
-    let dynamics = super::dynamics_fields::dynamics_spec(&root, &mut p);
+    let dynamics = super::dynamics_fields::dynamics_spec(
+        &root,
+        foot_release.as_ref(),
+        gait.as_ref().map(|g| 1.0 - g.toe_off_fraction),
+        &mut p,
+    );
     let (catalog_source, catalog) = sf::catalog(&root, &source.base_dir, &mut p);
     let hip_cam = sf::named_follower(hip_cam, diameter_given, &catalog, &mut p);
     root.finish(&mut p);

@@ -384,3 +384,20 @@ pub fn figures(
         };
     (figures, stances, scuffs, joints)
 }
+
+/// Least height of a swing sole's lowest point, over the middle 80 % of every swing (the gaps between one
+/// foot's stances) in the steady window, m; negative when the sole touches the ground there.
+pub fn min_swing_clearance_m(sim: &super::Simulation) -> f64 {
+    let mut least = f64::INFINITY;
+    for (l, leg) in LEGS.iter().enumerate() {
+        let own: Vec<&Contact> = sim.stances.iter().filter(|c| c.leg == *leg).collect();
+        for w in own.windows(2) {
+            let (a, b) = (w[0].end_s, w[1].start_s);
+            let (a, b) = (a + 0.1 * (b - a), b - 0.1 * (b - a));
+            for s in sim.samples.iter().filter(|s| s.t_s >= a && s.t_s <= b) {
+                least = least.min(-s.legs[l].penetration_m);
+            }
+        }
+    }
+    least
+}

@@ -137,28 +137,32 @@ impl StrideTable {
             .collect();
         let per_step = 2 * model.points();
         let frame = model.sole_frame();
-        let mut t = StrideTable {
+        let mut table = StrideTable {
             contact_y: Vec::with_capacity(n * per_step),
             contact_v: Vec::with_capacity(n * per_step),
             com_a: Vec::with_capacity(n),
             per_step,
         };
         let m = model.mass_kg();
+        let h = model.stride_s / n as f64;
         for i in 0..n {
             let mut sum = V2::zeros();
-            for grid in &grids {
+            let t = (i as f64 + 0.5) * h;
+            for (l, grid) in grids.iter().enumerate() {
+                let shift = model.sole_shift(l, t);
                 sum += leg_contacts_and_mass_acceleration(
                     &model.body,
                     &frame,
                     &grid[i],
-                    &mut t.contact_y,
-                    &mut t.contact_v,
+                    &shift,
+                    &mut table.contact_y,
+                    &mut table.contact_v,
                 );
             }
             // The upper body does not rotate: its CoM offset is constant and adds no acceleration.
-            t.com_a.push(sum / m);
+            table.com_a.push(sum / m);
         }
-        t
+        table
     }
 }
 

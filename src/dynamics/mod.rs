@@ -21,6 +21,7 @@ pub mod model;
 pub mod motion;
 pub mod report;
 pub mod settings;
+pub mod variants;
 
 use crate::design::{Design, OppositeLeg};
 use crate::gait::{GaitError, PeriodConvention};
@@ -115,22 +116,43 @@ pub enum Outcome {
 /// The walking model of a design: body, gait series of both legs, sole and friction.
 pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
     let s = &design.dynamics;
-    let body = body::hanavan_body(s.body_mass_kg, s.stature_m)?;
+    let mut body = body::hanavan_body(s.body_mass_kg, s.stature_m)?;
+    let variant = s.variant;
+    let orthosis = variant.orthosis().then_some(s.orthosis);
+    if let Some(o) = &orthosis {
+        // The orthosis' parts ride on the segments they are strapped to, at the segments' centres of mass.
+        body.thigh.mass_kg += o.thigh_mass_kg;
+        body.shank.mass_kg += o.shank_mass_kg;
+        body.foot.mass_kg += o.footplate_mass_kg;
+        body.upper_body.mass_kg += o.drive_mass_kg;
+        body.mass_kg +=
+            o.drive_mass_kg + 2.0 * (o.thigh_mass_kg + o.shank_mass_kg + o.footplate_mass_kg);
+    }
     let gait = &design.gait;
     let [hip, knee, ankle] =
         [&gait.hip, &gait.knee, &gait.ankle].map(|f| joint_trajectories(design, f));
     let (hip, knee, ankle) = (hip?, knee?, ankle?);
     let rad = |t: &crate::trajectory::LegTrajectory| t.fit.series.scaled(t.sign.to_radians());
+    let still = crate::gait::FourierSeries::default;
+    // In the orthosis the ankle stands on the footplate; a locked knee is straight.
+    let knee_of = |t| {
+        if variant.knee_driven() {
+            rad(t)
+        } else {
+            still()
+        }
+    };
+    let ankle_of = |t| if variant.orthosis() { still() } else { rad(t) };
     let legs = [
         LegSeries {
             hip: rad(&hip.right),
-            knee: rad(&knee.right),
-            ankle: rad(&ankle.right),
+            knee: knee_of(&knee.right),
+            ankle: ankle_of(&ankle.right),
         },
         LegSeries {
             hip: rad(&hip.left),
-            knee: rad(&knee.left),
-            ankle: rad(&ankle.left),
+            knee: knee_of(&knee.left),
+            ankle: ankle_of(&ankle.left),
         },
     ];
     let left_phase = match gait.opposite_leg {
@@ -149,6 +171,8 @@ pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
         inclination_rad: inclination,
         friction: s.friction,
         stride_s: gait.stride_period_s,
+        variant,
+        orthosis,
     })
 }
 

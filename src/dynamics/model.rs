@@ -10,8 +10,8 @@
 
 use super::body::Body;
 use super::contact::{friction, normal_force};
-use super::motion::{leg_pose, sole_points, Kinematic, LegPose, LegSeries, V2};
-use super::settings::{FrictionLaw, Sole};
+use super::motion::{leg_pose, sole_points, Kinematic, LegPose, LegSeries, SoleShift, V2};
+use super::settings::{FrictionLaw, Orthosis, Sole, Variant};
 use crate::units::STANDARD_GRAVITY_M_PER_S2;
 use serde::Serialize;
 
@@ -36,6 +36,10 @@ pub struct WalkingModel {
     pub friction: FrictionLaw,
     /// Stride period, s.
     pub stride_s: f64,
+    /// What walks.
+    pub variant: Variant,
+    /// The orthosis of a PGO variant (its masses are already in `body`).
+    pub orthosis: Option<Orthosis>,
 }
 
 /// The hip's position and velocity, m and m/s.
@@ -85,8 +89,30 @@ impl WalkingModel {
     /// Both legs' poses relative to the hip at time `t_s`.
     pub fn poses(&self, t_s: f64) -> [LegPose; 2] {
         let frame = self.sole_frame();
-        let pose = |leg: &LegSeries| leg_pose(&self.body, &frame, leg.angles(t_s, self.stride_s));
-        [pose(&self.legs[0]), pose(&self.legs[1])]
+        let pose = |l: usize| {
+            leg_pose(
+                &self.body,
+                &frame,
+                self.legs[l].angles(t_s, self.stride_s),
+                &self.sole_shift(l, t_s),
+            )
+        };
+        [pose(0), pose(1)]
+    }
+
+    /// The sole's shift in leg `l`'s foot frame at time `t_s`: none for the bare foot; for a PGO minus the
+    /// plate stack, plus the lower plate's retraction while it releases (in the leg's own cycle).
+    pub fn sole_shift(&self, l: usize, t_s: f64) -> SoleShift {
+        let Some(o) = &self.orthosis else {
+            return [0.0; 3];
+        };
+        let r = if self.variant.releases() {
+            o.retraction((t_s / self.stride_s - self.leg_phase[l]).rem_euclid(1.0))
+        } else {
+            [0.0; 3]
+        };
+        let t = self.stride_s;
+        [-o.plate_stack_m + r[0], r[1] / t, r[2] / (t * t)]
     }
 
     /// The whole-body centre of mass relative to the hip, d(t), with its derivatives.

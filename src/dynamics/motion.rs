@@ -179,8 +179,31 @@ pub fn sole_points(body: &Body, sole: &Sole, inclination_rad: f64) -> Vec<V2> {
         .collect()
 }
 
-/// The pose of one leg, its contact points given in the foot frame ([`sole_points`]).
-pub fn leg_pose(body: &Body, sole_frame: &[V2], joints: JointAngles) -> LegPose {
+/// The sole's offset along the foot frame's y axis (up, towards the knee with the ankle fixed) and its
+/// time derivatives, m, m/s, m/s^2: zero for the bare foot; minus the footplate stack plus the release
+/// retraction for a PGO.
+pub type SoleShift = [f64; 3];
+
+/// `rotating_sc` of a vector w(t) = w0 + (0, shift) that also moves in the segment's frame:
+/// v = phi' J R w + R w', a = phi'' J R w - phi'^2 R w + 2 phi' J R w' + R w''.
+fn rotating_shifted(sc: (f64, f64), phi: Angle, w0: V2, shift: &SoleShift) -> Kinematic {
+    let k = rotating_sc(sc, phi, V2::new(w0.x, w0.y + shift[0]));
+    if shift[1] == 0.0 && shift[2] == 0.0 {
+        return k;
+    }
+    let (s, c) = sc;
+    let r = |w: V2| V2::new(c * w.x - s * w.y, s * w.x + c * w.y);
+    let (rd, rdd) = (r(V2::new(0.0, shift[1])), r(V2::new(0.0, shift[2])));
+    let j = |w: V2| V2::new(-w.y, w.x);
+    Kinematic {
+        p: k.p,
+        v: k.v + rd,
+        a: k.a + 2.0 * phi.rate_rad_per_s * j(rd) + rdd,
+    }
+}
+
+/// The pose of one leg, its contact points given in the foot frame ([`sole_points`]) and shifted by `shift`.
+pub fn leg_pose(body: &Body, sole_frame: &[V2], joints: JointAngles, shift: &SoleShift) -> LegPose {
     let seg = joints.segments();
     let down = |l: f64| V2::new(0.0, -l);
     let (st, ss, sf) = (
@@ -202,7 +225,10 @@ pub fn leg_pose(body: &Body, sole_frame: &[V2], joints: JointAngles) -> LegPose 
                 -body.foot.com_below_ankle_m,
             )),
     ];
-    let contacts = sole_frame.iter().map(|&w| ankle + foot(w)).collect();
+    let contacts = sole_frame
+        .iter()
+        .map(|&w| ankle + rotating_shifted(sf, seg.foot, w, shift))
+        .collect();
     LegPose {
         joints,
         segments: seg,
@@ -220,6 +246,7 @@ pub fn leg_contacts_and_mass_acceleration(
     body: &Body,
     sole_frame: &[V2],
     joints: &JointAngles,
+    shift: &SoleShift,
     heights_m: &mut Vec<f64>,
     velocities: &mut Vec<V2>,
 ) -> V2 {
@@ -237,7 +264,7 @@ pub fn leg_contacts_and_mass_acceleration(
     let foot_com = V2::new(body.foot.com_ahead_of_ankle_m, -body.foot.com_below_ankle_m);
     let a_foot = ankle.a + rotating_sc(sf, seg.foot, foot_com).a;
     for &w in sole_frame {
-        let c = rotating_sc(sf, seg.foot, w);
+        let c = rotating_shifted(sf, seg.foot, w, shift);
         heights_m.push(ankle.p.y + c.p.y);
         velocities.push(ankle.v + c.v);
     }
@@ -286,9 +313,10 @@ mod tests {
             ankle: series(0.0, 0.1, -0.05, 3),
         };
         let j = leg.angles(0.37, 1.1);
-        let pose = leg_pose(&body, &frame, j);
+        let shift = [-0.08, 0.2, -3.0];
+        let pose = leg_pose(&body, &frame, j, &shift);
         let (mut h, mut v) = (Vec::new(), Vec::new());
-        let ma = leg_contacts_and_mass_acceleration(&body, &frame, &j, &mut h, &mut v);
+        let ma = leg_contacts_and_mass_acceleration(&body, &frame, &j, &shift, &mut h, &mut v);
         for (i, c) in pose.contacts.iter().enumerate() {
             assert!((h[i] - c.p.y).abs() < 1e-15 && (v[i] - c.v).norm() < 1e-15);
         }
@@ -308,7 +336,15 @@ mod tests {
             ankle: series(0.0, 0.1, -0.05, 3),
         };
         let frame = sole_points(&body, &sole, 0.08);
-        let pose = |t: f64| leg_pose(&body, &frame, leg.angles(t, 1.1));
+        // A sole moving in the foot frame as a release would: s(t) = -0.1 + 0.03 sin(5 t).
+        let shift = |t: f64| {
+            [
+                -0.1 + 0.03 * (5.0 * t).sin(),
+                0.15 * (5.0 * t).cos(),
+                -0.75 * (5.0 * t).sin(),
+            ]
+        };
+        let pose = |t: f64| leg_pose(&body, &frame, leg.angles(t, 1.1), &shift(t));
         let h = 1e-5;
         for i in 0..11 {
             let t = 0.1 * i as f64;

@@ -26,8 +26,58 @@ pub struct Comparison {
     pub measured_source: &'static str,
 }
 
-/// The comparison table of a normal-walking run (brief section 7's figures).
-pub fn comparisons(f: &Figures, w: &StudyWindow) -> Vec<Comparison> {
+/// The comparison table of a run: for normal walking the brief's section 7 figures; for the foot-release
+/// PGO the study's hip loads (section 4, full design model); the other variants have no published figures.
+pub fn comparisons(
+    f: &Figures,
+    w: &StudyWindow,
+    variant: super::settings::Variant,
+) -> Vec<Comparison> {
+    use super::settings::Variant;
+    if variant != Variant::Normal {
+        let study = |x: f64| (variant == Variant::FootRelease).then_some(x);
+        let row = |quantity, unit, gaitcam, s: Option<f64>| Comparison {
+            quantity,
+            unit,
+            gaitcam,
+            study_simulated: s,
+            measured: None,
+            measured_source: "",
+        };
+        return vec![
+            row(
+                "peak vertical ground force",
+                "N",
+                f.peak_vertical_force_n,
+                None,
+            ),
+            row("stance", "% of stride", f.stance_percent, None),
+            row(
+                "peak propulsive force",
+                "N",
+                f.peak_propulsive_force_n,
+                None,
+            ),
+            row("peak braking force", "N", f.peak_braking_force_n, None),
+            row("step length at heel strike", "m", f.step_length_m, None),
+            row("stride length", "m", f.stride_length_m, None),
+            row("walking speed", "m/s", f.walking_speed_m_per_s, None),
+            row("maximum penetration", "mm", 1e3 * f.max_penetration_m, None),
+            row("peak hip moment", "N*m", f.hip_moment_peak_n_m, study(77.5)),
+            row(
+                "mean mechanical power",
+                "W",
+                f.mean_mechanical_power_w,
+                None,
+            ),
+            row(
+                "power ratio, 0 to 2 s from rest",
+                "W/m",
+                w.power_ratio_w_per_m,
+                None,
+            ),
+        ];
+    }
     let row = |quantity, unit, gaitcam, study, measured, src| Comparison {
         quantity,
         unit,
@@ -195,7 +245,7 @@ pub struct DynamicsJson<'a> {
 pub fn json<'a>(design: &'a str, sim: &'a Simulation) -> DynamicsJson<'a> {
     DynamicsJson {
         design: if design.is_empty() { "design" } else { design },
-        variant: "normal",
+        variant: sim.model.variant.name(),
         integrator: sim.settings.integrator,
         step_s: sim.step_s,
         steps: sim.steps,
@@ -210,7 +260,7 @@ pub fn json<'a>(design: &'a str, sim: &'a Simulation) -> DynamicsJson<'a> {
         figures: &sim.figures,
         study_window: &sim.study_window,
         friction_laws: &sim.friction_runs,
-        comparison: comparisons(&sim.figures, &sim.study_window),
+        comparison: comparisons(&sim.figures, &sim.study_window, sim.model.variant),
         stances: &sim.stances,
         scuffs: &sim.scuffs,
         joints: &sim.joints,
@@ -283,7 +333,11 @@ pub fn text(design: &str, sim: &Simulation) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "walking dynamics, {design}: normal walking, {} strides of {:.3} s (first discarded), {} friction, {} integration ({} steps{})",
+        "walking dynamics, {design}: {}, {} strides of {:.3} s (first discarded), {} friction, {} integration ({} steps{})",
+        match sim.model.variant {
+            super::settings::Variant::Normal => "normal walking".to_string(),
+            v => format!("the {} PGO (orthosis masses, plate stack and release from the design; masses assumed unless given)", v.name()),
+        },
         sim.settings.strides,
         sim.model.stride_s,
         sim.model.friction.name(),
@@ -297,10 +351,10 @@ pub fn text(design: &str, sim: &Simulation) -> String {
     let b = &sim.model.body;
     let _ = writeln!(
         out,
-        "body {:.1} kg, {:.3} m; leg (hip to sole) {:.1} mm; sole: {} points from {:.1} mm behind to {:.1} mm ahead of the ankle, inclined {:.2} deg toe up{}",
+        "body {:.1} kg, {:.3} m; leg (hip to sole, footplate included) {:.1} mm; sole: {} points from {:.1} mm behind to {:.1} mm ahead of the ankle, inclined {:.2} deg toe up{}",
         b.mass_kg,
         b.stature_m,
-        1e3 * b.leg_length_m(),
+        1e3 * (b.leg_length_m() + sim.model.orthosis.map_or(0.0, |o| o.plate_stack_m)),
         sim.model.points(),
         1e3 * -sim.model.sole.points.first().map(|p| p.along_sole_m).unwrap_or(0.0),
         1e3 * sim.model.sole.points.last().map(|p| p.along_sole_m).unwrap_or(0.0),
@@ -312,7 +366,7 @@ pub fn text(design: &str, sim: &Simulation) -> String {
         "\n{:<34} {:>12} {:>12} {:>12}  unit",
         "figure", "gaitcam", "study (sim)", "measured"
     );
-    for c in comparisons(f, &sim.study_window) {
+    for c in comparisons(f, &sim.study_window, sim.model.variant) {
         let dec = if c.unit == "m" || c.unit == "body weights" || c.unit == "m/s" {
             4
         } else {

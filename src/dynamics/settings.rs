@@ -139,6 +139,118 @@ pub enum Integrator {
     Radau,
 }
 
+/// What walks: the person alone, or the person in one of the study's PGO variants (brief section 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Variant {
+    /// Normal walking, no orthosis: every joint follows its series.
+    Normal,
+    /// The reference PGO: knee locked straight, ankle fixed on the footplate, hip by the hip cam, the swing
+    /// leg's lower plate retracted by the release stroke.
+    FootRelease,
+    /// Hip and knee cams, ankle fixed on the footplate, no release.
+    KneeRelease,
+    /// Hip and knee cams, ankle fixed on the footplate, foot release.
+    FootKneeRelease,
+}
+
+impl Variant {
+    /// Every variant, normal walking first.
+    pub const ALL: [Variant; 4] = [
+        Variant::Normal,
+        Variant::FootRelease,
+        Variant::KneeRelease,
+        Variant::FootKneeRelease,
+    ];
+
+    /// The variant's name as written on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variant::Normal => "normal",
+            Variant::FootRelease => "foot-release",
+            Variant::KneeRelease => "knee-release",
+            Variant::FootKneeRelease => "foot-knee-release",
+        }
+    }
+
+    /// True when the person wears the orthosis.
+    pub fn orthosis(self) -> bool {
+        self != Variant::Normal
+    }
+
+    /// True when the knee follows its series (else it is locked straight).
+    pub fn knee_driven(self) -> bool {
+        matches!(
+            self,
+            Variant::Normal | Variant::KneeRelease | Variant::FootKneeRelease
+        )
+    }
+
+    /// True when the swing leg's footplate retracts.
+    pub fn releases(self) -> bool {
+        matches!(self, Variant::FootRelease | Variant::FootKneeRelease)
+    }
+}
+
+/// The orthosis: added masses (at the segments' centres of mass: an assumption), the footplate stack and
+/// the release motion. The study gives no masses: every default is an assumption, reported as such.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Orthosis {
+    /// Thigh cuff and upright, per leg, kg (assumed 1.5).
+    pub thigh_mass_kg: f64,
+    /// Shank upright and knee lock, per leg, kg (assumed 1.0).
+    pub shank_mass_kg: f64,
+    /// Footplate stack and its release drive, per leg, kg (assumed 1.5).
+    pub footplate_mass_kg: f64,
+    /// Hip drives (motors, worm reducers, cams) and pelvic frame, kg, on the upper body (assumed 5.0).
+    pub drive_mass_kg: f64,
+    /// Footplate stack under the shoe, m (brief: 100 mm).
+    pub plate_stack_m: f64,
+    /// Retraction stroke of the lower plate, m (brief: about 30 mm).
+    pub stroke_m: f64,
+    /// Where the release starts in the leg's own cycle, stride fraction (default 0.45: before the other
+    /// leg's heel strike at 0.5, the only starts of a 0.05 sweep from 0.40 to 0.65 at which the reference
+    /// design's swing foot does not scuff; docs/dynamics.md).
+    pub release_start_fraction: f64,
+    /// How long the release (retract and extend) lasts, stride fraction (brief: 36 %).
+    pub release_fraction: f64,
+}
+
+impl Default for Orthosis {
+    fn default() -> Self {
+        Orthosis {
+            thigh_mass_kg: 1.5,
+            shank_mass_kg: 1.0,
+            footplate_mass_kg: 1.5,
+            drive_mass_kg: 5.0,
+            plate_stack_m: 0.1,
+            stroke_m: 0.03,
+            release_start_fraction: 0.45,
+            release_fraction: 0.36,
+        }
+    }
+}
+
+impl Orthosis {
+    /// Retraction of the lower plate at stride fraction `f` of the leg's cycle and its first two
+    /// derivatives with respect to the fraction: the cosine law r = s (1 - cos 2 pi u) / 2,
+    /// u = (f - start) / duration on [0, 1] (retract, then extend; peak speed pi s / duration, the study's
+    /// 0.24 m/s for 31 mm over 36 % of a 1.1 s stride), zero outside.
+    pub fn retraction(&self, f: f64) -> [f64; 3] {
+        let u = (f - self.release_start_fraction).rem_euclid(1.0) / self.release_fraction;
+        if !(0.0..=1.0).contains(&u) {
+            return [0.0; 3];
+        }
+        let w = std::f64::consts::TAU / self.release_fraction;
+        let (s, c) = (std::f64::consts::TAU * u).sin_cos();
+        [
+            0.5 * self.stroke_m * (1.0 - c),
+            0.5 * self.stroke_m * w * s,
+            0.5 * self.stroke_m * w * w * c,
+        ]
+    }
+}
+
 /// Everything the walking model needs besides the gait.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DynamicsSettings {
@@ -164,6 +276,10 @@ pub struct DynamicsSettings {
     pub strides: usize,
     /// The study's window from rest for the power ratio, s (default 2).
     pub study_window_s: f64,
+    /// What walks (default: normal walking).
+    pub variant: Variant,
+    /// The orthosis of the PGO variants.
+    pub orthosis: Orthosis,
 }
 
 impl Default for DynamicsSettings {
@@ -185,6 +301,8 @@ impl Default for DynamicsSettings {
             output_interval_s: 0.002,
             strides: 5,
             study_window_s: 2.0,
+            variant: Variant::Normal,
+            orthosis: Orthosis::default(),
         }
     }
 }

@@ -56,6 +56,8 @@ fn standing_point_mass(c: ContactPoint) -> WalkingModel {
             regularization_speed_m_per_s: 1e-5,
         },
         stride_s: 1.0,
+        variant: settings::Variant::Normal,
+        orthosis: None,
     }
 }
 

@@ -243,3 +243,99 @@ fn python_peer_agrees_on_every_figure_to_one_percent() {
     );
     assert!(text.contains("0 outside tolerance"), "{text}");
 }
+
+#[test]
+fn variants_are_walked_side_by_side_and_only_foot_release_has_a_standing_posture() {
+    let dir = tempfile::tempdir().unwrap();
+    let chart = dir.path().join("variants.svg");
+    let r = gaitcam(&[
+        "study",
+        "variants",
+        "--format",
+        "json",
+        "--plot",
+        chart.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let rows = v["variants"].as_array().unwrap();
+    let names: Vec<&str> = rows
+        .iter()
+        .map(|r| r["variant"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "normal",
+            "foot-release",
+            "knee-release",
+            "foot-knee-release"
+        ]
+    );
+    let standing = |n: &str| {
+        rows.iter().find(|r| r["variant"] == n).unwrap()["standing_posture"]["exists"]
+            .as_bool()
+            .unwrap()
+    };
+    // Brief section 1: knee-coupled variants have no standing posture; foot release has one (about 7.8 deg).
+    assert!(standing("foot-release"));
+    assert!(!standing("knee-release") && !standing("foot-knee-release"));
+    let fr = rows
+        .iter()
+        .find(|r| r["variant"] == "foot-release")
+        .unwrap();
+    assert!(
+        fr["standing_posture"]["largest_angle_deg"]
+            .as_f64()
+            .unwrap()
+            < 10.0
+    );
+    // The PGO adds its (assumed) masses: the ground carries more than the person alone.
+    let normal = &rows[0];
+    assert!(
+        fr["peak_vertical_force_n"].as_f64().unwrap()
+            > normal["peak_vertical_force_n"].as_f64().unwrap()
+    );
+    assert!(std::fs::read_to_string(&chart)
+        .unwrap()
+        .contains("power ratio"));
+}
+
+#[test]
+fn foot_release_with_the_default_timing_clears_the_ground_in_swing() {
+    let r = gaitcam(&["simulate", "--variant", "foot-release", "--format", "json"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["variant"], "foot-release");
+    assert_eq!(v["figures"]["scuffs"], 0, "{}", v["scuffs"]);
+}
+
+#[test]
+fn a_release_longer_than_the_swing_is_refused_by_field() {
+    let (_d, path) = temp_file(
+        "long.toml",
+        &thesis_with("release-fraction = 0.36", "release-fraction = 0.5"),
+    );
+    let r = gaitcam(&[
+        "simulate",
+        path.to_str().unwrap(),
+        "--variant",
+        "foot-release",
+    ]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("foot-release.release-fraction") && r.stderr.contains("swing"),
+        "{}",
+        r.stderr
+    );
+    let (_d, path) = temp_file(
+        "start.toml",
+        &thesis_with(
+            "[foot-release]\n",
+            "[pgo]\nrelease-start = 1.5\n\n[foot-release]\n",
+        ),
+    );
+    let r = gaitcam(&["simulate", path.to_str().unwrap()]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("pgo.release-start"), "{}", r.stderr);
+}

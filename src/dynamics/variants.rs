@@ -1,0 +1,171 @@
+//! The study's PGO variants walked side by side (brief section 1 and 7): power ratio, ground forces, timing,
+//! step and stride, hip loads, swing clearance, the standing posture each variant's gait allows, and the
+//! walking energy.
+
+use super::settings::Variant;
+use super::{simulate, DynamicsError, Outcome};
+use crate::design::Design;
+use serde::Serialize;
+
+/// A phase counts as a standing posture when every joint is within this angle of zero, deg (the study's
+/// foot-release gait has one at about 7.8 deg, where both hip curves cross).
+pub const STANDING_POSTURE_MAX_DEG: f64 = 10.0;
+
+/// The phase of the gait closest to standing: every joint angle near zero at once.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StandingPosture {
+    /// Stride fraction (right leg's cycle) where the largest |joint angle| is least.
+    pub stride_fraction: f64,
+    /// That largest |joint angle|, deg.
+    pub largest_angle_deg: f64,
+    /// Whether it is within [`STANDING_POSTURE_MAX_DEG`].
+    pub exists: bool,
+}
+
+/// One variant's figures.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct VariantRow {
+    /// The variant's name.
+    pub variant: &'static str,
+    /// Why it did not walk, if it did not.
+    pub diverged: Option<String>,
+    /// The study's power ratio (0 to 2 s from rest), W/m.
+    pub power_ratio_w_per_m: f64,
+    /// Distance walked in the study's window, m.
+    pub study_window_distance_m: f64,
+    /// Mean of the sum of |joint power| in steady walking, W.
+    pub mean_mechanical_power_w: f64,
+    /// Peak vertical ground force, N.
+    pub peak_vertical_force_n: f64,
+    /// Stance, % of the stride.
+    pub stance_percent: f64,
+    /// Step length at heel strike, m.
+    pub step_length_m: f64,
+    /// Stride length, m.
+    pub stride_length_m: f64,
+    /// Walking speed, m/s.
+    pub walking_speed_m_per_s: f64,
+    /// Largest |hip moment|, N*m.
+    pub hip_moment_peak_n_m: f64,
+    /// Mean |hip moment| (both legs), N*m.
+    pub hip_moment_mean_abs_n_m: f64,
+    /// Largest |hip power|, W.
+    pub hip_power_peak_w: f64,
+    /// Mean |hip power| (both legs), W.
+    pub hip_power_mean_abs_w: f64,
+    /// Least height of the swing sole's lowest point over the middle 80 % of each swing, m (negative: it
+    /// touches the ground).
+    pub min_swing_clearance_m: f64,
+    /// Scuffs in swing.
+    pub scuffs: usize,
+    /// Largest scuff force, N.
+    pub scuff_peak_force_n: f64,
+    /// Mechanical cost of transport: mean power / (body mass x speed), J/(kg*m).
+    pub mechanical_cost_of_transport_j_per_kg_m: f64,
+    /// The phase closest to standing.
+    pub standing_posture: StandingPosture,
+}
+
+/// Natural walking's metabolic rate at `speed_m_per_s` (brief section 9, E_w = E0 / (1 - V/Vu)^2 with
+/// E0 = 28 cal/min/kg and Vu = 240 m/min), W/kg.
+pub fn walking_energy_w_per_kg(speed_m_per_s: f64) -> f64 {
+    let v = 60.0 * speed_m_per_s;
+    let cal_per_min_kg = 28.0 / (1.0 - v / 240.0).powi(2);
+    cal_per_min_kg * 4.184 / 60.0
+}
+
+/// Every variant of the design walked (the design's own settings, each variant in turn).
+pub fn compare(design: &Design) -> Result<Vec<VariantRow>, DynamicsError> {
+    let mut rows = Vec::new();
+    for v in Variant::ALL {
+        let mut d = design.clone();
+        d.dynamics.variant = v;
+        let model = super::walking_model(&d)?;
+        let standing = standing_posture(&model);
+        let nan = f64::NAN;
+        let row = match simulate(&d)? {
+            Outcome::Diverged(div) => VariantRow {
+                variant: v.name(),
+                diverged: Some(div.to_string()),
+                power_ratio_w_per_m: nan,
+                study_window_distance_m: nan,
+                mean_mechanical_power_w: nan,
+                peak_vertical_force_n: nan,
+                stance_percent: nan,
+                step_length_m: nan,
+                stride_length_m: nan,
+                walking_speed_m_per_s: nan,
+                hip_moment_peak_n_m: nan,
+                hip_moment_mean_abs_n_m: nan,
+                hip_power_peak_w: nan,
+                hip_power_mean_abs_w: nan,
+                min_swing_clearance_m: nan,
+                scuffs: 0,
+                scuff_peak_force_n: nan,
+                mechanical_cost_of_transport_j_per_kg_m: nan,
+                standing_posture: standing,
+            },
+            Outcome::Walked(sim) => {
+                let f = &sim.figures;
+                let hips: Vec<_> = sim.joints.iter().filter(|j| j.joint == "hip").collect();
+                let mean = |g: &dyn Fn(&super::figures::JointFigures) -> f64| {
+                    hips.iter().map(|j| g(j)).sum::<f64>() / hips.len().max(1) as f64
+                };
+                VariantRow {
+                    variant: v.name(),
+                    diverged: None,
+                    power_ratio_w_per_m: sim.study_window.power_ratio_w_per_m,
+                    study_window_distance_m: sim.study_window.distance_m,
+                    mean_mechanical_power_w: f.mean_mechanical_power_w,
+                    peak_vertical_force_n: f.peak_vertical_force_n,
+                    stance_percent: f.stance_percent,
+                    step_length_m: f.step_length_m,
+                    stride_length_m: f.stride_length_m,
+                    walking_speed_m_per_s: f.walking_speed_m_per_s,
+                    hip_moment_peak_n_m: f.hip_moment_peak_n_m,
+                    hip_moment_mean_abs_n_m: mean(&|j| j.moment_mean_abs_n_m),
+                    hip_power_peak_w: hips.iter().map(|j| j.power_peak_w).fold(0.0, f64::max),
+                    hip_power_mean_abs_w: mean(&|j| j.power_mean_abs_w),
+                    min_swing_clearance_m: super::figures::min_swing_clearance_m(&sim),
+                    scuffs: f.scuffs,
+                    scuff_peak_force_n: f.scuff_peak_force_n,
+                    mechanical_cost_of_transport_j_per_kg_m: f.mean_mechanical_power_w
+                        / (sim.model.mass_kg() * f.walking_speed_m_per_s),
+                    standing_posture: standing,
+                }
+            }
+        };
+        rows.push(row);
+    }
+    Ok(rows)
+}
+
+/// The phase where the largest |joint angle| of both legs is least (locked joints count as zero).
+pub fn standing_posture(model: &super::model::WalkingModel) -> StandingPosture {
+    let n = 1000;
+    let (mut best_f, mut best) = (0.0, f64::INFINITY);
+    for i in 0..n {
+        let f = i as f64 / n as f64;
+        let t = f * model.stride_s;
+        let largest = model
+            .legs
+            .iter()
+            .map(|leg| {
+                let j = leg.angles(t, model.stride_s);
+                [j.hip, j.knee, j.ankle]
+                    .iter()
+                    .map(|a| a.value_rad.abs())
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max)
+            .to_degrees();
+        if largest < best {
+            (best_f, best) = (f, largest);
+        }
+    }
+    StandingPosture {
+        stride_fraction: best_f,
+        largest_angle_deg: best,
+        exists: best <= STANDING_POSTURE_MAX_DEG,
+    }
+}
