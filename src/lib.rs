@@ -27,6 +27,7 @@ pub mod design;
 pub mod drive;
 pub mod dynamics;
 pub mod export;
+pub mod forceplate;
 pub mod gait;
 pub mod input;
 pub mod kinematics;

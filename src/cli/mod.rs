@@ -10,6 +10,7 @@ mod cam;
 mod check;
 mod export;
 mod fit;
+mod forceplate;
 mod optimize;
 mod printer;
 mod run;
@@ -58,6 +59,8 @@ enum Command {
     Study(study::StudyArgs),
     /// Walking dynamics: the body walking its gait on the ground (ground forces, timing, joint loads).
     Simulate(simulate::SimulateArgs),
+    /// Force-plate recordings (8 channels) to vertical and friction force over time.
+    Forceplate(forceplate::ForcePlateArgs),
 }
 
 /// Output format of a report.
@@ -111,6 +114,9 @@ pub fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Run(a) => run::run(a, &cli.set, &printer),
         Command::Validate(a) => validate::run(a, &cli.set, &printer),
+        Command::Forceplate(_) if !cli.set.is_empty() => Err(Failure(
+            "--set: forceplate reads no design file, so there is no field to override".into(),
+        )),
         Command::Fit(_) if !cli.set.is_empty() => Err(Failure(
             "--set: fit reads no design file, so there is no field to override; give the fit's own options (--data, --joint, --harmonics, ...)".into(),
         )),
@@ -120,6 +126,7 @@ pub fn main() -> ExitCode {
         Command::Check(a) => check::run(a, &cli.set, &printer),
         Command::Study(a) => study::run(a, &cli.set, &printer),
         Command::Simulate(a) => simulate::run(a, &cli.set, &printer),
+        Command::Forceplate(a) => forceplate::run(a, &printer),
         Command::Optimize(a) => optimize::run(a, &cli.set, &printer, cli.quiet),
     };
     let code = match result {

@@ -43,8 +43,15 @@ fn text(rows: &[VariantRow]) -> String {
         "variant             walks  power ratio  distance  mean power  peak GRF  stance  step   stride  hip |M| peak  hip |M| mean  hip |P| peak  clearance  scuffs  standing posture\n                           W/m (0-2 s)  m (0-2 s)  W          N         %       mm     mm      N*m           N*m           W             mm                 (largest angle)\n",
     );
     for r in rows {
+        let p = &r.standing_posture;
+        let standing = format!(
+            "{} at {:.1} % ({:.1} deg)",
+            if p.exists { "yes" } else { "no" },
+            100.0 * p.stride_fraction,
+            p.largest_angle_deg
+        );
         t.push_str(&format!(
-            "{:<19} {:<6} {:>11} {:>9} {:>11} {:>9} {:>7} {:>6} {:>7} {:>13} {:>13} {:>13} {:>10} {:>7}  {}\n",
+            "{:<19} {:<6} {:>11} {:>9} {:>11} {:>9} {:>7} {:>6} {:>7} {:>13} {:>13} {:>13} {:>10} {:>7}  {standing}\n",
             r.variant,
             if r.diverged.is_some() { "no" } else { "yes" },
             opt(r.power_ratio_w_per_m, 1.0, 1),
@@ -59,12 +66,6 @@ fn text(rows: &[VariantRow]) -> String {
             opt(r.hip_power_peak_w, 1.0, 1),
             opt(r.min_swing_clearance_m, 1e3, 1),
             r.scuffs,
-            format!(
-                "{} at {:.1} % ({:.1} deg)",
-                if r.standing_posture.exists { "yes" } else { "no" },
-                100.0 * r.standing_posture.stride_fraction,
-                r.standing_posture.largest_angle_deg
-            )
         ));
     }
     for r in rows.iter().filter(|r| r.diverged.is_some()) {

@@ -339,3 +339,74 @@ fn a_release_longer_than_the_swing_is_refused_by_field() {
     assert_eq!(r.code, 2, "{}", r.stderr);
     assert!(r.stderr.contains("pgo.release-start"), "{}", r.stderr);
 }
+
+/// Brief section 8: a synthetic recording with a known answer, calibrated by 130 lbf.
+#[test]
+fn forceplate_calibrates_and_reports_the_release_dropping_below_the_preload() {
+    let dir = tempfile::tempdir().unwrap();
+    let head = "t_s,Z1,Z2,Z3,Z4,X12,X34,Y14,Y23\n";
+    // Calibration: the four vertical channels sum to 2 V under 130 lbf (578.269 N): c = 289.134 N/V.
+    std::fs::write(
+        dir.path().join("cal.csv"),
+        format!("{head}0,0.5,0.5,0.5,0.5,0,0,0,0\n0.1,0.5,0.5,0.5,0.5,0,0,0,0\n"),
+    )
+    .unwrap();
+    // Preload 1 V (289.134 N) for a tenth of the samples, then the release lifts the plate to 0.2 V.
+    let mut rec = String::from(head);
+    for i in 0..20 {
+        let z = if i < 4 { 0.25 } else { 0.05 };
+        rec.push_str(&format!(
+            "{},{z},{z},{z},{z},0.03,0.0,0.04,0.0\n",
+            i as f64 * 0.01
+        ));
+    }
+    std::fs::write(dir.path().join("rec.csv"), rec).unwrap();
+    let r = gaitcam_in(
+        dir.path(),
+        &[
+            "forceplate",
+            "rec.csv",
+            "--calibration-file",
+            "cal.csv",
+            "--calibration",
+            "130 lbf",
+            "--format",
+            "csv",
+        ],
+    );
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let lines: Vec<&str> = r.stdout.lines().collect();
+    assert_eq!(lines[0], "t_s,vertical_n,friction_n");
+    // 289.134 N vertical; friction c x hypot(0.03, 0.04) = c x 0.05 = 14.457 N.
+    assert_eq!(lines[1], "0.0000,289.134,14.457");
+    assert_eq!(lines[20], "0.1900,57.827,14.457");
+    let r = gaitcam_in(
+        dir.path(),
+        &[
+            "forceplate",
+            "rec.csv",
+            "--calibration-file",
+            "cal.csv",
+            "--calibration",
+            "130 lbf",
+        ],
+    );
+    assert!(
+        r.stdout.contains("dropped below the preload"),
+        "{}",
+        r.stdout
+    );
+    let r = gaitcam_in(
+        dir.path(),
+        &[
+            "forceplate",
+            "rec.csv",
+            "--calibration-file",
+            "cal.csv",
+            "--calibration",
+            "130 in",
+        ],
+    );
+    assert_eq!(r.code, 2);
+    assert!(r.stderr.contains("--calibration"), "{}", r.stderr);
+}

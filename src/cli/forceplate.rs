@@ -1,0 +1,80 @@
+//! `gaitcam forceplate FILE.csv --calibration-file CAL.csv --calibration "130 lbf"`: force-plate recordings
+//! (brief section 8) to vertical and friction force over time.
+
+use super::{Failure, Outcome};
+use crate::cli::printer::Printer;
+use clap::{Args, ValueEnum};
+use gaitcam::forceplate::{calibration_n_per_v, chart, csv, parse_recording, process};
+use gaitcam::output::write_atomic;
+use gaitcam::plot::render_svg;
+use gaitcam::units::{parse_si, Dimension};
+use std::path::PathBuf;
+
+/// Output format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PlateFormat {
+    /// A summary.
+    Text,
+    /// `t_s,vertical_n,friction_n`.
+    Csv,
+}
+
+#[derive(Debug, Args)]
+pub struct ForcePlateArgs {
+    /// The recording: CSV with t_s, Z1, Z2, Z3, Z4, X12, X34, Y14, Y23 (volts).
+    recording: PathBuf,
+    /// The calibration recording (the known weight alone on the plate), same columns.
+    #[arg(long, value_name = "CAL.csv")]
+    calibration_file: PathBuf,
+    /// The known calibration weight, with its unit ("130 lbf").
+    #[arg(long, value_name = "FORCE")]
+    calibration: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "text")]
+    format: PlateFormat,
+    /// Write the forces over time as an SVG chart.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+}
+
+pub fn run(args: &ForcePlateArgs, printer: &Printer) -> Result<Outcome, Failure> {
+    let weight = parse_si(&args.calibration, Dimension::Force)
+        .map_err(|e| Failure(format!("--calibration: {e}")))?;
+    if !(weight > 0.0 && weight.is_finite()) {
+        return Err(Failure(format!(
+            "--calibration: must be > 0, got \"{}\"",
+            args.calibration
+        )));
+    }
+    let read = |p: &PathBuf, what: &str| -> Result<gaitcam::forceplate::Recording, Failure> {
+        let text = gaitcam::input::read_text(p).map_err(|e| Failure(format!("{what}: {e}")))?;
+        Ok(parse_recording(&p.display().to_string(), &text)?)
+    };
+    let cal = read(&args.calibration_file, "--calibration-file")?;
+    let rec = read(&args.recording, "recording")?;
+    let c = calibration_n_per_v(&cal, weight)?;
+    let f = process(&rec, c);
+    if let Some(path) = &args.plot {
+        let svg = render_svg(&chart(
+            &format!("force plate: {}", args.recording.display()),
+            &f,
+        ))?;
+        write_atomic(path, svg.as_bytes(), true)?;
+        printer.note(&format!("chart written to {}", path.display()));
+    }
+    match args.format {
+        PlateFormat::Csv => printer.result(&csv(&f)),
+        PlateFormat::Text => printer.result(&format!(
+            "calibration {:.3} N/V ({:.1} N on the plate); {} samples over {:.3} s\nvertical force: preload {:.1} N, least {:.1} N{}; friction force: largest {:.1} N",
+            c,
+            weight,
+            f.times_s.len(),
+            f.times_s.last().unwrap_or(&0.0) - f.times_s[0],
+            f.preload_n,
+            f.vertical_min_n,
+            if f.dropped_below_preload { " (dropped below the preload: the release made clearance)" } else { " (never below the preload)" },
+            f.friction_max_n
+        )),
+    }
+    Ok(Outcome::Ok)
+}
