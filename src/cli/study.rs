@@ -41,6 +41,8 @@ enum StudyCommand {
     FourBar(FourBarArgs),
     /// Walk the study's PGO variants side by side: power ratio, forces, timing, hip loads, clearance.
     Variants(super::study_variants::VariantsArgs),
+    /// Sweep the foot release's start and duration: clearance, scuffs, ground force, power ratio.
+    Release(super::study_variants::ReleaseArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -164,6 +166,7 @@ pub fn run(args: &StudyArgs, set: &[Override], printer: &Printer) -> Result<Outc
         StudyCommand::Forward(a) => run_forward(a, set, printer),
         StudyCommand::FourBar(a) => run_four_bar(a, set, printer),
         StudyCommand::Variants(a) => super::study_variants::run(a, set, printer),
+        StudyCommand::Release(a) => super::study_variants::run_release(a, set, printer),
     }
 }
 

@@ -162,3 +162,103 @@ pub fn run(args: &VariantsArgs, set: &[Override], printer: &Printer) -> Result<O
         Outcome::Ok
     })
 }
+
+/// A releasing variant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ReleasingVariant {
+    /// Knee locked, hip cam, foot release (the reference).
+    FootRelease,
+    /// Hip and knee cams and foot release.
+    FootKneeRelease,
+}
+
+#[derive(Debug, Args)]
+pub struct ReleaseArgs {
+    /// The design file (TOML); without it, the built-in reference design.
+    design: Option<PathBuf>,
+    /// The variant walked.
+    #[arg(long, value_enum, default_value = "foot-release")]
+    variant: ReleasingVariant,
+    /// Release starts, stride fractions of the leg's own cycle.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0.35,0.4,0.45,0.5,0.55,0.6"
+    )]
+    starts: Vec<f64>,
+    /// Release durations, stride fractions.
+    #[arg(long, value_delimiter = ',', default_value = "0.3,0.36")]
+    durations: Vec<f64>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "text")]
+    format: VariantsFormat,
+}
+
+pub fn run_release(
+    args: &ReleaseArgs,
+    set: &[Override],
+    printer: &Printer,
+) -> Result<Outcome, Failure> {
+    for (name, list) in [("--starts", &args.starts), ("--durations", &args.durations)] {
+        if let Some(bad) = list.iter().find(|x| {
+            !(x.is_finite() && **x >= 0.0 && **x < 1.0) || (name == "--durations" && **x <= 0.0)
+        }) {
+            return Err(Failure(format!(
+                "{name}: every value must be a stride fraction in (0, 1), got {bad}"
+            )));
+        }
+        if list.len() > 50 {
+            return Err(Failure(format!(
+                "{name}: at most 50 values, got {}",
+                list.len()
+            )));
+        }
+    }
+    let design = load(args.design.as_deref(), set)?;
+    let variant = match args.variant {
+        ReleasingVariant::FootRelease => gaitcam::dynamics::settings::Variant::FootRelease,
+        ReleasingVariant::FootKneeRelease => gaitcam::dynamics::settings::Variant::FootKneeRelease,
+    };
+    printer.progress("walking every release timing");
+    let swing = 1.0 - design.gait.toe_off_fraction;
+    let rows = gaitcam::dynamics::variants::release_sweep(
+        &design,
+        variant,
+        &args.starts,
+        &args.durations,
+        swing,
+    )?;
+    match args.format {
+        VariantsFormat::Json => printer.result(&serde_json::to_string_pretty(
+            &serde_json::json!({"design": design.name, "variant": variant.name(), "timings": rows}),
+        )?),
+        VariantsFormat::Text => {
+            let mut t = format!(
+                "{}: release timing of the {} PGO (stroke {:.1} mm)\nstart  duration  clearance mm  scuffs  largest scuff N  peak GRF N  step mm  power ratio W/m  outcome\n",
+                design.name,
+                variant.name(),
+                1e3 * design.dynamics.orthosis.stroke_m
+            );
+            for r in &rows {
+                t.push_str(&format!(
+                    "{:>5.2}  {:>8.2}  {:>12}  {:>6}  {:>15}  {:>10}  {:>7}  {:>15}  {}\n",
+                    r.start_fraction,
+                    r.duration_fraction,
+                    opt(r.min_swing_clearance_m, 1e3, 1),
+                    r.scuffs,
+                    opt(r.scuff_peak_force_n, 1.0, 0),
+                    opt(r.peak_vertical_force_n, 1.0, 0),
+                    opt(r.step_length_m, 1e3, 0),
+                    opt(r.power_ratio_w_per_m, 1.0, 1),
+                    r.outcome.as_deref().unwrap_or(if r.scuffs == 0 {
+                        "walks, clears the ground"
+                    } else {
+                        "walks, scuffs in swing"
+                    })
+                ));
+            }
+            printer.result(&t);
+        }
+    }
+    Ok(Outcome::Ok)
+}

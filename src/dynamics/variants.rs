@@ -169,3 +169,79 @@ pub fn standing_posture(model: &super::model::WalkingModel) -> StandingPosture {
         exists: best <= STANDING_POSTURE_MAX_DEG,
     }
 }
+
+/// One release timing of a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReleaseRow {
+    /// Release start in the leg's own cycle, stride fraction.
+    pub start_fraction: f64,
+    /// Release duration, stride fraction.
+    pub duration_fraction: f64,
+    /// Why this timing was not walked or did not walk, if so.
+    pub outcome: Option<String>,
+    /// Least swing clearance, m (negative: the swing foot touches).
+    pub min_swing_clearance_m: f64,
+    /// Scuffs in swing.
+    pub scuffs: usize,
+    /// Largest scuff force, N.
+    pub scuff_peak_force_n: f64,
+    /// Peak vertical ground force in stance, N.
+    pub peak_vertical_force_n: f64,
+    /// Step length at heel strike, m.
+    pub step_length_m: f64,
+    /// The study's power ratio, W/m.
+    pub power_ratio_w_per_m: f64,
+}
+
+/// Walks `variant` (one that releases) at every (start, duration): the timing decides whether the PGO walks.
+/// A duration longer than the swing (`swing_fraction`) is reported, not walked.
+pub fn release_sweep(
+    design: &Design,
+    variant: Variant,
+    starts: &[f64],
+    durations: &[f64],
+    swing_fraction: f64,
+) -> Result<Vec<ReleaseRow>, DynamicsError> {
+    let mut rows = Vec::new();
+    for &d in durations {
+        for &s in starts {
+            let nan = f64::NAN;
+            let mut row = ReleaseRow {
+                start_fraction: s,
+                duration_fraction: d,
+                outcome: None,
+                min_swing_clearance_m: nan,
+                scuffs: 0,
+                scuff_peak_force_n: nan,
+                peak_vertical_force_n: nan,
+                step_length_m: nan,
+                power_ratio_w_per_m: nan,
+            };
+            if d > swing_fraction {
+                row.outcome = Some(format!(
+                    "longer than the swing ({swing_fraction:.2} of the stride)"
+                ));
+                rows.push(row);
+                continue;
+            }
+            let mut dd = design.clone();
+            dd.dynamics.variant = variant;
+            dd.dynamics.orthosis.release_start_fraction = s;
+            dd.dynamics.orthosis.release_fraction = d;
+            match simulate(&dd)? {
+                Outcome::Diverged(div) => row.outcome = Some(div.to_string()),
+                Outcome::Walked(sim) => {
+                    let f = &sim.figures;
+                    row.min_swing_clearance_m = super::figures::min_swing_clearance_m(&sim);
+                    row.scuffs = f.scuffs;
+                    row.scuff_peak_force_n = f.scuff_peak_force_n;
+                    row.peak_vertical_force_n = f.peak_vertical_force_n;
+                    row.step_length_m = f.step_length_m;
+                    row.power_ratio_w_per_m = sim.study_window.power_ratio_w_per_m;
+                }
+            }
+            rows.push(row);
+        }
+    }
+    Ok(rows)
+}
