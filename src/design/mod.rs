@@ -8,6 +8,7 @@
 //! The field reference is `docs/design-file.md`.
 
 mod builtin;
+mod drive_fields;
 mod dynamics_fields;
 mod overrides;
 mod problems;
@@ -17,6 +18,7 @@ mod types;
 mod validate;
 
 pub use builtin::{builtin_design_text, BUILTIN_NAME};
+pub use drive_fields::{BUILTIN_MOTORS, BUILTIN_WORM_SETS};
 pub use overrides::{apply_overrides, Override};
 pub use problems::{DesignError, Problem};
 pub use strength_fields::BUILTIN_CATALOG;

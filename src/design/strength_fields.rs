@@ -147,13 +147,7 @@ pub fn shaft(cam: &Section, p: &mut Problems) -> ShaftSpec {
 /// A worm set table (`[foot-release.worm]`, `[hip-cam.reducer]`).
 pub fn worm(w: &Section, p: &mut Problems) -> WormGeometry {
     let wheel = w.string("wheel-material", Some("bronze"), p);
-    let wheel_material = match wheel.as_str() {
-        "bronze" => WheelMaterial::Bronze,
-        "sand-cast-bronze" => WheelMaterial::SandCastBronze,
-        "chilled-cast-bronze" => WheelMaterial::ChilledCastBronze,
-        "centrifugally-cast-bronze" => WheelMaterial::CentrifugallyCastBronze,
-        _ => WheelMaterial::Other,
-    };
+    let wheel_material = WheelMaterial::from_name(&wheel);
     let set = WormGeometry {
         designation: w.string("catalog-name", Some(""), p),
         wheel_teeth: w.integer("wheel-teeth", None, 1..=10_000, p) as u32,
@@ -243,12 +237,13 @@ pub fn foot_release_geometry(
     }
 }
 
-/// The roller catalog: `[strength] catalog` (a path relative to the design file) or the built-in one.
+/// The roller catalog: `[strength] catalog` (a path relative to the design file) or the built-in one;
+/// with the drive catalogs (`drive_fields`).
 pub fn catalog(
     root: &Section,
     base_dir: &std::path::Path,
     p: &mut Problems,
-) -> (String, FollowerCatalog) {
+) -> (String, FollowerCatalog, super::drive_fields::DriveCatalogs) {
     let empty = Table::new();
     let s = root
         .section("strength", false, p)
@@ -286,8 +281,9 @@ pub fn catalog(
             FollowerCatalog::from_toml_str(BUILTIN_CATALOG).expect("built-in catalog parses"),
         )
     };
+    let drive = super::drive_fields::drive_catalogs(&s, base_dir, p);
     s.finish(p);
-    out
+    (out.0, out.1, drive)
 }
 
 /// Resolves `[hip-cam] follower`, a catalog designation: the roller diameter (and, unless given, the

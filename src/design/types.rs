@@ -3,8 +3,10 @@
 pub use crate::gait::FitMethod;
 use crate::gait::{GaitTable, HarmonicSelection, PeriodConvention};
 use crate::kinematics::{Branch, SliderCrank};
+use crate::strength::motor_catalog::{Gearmotor, MotorCatalog};
+use crate::strength::worm_catalog::WormSetCatalog;
 use crate::strength::{
-    FollowerCatalog, FootReleaseGeometry, Material, Motor, ShaftSpec, WormGeometry,
+    FollowerCatalog, FootReleaseGeometry, Material, Motor, ShaftSpec, StepMotor, WormGeometry,
 };
 use serde::Serialize;
 
@@ -38,6 +40,14 @@ pub struct Design {
     /// The roller follower catalog.
     #[serde(skip)]
     pub catalog: FollowerCatalog,
+    /// Where the motor and worm-set catalogs came from.
+    pub drive_catalog_source: String,
+    /// The motor catalog (step motors, gearmotors).
+    #[serde(skip)]
+    pub motor_catalog: MotorCatalog,
+    /// The worm-set catalog.
+    #[serde(skip)]
+    pub worm_catalog: WormSetCatalog,
     /// SHA-256 of the resolved design (hex, first 16 digits), for drawings and reports.
     pub content_hash: String,
 }
@@ -159,8 +169,10 @@ pub struct HipCamSpec {
     pub shaft: ShaftSpec,
     /// Hip worm reducer, if given.
     pub reducer: Option<WormGeometry>,
-    /// Hip motor, if given.
+    /// Hip motor behind the reducer, if given as a table (`[hip-cam.motor]`).
     pub motor: Option<Motor>,
+    /// Hip gearmotor named from the motor catalog (`[hip-cam] motor = "<model>"`), on the cam shaft.
+    pub gearmotor: Option<Gearmotor>,
     /// Rim of cam material outside the groove's outer flank.
     pub rim_width_m: f64,
     /// Sampling rule: periodic t = i/N or the study's closed t = i/(N-1).
@@ -227,8 +239,16 @@ pub struct FootRelease {
     pub geometry: FootReleaseGeometry,
     /// The worm set.
     pub worm: WormGeometry,
+    /// The worm set's catalog designation when the design names one (`worm = "<designation>"`).
+    pub worm_from_catalog: Option<String>,
     /// The step motor.
-    pub motor: Motor,
+    pub motor: StepMotor,
+    /// The step motor's catalog model when the design names one (`motor = "<model>"`).
+    pub motor_from_catalog: Option<String>,
+    /// Safety factor on the step motor's torques.
+    pub motor_safety_factor: f64,
+    /// Required safety factor of the worm wheel's momentary overload capacity.
+    pub worm_overload_safety_factor: f64,
 }
 
 impl HipCamSpec {

@@ -1,5 +1,6 @@
 //! Validation: the raw TOML table becomes a checked [`Design`] or a list of every problem.
 
+use super::drive_fields::DriveCatalogs;
 use super::problems::{DesignError, Problems};
 use super::reader::Section;
 use super::strength_fields as sf;
@@ -44,14 +45,14 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
 
     let gait = gait_spec(&root, source, &mut p);
     let body = body_spec(&root, &mut p);
-    let (hip_cam, diameter_given) = hip_cam_spec(&root, &mut p);
+    let (catalog_source, catalog, drive) = sf::catalog(&root, &source.base_dir, &mut p);
+    let (hip_cam, diameter_given) = hip_cam_spec(&root, &drive, &mut p);
     let limits = limits_spec(&root, &mut p);
     let solver = solver_spec(&root, &mut p);
     let load_case = load_case_spec(&root, &source.base_dir, &mut p);
-    let foot_release = foot_release_spec(&root, &mut p);
+    let foot_release = foot_release_spec(&root, &drive, &mut p);
     let optimize = optimize_spec(&root, &hip_cam, &mut p);
     let dynamics = super::dynamics_fields::dynamics_spec(&root, &mut p);
-    let (catalog_source, catalog) = sf::catalog(&root, &source.base_dir, &mut p);
     let hip_cam = sf::named_follower(hip_cam, diameter_given, &catalog, &mut p);
     root.finish(&mut p);
 
@@ -82,6 +83,9 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
         dynamics,
         catalog_source,
         catalog,
+        drive_catalog_source: drive.source,
+        motor_catalog: drive.motors,
+        worm_catalog: drive.worm_sets,
         content_hash: String::new(),
     };
     design.content_hash = content_hash(&design);
@@ -303,7 +307,7 @@ fn body_spec(root: &Section, p: &mut Problems) -> BodySpec {
 }
 
 /// The `[hip-cam]` section, and whether `roller-diameter` was written (a named `follower` supplies it).
-fn hip_cam_spec(root: &Section, p: &mut Problems) -> (HipCamSpec, bool) {
+fn hip_cam_spec(root: &Section, drive: &DriveCatalogs, p: &mut Problems) -> (HipCamSpec, bool) {
     let empty = Table::new();
     let c = root
         .section("hip-cam", true, p)
@@ -341,9 +345,13 @@ fn hip_cam_spec(root: &Section, p: &mut Problems) -> (HipCamSpec, bool) {
         ),
         shaft: sf::shaft(&c, p),
         reducer: c.section("reducer", false, p).map(|w| sf::worm(&w, p)),
-        motor: c
-            .section("motor", false, p)
-            .map(|m| sf::motor(&m, crate::strength::MotorKind::Dc, p)),
+        motor: match c.str_value("motor") {
+            Some(_) => None,
+            None => c
+                .section("motor", false, p)
+                .map(|m| sf::motor(&m, crate::strength::MotorKind::Dc, p)),
+        },
+        gearmotor: super::drive_fields::hip_gearmotor(&c, drive, p),
         rim_width_m: c.positive("rim-width", Length, Some(0.005), p),
         sampling: c
             .choice(
@@ -462,7 +470,11 @@ fn load_case_spec(root: &Section, base_dir: &std::path::Path, p: &mut Problems) 
     lc
 }
 
-fn foot_release_spec(root: &Section, p: &mut Problems) -> Option<FootRelease> {
+fn foot_release_spec(
+    root: &Section,
+    drive: &DriveCatalogs,
+    p: &mut Problems,
+) -> Option<FootRelease> {
     let f = root.section("foot-release", false, p)?;
     let mm = 1e-3;
     let stroke_m = f.positive("stroke", Length, Some(30.0 * mm), p);
@@ -493,15 +505,25 @@ fn foot_release_spec(root: &Section, p: &mut Problems) -> Option<FootRelease> {
     );
     let wheel_running_torque_peak_n_m = f.positive("wheel-running-torque-peak", Torque, None, p);
     let geometry = sf::foot_release_geometry(&f, stroke_m, plate_stack_m, p);
-    let empty = Table::new();
-    let w = f
-        .section("worm", true, p)
-        .unwrap_or_else(|| Section::absent(&f.path_of("worm"), &empty));
-    let worm = sf::worm(&w, p);
-    let m = f
-        .section("motor", true, p)
-        .unwrap_or_else(|| Section::absent(&f.path_of("motor"), &empty));
-    let motor = sf::motor(&m, crate::strength::MotorKind::Step, p);
+    let (worm, worm_from_catalog) = super::drive_fields::foot_release_worm(&f, drive, p);
+    let (motor, motor_from_catalog) = super::drive_fields::foot_release_motor(&f, drive, p);
+    // Oriental Motor's margin for step motors, 1.5 to 2 (strength::step_motor); the study's overload
+    // factor was 2.56 (brief sec. 5), 2 asked here.
+    let mut factor = |key: &str, default: f64| {
+        let v = f.number(key, Some(default), p);
+        if v.is_finite() && v < 1.0 {
+            p.push(
+                f.path_of(key),
+                format!("a safety factor must be >= 1, got {v}"),
+            );
+        }
+        v
+    };
+    let motor_safety_factor = factor(
+        "motor-safety-factor",
+        crate::strength::step_motor::STEP_MOTOR_SAFETY_FACTOR,
+    );
+    let worm_overload_safety_factor = factor("worm-overload-safety-factor", 2.0);
     f.finish(p);
     Some(FootRelease {
         stroke_m,
@@ -511,7 +533,11 @@ fn foot_release_spec(root: &Section, p: &mut Problems) -> Option<FootRelease> {
         wheel_running_torque_peak_n_m,
         geometry,
         worm,
+        worm_from_catalog,
         motor,
+        motor_from_catalog,
+        motor_safety_factor,
+        worm_overload_safety_factor,
     })
 }
 

@@ -74,13 +74,16 @@ pub fn strength_input(d: &Design, settings: &CamSettings) -> StrengthInput {
         shaft: c.shaft.clone(),
         hip_reducer: c.reducer.clone(),
         hip_motor: c.motor.clone(),
+        hip_gearmotor: c.gearmotor.clone(),
         foot_release: d.foot_release.as_ref().map(|f| FootReleaseInput {
-            geometry: f.geometry.clone(),
+            geometry: f.geometry,
             test_ground_force_n: f.test_ground_force_n,
             wheel_running_torque_peak_n_m: f.wheel_running_torque_peak_n_m,
             release_fraction: f.release_fraction,
             worm: f.worm.clone(),
             motor: f.motor.clone(),
+            motor_safety_factor: f.motor_safety_factor,
+            worm_overload_safety_factor: f.worm_overload_safety_factor,
             positions: crate::tolerance::FOOT_RELEASE_POSITIONS,
         }),
     }

@@ -43,7 +43,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::error::{finite, non_negative, positive, StrengthError};
-use super::motor::Motor;
+use super::step_motor::StepMotor;
 use super::worm::WormGeometry;
 use crate::tolerance;
 
@@ -220,7 +220,11 @@ pub struct FootReleaseInput {
     /// The worm set (must be self-locking).
     pub worm: WormGeometry,
     /// The step motor on the worm.
-    pub motor: Motor,
+    pub motor: StepMotor,
+    /// Safety factor on the step motor's torques (default 1.5, `step_motor`).
+    pub motor_safety_factor: f64,
+    /// Required safety factor of the worm wheel's momentary overload capacity over the held torque.
+    pub worm_overload_safety_factor: f64,
     /// Positions along the stroke for the torque curve. Default 121.
     #[serde(default = "default_positions")]
     pub positions: usize,
@@ -243,6 +247,11 @@ impl FootReleaseInput {
         }
         self.worm.validate("foot_release.worm")?;
         self.motor.validate("foot_release.motor")?;
+        positive("foot_release.motor_safety_factor", self.motor_safety_factor)?;
+        positive(
+            "foot_release.worm_overload_safety_factor",
+            self.worm_overload_safety_factor,
+        )?;
         if self.positions < 2 {
             return Err(StrengthError::input(
                 "foot_release.positions",

@@ -260,7 +260,7 @@ pub fn parse_hip_moment_csv(text: &str) -> Result<Vec<MomentSample>, StrengthErr
 }
 
 /// The loads at one phase (signs as in the module doc; for an envelope, computed with M = +peak).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct PhaseLoads {
     /// Stride fraction.
     pub stride_fraction: f64,

@@ -23,17 +23,25 @@
 //! sources: `docs/strength.md`.
 
 pub(crate) use crate::check;
+pub(crate) mod catalog_entry;
 pub mod contact;
 pub mod error;
 pub mod follower;
 pub mod foot_release;
+mod foot_release_drive;
 pub mod hertz;
+pub mod hip_motor;
 pub mod load_path;
 pub mod material;
 pub mod motor;
+pub mod motor_catalog;
+
+pub mod operating;
 pub mod report;
 pub mod shaft;
+pub mod step_motor;
 pub mod worm;
+pub mod worm_catalog;
 
 #[cfg(test)]
 mod tests;
@@ -54,12 +62,13 @@ pub use material::Material;
 pub use motor::{Motor, MotorKind};
 pub use report::{StrengthReport, WormGearReport};
 pub use shaft::{ShaftSpec, ShaftSupports};
+pub use step_motor::{PullOutPoint, StepMotor};
 pub use worm::{WheelMaterial, WormGeometry};
 
 use error::{positive, positive_opt};
 use load_path::{cycle_weights, hip_drive_loads, validate_states};
 use motor::{MotorDemand, MotorPoint};
-use report::{FollowerReport, FootReleaseReport, HipDriveReport, Peak};
+use report::{FollowerReport, HipDriveReport, Peak};
 use worm::{check_worm, WormDemand};
 
 /// Everything the strength checks need besides the mechanism states (SI units throughout).
@@ -86,9 +95,12 @@ pub struct StrengthInput {
     /// The hip drive's worm reducer (motor -> cam shaft). Default none: motor demand not computed.
     #[serde(default)]
     pub hip_reducer: Option<WormGeometry>,
-    /// The hip drive's motor. Default none: motor not checked.
+    /// The hip drive's motor behind `hip_reducer`. Default none: motor not checked.
     #[serde(default)]
     pub hip_motor: Option<Motor>,
+    /// A gearmotor on the cam shaft (module `hip_motor`). Default none.
+    #[serde(default)]
+    pub hip_gearmotor: Option<motor_catalog::Gearmotor>,
     /// The foot-release drive, if the design has one.
     #[serde(default)]
     pub foot_release: Option<FootReleaseInput>,
@@ -163,10 +175,14 @@ pub fn check_strength(
     );
     list.append(contact_checks);
     let shaft = shaft_report(input, &phases, envelope, &mut list);
-    let foot_release = input
-        .foot_release
-        .as_ref()
-        .map(|f| foot_release_report(f, input.stride_period_s, &mut list, &mut worm_gears));
+    let foot_release = input.foot_release.as_ref().map(|f| {
+        foot_release_drive::foot_release_report(
+            f,
+            input.stride_period_s,
+            &mut list,
+            &mut worm_gears,
+        )
+    });
 
     Ok(StrengthReport {
         all_pass: list.checks.iter().all(|c| c.pass),
@@ -255,16 +271,26 @@ fn hip_drive_report(
                     running_torque_n_m: cam_torque.value,
                     worm_speed_peak_rad_s: demand.speed_peak_rad_s,
                     self_locking_required: false,
+                    overload_safety_factor: 1.0,
                 },
             );
             list.append(checks);
             worm_gears.insert("hip".to_string(), report);
             motor = Some(demand);
         }
+        None if input.hip_gearmotor.is_some() => {}
         None => list.skip(
             "motor.hip",
-            "no hip reducer given: motor torque and power not computed (the cam shaft torque and power are reported)",
+            "no hip motor given: motor torque and power not computed (the cam shaft torque and power are reported)",
         ),
+    }
+    let demand = hip_motor::hip_demand(phases, weights, &basis);
+    if let Some(g) = &input.hip_gearmotor {
+        list.append(hip_motor::check_gearmotor(
+            g,
+            &demand,
+            "named by the design",
+        ));
     }
     HipDriveReport {
         envelope,
@@ -277,6 +303,7 @@ fn hip_drive_report(
         cam_torque_peak_n_m: cam_torque,
         cam_power_peak_w: peak_by(phases, |p| p.cam_power_w),
         motor,
+        demand,
         phases: phases.to_vec(),
         motor_phases,
     }
@@ -526,109 +553,4 @@ fn shaft_report(
             .at(Location::stride(closest.stride_fraction, closest.time_s)),
     );
     r
-}
-
-fn foot_release_report(
-    f: &FootReleaseInput,
-    stride_period_s: f64,
-    list: &mut CheckList,
-    worm_gears: &mut BTreeMap<String, WormGearReport>,
-) -> FootReleaseReport {
-    let g = &f.geometry;
-    let worm = &f.worm;
-    let i = worm.ratio();
-    let eta_f = worm.forward_efficiency();
-    let worm_torque_running = f.wheel_running_torque_peak_n_m / (i * eta_f);
-    let mut report = FootReleaseReport {
-        geometry: *g,
-        retracted_crank_angle_rad: None,
-        test_ground_force_n: f.test_ground_force_n,
-        wheel_torque_peak_n_m: None,
-        wheel_torque_curve: Vec::new(),
-        release: None,
-        worm_speed_peak_rad_s: None,
-        worm_torque_running_n_m: worm_torque_running,
-        worm_power_envelope_w: None,
-        holding_worm_torque_n_m: 0.0,
-    };
-    let theta_r = match g.retracted_crank_angle_rad(720) {
-        Ok(t) => t,
-        Err(reached) => {
-            list.push(
-                Check::at_least("foot_release.stroke", reached, g.stroke_m, "m")
-                    .describe("largest monotonic retraction of the crank-slider against the stroke")
-                    .method("rho(theta) = x(theta_e) - x(theta), crank turning at most half a turn from theta_e")
-                    .at(Location::Static),
-            );
-            for id in ["worm.foot_release", "motor.foot_release"] {
-                list.skip(id, "the crank-slider does not reach the stroke");
-            }
-            return report;
-        }
-    };
-    report.retracted_crank_angle_rad = Some(theta_r);
-    let curve = foot_release::wheel_torque_curve(g, theta_r, f.test_ground_force_n, f.positions);
-    let top = *curve
-        .iter()
-        .max_by(|a, b| a.wheel_torque_n_m.total_cmp(&b.wheel_torque_n_m))
-        .expect("positions >= 2");
-    let top_location = Location::CrankAngle {
-        crank_angle_rad: top.crank_angle_rad,
-        retraction_m: top.retraction_m,
-    };
-    let retraction_time = 0.5 * f.release_fraction * stride_period_s;
-    let motion = foot_release::release_motion(g, theta_r, retraction_time, 400);
-    let worm_speed = i * motion.crank_speed_peak_rad_s;
-    let holding_worm = if worm.back_driving_efficiency() > 0.0 {
-        top.wheel_torque_n_m * worm.back_driving_efficiency() / i
-    } else {
-        0.0
-    };
-    let (worm_report, checks) = check_worm(
-        "foot_release",
-        worm,
-        &WormDemand {
-            holding_torque_n_m: top.wheel_torque_n_m,
-            holding_location: top_location,
-            holding_basis: format!(
-                "holding {:.0} N on the plate at the worst position of the stroke (self-locked)",
-                f.test_ground_force_n
-            ),
-            running_torque_n_m: f.wheel_running_torque_peak_n_m,
-            worm_speed_peak_rad_s: worm_speed,
-            self_locking_required: true,
-        },
-    );
-    list.append(checks);
-    worm_gears.insert("foot_release".to_string(), worm_report);
-    let speed_location = Location::ReleaseTime {
-        time_s: motion.crank_speed_peak_time_s,
-        retraction_m: motion.crank_speed_peak_retraction_m,
-    };
-    let torque = worm_torque_running.max(holding_worm);
-    let demand = MotorDemand {
-        torque_peak_n_m: torque,
-        torque_peak_location: Location::Static,
-        torque_rms_n_m: None,
-        speed_peak_rad_s: worm_speed,
-        speed_peak_location: speed_location,
-        power_peak_w: worm_torque_running * worm_speed,
-        power_peak_location: speed_location,
-        basis: format!(
-            "peak running wheel torque {:.2} N*m through ratio {i} at eta_f = {eta_f:.3} (no torque curve given: \
-             power = peak torque x peak speed, an upper bound)",
-            f.wheel_running_torque_peak_n_m
-        ),
-    };
-    list.append(motor::check_motor("foot_release", &f.motor, &demand));
-    report.wheel_torque_peak_n_m = Some(Peak {
-        value: top.wheel_torque_n_m,
-        location: top_location,
-    });
-    report.wheel_torque_curve = curve;
-    report.release = Some(motion);
-    report.worm_speed_peak_rad_s = Some(worm_speed);
-    report.worm_power_envelope_w = Some(worm_torque_running * worm_speed);
-    report.holding_worm_torque_n_m = holding_worm;
-    report
 }

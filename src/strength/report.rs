@@ -12,9 +12,12 @@ use super::check::{Check, Location, NotEvaluated};
 use super::contact::ContactReport;
 use super::follower::{FollowerSelection, RatingLife};
 use super::foot_release::{FootReleaseGeometry, ReleaseMotion, StrokePoint};
+use super::hip_motor::HipDemand;
 use super::load_path::PhaseLoads;
 use super::motor::{MotorDemand, MotorPoint};
+use super::operating::OperatingCases;
 use super::shaft::ShaftReport;
+use super::step_motor::{StepDemand, StepMotor};
 use super::worm::AgmaRating;
 
 /// A peak value and where it occurs.
@@ -49,6 +52,8 @@ pub struct HipDriveReport {
     pub cam_power_peak_w: Peak,
     /// Motor demand through the hip reducer, if one is given.
     pub motor: Option<MotorDemand>,
+    /// What the cam shaft asks of a gearmotor on it: peak and RMS torque, speed, powers.
+    pub demand: HipDemand,
     /// The loads at every phase.
     pub phases: Vec<PhaseLoads>,
     /// The motor side at every phase (empty without a hip reducer).
@@ -130,12 +135,18 @@ pub struct FootReleaseReport {
     pub release: Option<ReleaseMotion>,
     /// Peak worm speed during the release, in rad/s.
     pub worm_speed_peak_rad_s: Option<f64>,
-    /// Worm torque for the peak running wheel torque, T / (i eta_f), in N*m.
-    pub worm_torque_running_n_m: f64,
-    /// Upper bound of the worm power: peak running torque at peak speed, in W.
+    /// Worm torque in the running case, T_run / (i eta_f(f(V_s))), in N*m (module `operating`).
+    pub worm_torque_running_n_m: Option<f64>,
+    /// Upper bound of the worm power: running worm torque at peak speed, in W.
     pub worm_power_envelope_w: Option<f64>,
     /// Worm torque needed to hold the test load: 0 when self-locking, else T eta_b / i, in N*m.
-    pub holding_worm_torque_n_m: f64,
+    pub holding_worm_torque_n_m: Option<f64>,
+    /// The running, starting and holding cases, each with its own friction.
+    pub operating: Option<OperatingCases>,
+    /// What the release asks of the step motor: steps, step rate, acceleration.
+    pub step: Option<StepDemand>,
+    /// The step motor checked.
+    pub motor: StepMotor,
 }
 
 /// Everything the strength and drive checks found.

@@ -186,23 +186,30 @@ pub(crate) fn reference_input() -> StrengthInput {
         },
         hip_reducer: None,
         hip_motor: None,
+        hip_gearmotor: None,
         foot_release: Some(FootReleaseInput {
             geometry: FootReleaseGeometry::from_stroke(0.030, 0.100).unwrap(),
             test_ground_force_n: 2200.0,
             wheel_running_torque_peak_n_m: 10.5,
             release_fraction: 0.36,
             worm,
-            motor: Motor {
-                model: "AM23-150-2".into(),
-                kind: MotorKind::Step,
-                rated_torque_n_m: 80.0 * worm::N_M_PER_LBF_IN / 16.0,
-                peak_torque_n_m: None,
-                max_speed_rad_s: None,
-                rated_power_w: None,
-            },
+            motor: study_step_motor(),
+            motor_safety_factor: 1.5,
+            worm_overload_safety_factor: 2.0,
             positions: 121,
         }),
     }
+}
+
+/// The study's step motor from the built-in motor catalog (80 oz*in, a lower bound).
+fn study_step_motor() -> crate::strength::StepMotor {
+    crate::strength::motor_catalog::MotorCatalog::from_toml_str(include_str!(
+        "../../designs/catalogs/motors.toml"
+    ))
+    .unwrap()
+    .step_motor("AM23-150-2")
+    .unwrap()
+    .clone()
 }
 
 fn power_scale(states: &[DriveState], moment: &HipLoad) -> f64 {
@@ -319,7 +326,7 @@ fn reference_design_reports_every_check() {
         "worm.foot_release.self_locking",
         "worm.foot_release.momentary_overload",
         "worm.foot_release.catalog_rating",
-        "motor.foot_release.torque",
+        "motor.foot_release.starting_torque",
     ] {
         assert!(ids.contains(&id), "missing check {id}; have {ids:?}");
     }
@@ -329,6 +336,8 @@ fn reference_design_reports_every_check() {
         "motor.hip",
         "follower.capacity",
         "shaft.diameter",
+        "motor.foot_release.pull_out_torque",
+        "motor.foot_release.step_rate",
     ] {
         assert!(
             skipped.contains(&id),
@@ -495,10 +504,16 @@ fn reference_foot_release_demand() {
         "grid peak {peak} vs dense {dense}"
     );
     assert!((f.retracted_crank_angle_rad.unwrap() - DEFAULT_SWEEP).abs() < 1e-9);
-    // Worm torque for the running 10.5 N*m: 10.5 / (20 * 0.432860) = 1.21286 N*m against 80 oz*in.
-    assert!((f.worm_torque_running_n_m - 10.5 / (20.0 * 0.432_860_113_952_757)).abs() < 1e-9);
-    let motor = report.check("motor.foot_release.torque").unwrap();
-    assert!(!motor.pass && (motor.safety_factor.unwrap() - 0.5649241 / 1.2128628).abs() < 1e-6);
+    // Starting the running 10.5 N*m at the breakaway 0.1: 10.5 / (20 * 0.432860) = 1.21286 N*m, x SF 1.5
+    // = 1.81929 N*m against the AM23-150-2's 80 oz*in (a lower bound).
+    let cases = f.operating.as_ref().unwrap();
+    assert!((cases.starting.worm_torque_n_m - 10.5 / (20.0 * 0.432_860_113_952_757)).abs() < 1e-9);
+    let motor = report.check("motor.foot_release.starting_torque").unwrap();
+    assert!(
+        !motor.pass && (motor.safety_factor.unwrap() - 0.5649241 / (1.5 * 1.2128628)).abs() < 1e-6
+    );
+    // Running at the peak worm speed: below the starting torque (operating.rs has the hand calculation).
+    assert!(f.worm_torque_running_n_m.unwrap() < 0.7 * cases.starting.worm_torque_n_m);
 }
 
 const DEFAULT_SWEEP: f64 = foot_release::DEFAULT_SWEEP_RAD;
@@ -626,7 +641,7 @@ fn reference_summary() {
     let f = report.foot_release.as_ref().unwrap();
     println!("foot release geometry {:?}\ntheta_r {:?} deg {:?}\npeak {:?}\nrelease {:?}\nworm speed {:?} ({:?} rpm)\nworm torque running {}\npower env {:?}",
         f.geometry, f.retracted_crank_angle_rad, f.retracted_crank_angle_rad.map(f64::to_degrees), f.wheel_torque_peak_n_m, f.release,
-        f.worm_speed_peak_rad_s, f.worm_speed_peak_rad_s.map(|w| w * 60.0 / TAU), f.worm_torque_running_n_m, f.worm_power_envelope_w);
+        f.worm_speed_peak_rad_s, f.worm_speed_peak_rad_s.map(|w| w * 60.0 / TAU), f.worm_torque_running_n_m.unwrap_or(f64::NAN), f.worm_power_envelope_w);
     println!("worm {:#?}", report.worm_gears["foot_release"]);
     for c in &report.checks {
         println!("{}: {} [{}] {:?}", c.id, c.description, c.method, c.note);

@@ -48,6 +48,18 @@ pub enum WheelMaterial {
 }
 
 impl WheelMaterial {
+    /// The material of a design or catalog name ("bronze", "sand-cast-bronze", "chilled-cast-bronze",
+    /// "centrifugally-cast-bronze"); any other name is `Other`.
+    pub fn from_name(name: &str) -> Self {
+        match name {
+            "bronze" => Self::Bronze,
+            "sand-cast-bronze" => Self::SandCastBronze,
+            "chilled-cast-bronze" => Self::ChilledCastBronze,
+            "centrifugally-cast-bronze" => Self::CentrifugallyCastBronze,
+            _ => Self::Other,
+        }
+    }
+
     /// True for the bronzes.
     pub fn is_bronze(self) -> bool {
         !matches!(self, Self::Other)
@@ -399,6 +411,8 @@ pub struct WormDemand {
     pub worm_speed_peak_rad_s: f64,
     /// Whether the drive must be self-locking.
     pub self_locking_required: bool,
+    /// Required safety factor of the momentary overload capacity over the holding torque.
+    pub overload_safety_factor: f64,
 }
 
 /// The report and checks of one worm set; check ids start with `worm.<name>`.
@@ -420,11 +434,12 @@ pub fn check_worm(name: &str, w: &WormGeometry, d: &WormDemand) -> (WormGearRepo
     let capacity = w.momentary_overload_capacity_n_m();
     match capacity {
         Some(cap) => out.push(
-            Check::at_most(id("momentary_overload"), d.holding_torque_n_m, cap, "N*m")
+            Check::at_most(id("momentary_overload"), d.overload_safety_factor * d.holding_torque_n_m, cap, "N*m")
                 .describe(format!(
-                    "wheel torque {} ({:.1} lbf*in) against the wheel's momentary overload capacity ({:.1} lbf*in)",
+                    "wheel torque {} ({:.1} lbf*in) x SF {} against the wheel's momentary overload capacity ({:.1} lbf*in)",
                     d.holding_basis,
                     d.holding_torque_n_m / N_M_PER_LBF_IN,
+                    d.overload_safety_factor,
                     cap / N_M_PER_LBF_IN
                 ))
                 .method("T = 4 S_bw l_r D_f m cos(lambda), l_r = 0.3686 p, S_bw = 10000 psi for bronze (Stokes 1992)")
@@ -501,7 +516,7 @@ pub fn check_worm(name: &str, w: &WormGeometry, d: &WormDemand) -> (WormGearRepo
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     /// The reference foot-release set (brief sec. 5): 20 teeth, D = 2 in, d = 1.25 in, single start,

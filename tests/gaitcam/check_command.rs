@@ -57,7 +57,7 @@ fn strict_exits_1_when_a_check_fails() {
     let r = gaitcam(&["check", "designs/thesis_foot_release.toml", "--strict"]);
     assert_eq!(r.code, 1, "{}", r.stderr);
     assert!(
-        r.stdout.contains("motor.foot_release.torque") && r.stdout.contains("FAIL"),
+        r.stdout.contains("motor.foot_release.starting_torque") && r.stdout.contains("FAIL"),
         "{}",
         r.stdout
     );
