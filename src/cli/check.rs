@@ -108,6 +108,7 @@ fn text(s: &DriveStage, kinematics_pass: bool) -> String {
             ));
         }
     }
+    t.push_str(&gaitcam::drive::parts::parts_text(s));
     let failed: usize = s
         .legs
         .values()

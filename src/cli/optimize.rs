@@ -206,6 +206,7 @@ pub fn run(
         Format::Json => printer.result(&serde_json::to_string_pretty(&serde_json::json!({
             "notes": optimized.notes,
             "rollers": optimized.rollers,
+            "parts": optimized.parts,
             "evaluations_all_rollers": optimized.evaluations,
             "outcome": outcome,
             "recheck": full,
@@ -274,6 +275,12 @@ pub fn text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck) -> Strin
     });
     if !rollers.is_empty() {
         t.push_str(&roller_table(o, rollers));
+    }
+    if !optimized.parts.is_empty() {
+        t.push_str("\n  drive parts (smallest adequate catalog entry; the link lengths do not change them):\n");
+        t.push_str(&gaitcam::optimize::drive_parts::parts_summary(
+            &optimized.parts,
+        ));
     }
     t.push_str(&format!(
         "\n  {:<16} {:>16} {:>16}   bounds\n",

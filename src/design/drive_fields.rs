@@ -22,8 +22,10 @@ pub struct DriveCatalogs {
     pub motors: MotorCatalog,
     /// Worm sets.
     pub worm_sets: WormSetCatalog,
-    /// Where they came from, in words.
-    pub source: String,
+    /// Where the motors came from.
+    pub motor_source: String,
+    /// Where the worm sets came from.
+    pub worm_source: String,
 }
 
 fn read_or_builtin<T>(
@@ -77,7 +79,8 @@ pub fn drive_catalogs(s: &Section, base_dir: &std::path::Path, p: &mut Problems)
     DriveCatalogs {
         motors,
         worm_sets,
-        source: format!("motors: {ms}; worm sets: {ws}"),
+        motor_source: ms,
+        worm_source: ws,
     }
 }
 

@@ -40,8 +40,10 @@ pub struct Design {
     /// The roller follower catalog.
     #[serde(skip)]
     pub catalog: FollowerCatalog,
-    /// Where the motor and worm-set catalogs came from.
-    pub drive_catalog_source: String,
+    /// Where the motor catalog came from.
+    pub motor_catalog_source: String,
+    /// Where the worm-set catalog came from.
+    pub worm_catalog_source: String,
     /// The motor catalog (step motors, gearmotors).
     #[serde(skip)]
     pub motor_catalog: MotorCatalog,
@@ -366,6 +368,12 @@ pub struct OptimizeSettings {
     pub variables: Vec<VariableBounds>,
     /// `"roller"` among the variables: the roller follower is chosen from the catalog.
     pub choose_roller: bool,
+    /// `"foot-release-motor"` among the variables: the step motor is chosen from the motor catalog.
+    pub choose_foot_release_motor: bool,
+    /// `"worm-set"` among the variables: the foot release's worm set is chosen from its catalog.
+    pub choose_worm_set: bool,
+    /// `"hip-motor"` among the variables: the hip gearmotor is chosen from the motor catalog.
+    pub choose_hip_motor: bool,
     /// Objective terms with weights.
     pub objective: Vec<(ObjectiveTerm, f64)>,
     /// Seed of the global phase.

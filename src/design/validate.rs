@@ -83,7 +83,8 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
         dynamics,
         catalog_source,
         catalog,
-        drive_catalog_source: drive.source,
+        motor_catalog_source: drive.motor_source,
+        worm_catalog_source: drive.worm_source,
         motor_catalog: drive.motors,
         worm_catalog: drive.worm_sets,
         content_hash: String::new(),
@@ -560,11 +561,19 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
     };
     let mut variables = Vec::new();
     let mut choose_roller = false;
+    let mut drive_parts: Vec<String> = Vec::new();
     let b = o.section("bounds", false, p);
     for name in &names {
-        if name == "roller" {
-            choose_roller = true;
-            continue;
+        match name.as_str() {
+            "roller" => {
+                choose_roller = true;
+                continue;
+            }
+            "foot-release-motor" | "worm-set" | "hip-motor" => {
+                drive_parts.push(name.clone());
+                continue;
+            }
+            _ => {}
         }
         let Some(var) = DesignVariable::ALL
             .iter()
@@ -572,7 +581,7 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
             .find(|v| v.key() == name)
         else {
             let mut known: Vec<&str> = DesignVariable::ALL.iter().map(|v| v.key()).collect();
-            known.push("roller");
+            known.extend(["roller", "foot-release-motor", "worm-set", "hip-motor"]);
             p.push(
                 o.path_of("variables"),
                 format!("unknown variable \"{name}\"; known: {}", known.join(", ")),
@@ -676,6 +685,9 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
     let settings = OptimizeSettings {
         variables,
         choose_roller,
+        choose_foot_release_motor: drive_parts.iter().any(|n| n == "foot-release-motor"),
+        choose_worm_set: drive_parts.iter().any(|n| n == "worm-set"),
+        choose_hip_motor: drive_parts.iter().any(|n| n == "hip-motor"),
         objective,
         seed: o.integer("seed", Some(7), 0..=i64::MAX, p) as u64,
         particles: o.integer("particles", Some(24), 2..=10_000, p) as usize,

@@ -4,6 +4,8 @@
 //! Data flow: `Design` + `cam::CamStage` -> [`drive_states`] + [`strength_input`] ->
 //! `strength::check_strength` -> [`DriveStage`] (one `StrengthReport` per leg).
 
+pub mod parts;
+
 use crate::cam::{CamLeg, CamSettings, CamStage};
 use crate::design::Design;
 use crate::strength::{
@@ -100,6 +102,9 @@ pub struct DriveStage {
     pub legs: BTreeMap<&'static str, StrengthReport>,
     /// The worm gears (the right leg's report; the foot release does not depend on the leg).
     pub worm_gears: BTreeMap<String, crate::strength::WormGearReport>,
+    /// For every drive part that fails its checks (or that the design does not name), the smallest
+    /// adequate catalog part (module `parts`).
+    pub parts: Vec<parts::PartChoice>,
 }
 
 impl DriveStage {
@@ -135,12 +140,46 @@ pub fn run_drive_checks(d: &Design, cams: &CamStage) -> Result<DriveStage, Stren
         .next()
         .map(|r| r.worm_gears.clone())
         .unwrap_or_default();
+    let reports: Vec<&StrengthReport> = legs.values().collect();
+    let parts = parts::parts_for_report(d, &reports)?;
+    catalog_hip_motor(d, &parts, &mut legs);
     Ok(DriveStage {
         design: d.name.clone(),
         all_pass: legs.values().all(|r| r.all_pass),
         legs,
         worm_gears,
+        parts,
     })
+}
+
+/// Where the design names no hip motor, the checks of the catalog's smallest adequate gearmotor take the
+/// place of "not evaluated".
+fn catalog_hip_motor(
+    d: &Design,
+    parts: &[parts::PartChoice],
+    legs: &mut BTreeMap<&'static str, StrengthReport>,
+) {
+    if d.hip_cam.gearmotor.is_some() || d.hip_cam.motor.is_some() {
+        return;
+    }
+    let Some(g) = parts
+        .iter()
+        .find(|p| p.role == parts::PartRole::HipMotor)
+        .and_then(|p| p.smallest_adequate.as_deref())
+        .and_then(|n| d.motor_catalog.gearmotor(n))
+    else {
+        return;
+    };
+    for r in legs.values_mut() {
+        let list = crate::strength::hip_motor::check_gearmotor(
+            g,
+            &r.hip_drive.demand,
+            "the design names no hip motor: the motor catalog's smallest adequate gearmotor",
+        );
+        r.not_evaluated.retain(|n| n.id != "motor.hip");
+        r.checks.extend(list.checks);
+        r.all_pass = r.checks.iter().all(|c| c.pass);
+    }
 }
 
 #[cfg(test)]

@@ -8,6 +8,7 @@
 //! its feasibility and optimality residuals. The problem (`problem`, `evaluate`) uses the closed form of
 //! the vector loop at the design's samples; the optimized design is then re-checked by the full synthesis.
 
+pub mod drive_parts;
 pub mod evaluate;
 pub mod global;
 pub mod limits;
@@ -42,6 +43,8 @@ pub struct OptimizeSpec {
     pub variables: Vec<Bounded>,
     /// Choose the roller follower from the catalog too (module `roller`).
     pub choose_roller: bool,
+    /// Drive parts chosen from their catalogs (module `drive_parts`).
+    pub drive_parts: Vec<crate::drive::parts::PartRole>,
     /// Objective terms with weights (one term with weight 1 for a plain objective).
     pub terms: Vec<(Term, f64)>,
     /// Seed of the global phase.
@@ -87,6 +90,9 @@ pub enum OptimizeError {
     /// The global phase failed.
     #[error("{0}")]
     Global(String),
+    /// A drive part could not be rated (bad input).
+    #[error(transparent)]
+    Strength(#[from] crate::strength::StrengthError),
     /// The specification is unusable.
     #[error("optimize: {0}")]
     Spec(String),
@@ -116,6 +122,17 @@ impl OptimizeSpec {
                 })
                 .collect(),
             choose_roller: o.choose_roller,
+            drive_parts: [
+                (
+                    o.choose_foot_release_motor,
+                    crate::drive::parts::PartRole::FootReleaseMotor,
+                ),
+                (o.choose_worm_set, crate::drive::parts::PartRole::WormSet),
+                (o.choose_hip_motor, crate::drive::parts::PartRole::HipMotor),
+            ]
+            .into_iter()
+            .filter_map(|(on, role)| on.then_some(role))
+            .collect(),
             terms: o.objective.clone(),
             seed: o.seed,
             particles: o.particles,

@@ -120,6 +120,7 @@ pub fn write_and_recheck(
         overrides,
         &optimized.outcome,
         optimized.rollers.iter().find(|r| r.chosen),
+        &optimized.parts,
         optimized.evaluations,
         &format!("{}_optimized", start.name),
     )?;
@@ -151,7 +152,7 @@ mod tests {
         for id in [
             "pressure_angle",
             "follower.diameter",
-            "motor.foot_release.torque",
+            "motor.foot_release.starting_torque",
         ] {
             assert!(ids.contains(&id), "{id} in {ids:?}");
         }
@@ -163,7 +164,7 @@ mod tests {
         let moved = recheck(&start, &other);
         for f in &moved.failures {
             match f.check.id.as_str() {
-                "motor.foot_release.torque" | "follower.diameter" => {
+                "motor.foot_release.starting_torque" | "follower.diameter" => {
                     assert!(f.unchanged_from_start, "{}", f.check.id)
                 }
                 "pressure_angle" | "contact.simulated_force" => {

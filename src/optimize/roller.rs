@@ -61,6 +61,8 @@ pub struct Optimized {
     pub evaluations: usize,
     /// The starting design's roller diameter, m.
     pub start_roller_diameter_m: f64,
+    /// The drive parts chosen from their catalogs (module `drive_parts`).
+    pub parts: Vec<crate::drive::parts::PartChoice>,
 }
 
 /// The design with another catalog follower: its designation and diameter, the catalog's width.
@@ -119,12 +121,28 @@ fn with_own_roller(
         notes,
         rollers: Vec::new(),
         start_roller_diameter_m: design.hip_cam.roller_diameter_m,
+        parts: Vec::new(),
     })
 }
 
 /// Optimizes a design: the link lengths alone, or (with `spec.choose_roller`) for every adequate,
-/// undominated catalog roller, keeping the best feasible one (else the least infeasible one).
+/// undominated catalog roller, keeping the best feasible one (else the least infeasible one); then the
+/// drive parts among the variables (module `drive_parts`).
 pub fn optimize_design(
+    design: &Design,
+    spec: &OptimizeSpec,
+    progress: Arc<dyn Fn(Progress) + Send + Sync>,
+) -> Result<Optimized, OptimizeError> {
+    let mut o = optimize_links(design, spec, progress)?;
+    if !spec.drive_parts.is_empty() {
+        let (parts, notes) = super::drive_parts::choose_drive_parts(&o.design, &spec.drive_parts)?;
+        o.parts = parts;
+        o.notes.extend(notes);
+    }
+    Ok(o)
+}
+
+fn optimize_links(
     design: &Design,
     spec: &OptimizeSpec,
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
@@ -276,6 +294,7 @@ pub fn optimize_design(
         rollers: trials,
         evaluations,
         start_roller_diameter_m: design.hip_cam.roller_diameter_m,
+        parts: Vec::new(),
     })
 }
 

@@ -6,6 +6,7 @@ use super::roller::RollerTrial;
 use super::variables::VariableAccess;
 use super::OptimizeOutcome;
 use crate::design::Override;
+use crate::drive::parts::{PartChoice, PartRole};
 use crate::units::{from_si, Dimension};
 
 /// Why the design file could not be rewritten.
@@ -49,6 +50,7 @@ pub fn optimized_design_text(
     overrides: &[Override],
     outcome: &OptimizeOutcome,
     roller: Option<&RollerTrial>,
+    parts: &[PartChoice],
     evaluations: usize,
     name: &str,
 ) -> Result<String, WriteDesignError> {
@@ -122,6 +124,7 @@ pub fn optimized_design_text(
             t.remove("roller-width");
         }
     }
+    write_parts(&mut doc, parts)?;
     // Newton's first guess near the optimized linkage's own pose (the old guess may lie nearer the other
     // assembly branch): the closed form at heel strike, rounded to 0.1 mm and 1 deg.
     if let Some((r2, theta3)) = outcome.first_pose {
@@ -143,6 +146,12 @@ pub fn optimized_design_text(
         .iter()
         .map(|b| b.variable.key())
         .chain(roller.map(|_| "roller"))
+        .chain(
+            parts
+                .iter()
+                .filter(|p| p.smallest_adequate.is_some())
+                .map(|p| p.role.key()),
+        )
         .collect();
     let description = doc
         .get("description")
@@ -162,11 +171,45 @@ pub fn optimized_design_text(
     Ok(out)
 }
 
+/// The chosen catalog parts, by name: `foot-release.motor`, `foot-release.worm` and `hip-cam.motor` become
+/// catalog names (replacing the design's own tables; a hip gearmotor also replaces a `[hip-cam.reducer]`,
+/// its gearhead takes the reducer's place). A part no catalog entry supplies is left as it is.
+fn write_parts(
+    doc: &mut toml_edit::DocumentMut,
+    parts: &[PartChoice],
+) -> Result<(), WriteDesignError> {
+    for p in parts {
+        let Some(name) = &p.smallest_adequate else {
+            continue;
+        };
+        let (table, key) = match p.role {
+            PartRole::FootReleaseMotor => ("foot-release", "motor"),
+            PartRole::WormSet => ("foot-release", "worm"),
+            PartRole::HipMotor => ("hip-cam", "motor"),
+        };
+        if let Some(t) = doc.get_mut(table).and_then(|t| t.as_table_mut()) {
+            t.remove(key);
+            if p.role == PartRole::HipMotor {
+                t.remove("reducer");
+            }
+        }
+        let mut item = toml_edit::value(name.clone());
+        if let Some(v) = item.as_value_mut() {
+            v.decor_mut()
+                .set_suffix(format!(" # chosen by gaitcam optimize from {}", p.catalog));
+        }
+        set(doc, &format!("{table}.{key}"), item)?;
+    }
+    Ok(())
+}
+
 /// The design-file keys that hold paths relative to the design file.
-const PATH_KEYS: [(&str, &str); 3] = [
+const PATH_KEYS: [(&str, &str); 5] = [
     ("gait", "data"),
     ("load-case", "hip-moment-curve"),
     ("strength", "catalog"),
+    ("strength", "motor-catalog"),
+    ("strength", "worm-catalog"),
 ];
 
 /// The design text to be written to `out_path`: relative paths (gait data, hip-moment curve, roller

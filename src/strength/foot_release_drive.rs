@@ -112,3 +112,15 @@ pub(super) fn foot_release_report(
     report.step = Some(step);
     report
 }
+
+/// The foot-release drive's checks alone (for rating catalog parts): its report and check list.
+pub fn foot_release_checks(
+    f: &FootReleaseInput,
+    stride_period_s: f64,
+) -> Result<(FootReleaseReport, CheckList), super::StrengthError> {
+    f.validate()?;
+    let mut list = CheckList::default();
+    let mut gears = BTreeMap::new();
+    let report = foot_release_report(f, stride_period_s, &mut list, &mut gears);
+    Ok((report, list))
+}

@@ -28,7 +28,7 @@ pub mod contact;
 pub mod error;
 pub mod follower;
 pub mod foot_release;
-mod foot_release_drive;
+pub mod foot_release_drive;
 pub mod hertz;
 pub mod hip_motor;
 pub mod load_path;
