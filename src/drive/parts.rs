@@ -236,6 +236,8 @@ pub fn hip_motor_part(d: &Design, demands: &[&HipDemand]) -> PartChoice {
                             )
                         })
                 })
+                .collect::<std::collections::BTreeSet<String>>()
+                .into_iter()
                 .collect();
             PartTrial {
                 name: g.model.clone(),

@@ -62,3 +62,85 @@ fn strict_exits_1_when_a_check_fails() {
         r.stdout
     );
 }
+
+/// Regression (issue 14): with a worm that does not self-lock (`friction-coefficient = 0.024`), the torque
+/// to hold the 2200 N test load is its own check with its own text, and the running and starting torques
+/// stay what they are: less friction never shows more driving torque. Hand figures: holding
+/// 42.87 x eta_b 0.688764 / 20 = 1.4764 N*m; starting 10.5 / (20 x 0.761920) = 0.68905 N*m; running at the
+/// sliding speed's friction 0.0235, 0.6856 N*m (src/strength/operating.rs).
+#[test]
+fn holding_torque_is_not_reported_as_running_torque() {
+    let run = |f: &str| {
+        let r = gaitcam(&[
+            "check",
+            "designs/thesis_foot_release.toml",
+            "--set",
+            &format!("foot-release.worm.friction-coefficient={f}"),
+            "--format",
+            "json",
+        ]);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        serde_json::from_str::<serde_json::Value>(&r.stdout).unwrap()
+    };
+    let low = run("0.024");
+    let right = &low["legs"]["right"];
+    let check = |v: &serde_json::Value, id: &str| {
+        v["checks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["id"] == id)
+            .cloned()
+    };
+    let hold = check(right, "motor.foot_release.holding_torque").expect("holding check");
+    assert!(hold["description"].as_str().unwrap().starts_with("holding"));
+    assert!(
+        (hold["value"].as_f64().unwrap() - 1.5 * 1.4764).abs() < 1e-3,
+        "{hold}"
+    );
+    let start = check(right, "motor.foot_release.starting_torque").unwrap();
+    assert!(
+        (start["value"].as_f64().unwrap() - 1.5 * 0.68905).abs() < 1e-4,
+        "{start}"
+    );
+    let f = &right["foot_release"];
+    assert!((f["worm_torque_running_n_m"].as_f64().unwrap() - 0.6856).abs() < 1e-3);
+    assert!((f["holding_worm_torque_n_m"].as_f64().unwrap() - 1.4764).abs() < 1e-3);
+    // The design's friction (0.1, self-locking): no holding check, and more starting torque.
+    let high = run("0.1");
+    assert!(check(&high["legs"]["right"], "motor.foot_release.holding_torque").is_none());
+    let start_high = check(&high["legs"]["right"], "motor.foot_release.starting_torque").unwrap();
+    assert!(start_high["value"].as_f64().unwrap() > start["value"].as_f64().unwrap());
+}
+
+/// `gaitcam check` names the smallest adequate catalog part for each failed drive check, and a catalog
+/// gearmotor where the design names no hip motor (its checks replace "not evaluated").
+#[test]
+fn check_names_catalog_parts() {
+    let r = gaitcam(&["check", "designs/thesis_foot_release.toml"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(
+        r.stdout.contains("hip-motor: smallest adequate catalog part: brushless 200 W + planetary 50:1 (representative)")
+            && r.stdout.contains("assumed: every figure"),
+        "{}",
+        r.stdout
+    );
+    assert!(r
+        .stdout
+        .contains("foot-release-motor: no catalog part is adequate"));
+    assert!(r.stdout.contains("motor.hip.rms_torque"));
+    assert!(!r.stdout.contains("not evaluated: motor.hip"));
+    // A motor the catalog does not have is an error naming the field and the catalog's models.
+    let bad = gaitcam(&[
+        "check",
+        "designs/thesis_foot_release.toml",
+        "--set",
+        "foot-release.motor=\"AM99\"",
+    ]);
+    assert_eq!(bad.code, 2);
+    assert!(
+        bad.stderr.contains("foot-release.motor") && bad.stderr.contains("AM23-150-2"),
+        "{}",
+        bad.stderr
+    );
+}

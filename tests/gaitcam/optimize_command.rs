@@ -3,10 +3,12 @@
 
 use crate::common::*;
 
-/// The "done when": `gaitcam optimize designs/thesis_foot_release.toml --seed 7 --write OUT` with the
-/// roller chosen from the catalog. The written design passes every kinematic check and every strength check
-/// but one, the foot-release step motor, which no hip-cam variable changes (the same 1.21 N*m demand against
-/// 0.565 N*m in the starting design); with a motor rated for the demand, `gaitcam check --strict` passes.
+/// `gaitcam optimize designs/thesis_foot_release.toml --seed 7 --write OUT` with the roller, the worm set and
+/// the hip gearmotor chosen from their catalogs. The written design passes every kinematic check and every
+/// strength check but the foot-release step motor's: no catalog step motor carries the release (starting
+/// 1.21 N*m x SF 1.5 against the AM23-150-2's 0.565 N*m; at 7842 steps/s every catalog motor's pull-out
+/// torque is short), and the report says so. With a motor of the design's own figures that carry the
+/// starting torque, `gaitcam check --strict` passes.
 #[test]
 fn optimized_reference_design_passes_every_check_it_can_change() {
     let dir = tempfile::tempdir().unwrap();
@@ -21,7 +23,7 @@ fn optimized_reference_design_passes_every_check_it_can_change() {
         "--format",
         "json",
     ]);
-    // Exit 1: the optimized design still fails a check (the motor).
+    // Exit 1: the optimized design still fails a check (the step motor).
     assert_eq!(r.code, 1, "{}", r.stderr);
     let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
     let o = &v["outcome"];
@@ -52,13 +54,36 @@ fn optimized_reference_design_passes_every_check_it_can_change() {
         .as_f64()
         .unwrap();
     assert!((opt - best).abs() < 1e-12);
-    // The re-check: only the motor fails, with the starting design's value.
+    // The re-check: only the step motor fails, with the starting design's value.
     let failures = v["recheck"]["failures"].as_array().unwrap();
     assert!(!failures.is_empty());
     for f in failures {
-        assert_eq!(f["check"]["id"], "motor.foot_release.torque", "{f}");
+        assert_eq!(
+            f["check"]["id"], "motor.foot_release.starting_torque",
+            "{f}"
+        );
         assert_eq!(f["unchanged_from_start"], true, "{f}");
     }
+    // The parts: which catalog each came from and which figures are assumed.
+    let parts = v["parts"].as_array().unwrap();
+    let part = |role: &str| parts.iter().find(|p| p["role"] == role).unwrap();
+    assert_eq!(
+        part("worm-set")["smallest_adequate"],
+        "stock worm set, ratio 20, 1.625 in centre distance"
+    );
+    assert!(part("worm-set")["catalog"]
+        .as_str()
+        .unwrap()
+        .contains("worm_sets.toml"));
+    assert!(part("foot-release-motor")["smallest_adequate"].is_null());
+    let hip = part("hip-motor");
+    assert_eq!(
+        hip["smallest_adequate"],
+        "brushless 200 W + planetary 50:1 (representative)"
+    );
+    assert_eq!(hip["assumed"][0], "every figure");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.contains("motor = \"brushless 200 W + planetary 50:1 (representative)\""));
     // The written design loads and its cams pass every kinematic check (Newton synthesis, not the closed form).
     let c = gaitcam(&["cam", out.to_str().unwrap(), "--format", "json"]);
     assert_eq!(c.code, 0, "{}", c.stderr);
@@ -68,7 +93,7 @@ fn optimized_reference_design_passes_every_check_it_can_change() {
         (radius - opt).abs() < 1e-4,
         "cam outer radius {radius} vs optimizer {opt}"
     );
-    // gaitcam check --strict: the motor alone fails; with a motor rated for the demand, everything passes.
+    // gaitcam check --strict: the step motor alone fails; with one that starts the load, everything passes.
     let s = gaitcam(&[
         "check",
         out.to_str().unwrap(),
@@ -81,7 +106,7 @@ fn optimized_reference_design_passes_every_check_it_can_change() {
     for leg in ["left", "right"] {
         for c in sv["legs"][leg]["checks"].as_array().unwrap() {
             if c["pass"] == false {
-                assert_eq!(c["id"], "motor.foot_release.torque", "{c}");
+                assert_eq!(c["id"], "motor.foot_release.starting_torque", "{c}");
             }
         }
     }
@@ -90,7 +115,7 @@ fn optimized_reference_design_passes_every_check_it_can_change() {
         out.to_str().unwrap(),
         "--strict",
         "--set",
-        "foot-release.motor.rated-torque=1.3 N*m",
+        "foot-release.motor={model = \"own\", rated-torque = \"2 N*m\"}",
     ]);
     assert_eq!(strong.code, 0, "{}{}", strong.stdout, strong.stderr);
 }
