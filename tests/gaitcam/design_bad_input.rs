@@ -262,8 +262,8 @@ fn named_follower_must_be_in_the_catalog_and_agree_with_the_diameter() {
 fn roller_variable_needs_a_continuous_one() {
     rejects(
         &thesis_with(
-            "variables = [\"r1\", \"r3\", \"r4\", \"roller\"]",
-            "variables = [\"roller\"]",
+            "variables = [\"r1\", \"r3\", \"r4\", \"roller\", \"foot-release-motor\", \"worm-set\", \"hip-motor\"]",
+            "variables = [\"roller\", \"hip-motor\"]",
         ),
         &[
             "optimize.variables",
