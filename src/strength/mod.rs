@@ -279,6 +279,10 @@ fn hip_drive_report(
             motor = Some(demand);
         }
         None if input.hip_gearmotor.is_some() => {}
+        None if input.hip_motor.is_some() => list.skip(
+            "motor.hip",
+            "a hip motor behind a reducer is given but no hip reducer: motor torque and power not computed",
+        ),
         None => list.skip(
             "motor.hip",
             "no hip motor given: motor torque and power not computed (the cam shaft torque and power are reported)",
