@@ -97,7 +97,7 @@ pub fn calibration_n_per_v(calibration: &Recording, weight_n: f64) -> Result<f64
         .map(|v| v[0] + v[1] + v[2] + v[3])
         .sum::<f64>()
         / calibration.volts.len() as f64;
-    if !(mean.abs() > 0.0) {
+    if mean == 0.0 || !mean.is_finite() {
         return Err(ForcePlateError {
             what: "calibration recording".into(),
             reason: "the vertical channels sum to zero on average: no load was recorded".into(),

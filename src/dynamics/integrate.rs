@@ -13,7 +13,7 @@
 //! step (from the series on a phasor grid) and reused. LuGre bristles are updated implicitly per point after
 //! the velocity. **Reference**: Radau IIA of order 5 with adaptive steps (`differential-equations`).
 
-use super::contact::{friction_step, normal_force};
+use super::contact::{friction, friction_step, normal_force};
 use super::model::{HipState, WalkingModel};
 use super::motion::{leg_contacts_and_mass_acceleration, Angle, JointAngles, LegSeries, V2};
 use super::settings::{DynamicsSettings, Integrator};
@@ -194,13 +194,7 @@ pub fn semi_implicit(
     let mut q = V2::new(start.x_m, start.y_m);
     let mut v = V2::new(start.vx_m_per_s, start.vy_m_per_s);
     let mut z = vec![0.0; 2 * np];
-    let coulomb = match model.friction {
-        super::settings::FrictionLaw::PseudoCoulomb {
-            coefficient,
-            regularization_speed_m_per_s,
-        } => Some((coefficient, regularization_speed_m_per_s)),
-        super::settings::FrictionLaw::LuGre { .. } => None,
-    };
+    let lugre = matches!(model.friction, super::settings::FrictionLaw::LuGre { .. });
     let mut hist = StateHistory {
         times_s: Vec::with_capacity(total / every + 1),
         states: Vec::with_capacity(total / every + 1),
@@ -230,19 +224,10 @@ pub fn semi_implicit(
             if fy == 0.0 {
                 continue;
             }
-            let fr = match coulomb {
-                // The study's law inline: the hot loop of a walk.
-                Some((gamma, eps)) => {
-                    let d = vc.x.abs() + eps;
-                    let ratio = vc.x / d;
-                    super::contact::Friction {
-                        fx_n: -gamma * fy * ratio,
-                        dfx_dvx: -gamma * fy * eps / (d * d),
-                        dfx_dfn: -gamma * ratio,
-                        bristle_rate_m_per_s: 0.0,
-                    }
-                }
-                None => friction_step(&model.friction, fy, vc.x, z[k], h).0,
+            let fr = if lugre {
+                friction_step(&model.friction, fy, vc.x, z[k], h).0
+            } else {
+                friction(&model.friction, fy, vc.x, 0.0)
             };
             f += V2::new(fr.fx_n, fy);
             jxx += fr.dfx_dvx;
@@ -250,14 +235,14 @@ pub fn semi_implicit(
             jyy += dfy;
         }
         let a = f / m - V2::new(0.0, g) - table.com_a[jm];
-        // (I - h J / M) dv = h a, J = [[jxx, jxy], [0, jyy]]: upper triangular.
+        // (I - h J / (2M)) dv = h a, J = [[jxx, jxy], [0, jyy]]: upper triangular.
         let hj = 0.5 * h;
         let (a11, a12, a22) = (1.0 - hj * jxx / m, -hj * jxy / m, 1.0 - hj * jyy / m);
         let dvy = h * a.y / a22;
         let dvx = (h * a.x - a12 * dvy) / a11;
         v += V2::new(dvx, dvy);
         q = q_eval + 0.5 * h * v;
-        if matches!(model.friction, super::settings::FrictionLaw::LuGre { .. }) {
+        if lugre {
             for (k, zk) in z.iter_mut().enumerate() {
                 let vx = v.x + table.contact_v[j + k].x;
                 *zk = friction_step(&model.friction, 0.0, vx, *zk, h).1;
