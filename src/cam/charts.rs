@@ -32,8 +32,8 @@ pub fn cam_charts(
         }
         v
     };
-    let zero = pts
-        .first()
+    let heel_strike = cam
+        .heel_strike_point()
         .map(|p| mm(p.outer_flank_m))
         .unwrap_or((0.0, 0.0));
     let profile = Chart {
@@ -46,7 +46,10 @@ pub fn cam_charts(
             Series::dashed("pitch curve (roller centre)", closed(&|p| mm(p.pitch_m))),
             Series::line("inner flank", closed(&|p| mm(p.inner_flank_m))),
             Series::line("outer flank", closed(&|p| mm(p.outer_flank_m))),
-            Series::line("heel strike (t = 0)", vec![(0.0, 0.0), zero]),
+            Series::line(
+                format!("{leg} heel strike (t = {:.3})", cam.heel_strike_fraction),
+                vec![(0.0, 0.0), heel_strike],
+            ),
             Series::points("cam centre", vec![(0.0, 0.0)]),
         ],
         equal_aspect: true,
@@ -56,7 +59,7 @@ pub fn cam_charts(
     let deg = |p: &super::CamPoint| {
         p.cam_angle_rad.to_degrees() - settings.linkage.theta2_rad.to_degrees()
     };
-    let x_label = "cam rotation from heel strike (deg)";
+    let x_label = "cam rotation from t = 0 (deg)";
     let r2 = chart(
         format!("{design_name}: {leg} leg, follower position r2"),
         x_label,

@@ -98,6 +98,8 @@ impl CamSettings {
 pub struct CamLeg {
     /// The leg.
     pub leg: Leg,
+    /// Stride fraction of this leg's own heel strike (its trajectory's).
+    pub heel_strike_fraction: f64,
     /// The samples.
     pub points: Vec<CamPoint>,
     /// Kinematic checks.
@@ -120,6 +122,15 @@ impl CamLeg {
     /// True when every check passes.
     pub fn all_pass(&self) -> bool {
         self.checks.iter().all(|c| c.pass)
+    }
+
+    /// The sample nearest this leg's own heel strike (stride fractions compared round the cycle).
+    pub fn heel_strike_point(&self) -> Option<&CamPoint> {
+        let gap = |p: &CamPoint| {
+            let d = (p.stride_fraction - self.heel_strike_fraction).rem_euclid(1.0);
+            d.min(1.0 - d)
+        };
+        self.points.iter().min_by(|a, b| gap(a).total_cmp(&gap(b)))
     }
 }
 
@@ -144,6 +155,7 @@ pub fn synthesize_cam(settings: &CamSettings, traj: &LegTrajectory) -> Result<Ca
     );
     Ok(CamLeg {
         leg: traj.leg,
+        heel_strike_fraction: traj.heel_strike_fraction,
         points,
         checks,
         flank_defects,

@@ -54,9 +54,9 @@ pub fn run_cam_stage(
     }
     let comparison = out
         .iter()
-        .find(|l| l.leg == Leg::Left)
-        .filter(|_| legs.contains(&Leg::Right))
-        .map(|left| compare_legs(settings, &traj.right, left));
+        .find(|l| l.leg == traj.opposite.leg)
+        .filter(|_| legs.contains(&traj.data_leg))
+        .map(|opposite| compare_legs(settings, &traj.given, opposite));
     Ok(CamStage {
         settings: settings.clone(),
         legs: out,

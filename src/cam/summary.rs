@@ -73,8 +73,12 @@ pub struct CamLegSummary {
     pub follower_jerk_max_m_s3: f64,
     /// Direction of rotation of the cam (viewed with angles counter-clockwise positive).
     pub rotation: &'static str,
-    /// Cam angle of the heel-strike mark (t = 0) in the cam frame, deg.
+    /// Cam angle of the t = 0 mark (the data leg's heel strike, the keyway's line) in the cam frame, deg.
     pub zero_mark_cam_angle_deg: f64,
+    /// Stride fraction of this leg's own heel strike.
+    pub heel_strike_fraction: f64,
+    /// Cam angle of this leg's heel strike in the cam frame (the nearest sample), deg.
+    pub heel_strike_cam_angle_deg: f64,
     /// True when every check passes.
     pub all_checks_pass: bool,
     /// Every check.
@@ -125,6 +129,10 @@ impl CamLegSummary {
             follower_jerk_max_m_s3: max_abs(pts.iter().map(|p| p.follower_time_derivatives[2])),
             rotation: "clockwise, one revolution per stride",
             zero_mark_cam_angle_deg: pts.first().map_or(0.0, |p| p.cam_angle_rad.to_degrees()),
+            heel_strike_fraction: cam.heel_strike_fraction,
+            heel_strike_cam_angle_deg: cam
+                .heel_strike_point()
+                .map_or(0.0, |p| p.cam_angle_rad.to_degrees()),
             all_checks_pass: cam.all_pass(),
             checks: cam.checks.clone(),
             flank_defects: cam.flank_defects.clone(),

@@ -308,7 +308,7 @@ mod tests {
         let o: Vec<Override> = overrides.iter().map(|s| s.parse().unwrap()).collect();
         let d = load_design(&src, &o).unwrap();
         let traj = hip_trajectories(&d).unwrap();
-        (CamSettings::from_design(&d), [traj.right, traj.left])
+        (CamSettings::from_design(&d), [traj.given, traj.opposite])
     }
 
     /// The one-pass synthesis gives what evaluating sample by sample did, to round-off: the crank-angle

@@ -34,13 +34,13 @@ fn pressure_angle_matches_the_pitch_curve_geometry() {
         let d = design(name, &[&format!("hip-cam.guide-offset={offset}")]);
         let s = CamSettings::from_design(&d);
         let traj = hip_trajectories(&d).unwrap();
-        let cam = synthesize_cam(&s, &traj.right).unwrap();
+        let cam = synthesize_cam(&s, &traj.given).unwrap();
         let h = 1e-6;
         let theta2 = s.linkage.theta2_rad;
         for p in cam.points.iter().step_by(7) {
             let t = p.stride_fraction;
-            let a = v(point_at(&s, &traj.right, t + h).unwrap().pitch_m);
-            let b = v(point_at(&s, &traj.right, t - h).unwrap().pitch_m);
+            let a = v(point_at(&s, &traj.given, t + h).unwrap().pitch_m);
+            let b = v(point_at(&s, &traj.given, t - h).unwrap().pitch_m);
             let tangent = a - b;
             let angle = theta2 + TAU * t;
             let (u, n) = (
@@ -64,10 +64,10 @@ fn flanks_stay_one_roller_radius_from_the_pitch_curve() {
     let d = design("exact", &[]);
     let s = CamSettings::from_design(&d);
     let traj = hip_trajectories(&d).unwrap();
-    let cam = synthesize_cam(&s, &traj.left).unwrap();
+    let cam = synthesize_cam(&s, &traj.opposite).unwrap();
     let dense: Vec<Vector2<f64>> = (0..20000)
         .map(|i| {
-            v(point_at(&s, &traj.left, i as f64 / 20000.0)
+            v(point_at(&s, &traj.opposite, i as f64 / 20000.0)
                 .unwrap()
                 .pitch_m)
         })
@@ -89,8 +89,8 @@ fn flanks_stay_one_roller_radius_from_the_pitch_curve() {
             assert!(e < 1e-8, "t = {}: distance off by {e} m", p.stride_fraction);
             // Normal to the curve: the offset is perpendicular to the central-difference tangent.
             let t = p.stride_fraction;
-            let tangent = v(point_at(&s, &traj.left, t + 1e-6).unwrap().pitch_m)
-                - v(point_at(&s, &traj.left, t - 1e-6).unwrap().pitch_m);
+            let tangent = v(point_at(&s, &traj.opposite, t + 1e-6).unwrap().pitch_m)
+                - v(point_at(&s, &traj.opposite, t - 1e-6).unwrap().pitch_m);
             let offset = v(flank) - v(p.pitch_m);
             assert!((offset.norm() - rho_f).abs() < 1e-15);
             assert!(offset.dot(&tangent).abs() / tangent.norm() < 1e-9);
@@ -104,14 +104,14 @@ fn curvature_matches_three_point_circles() {
     let d = design("thesis", &[]);
     let s = CamSettings::from_design(&d);
     let traj = hip_trajectories(&d).unwrap();
-    let cam = synthesize_cam(&s, &traj.right).unwrap();
+    let cam = synthesize_cam(&s, &traj.given).unwrap();
     let h = 1e-4;
     for p in cam.points.iter().step_by(5) {
         let t = p.stride_fraction;
         let (a, b, c) = (
-            v(point_at(&s, &traj.right, t - h).unwrap().pitch_m),
+            v(point_at(&s, &traj.given, t - h).unwrap().pitch_m),
             v(p.pitch_m),
-            v(point_at(&s, &traj.right, t + h).unwrap().pitch_m),
+            v(point_at(&s, &traj.given, t + h).unwrap().pitch_m),
         );
         let cross = (b - a)[0] * (c - a)[1] - (b - a)[1] * (c - a)[0];
         let kappa = 2.0 * cross / ((b - a).norm() * (c - b).norm() * (c - a).norm());
@@ -130,9 +130,9 @@ fn follower_motion_matches_finite_differences() {
     let s = CamSettings::from_design(&d);
     let traj = hip_trajectories(&d).unwrap();
     let period = s.stride_period_s;
-    let r2 = |t: f64| point_at(&s, &traj.right, t).unwrap().r2_m;
+    let r2 = |t: f64| point_at(&s, &traj.given, t).unwrap().r2_m;
     let vel = |t: f64| {
-        point_at(&s, &traj.right, t)
+        point_at(&s, &traj.given, t)
             .unwrap()
             .follower_time_derivatives
     };
@@ -161,7 +161,7 @@ fn newton_agrees_with_the_closed_form_at_every_sample() {
     let d = design("thesis", &[]);
     let s = CamSettings::from_design(&d);
     let traj = hip_trajectories(&d).unwrap();
-    let cam = synthesize_cam(&s, &traj.right).unwrap();
+    let cam = synthesize_cam(&s, &traj.given).unwrap();
     for p in &cam.points {
         let exact = s.linkage.closed_form(p.theta4_rad).unwrap();
         assert!(
@@ -202,7 +202,7 @@ fn an_oversized_roller_undercuts_and_is_reported() {
     let d = design("exact", &["hip-cam.roller-diameter=2 in"]);
     let s = CamSettings::from_design(&d);
     let traj = hip_trajectories(&d).unwrap();
-    let cam = synthesize_cam(&s, &traj.right).unwrap();
+    let cam = synthesize_cam(&s, &traj.given).unwrap();
     let failed: Vec<&str> = cam
         .checks
         .iter()
@@ -229,13 +229,13 @@ fn an_oversized_roller_undercuts_and_is_reported() {
 fn infeasible_designs_say_why() {
     let d = design("thesis", &["hip-cam.r3=1 in"]);
     let traj = hip_trajectories(&d).unwrap();
-    let e = synthesize_cam(&CamSettings::from_design(&d), &traj.right).unwrap_err();
+    let e = synthesize_cam(&CamSettings::from_design(&d), &traj.given).unwrap_err();
     let msg = e.to_string();
     assert!(
         msg.contains("no assembly") && msg.contains("stride fraction 0.0000"),
         "{msg}"
     );
     let d = design("thesis", &["solver.max-iterations=1"]);
-    let e = synthesize_cam(&CamSettings::from_design(&d), &traj.right).unwrap_err();
+    let e = synthesize_cam(&CamSettings::from_design(&d), &traj.given).unwrap_err();
     assert!(e.to_string().to_lowercase().contains("converge"), "{e}");
 }

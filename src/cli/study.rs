@@ -48,10 +48,12 @@ enum LegChoice {
 }
 
 impl LegChoice {
-    fn leg(self) -> Leg {
-        match self {
-            Self::Right => Leg::Right,
-            Self::Left => Leg::Left,
+    /// The chosen leg, or the design's data leg when none was chosen.
+    fn or_data_leg(choice: Option<Self>, design: &Design) -> Leg {
+        match choice {
+            Some(Self::Right) => Leg::Right,
+            Some(Self::Left) => Leg::Left,
+            None => design.gait.data_leg,
         }
     }
 }
@@ -90,9 +92,10 @@ pub struct ForwardArgs {
     /// phi = theta2 + 360 deg * t as `gaitcam cam --format csv` writes it.
     #[arg(long)]
     cam: PathBuf,
-    /// The leg the cam was made for (its heel strike, crank branch and design curve).
-    #[arg(long, value_enum, default_value = "right")]
-    leg: LegChoice,
+    /// The leg the cam was made for (its heel strike, crank branch and design curve); default: the
+    /// design's data leg (`gait.data-leg`).
+    #[arg(long, value_enum)]
+    leg: Option<LegChoice>,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
@@ -132,9 +135,9 @@ pub struct FourBarArgs {
     /// Fit the crank phase and rocker offset by least squares (the values given are ignored).
     #[arg(long)]
     fit_phase: bool,
-    /// The leg whose trajectory is the target.
-    #[arg(long, value_enum, default_value = "right")]
-    leg: LegChoice,
+    /// The leg whose trajectory is the target; default: the design's data leg (`gait.data-leg`).
+    #[arg(long, value_enum)]
+    leg: Option<LegChoice>,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
@@ -203,12 +206,13 @@ fn run_step_length(
             return Ok(Outcome::CheckFailed);
         }
     };
-    let (Some(right), Some(left)) = (stage.leg(Leg::Right), stage.leg(Leg::Left)) else {
+    let [data_leg, other_leg] = traj.data_order();
+    let (Some(given), Some(opposite)) = (stage.leg(data_leg), stage.leg(other_leg)) else {
         return Err(Failure(
             "internal error: the cam stage did not synthesize both legs".into(),
         ));
     };
-    let study = step_length_study(&design, &traj, right, left, &settings)?;
+    let study = step_length_study(&design, &traj, given, opposite, &settings)?;
     match args.format {
         Format::Json => printer.result(&serde_json::to_string_pretty(&study)?),
         Format::Csv => printer.result(&step_length_csv(&study)),
@@ -261,26 +265,36 @@ fn step_length_text(s: &StepLengthStudy) -> String {
         hs.join(", "),
         100.0 * s.toe_off_fraction
     ));
+    let d = &s.design_legs;
+    let (first, second) = match d.as_slice() {
+        [a, b, ..] => (a.leg, b.leg),
+        _ => return t,
+    };
+    let initial = |l: Leg| l.name()[..1].to_uppercase();
+    let (a, b) = (initial(first), initial(second));
     t.push_str(&format!(
         "{:<12} {:>10} | {:^35} | {:^35} | {:^19}\n",
-        "", "", "right hip (deg)", "left hip (deg)", "step length (m)"
+        "",
+        "",
+        format!("{} hip (deg)", first.name()),
+        format!("{} hip (deg)", second.name()),
+        "step length (m)"
     ));
     t.push_str(&format!(
         "{:<12} {:>10} | {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8} | {:>9} {:>9}\n",
         "offset",
         format!("{} (mm)", s.variable),
-        "R range",
-        "R HS",
-        "R TO",
-        "R TO al",
-        "L range",
-        "L HS",
-        "L TO",
-        "L TO al",
+        format!("{a} range"),
+        format!("{a} HS"),
+        format!("{a} TO"),
+        format!("{a} TO al"),
+        format!("{b} range"),
+        format!("{b} HS"),
+        format!("{b} TO"),
+        format!("{b} TO al"),
         "step raw",
         "aligned"
     ));
-    let d = &s.design_legs;
     t.push_str(&format!(
         "{:<12} {:>10.3} | {} {:>8.3} | {} {:>8.3} | {:>9.4} {:>9.4}\n",
         "design",
@@ -295,8 +309,8 @@ fn step_length_text(s: &StepLengthStudy) -> String {
     for v in &s.variants {
         let label = format!("{:+.1} mm", 1e3 * v.offset_m);
         match (
-            v.leg(Leg::Right),
-            v.leg(Leg::Left),
+            v.leg(first),
+            v.leg(second),
             v.step_length_raw_m,
             v.step_length_aligned_m,
         ) {
@@ -371,7 +385,7 @@ fn run_forward(
     let profile = CamProfile::from_csv(&text, base_link.theta2_rad)
         .map_err(|e| Failure(format!("{}: {e}", args.cam.display())))?;
     let traj = hip_trajectories(&base)?;
-    let leg = args.leg.leg();
+    let leg = LegChoice::or_data_leg(args.leg, &base);
     let leg_traj = traj.leg(leg);
     let base_settings = CamSettings::from_design(&base);
     let branch = match design_crank_branch(&base_link, base_settings.theta4_jet(leg_traj, 0.0)[0]) {
@@ -497,7 +511,7 @@ fn run_four_bar(
     if ts.len() > 1 && (ts[ts.len() - 1] - 1.0).abs() <= tolerance::STRIDE_FRACTION {
         ts.pop();
     }
-    let leg = args.leg.leg();
+    let leg = LegChoice::or_data_leg(args.leg, &design);
     let target = FourBarTarget::from_trajectory(traj.leg(leg), &ts)?;
     let result = if args.fit_phase {
         fit_phase(&drive, &target).and_then(|d| d.compare(&target))

@@ -88,8 +88,45 @@ pub struct GaitSpec {
     pub knee: JointFit,
     /// The ankle trajectory (the walking model's; default: Winter's ankle, harmonics 1-5, 7 and 9).
     pub ankle: JointFit,
+    /// The leg whose data are the table as given (`data-leg`); the other leg follows the opposite-leg rule.
+    pub data_leg: Leg,
     /// How the opposite leg's hip series is made.
     pub opposite_leg: OppositeLeg,
+}
+
+/// Which leg.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Leg {
+    /// The right leg.
+    Right,
+    /// The left leg.
+    Left,
+}
+
+impl Leg {
+    /// Both legs, right first (the order of outputs, not of the data).
+    pub const BOTH: [Leg; 2] = [Leg::Right, Leg::Left];
+
+    /// The leg whose hip the study's data are (`[gait] data-leg`'s default): the study calls the unshifted
+    /// series its left hip and makes the right one by the circular shift.
+    pub const STUDY_DATA_LEG: Leg = Leg::Left;
+
+    /// "right" or "left".
+    pub fn name(self) -> &'static str {
+        match self {
+            Leg::Right => "right",
+            Leg::Left => "left",
+        }
+    }
+
+    /// The other leg.
+    pub fn other(self) -> Leg {
+        match self {
+            Leg::Right => Leg::Left,
+            Leg::Left => Leg::Right,
+        }
+    }
 }
 
 /// The fit of one joint's data.

@@ -142,6 +142,14 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
     let hip = joint_fit(&g, "hip", "hip_deg", None, p);
     let knee = joint_fit(&g, "knee", "knee_deg", Some(&[1, 2, 3, 4, 5, 6, 8]), p);
     let ankle = joint_fit(&g, "ankle", "ankle_deg", Some(&[1, 2, 3, 4, 5, 7, 9]), p);
+    let data_leg = g
+        .choice(
+            "data-leg",
+            &[("left", Leg::Left), ("right", Leg::Right)],
+            Some(Leg::STUDY_DATA_LEG),
+            p,
+        )
+        .unwrap_or(Leg::STUDY_DATA_LEG);
     let opposite_leg = opposite_leg(&g, p);
     g.finish(p);
 
@@ -199,6 +207,7 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
         hip,
         knee,
         ankle,
+        data_leg,
         opposite_leg,
     })
 }

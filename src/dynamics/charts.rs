@@ -3,7 +3,6 @@
 
 use super::figures::{winter_grf, JOINTS};
 use super::inverse::Sample;
-use super::model::LEGS;
 use super::Simulation;
 use crate::plot::{render_svg, Chart, PlotError, Series};
 
@@ -54,7 +53,7 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
         let mut series: Vec<Series> = (0..2)
             .map(|l| {
                 Series::line(
-                    format!("{} foot, gaitcam", LEGS[l]),
+                    format!("{} foot, gaitcam", sim.model.leg_names[l]),
                     per_leg(sim, l, |s| s.legs[l].ground_force_n[pick] / weight),
                 )
             })
@@ -76,12 +75,12 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
     // Contact timeline: stances as thick bars, scuffs as bars below them.
     let bar = |leg: usize, level: f64, list: &[super::figures::Contact]| -> Vec<(f64, f64)> {
         list.iter()
-            .filter(|c| c.leg == LEGS[leg])
+            .filter(|c| c.leg == sim.model.leg_names[leg])
             .flat_map(|c| [(c.start_s, level), (c.end_s, level)])
             .collect()
     };
     let mut series = Vec::new();
-    for (l, leg) in LEGS.iter().enumerate() {
+    for (l, leg) in sim.model.leg_names.iter().enumerate() {
         let level = 2.0 - l as f64;
         series.push(Series::segments(
             format!("{leg} stance"),
@@ -97,7 +96,10 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
     out.push((
         "contact_timeline.svg".into(),
         render_svg(&Chart {
-            title: format!("{design}: contact timeline (steady strides; 2 = right, 1 = left)"),
+            title: format!(
+                "{design}: contact timeline (steady strides; 2 = {}, 1 = {})",
+                sim.model.leg_names[0], sim.model.leg_names[1]
+            ),
             x_label: "time (s)".into(),
             y_label: "foot".into(),
             series,
@@ -114,7 +116,7 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
         ("joint_powers.svg", "joint powers", "power (W)", false),
     ] {
         let mut series = Vec::new();
-        for (l, leg) in LEGS.iter().enumerate() {
+        for (l, leg) in sim.model.leg_names.iter().enumerate() {
             for (j, joint) in JOINTS.iter().enumerate() {
                 series.push(Series::line(
                     format!("{leg} {joint}"),
@@ -186,7 +188,7 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
             }
         }
     }
-    let [right, left] = links;
+    let [given, other] = links;
     out.push((
         "stick_figure.svg".into(),
         render_svg(&Chart {
@@ -200,8 +202,8 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
             ),
             y_label: "height (m)".into(),
             series: vec![
-                Series::segments("right leg", right),
-                Series::segments("left leg", left),
+                Series::segments(format!("{} leg", sim.model.leg_names[0]), given),
+                Series::segments(format!("{} leg", sim.model.leg_names[1]), other),
                 Series::line("ground", vec![(-0.6, 0.0), (x_end + 0.6, 0.0)]),
             ],
             equal_aspect: true,

@@ -8,7 +8,7 @@
 //! after the first) count; figures are means over them and over both legs.
 
 use super::inverse::Sample;
-use super::model::{WalkingModel, LEGS};
+use super::model::WalkingModel;
 use serde::Serialize;
 
 /// A contact interval at least this fraction of the stride long is a main contact (stance lasts about 60 %
@@ -151,7 +151,7 @@ pub fn contacts(model: &WalkingModel, samples: &[Sample], from: usize, l: usize)
         let run = &samples[start..i];
         let f = |s: &Sample| s.legs[l].ground_force_n;
         out.push(Contact {
-            leg: LEGS[l],
+            leg: model.leg_names[l],
             start_s: samples[start].t_s,
             end_s: samples[i.min(samples.len() - 1)].t_s,
             peak_vertical_force_n: run.iter().map(|s| f(s).y).fold(0.0, f64::max),
@@ -180,10 +180,10 @@ fn mean(v: impl IntoIterator<Item = f64>) -> f64 {
 /// Joint names in the order of [`super::inverse::LegLoads::moments_n_m`].
 pub const JOINTS: [&str; 3] = ["hip", "knee", "ankle"];
 
-/// Moments and powers of every joint over `steady`.
-pub fn joint_figures(steady: &[Sample]) -> Vec<JointFigures> {
+/// Moments and powers of every joint over `steady`, the legs named by `leg_names`.
+pub fn joint_figures(leg_names: [&'static str; 2], steady: &[Sample]) -> Vec<JointFigures> {
     let mut out = Vec::new();
-    for (l, leg) in LEGS.iter().enumerate() {
+    for (l, leg) in leg_names.into_iter().enumerate() {
         for (j, joint) in JOINTS.iter().enumerate() {
             let m = || steady.iter().map(|s| s.legs[l].moments_n_m[j]);
             let p = || steady.iter().map(|s| s.legs[l].powers_w[j]);
@@ -256,8 +256,8 @@ pub fn figures(
     };
     let mut steps = Vec::new();
     let mut strides = Vec::new();
-    for (l, leg) in LEGS.iter().enumerate() {
-        let own: Vec<&Contact> = stances.iter().filter(|c| c.leg == *leg).collect();
+    for (l, leg) in model.leg_names.into_iter().enumerate() {
+        let own: Vec<&Contact> = stances.iter().filter(|c| c.leg == leg).collect();
         for c in &own {
             if let Some(s) = at(c.start_s) {
                 steps.push(heel_x(s, l) - heel_x(s, 1 - l));
@@ -275,11 +275,11 @@ pub fn figures(
     let in_main = |t: f64, l: usize| {
         main_any
             .iter()
-            .any(|c| c.leg == LEGS[l] && c.start_s <= t && t <= c.end_s)
+            .any(|c| c.leg == model.leg_names[l] && c.start_s <= t && t <= c.end_s)
     };
     let double = 100.0
         * mean(stances.iter().map(|c| {
-            let other = if c.leg == LEGS[0] { 1 } else { 0 };
+            let other = if c.leg == model.leg_names[0] { 1 } else { 0 };
             steady
                 .iter()
                 .filter(|s| s.t_s >= c.start_s && s.t_s < c.end_s && in_main(s.t_s, other))
@@ -325,7 +325,7 @@ pub fn figures(
         sq.sqrt()
     }));
 
-    let joints = joint_figures(steady);
+    let joints = joint_figures(model.leg_names, steady);
     let peak = |j: &str| {
         joints
             .iter()

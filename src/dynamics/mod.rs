@@ -123,14 +123,14 @@ pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
     let rad = |t: &crate::trajectory::LegTrajectory| t.fit.series.scaled(t.sign.to_radians());
     let legs = [
         LegSeries {
-            hip: rad(&hip.right),
-            knee: rad(&knee.right),
-            ankle: rad(&ankle.right),
+            hip: rad(&hip.given),
+            knee: rad(&knee.given),
+            ankle: rad(&ankle.given),
         },
         LegSeries {
-            hip: rad(&hip.left),
-            knee: rad(&knee.left),
-            ankle: rad(&ankle.left),
+            hip: rad(&hip.opposite),
+            knee: rad(&knee.opposite),
+            ankle: rad(&ankle.opposite),
         },
     ];
     let left_phase = match gait.opposite_leg {
@@ -143,6 +143,7 @@ pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
         .unwrap_or_else(|| flat_foot_inclination(&legs[0], gait.stride_period_s));
     Ok(WalkingModel {
         body,
+        leg_names: hip.data_order().map(|l| l.name()),
         legs,
         leg_phase: [0.0, left_phase],
         sole: s.sole.clone(),

@@ -15,18 +15,17 @@ use super::settings::{FrictionLaw, Sole};
 use crate::units::STANDARD_GRAVITY_M_PER_S2;
 use serde::Serialize;
 
-/// The two legs, right first (the data as given), as in [`crate::trajectory::Leg`].
-pub const LEGS: [&str; 2] = ["right", "left"];
-
 /// The walking model: body, prescribed gait, sole and friction.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct WalkingModel {
     /// The scaled body.
     pub body: Body,
-    /// Joint angle series of the right and the left leg.
+    /// Names of the two legs, index 0 the data as given (the trajectory's `data-leg`), 1 the other.
+    pub leg_names: [&'static str; 2],
+    /// Joint angle series of the two legs, in the order of `leg_names`.
     pub legs: [LegSeries; 2],
     /// Stride fraction at which each leg's gait data start (its heel strike in the data): 0 for the
-    /// right leg, the opposite-leg shift for the left.
+    /// data leg, the opposite-leg shift for the other.
     pub leg_phase: [f64; 2],
     /// The sole and its contact points.
     pub sole: Sole,
@@ -175,8 +174,8 @@ impl WalkingModel {
         }
     }
 
-    /// The start the issue asks for: standing on the right foot at the gait's speed. At t = 0 the hip is
-    /// placed so that the right sole's lowest point penetrates half the depth at which one sole carries the
+    /// The start the issue asks for: standing on the data leg's foot (index 0) at the gait's speed. At
+    /// t = 0 the hip is placed so that that sole's lowest point penetrates half the depth at which one sole carries the
     /// body's weight, and moves so that this point is at rest. With `from_rest` the hip starts at rest
     /// instead (the study's window).
     pub fn start(&self, from_rest: bool) -> HipState {

@@ -3,7 +3,6 @@
 //! figures beside gaitcam's.
 
 use super::figures::{Contact, Figures, JointFigures};
-use super::model::LEGS;
 use super::settings::{ContactPoint, FrictionLaw};
 use super::{FrictionRun, Simulation, StudyWindow};
 use serde::Serialize;
@@ -222,13 +221,13 @@ pub fn json<'a>(design: &'a str, sim: &'a Simulation) -> DynamicsJson<'a> {
 pub fn csv(sim: &Simulation) -> String {
     let mut out =
         String::from("t_s,stride,hip_x_m,hip_y_m,hip_vx_m_per_s,hip_vy_m_per_s,com_x_m,com_y_m");
-    for leg in LEGS {
+    for leg in sim.model.leg_names {
         let _ = write!(
             out,
             ",{leg}_fx_n,{leg}_fy_n,{leg}_cop_x_m,{leg}_penetration_m"
         );
     }
-    for leg in LEGS {
+    for leg in sim.model.leg_names {
         for j in super::figures::JOINTS {
             let _ = write!(out, ",{leg}_{j}_deg");
         }

@@ -44,6 +44,7 @@ fn standing_point_mass(c: ContactPoint) -> WalkingModel {
     };
     WalkingModel {
         body: body::hanavan_body(73.5, 1.755).unwrap(),
+        leg_names: ["left", "right"],
         legs: [leg(), leg()],
         leg_phase: [0.0, 0.5],
         sole: Sole {

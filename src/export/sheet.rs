@@ -12,7 +12,7 @@ use super::drawing::{text_width, Drawing, Entity, Layer};
 use super::keyway::{keyway_for_bore, KeyStandard, Keyway};
 use super::profile::{fit_curve, Curve, FittedCurve};
 use super::{DrawingUnits, ExportError, ExportOptions};
-use crate::cam::{CamLeg, CamSettings};
+use crate::cam::{point_at, CamLeg, CamPoint, CamSettings};
 use crate::design::Design;
 use crate::trajectory::LegTrajectory;
 use std::f64::consts::{PI, TAU};
@@ -142,32 +142,52 @@ pub fn cam_drawing(
         );
     }
 
-    // Heel-strike mark: the follower guide's direction at t = 0, and the roller's place across the groove.
-    let u0 = dir(phi0);
+    // Timing and heel-strike marks: the follower guide's direction at t = 0 (the keyway's line) and at this
+    // leg's own heel strike, each with the roller's place across the groove. The data leg's heel strike is
+    // t = 0: one mark.
+    let own = cam.heel_strike_fraction;
+    let at_heel_strike = point_at(settings, traj, own)
+        .ok()
+        .or_else(|| cam.heel_strike_point().cloned());
+    let mut marks: Vec<(f64, Option<CamPoint>, String)> = Vec::new();
+    if own == 0.0 {
+        marks.push((
+            phi0,
+            cam.points.first().cloned(),
+            "t = 0  HEEL STRIKE".into(),
+        ));
+    } else {
+        marks.push((phi0, cam.points.first().cloned(), "t = 0".into()));
+        let phi = at_heel_strike.as_ref().map_or(phi0, |p| p.cam_angle_rad);
+        marks.push((phi, at_heel_strike, format!("t = {own:.3}  HEEL STRIKE")));
+    }
     let mark_end = r_out + size::MARK_OVERSHOOT_M;
-    d.add_si(
-        Layer::Annotation,
-        Entity::Line {
-            a: u0 * cam.groove_outer_radius_m,
-            b: u0 * mark_end,
-        },
-    );
-    radial_text(
-        &mut d,
-        Layer::Annotation,
-        phi0,
-        mark_end + size::TEXT_GAP_M,
-        "t = 0  HEEL STRIKE",
-        size::TEXT_M,
-    );
-    if let Some(p0) = cam.points.first() {
+    for (phi, point, label) in &marks {
+        let u = dir(*phi);
         d.add_si(
             Layer::Annotation,
             Entity::Line {
-                a: V2::from(p0.inner_flank_m),
-                b: V2::from(p0.outer_flank_m),
+                a: u * cam.groove_outer_radius_m,
+                b: u * mark_end,
             },
         );
+        radial_text(
+            &mut d,
+            Layer::Annotation,
+            *phi,
+            mark_end + size::TEXT_GAP_M,
+            label,
+            size::TEXT_M,
+        );
+        if let Some(p) = point {
+            d.add_si(
+                Layer::Annotation,
+                Entity::Line {
+                    a: V2::from(p.inner_flank_m),
+                    b: V2::from(p.outer_flank_m),
+                },
+            );
+        }
     }
 
     // Direction of rotation, from the synthesis: the roller runs round the pitch curve one way in the cam
@@ -413,8 +433,10 @@ fn title_block(
         (
             size::TEXT_M,
             format!(
-                "CAM TURNS {turns}, ONE REVOLUTION PER STRIDE; t = 0 AT CAM ANGLE {:.2} DEG",
-                settings.linkage.theta2_rad.to_degrees()
+                "CAM TURNS {turns}, ONE REVOLUTION PER STRIDE; t = 0 AT CAM ANGLE {:.2} DEG; {} HEEL STRIKE AT t = {:.3}",
+                settings.linkage.theta2_rad.to_degrees(),
+                cam.leg.name().to_uppercase(),
+                cam.heel_strike_fraction
             ),
         ),
         (

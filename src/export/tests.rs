@@ -10,6 +10,7 @@ use super::*;
 use crate::cam::{run_cam_stage, CamSettings, CamStage};
 use crate::design::{load_design, Design, DesignSource};
 use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
+use std::f64::consts::PI;
 use std::sync::OnceLock;
 
 fn reference() -> &'static (Design, HipTrajectories, CamStage) {
@@ -380,4 +381,50 @@ fn oversized_bore_is_refused() {
             ..
         })
     ));
+}
+
+/// Issue 11 item 12: each drawing marks its own leg's heel strike. The data leg (the study's left) strikes
+/// at t = 0; the right leg 26/51 of a stride later (the study's 25-of-51 shift), so its mark is that
+/// fraction of a revolution from the t = 0 line, which it keeps as the keyway's timing line.
+#[test]
+fn each_cam_drawing_marks_its_own_legs_heel_strike() {
+    let (_, traj, stage) = reference();
+    let texts = |s: &CamSheet| -> Vec<(String, f64)> {
+        s.drawing
+            .on(Layer::Annotation)
+            .filter_map(|e| match e {
+                Entity::Text {
+                    text, rotation_rad, ..
+                } => Some((text.clone(), *rotation_rad)),
+                _ => None,
+            })
+            .collect()
+    };
+    let same_line = |a: f64, b: f64| (a - b).rem_euclid(PI).min(PI - (a - b).rem_euclid(PI)) < 1e-9;
+    let phi0 = stage.settings.linkage.theta2_rad;
+    for leg in Leg::BOTH {
+        let s = sheet(leg, &ExportOptions::default());
+        let marks: Vec<(String, f64)> = texts(&s)
+            .into_iter()
+            .filter(|(t, _)| t.ends_with("HEEL STRIKE"))
+            .collect();
+        assert_eq!(marks.len(), 1, "{leg:?}: {marks:?}");
+        let own = traj.leg(leg).heel_strike_fraction;
+        let phi = crate::cam::point_at(&stage.settings, traj.leg(leg), own)
+            .unwrap()
+            .cam_angle_rad;
+        assert!(same_line(marks[0].1, phi), "{leg:?}: {marks:?} vs {phi}");
+        if leg == traj.data_leg {
+            assert_eq!(marks[0].0, "t = 0  HEEL STRIKE");
+        } else {
+            assert!((own - 26.0 / 51.0).abs() < 1e-12);
+            assert_eq!(marks[0].0, "t = 0.510  HEEL STRIKE");
+            let turned = (phi - phi0).abs().rem_euclid(2.0 * PI);
+            assert!((turned - 2.0 * PI * own).abs() < 1e-9, "{phi} {phi0}");
+            assert!(texts(&s)
+                .iter()
+                .any(|(t, r)| t == "t = 0" && same_line(*r, phi0)));
+        }
+    }
+    assert_eq!(traj.data_leg, Leg::Left);
 }

@@ -109,7 +109,9 @@ pub(super) fn cam_files(
     }
     if let Some(c) = &report.leg_comparison {
         summaries.push(format!(
-            "left cam vs right cam turned half a revolution: largest r2 difference {:.4} mm ({})",
+            "{} cam vs {} cam turned half a revolution: largest r2 difference {:.4} mm ({})",
+            c.leg.name(),
+            c.reference.name(),
             1e3 * c.max_difference_m,
             if c.same_profile_turned_half {
                 "one profile serves both legs"

@@ -27,9 +27,9 @@ pub use four_bar_drive::{
     fit_phase, CrankDirection, DriveComparison, DriveSample, DriveStop, FourBarDrive, FourBarTarget,
 };
 pub use step_length::{
-    heel_strike_fraction, kinematic_step_length_m, step_length_study, CurvePoint, DesignLeg,
-    HipFigures, LegResult, StepLengthSettings, StepLengthStudy, StepLengthVariant, StudyVariable,
-    VariantFailure, WINTER_TOE_OFF_FRACTION,
+    kinematic_step_length_m, step_length_study, CurvePoint, DesignLeg, HipFigures, LegResult,
+    StepLengthSettings, StepLengthStudy, StepLengthVariant, StudyVariable, VariantFailure,
+    WINTER_TOE_OFF_FRACTION,
 };
 
 use crate::kinematics::{AssemblyFailure, GeometryError};

@@ -2,8 +2,9 @@
 //! coordinate by a list of offsets, forward-solve both legs and report hip range, hip angles at heel
 //! strike and toe-off, the curves raw and aligned, and the kinematic step length.
 //!
-//! **Events.** The right leg's heel strike is t = 0; the left leg's is half a stride later, exactly where
-//! its series is the right leg's series at heel strike: t_L = -dt mod 1 for a design whose left leg is
+//! **Events.** The data leg's heel strike (`[gait] data-leg`, the study's left) is t = 0; the other leg's
+//! is half a stride later, exactly where its series is the data leg's series at heel strike
+//! ([`crate::trajectory::LegTrajectory::heel_strike_fraction`]): t_L = -dt mod 1 for a design whose left leg is
 //! the right one shifted by dt (`phase-shift`), t_L = -s / N mod 1 for the study's circular shift of s of
 //! N samples (`sample-shift`; 26/51 = 0.5098 for the thesis design). Toe-off is at t_HS + f_TO, with
 //! f_TO the stance fraction (default `WINTER_TOE_OFF_FRACTION`).
@@ -13,12 +14,12 @@
 //! curve is its trajectory. Below, "hip(t)" is that hip angle.
 //!
 //! **Alignment.** Each leg's curve is aligned at its own heel strike: hip_al(t) = hip(t) - hip(t_HS) +
-//! hip_design(t_HS). For the right leg this is hip(t) - hip(0) + hip_design(0).
-//! (Aligning the left leg at t = 0 as well would pin both legs at the step-length instant and make the
+//! hip_design(t_HS). For the data leg this is hip(t) - hip(0) + hip_design(0).
+//! (Aligning the other leg at t = 0 as well would pin both legs at the step-length instant and make the
 //! aligned step length the design's for every variant.)
 //!
-//! **Step length** at the right leg's heel strike with the knee locked (brief section 6):
-//! L (sin theta_lead - sin theta_trail), theta_lead the right hip and theta_trail the left hip at t = 0,
+//! **Step length** at the data leg's heel strike with the knee locked (brief section 6):
+//! L (sin theta_lead - sin theta_trail), theta_lead the data leg's hip and theta_trail the other hip at t = 0,
 //! L the leg length from hip joint to sole; from the raw and from the aligned curves.
 
 use std::fmt;
@@ -31,7 +32,7 @@ use super::cam_profile::CamProfile;
 use super::forward::{design_crank_branch, CamGuide, ForwardCurve, ForwardProblem, ForwardStop};
 use super::StudyError;
 use crate::cam::{stride_fractions, CamLeg, CamSettings};
-use crate::design::{Design, OppositeLeg};
+use crate::design::Design;
 use crate::kinematics::{CrankBranch, SliderCrank};
 use crate::trajectory::{HipTrajectories, Leg, LegTrajectory};
 
@@ -342,18 +343,6 @@ pub fn kinematic_step_length_m(leg_length_m: f64, lead_rad: f64, trail_rad: f64)
     leg_length_m * (lead_rad.sin() - trail_rad.sin())
 }
 
-/// Stride fraction of a leg's heel strike: 0 for the right leg, for the left see the module doc.
-pub fn heel_strike_fraction(design: &Design, traj: &HipTrajectories, leg: Leg) -> f64 {
-    match (leg, design.gait.opposite_leg) {
-        (Leg::Right, _) => 0.0,
-        (Leg::Left, OppositeLeg::PhaseShift { phase_shift }) => (-phase_shift).rem_euclid(1.0),
-        (Leg::Left, OppositeLeg::SampleShift { shift_samples }) => {
-            let n = traj.right.samples_deg.len().max(1) as f64;
-            (-(shift_samples as f64) / n).rem_euclid(1.0)
-        }
-    }
-}
-
 /// One leg's fixed data in the study.
 struct LegContext<'a> {
     leg: Leg,
@@ -402,12 +391,13 @@ fn figures(lo: f64, hi: f64, heel_strike_rad: f64, toe_off_rad: f64) -> HipFigur
     }
 }
 
-/// Runs the study: `right_cam` and `left_cam` are the design's synthesized cams of each leg.
+/// Runs the study: `given_cam` is the design's synthesized cam of the data leg (`traj.data_leg`),
+/// `opposite_cam` the other leg's.
 pub fn step_length_study(
     design: &Design,
     traj: &HipTrajectories,
-    right_cam: &CamLeg,
-    left_cam: &CamLeg,
+    given_cam: &CamLeg,
+    opposite_cam: &CamLeg,
     settings: &StepLengthSettings,
 ) -> Result<StepLengthStudy, StudyError> {
     settings.validate()?;
@@ -415,7 +405,7 @@ pub fn step_length_study(
     let base = cam_settings.linkage;
     let ts = stride_fractions(&cam_settings);
     let mut contexts = Vec::new();
-    for (leg, cam) in [(Leg::Right, right_cam), (Leg::Left, left_cam)] {
+    for (leg, cam) in traj.data_order().into_iter().zip([given_cam, opposite_cam]) {
         if cam.leg != leg {
             return Err(StudyError::WrongLeg {
                 expected: leg,
@@ -426,7 +416,7 @@ pub fn step_length_study(
         let profile = CamProfile::from_cam_leg(cam).map_err(|e| StudyError::Profile(leg, e))?;
         let branch = design_crank_branch(&base, cam_settings.theta4_jet(leg_traj, 0.0)[0])
             .map_err(|e| StudyError::DesignPose(leg, e))?;
-        let heel_strike = heel_strike_fraction(design, traj, leg);
+        let heel_strike = leg_traj.heel_strike_fraction;
         contexts.push(LegContext {
             leg,
             traj: leg_traj,
@@ -470,7 +460,7 @@ pub fn step_length_study(
             })?;
             match solve_leg(ctx, &problem, &ts) {
                 Ok((result, at_zero)) => {
-                    if ctx.leg == Leg::Left {
+                    if ctx.leg != traj.data_leg {
                         trail_at_zero = Some(at_zero);
                     }
                     legs.push(result);
@@ -486,8 +476,8 @@ pub fn step_length_study(
         let solved = failures.is_empty();
         let (mut raw, mut aligned) = (None, None);
         if let (true, Some((trail_raw, trail_aligned))) = (solved, trail_at_zero) {
-            let right = &legs[0];
-            let lead_raw = right.figures.hip_at_heel_strike_deg.to_radians();
+            let given = &legs[0];
+            let lead_raw = given.figures.hip_at_heel_strike_deg.to_radians();
             let lead_aligned = contexts[0].design_rad(0.0);
             raw = Some(kinematic_step_length_m(leg_length_m, lead_raw, trail_raw));
             aligned = Some(kinematic_step_length_m(

@@ -1,8 +1,10 @@
 //! Hip trajectories of both legs, from the design's gait data and fit settings.
 //!
-//! The right leg's hip series is fitted to the data column as it is (negated first when the design says
-//! so, as the study did); the left leg's is made by the design's opposite-leg rule: the study's circular
-//! shift of the samples before fitting, or an exact half-stride phase shift of the fitted series. Each
+//! The data leg's hip series (`[gait] data-leg`, the study's left hip by default) is fitted to the data
+//! column as it is (negated first when the design says so, as the study did); the other leg's is made by
+//! the design's opposite-leg rule: the study's circular shift of the samples before fitting, or an exact
+//! half-stride phase shift of the fitted series. The stride fraction t is the data's: t = 0 is the data
+//! leg's heel strike, the other leg's is a shift later (half a stride, or s / N). Each
 //! leg's crank angle is theta4(t) = sign * series(t) * pi / 180, with sign = -1 for a negated fit, so that
 //! theta4 is always the hip flexion angle in radians (brief section 2).
 
@@ -19,28 +21,7 @@ use crate::gait::{
 };
 use serde::Serialize;
 
-/// Which leg.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Leg {
-    /// The leg whose data are the table as given.
-    Right,
-    /// The opposite leg, half a stride later.
-    Left,
-}
-
-impl Leg {
-    /// Both legs, right first.
-    pub const BOTH: [Leg; 2] = [Leg::Right, Leg::Left];
-
-    /// "right" or "left".
-    pub fn name(self) -> &'static str {
-        match self {
-            Leg::Right => "right",
-            Leg::Left => "left",
-        }
-    }
-}
+pub use crate::design::Leg;
 
 /// One leg's hip trajectory: the fitted series (degrees, as fitted) and how it maps to theta4.
 #[derive(Debug, Clone, Serialize)]
@@ -55,6 +36,8 @@ pub struct LegTrajectory {
     pub sign: f64,
     /// The data samples the fit was measured against (degrees, after negation and shift), one period.
     pub samples_deg: Vec<f64>,
+    /// Stride fraction of this leg's own heel strike: 0 for the data leg, -shift mod 1 for the other.
+    pub heel_strike_fraction: f64,
 }
 
 impl LegTrajectory {
@@ -74,20 +57,38 @@ impl LegTrajectory {
 /// Both legs' hip trajectories.
 #[derive(Debug, Clone, Serialize)]
 pub struct HipTrajectories {
-    /// Right leg (the data as given).
-    pub right: LegTrajectory,
-    /// Left leg (the opposite-leg rule).
-    pub left: LegTrajectory,
+    /// The leg of the data as given (`[gait] data-leg`).
+    pub data_leg: Leg,
+    /// The data leg's trajectory (the data as given).
+    pub given: LegTrajectory,
+    /// The other leg's trajectory (the opposite-leg rule).
+    pub opposite: LegTrajectory,
 }
 
 impl HipTrajectories {
     /// The trajectory of one leg.
     pub fn leg(&self, leg: Leg) -> &LegTrajectory {
-        match leg {
-            Leg::Right => &self.right,
-            Leg::Left => &self.left,
+        if leg == self.data_leg {
+            &self.given
+        } else {
+            &self.opposite
         }
     }
+
+    /// The legs in the data's order: the data leg, then the other.
+    pub fn data_order(&self) -> [Leg; 2] {
+        [self.data_leg, self.data_leg.other()]
+    }
+}
+
+/// Stride fraction of the opposite leg's own heel strike: its series is the data leg's `rule` later in
+/// its own cycle, so its cycle starts at t = -shift mod 1 (s / N of the `n` samples for a sample shift).
+pub fn opposite_heel_strike_fraction(rule: OppositeLeg, n: usize) -> f64 {
+    let shift = match rule {
+        OppositeLeg::PhaseShift { phase_shift } => phase_shift,
+        OppositeLeg::SampleShift { shift_samples } => shift_samples as f64 / n.max(1) as f64,
+    };
+    (-shift).rem_euclid(1.0)
 }
 
 /// Circularly shifts a 0 %..100 % table by `shift` samples *within its period* under `convention`:
@@ -143,12 +144,14 @@ pub fn joint_trajectories(
     let sign = if hip.negate { -1.0 } else { 1.0 };
     let data: Vec<f64> = raw.iter().map(|x| sign * x).collect();
     let period = design.gait.period;
-    let right_fit = fit_joint_samples(&data, design, hip.method, &hip.selection)?;
+    let given_fit = fit_joint_samples(&data, design, hip.method, &hip.selection)?;
     let negated = if hip.negate { "negated " } else { "" };
-    let right = LegTrajectory {
-        leg: Leg::Right,
+    let data_leg = design.gait.data_leg;
+    let given = LegTrajectory {
+        leg: data_leg,
+        heel_strike_fraction: 0.0,
         samples_deg: period.period(&data).to_vec(),
-        fit: right_fit,
+        fit: given_fit,
         provenance: format!(
             "{}fit of {negated}{} ({period} convention)",
             method_name(hip.method),
@@ -156,50 +159,58 @@ pub fn joint_trajectories(
         ),
         sign: if hip.negate { -1.0 } else { 1.0 },
     };
-    let left = match design.gait.opposite_leg {
+    let heel_strike_fraction =
+        opposite_heel_strike_fraction(design.gait.opposite_leg, given.samples_deg.len());
+    let opposite = match design.gait.opposite_leg {
         OppositeLeg::SampleShift { shift_samples } => {
             let shifted = shift_in_period(&data, period, shift_samples as isize);
             let fit = fit_joint_samples(&shifted, design, hip.method, &hip.selection)?;
             LegTrajectory {
-                leg: Leg::Left,
+                leg: data_leg.other(),
+                heel_strike_fraction,
                 samples_deg: period.period(&shifted).to_vec(),
                 fit,
-                provenance: format!("{}; samples circularly shifted by {shift_samples} before fitting (the study's way)", right.provenance),
-                sign: right.sign,
+                provenance: format!("{}; samples circularly shifted by {shift_samples} before fitting (the study's way)", given.provenance),
+                sign: given.sign,
             }
         }
         OppositeLeg::PhaseShift { phase_shift } => {
-            let series: FourierSeries = right.fit.series.phase_shifted(phase_shift);
+            let series: FourierSeries = given.fit.series.phase_shifted(phase_shift);
             // The data shifted by the same fraction, where that is a whole number of samples.
-            let n = right.samples_deg.len();
+            let n = given.samples_deg.len();
             let whole = phase_shift * n as f64;
             let samples_deg = if (whole - whole.round()).abs() < crate::tolerance::SAMPLE_FRACTION {
-                circular_shift(&right.samples_deg, whole.round() as isize)
+                circular_shift(&given.samples_deg, whole.round() as isize)
             } else {
                 Vec::new()
             };
             let report = if samples_deg.is_empty() {
-                right.fit.report
+                given.fit.report
             } else {
                 FitReport::evaluate(&series, &samples_deg)
             };
             LegTrajectory {
-                leg: Leg::Left,
+                leg: data_leg.other(),
+                heel_strike_fraction,
                 samples_deg,
                 fit: Fit {
                     series,
                     report,
-                    ..right.fit.clone()
+                    ..given.fit.clone()
                 },
                 provenance: format!(
                     "{}; series shifted by {phase_shift} of a stride",
-                    right.provenance
+                    given.provenance
                 ),
-                sign: right.sign,
+                sign: given.sign,
             }
         }
     };
-    Ok(HipTrajectories { right, left })
+    Ok(HipTrajectories {
+        data_leg,
+        given,
+        opposite,
+    })
 }
 
 fn method_name(m: FitMethod) -> &'static str {
@@ -233,7 +244,7 @@ mod tests {
             "gait.opposite-leg={method = \"sample-shift\", shift-samples = 25}",
         ]))
         .unwrap();
-        let (a, b) = (&by_phase.left.fit.series, &by_shift.left.fit.series);
+        let (a, b) = (&by_phase.opposite.fit.series, &by_shift.opposite.fit.series);
         assert!((a.mean - b.mean).abs() < 1e-12);
         for (x, y) in a.terms.iter().zip(&b.terms) {
             assert_eq!(x.k, y.k);
@@ -242,7 +253,7 @@ mod tests {
                 "{x:?} {y:?}"
             );
         }
-        assert_eq!(by_phase.left.samples_deg, by_shift.left.samples_deg);
+        assert_eq!(by_phase.opposite.samples_deg, by_shift.opposite.samples_deg);
     }
 
     /// theta4 = sign * series in radians: with a negated fit the crank angle is still hip flexion.
@@ -252,12 +263,62 @@ mod tests {
         let negated = hip_trajectories(&design(&["gait.hip.negate=true"])).unwrap();
         for i in 0..20 {
             let t = i as f64 / 20.0;
-            let (a, b) = (plain.right.theta4(t), negated.right.theta4(t));
+            let (a, b) = (plain.given.theta4(t), negated.given.theta4(t));
             for j in 0..4 {
                 assert!((a[j] - b[j]).abs() < 1e-12, "t = {t}, derivative {j}");
             }
         }
         // Winter's hip is flexed about 19 deg at heel strike.
-        assert!((plain.right.hip_deg(0.0) - 19.3).abs() < 0.5);
+        assert!((plain.given.hip_deg(0.0) - 19.3).abs() < 0.5);
+    }
+
+    /// Issue 11 item 12: the study calls the unshifted series its left hip, so the built-in designs name the
+    /// data leg left; `data-leg = "right"` swaps the names, not the series.
+    #[test]
+    fn legs_are_named_from_the_data_and_the_design() {
+        let study = hip_trajectories(&design(&[])).unwrap();
+        assert_eq!(study.data_leg, Leg::Left);
+        assert_eq!(study.leg(Leg::Left).leg, Leg::Left);
+        assert_eq!(study.leg(Leg::Left).heel_strike_fraction, 0.0);
+        assert_eq!(study.leg(Leg::Right).leg, Leg::Right);
+        let swapped = hip_trajectories(&design(&["gait.data-leg=\"right\""])).unwrap();
+        assert_eq!(swapped.data_order(), [Leg::Right, Leg::Left]);
+        assert_eq!(
+            swapped.leg(Leg::Right).fit.series.mean,
+            study.leg(Leg::Left).fit.series.mean
+        );
+        assert_eq!(
+            swapped.leg(Leg::Left).samples_deg,
+            study.leg(Leg::Right).samples_deg
+        );
+    }
+
+    /// Each leg's own heel strike: the other leg's series at t is the data's at t + shift, so its cycle
+    /// starts at -shift mod 1: half a stride for the phase shift, 26/51 for the study's 25-of-51 samples.
+    #[test]
+    fn the_other_legs_heel_strike_is_where_its_series_is_the_datas_at_heel_strike() {
+        let half = hip_trajectories(&design(&["gait.opposite-leg.phase-shift=0.3"])).unwrap();
+        assert!((half.opposite.heel_strike_fraction - 0.7).abs() < 1e-12);
+        let t = half.opposite.heel_strike_fraction;
+        assert!((half.opposite.hip_deg(t) - half.given.hip_deg(0.0)).abs() < 1e-9);
+        let thesis = DesignSource {
+            name: "t.toml".into(),
+            base_dir: ".".into(),
+            text: include_str!("../../designs/thesis_foot_release.toml").into(),
+        };
+        let thesis = hip_trajectories(&load_design(&thesis, &[]).unwrap()).unwrap();
+        assert!((thesis.opposite.heel_strike_fraction - 26.0 / 51.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_data_leg_that_is_neither_is_refused_by_its_field_path() {
+        let src = DesignSource {
+            name: "t.toml".into(),
+            base_dir: ".".into(),
+            text: include_str!("../../designs/reference_exact.toml").into(),
+        };
+        let o = vec!["gait.data-leg=\"middle\"".parse().unwrap()];
+        let e = load_design(&src, &o).unwrap_err().to_string();
+        assert!(e.contains("gait.data-leg"), "{e}");
     }
 }

@@ -165,7 +165,7 @@ pub fn hip_chart(title: &str, traj: &super::HipTrajectories) -> Chart {
     }
     Chart {
         title: title.to_string(),
-        x_label: format!("stride (%), {} convention", traj.right.fit.convention),
+        x_label: format!("stride (%), {} convention", traj.given.fit.convention),
         y_label: "hip flexion angle (deg)".to_string(),
         series,
         equal_aspect: false,

@@ -122,3 +122,34 @@ fn newton_failure_exits_1_with_the_reason() {
     );
     assert!(r.stderr.to_lowercase().contains("converge"), "{}", r.stderr);
 }
+
+/// Issue 11 item 12: the built-in (study's) design's data are its left hip; the right leg's heel strike
+/// is 26/51 of a stride later, and each leg's report says where its own heel strike is.
+#[test]
+fn each_leg_reports_its_own_heel_strike_the_data_leg_left() {
+    let r = gaitcam(&["cam"]);
+    // The study's design fails a check (exit 1); the report is printed all the same.
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    let line = |leg: &str| {
+        r.stdout
+            .lines()
+            .find(|l| l.starts_with(&format!("{leg} leg hip cam")))
+            .unwrap_or_else(|| panic!("no {leg} leg in\n{}", r.stdout))
+            .to_string()
+    };
+    assert!(
+        line("left").contains("heel strike at t = 0.000"),
+        "{}",
+        line("left")
+    );
+    assert!(
+        line("right").contains("heel strike at t = 0.510"),
+        "{}",
+        line("right")
+    );
+    assert!(
+        r.stdout.contains("right cam vs left cam turned"),
+        "{}",
+        r.stdout
+    );
+}

@@ -78,6 +78,9 @@ fn json_carries_units_in_every_figure_name_and_csv_one_row_per_sample() {
     let lines: Vec<&str> = r.stdout.lines().collect();
     assert!(lines[0].starts_with("t_s,stride,hip_x_m,hip_y_m"));
     assert!(lines[0].contains("right_hip_moment_n_m") && lines[0].ends_with("balance_torque_n_m"));
+    // Issue 11 item 12: the walking model names its legs as the trajectories do, the data leg (the
+    // study's left) first.
+    assert!(lines[0].contains(",com_y_m,left_fx_n,"), "{}", lines[0]);
     // 3 strides of 1.1 s sampled every 2 ms, both ends included.
     assert_eq!(lines.len() - 1, 1651);
     let cols = lines[0].split(',').count();
@@ -242,4 +245,32 @@ fn python_peer_agrees_on_every_figure_to_one_percent() {
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(text.contains("0 outside tolerance"), "{text}");
+}
+
+/// Issue 11 item 12: `gait.data-leg` names the legs of the walking model; the walk itself is the same.
+#[test]
+fn data_leg_renames_the_walking_models_legs_and_changes_no_number() {
+    let run = |set: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "designs/reference_exact.toml",
+            "--format",
+            "csv",
+        ];
+        args.extend_from_slice(set);
+        let r = gaitcam(&args);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        r.stdout
+    };
+    let study = run(&[]);
+    let swapped = run(&["--set", "gait.data-leg=\"right\""]);
+    let (h1, rows1) = study.split_once('\n').unwrap();
+    let (h2, rows2) = swapped.split_once('\n').unwrap();
+    assert!(h1.contains(",com_y_m,left_fx_n,") && h2.contains(",com_y_m,right_fx_n,"));
+    let renamed = h1
+        .replace("left_", "LEG0_")
+        .replace("right_", "left_")
+        .replace("LEG0_", "right_");
+    assert_eq!(renamed, h2);
+    assert_eq!(rows1, rows2);
 }

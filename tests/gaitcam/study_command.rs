@@ -108,7 +108,7 @@ fn constructed_cam_table_in_millimetres_round_trips() {
     let d = design("reference_exact.toml");
     let traj = hip_trajectories(&d).unwrap();
     let settings = CamSettings::from_design(&d);
-    let cam = synthesize_cam(&settings, &traj.right).unwrap();
+    let cam = synthesize_cam(&settings, &traj.given).unwrap();
     let mut text = String::from("# hand-made\ncam angle (deg), r2 (mm)\n");
     let rows: Vec<_> = cam.points.iter().chain(cam.points.first()).collect();
     for (i, p) in rows.iter().enumerate() {
@@ -292,13 +292,13 @@ fn impossible_variant_exits_1_naming_no_assembly_and_the_stride_fraction() {
     assert_eq!(run.code, 1, "{}\n{}", run.stdout, run.stderr);
     assert!(
         run.stderr
-            .contains("r4 +100.0 mm: right leg: no assembly at stride fraction 0.2500"),
+            .contains("r4 +100.0 mm: left leg: no assembly at stride fraction 0.2500"),
         "{}",
         run.stderr
     );
     assert!(
         run.stderr
-            .contains("left leg: no assembly at stride fraction 0.0000"),
+            .contains("right leg: no assembly at stride fraction 0.0000"),
         "{}",
         run.stderr
     );
