@@ -39,11 +39,11 @@ fn bench_synthesize_cam(c: &mut Criterion) {
         let design = design(n);
         let settings = CamSettings::from_design(&design);
         let traj = hip_trajectories(&design).expect("the built-in design fits");
-        let leg = synthesize_cam(&settings, &traj.right).expect("the built-in design synthesizes");
+        let leg = synthesize_cam(&settings, &traj.given).expect("the built-in design synthesizes");
         assert_eq!(leg.points.len(), n);
         group.throughput(Throughput::Elements(n as u64));
         group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| synthesize_cam(black_box(&settings), black_box(&traj.right)))
+            b.iter(|| synthesize_cam(black_box(&settings), black_box(&traj.given)))
         });
     }
     group.finish();
@@ -61,7 +61,7 @@ fn bench_hip_trajectories(c: &mut Criterion) {
         group.bench_with_input(BenchmarkId::new("fit_and_sample", n), &n, |b, _| {
             b.iter(|| {
                 let traj = hip_trajectories(black_box(&design)).expect("fits");
-                ts.iter().map(|&t| traj.right.theta4(t)).collect::<Vec<_>>()
+                ts.iter().map(|&t| traj.given.theta4(t)).collect::<Vec<_>>()
             })
         });
     }
