@@ -64,7 +64,11 @@ pub fn run_cam_stage(
     })
 }
 
-/// CSV of one leg's samples with units in the header.
+/// Decimals of every number in [`points_csv`]: 12 (1 pm for lengths in metres, 1e-12 deg for angles),
+/// enough for `study forward` to read the cam back to 1e-9 rad, and never `-86.39999999999999`.
+pub const POINTS_CSV_DECIMALS: usize = 12;
+
+/// CSV of one leg's samples with units in the header, every number with [`POINTS_CSV_DECIMALS`] decimals.
 pub fn points_csv(cam: &CamLeg) -> String {
     let mut w = csv::Writer::from_writer(Vec::new());
     let _ = w.write_record([
@@ -118,7 +122,7 @@ pub fn points_csv(cam: &CamLeg) -> String {
             p.outer_flank_m[0],
             p.outer_flank_m[1],
         ];
-        let _ = w.write_record(row.iter().map(|v| v.to_string()));
+        let _ = w.write_record(row.iter().map(|v| format!("{v:.POINTS_CSV_DECIMALS$}")));
     }
     String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
 }

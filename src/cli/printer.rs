@@ -85,16 +85,6 @@ impl Printer {
     }
 }
 
-/// A number for a table: fixed point for ordinary magnitudes, scientific for tiny or huge ones.
-pub fn number(v: f64) -> String {
-    let a = v.abs();
-    if v == 0.0 || (1e-3..1e6).contains(&a) {
-        format!("{v:.6}")
-    } else {
-        format!("{v:.3e}")
-    }
-}
-
 /// Where a check's value occurs, in words.
 pub fn location(l: &gaitcam::check::Location) -> String {
     use gaitcam::check::Location::*;
@@ -135,6 +125,7 @@ pub fn check_table(checks: &[gaitcam::check::Check]) -> String {
         "check", "value", "limit", "unit", "margin", "SF", "pass", "where"
     );
     for c in checks {
+        let shown = gaitcam::units::DisplayUnit::of(&c.unit);
         let margin = if c.margin.is_finite() {
             format!("{:.1}%", 100.0 * c.margin)
         } else {
@@ -148,9 +139,9 @@ pub fn check_table(checks: &[gaitcam::check::Check]) -> String {
         t.push_str(&format!(
             "  {:<42} {:>13} {:>13} {:>6} {:>9} {:>7} {:>5}  {}\n",
             c.id,
-            number(c.value),
-            number(c.limit),
-            c.unit,
+            shown.table_number(c.value),
+            shown.table_number(c.limit),
+            shown.unit,
             margin,
             sf,
             if c.pass { "ok" } else { "FAIL" },

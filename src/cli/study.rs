@@ -443,7 +443,7 @@ fn run_forward(
             printer.result(&t);
         }
         Format::Text => printer.result(&format!(
-            "{leg} leg cam {} ({} samples per revolution) forward-solved with {} (crank branch {}):\n  hip {:.3} .. {:.3} deg, range {:.3} deg; largest difference from the design's hip curve {:.3e} rad at {:.1} % of the stride; Newton iterations max {}\n",
+            "{leg} leg cam {} ({} samples per revolution) forward-solved with {} (crank branch {}):\n  hip {:.3} .. {:.3} deg, range {:.3} deg; largest difference from the design's hip curve {} at {:.1} % of the stride; Newton iterations max {}\n",
             args.cam.display(),
             profile.len(),
             linkage_text(&changed),
@@ -451,7 +451,7 @@ fn run_forward(
             report.hip_min_deg,
             report.hip_max_deg,
             report.hip_range_deg,
-            report.max_deviation_from_design_rad,
+            gaitcam::units::display_si(report.max_deviation_from_design_rad, "rad", 4),
             100.0 * report.max_deviation_at_stride_fraction,
             report.newton_iterations_max
         )),

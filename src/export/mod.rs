@@ -74,6 +74,14 @@ impl DrawingUnits {
             DrawingUnits::In => 4,
         }
     }
+
+    /// Decimals of point coordinates in the CSV point file: 6 in mm (1 nm), 7 in inches (2.5 nm).
+    pub fn point_decimals(self) -> usize {
+        match self {
+            DrawingUnits::Mm => 6,
+            DrawingUnits::In => 7,
+        }
+    }
 }
 
 /// How the groove flanks (and the pitch curve, keyed bore) are written in the DXF.

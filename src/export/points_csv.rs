@@ -1,14 +1,19 @@
 //! One leg's cam as CSV points at the design's samples: cam angle, pitch point, inner and outer flank
-//! point, in the drawing's units (named in the header). Numbers are written in Rust's shortest
-//! round-trip form, so reading the file back gives exactly the exported values.
+//! point, in the drawing's units (named in the header). Numbers have a fixed precision
+//! ([`DrawingUnits::point_decimals`]: 6 decimals in mm, 7 in inches, 1 nm or 2.5 nm; the cam angle
+//! 6 decimals of a degree), far below any machining or inspection resolution.
 
 use super::DrawingUnits;
 use crate::cam::CamLeg;
+
+/// Decimals of the cam angle in degrees.
+pub const ANGLE_DECIMALS: usize = 6;
 
 /// The CSV text of one leg's points.
 pub fn points_csv(cam: &CamLeg, units: DrawingUnits) -> String {
     let u = units.name();
     let k = units.per_metre();
+    let decimals = units.point_decimals();
     let mut w = csv::Writer::from_writer(Vec::new());
     let header = [
         "cam_angle_deg".to_string(),
@@ -30,7 +35,11 @@ pub fn points_csv(cam: &CamLeg, units: DrawingUnits) -> String {
             p.outer_flank_m[0] * k,
             p.outer_flank_m[1] * k,
         ];
-        let _ = w.write_record(row.iter().map(|v| v.to_string()));
+        let _ = w.write_record(
+            row.iter()
+                .enumerate()
+                .map(|(i, v)| format!("{v:.*}", if i == 0 { ANGLE_DECIMALS } else { decimals })),
+        );
     }
     String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
 }

@@ -327,7 +327,8 @@ fn inch_drawing_is_the_mm_drawing_scaled() {
     assert_eq!(groove(&mm)[0].len(), groove(&inch)[0].len());
 }
 
-/// CSV: units in the header; values read back exactly; one row per design sample.
+/// CSV: units in the header; values to their stated precision (no `-86.39999999999999`); one row per
+/// design sample.
 #[test]
 fn csv_round_trips() {
     let (_, _, stage) = reference();
@@ -353,9 +354,15 @@ fn csv_round_trips() {
         .collect();
     assert_eq!(rows.len(), stage.settings.samples);
     for (row, p) in rows.iter().zip(&cam.points) {
-        assert_eq!(row[0], p.cam_angle_rad.to_degrees());
-        assert_eq!(row[1], p.pitch_m[0] * 1e3);
-        assert_eq!(row[6], p.outer_flank_m[1] * 1e3);
+        assert!((row[0] - p.cam_angle_rad.to_degrees()).abs() <= 0.5e-6);
+        assert!((row[1] - p.pitch_m[0] * 1e3).abs() <= 0.5e-6);
+        assert!((row[6] - p.outer_flank_m[1] * 1e3).abs() <= 0.5e-6);
+    }
+    for line in text.lines().skip(1) {
+        for (i, cell) in line.split(',').enumerate() {
+            let decimals = cell.split_once('.').map_or(0, |(_, d)| d.len());
+            assert_eq!(decimals, 6, "column {i}: {cell}");
+        }
     }
 }
 

@@ -8,7 +8,10 @@
 //! Conversion factors are exact by definition (1 in = 0.0254 m, 1 lbf = 4.4482216152605 N,
 //! 1 oz = lbf / 16), see `docs/design-file.md`.
 
+mod display;
 mod table;
+
+pub use display::{display, DisplayUnit};
 
 pub use table::{unit_names, Dimension, INCH_M, LBF_N};
 
@@ -184,14 +187,11 @@ fn number_prefix_len(s: &str) -> usize {
     i
 }
 
-/// An SI value in the unit engineers read it in: m as mm, rad as deg, others as they are; `decimals`
-/// digits after the point.
+/// An SI value in its display unit ([`DisplayUnit::of`]: m as mm, rad as deg, Pa as MPa, N as kN, ...)
+/// with `decimals` digits after the point.
 pub fn display_si(value_si: f64, si_unit: &str, decimals: usize) -> String {
-    match si_unit {
-        "m" => format!("{:.*} mm", decimals, 1e3 * value_si),
-        "rad" => format!("{:.*} deg", decimals, value_si.to_degrees()),
-        u => format!("{value_si:.decimals$} {u}"),
-    }
+    let u = DisplayUnit::of(si_unit);
+    format!("{} {}", u.number_with(value_si, decimals), u.unit)
 }
 
 /// An SI value formatted with its SI unit, for messages and the resolved design.

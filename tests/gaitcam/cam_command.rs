@@ -153,3 +153,49 @@ fn each_leg_reports_its_own_heel_strike_the_data_leg_left() {
         r.stdout
     );
 }
+
+/// Issue 11 item 13: text tables in one display unit per quantity kind, CSV with a fixed precision.
+#[test]
+fn tables_show_people_units_and_csv_a_fixed_precision() {
+    let text = gaitcam(&["cam", "--leg", "left"]).stdout;
+    assert!(text.contains("pitch_curvature.convex"), "{text}");
+    for bad in ["0.000000", "e8", "e9", " Pa ", " rad "] {
+        assert!(!text.contains(bad), "{bad:?} in\n{text}");
+    }
+    let row = |id: &str| {
+        text.lines()
+            .find(|l| l.trim_start().starts_with(id))
+            .unwrap()
+            .to_string()
+    };
+    assert!(
+        row("undercut.inner").contains(" 0  count"),
+        "{}",
+        row("undercut.inner")
+    );
+    assert!(
+        row("pitch_curvature.convex").contains(" mm "),
+        "{}",
+        row("pitch_curvature.convex")
+    );
+    let check = gaitcam(&["check"]).stdout;
+    assert!(
+        check.contains("874.5") && check.contains(" MPa "),
+        "{check}"
+    );
+    assert!(
+        check.contains("14.490") && check.contains(" kN "),
+        "{check}"
+    );
+    let csv = gaitcam(&["cam", "--leg", "left", "--format", "csv"]).stdout;
+    for line in csv.lines().skip(1) {
+        for cell in line.split(',') {
+            assert_eq!(
+                cell.split_once('.').map_or(0, |(_, d)| d.len()),
+                12,
+                "{cell}"
+            );
+        }
+    }
+    assert!(csv.contains(",-86.400000000000,"), "the second cam angle");
+}

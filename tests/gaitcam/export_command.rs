@@ -202,7 +202,7 @@ fn svg_files_render_at_true_scale_with_the_cam_in_place() {
     let stage = run_cam_stage(&CamSettings::from_design(&design), &traj, &Leg::BOTH).unwrap();
 
     for cam in &stage.legs {
-        // CSV round trip: the same numbers as the synthesis, units in the header.
+        // CSV: the synthesis's numbers to the stated 6 decimals in mm, units in the header.
         let csv_path = out.join(format!(
             "{}_points.csv",
             file_stem(cam.leg, DrawingUnits::Mm)
@@ -213,7 +213,7 @@ fn svg_files_render_at_true_scale_with_the_cam_in_place() {
         assert_eq!(rows.len(), cam.points.len());
         for (row, p) in rows.iter().zip(&cam.points) {
             let x: f64 = row[3].parse().unwrap();
-            assert_eq!(x, p.inner_flank_m[0] * 1e3);
+            assert!((x - p.inner_flank_m[0] * 1e3).abs() <= 0.5e-6, "{x}");
         }
 
         let svg_path = out.join(format!("{}.svg", file_stem(cam.leg, DrawingUnits::Mm)));
