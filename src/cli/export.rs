@@ -6,7 +6,7 @@ use clap::{Args, ValueEnum};
 use gaitcam::cam::{run_cam_stage, CamSettings};
 use gaitcam::design::Override;
 use gaitcam::export::{
-    export_cams, ContourForm, DrawingUnits, ExportOptions, Formats, KeyStandard,
+    export_cams, ContourForm, DrawingUnits, ExportError, ExportOptions, Formats, KeyStandard,
 };
 use gaitcam::output::{check_target, write_atomic};
 use gaitcam::trajectory::{hip_trajectories, Leg};
@@ -110,7 +110,18 @@ impl ExportArgs {
 
 pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
     let options = args.options()?;
-    options.validate()?;
+    // The library names its settings fields; the user wrote options.
+    options.validate().map_err(|e| match e {
+        ExportError::Option { field, reason, .. } => {
+            let flag = match field {
+                "chordal_tolerance_m" => "tolerance",
+                "bore_diameter_m" => "bore",
+                other => other,
+            };
+            Failure(format!("--{flag}: {reason}"))
+        }
+        other => other.into(),
+    })?;
     let design = load(args.design.as_deref(), set)?;
     let out_dir = args
         .out

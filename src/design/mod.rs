@@ -88,5 +88,8 @@ pub fn load_design(source: &DesignSource, overrides: &[Override]) -> Result<Desi
         source_name: source.name.clone(),
         problems,
     })?;
-    validate::validate(&table, source)
+    validate::validate(&table, source).map_err(|mut e| {
+        overrides::blame_overrides(&mut e.problems, overrides);
+        e
+    })
 }

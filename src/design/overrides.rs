@@ -2,17 +2,32 @@
 //! TOML table before validation, so an override is checked exactly like the file itself.
 
 use super::problems::Problem;
+use crate::units::excerpt;
 use toml::{Table, Value};
 
 /// The most keys in a `--set` path. The design file's deepest field has four (`gait.hip.column` is three);
 /// the bound keeps a path of thousands of keys from overflowing the stack (exit 134 before).
 pub const MAX_SET_PATH_KEYS: usize = 8;
 
-/// At most `max` characters of `text`, with "..." when cut: for quoting user input in messages.
-fn excerpt(text: &str, max: usize) -> String {
-    match text.char_indices().nth(max) {
-        Some((i, _)) => format!("{}...", &text[..i]),
-        None => text.to_string(),
+/// Says which `--set` gave the value of each problem's field: a problem at, under or above an override's
+/// path is blamed on the last such override, "(from --set path=value)", the value as an excerpt.
+pub fn blame_overrides(problems: &mut [Problem], overrides: &[Override]) {
+    let related = |field: &str, set: &str| {
+        field == set
+            || field.strip_prefix(set).is_some_and(|r| r.starts_with('.'))
+            || set.strip_prefix(field).is_some_and(|r| r.starts_with('.'))
+    };
+    for p in problems {
+        if let Some(o) = overrides.iter().rev().find(|o| related(&p.path, &o.path)) {
+            p.message = format!(
+                "{} (from --set {}={})",
+                p.message,
+                excerpt(&o.path),
+                excerpt(&o.value)
+            );
+            p.line = None;
+            p.column = None;
+        }
     }
 }
 
@@ -30,16 +45,16 @@ impl std::str::FromStr for Override {
     fn from_str(s: &str) -> Result<Self, String> {
         let (path, value) = s
             .split_once('=')
-            .ok_or_else(|| format!("--set expects path=value, got \"{}\"", excerpt(s, 60)))?;
+            .ok_or_else(|| format!("--set expects path=value, got \"{}\"", excerpt(s)))?;
         let path = path.trim();
         if path.is_empty() || path.split('.').any(str::is_empty) {
-            return Err(format!("--set: bad field path \"{}\"", excerpt(path, 60)));
+            return Err(format!("--set: bad field path \"{}\"", excerpt(path)));
         }
         let keys = path.split('.').count();
         if keys > MAX_SET_PATH_KEYS {
             return Err(format!(
                 "--set: the field path \"{}\" has {keys} keys; a design field has at most {MAX_SET_PATH_KEYS}",
-                excerpt(path, 60)
+                excerpt(path)
             ));
         }
         Ok(Override {
@@ -60,8 +75,8 @@ fn parse_value(text: &str) -> Result<Value, String> {
                 (Some(v), None) => Ok(v),
                 (_, Some(extra)) => Err(format!(
                     "the value \"{}\" holds more TOML after its first value (a key \"{}\"); give one value, or quote it as a string",
-                    excerpt(text, 40),
-                    excerpt(extra, 40)
+                    excerpt(text),
+                    excerpt(extra)
                 )),
                 (None, None) => Ok(Value::String(text.to_string())),
             }
@@ -88,8 +103,8 @@ pub fn apply_overrides(table: &mut Table, overrides: &[Override]) -> Result<(), 
             Ok(v) => v,
             Err(message) => {
                 problems.push(Problem {
-                    path: excerpt(&o.path, 60),
-                    message: format!("--set {}: {message}", excerpt(&o.path, 60)),
+                    path: excerpt(&o.path),
+                    message: format!("--set {}: {message}", excerpt(&o.path)),
                     line: None,
                     column: None,
                 });

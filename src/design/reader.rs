@@ -308,7 +308,8 @@ impl<'a> Section<'a> {
                     p.push(
                         self.path_of(key),
                         format!(
-                            "unknown value \"{s}\"; expected one of {}",
+                            "unknown value \"{}\"; expected one of {}",
+                            crate::units::excerpt(s),
                             names.join(", ")
                         ),
                     );
@@ -461,11 +462,12 @@ fn nearest_key<'k>(key: &str, known: &'k [String]) -> Option<&'k str> {
 
 /// A TOML value as the user wrote it, for messages.
 pub fn show(v: &Value) -> String {
+    use crate::units::excerpt;
     match v {
-        Value::String(s) => format!("\"{s}\""),
+        Value::String(s) => format!("\"{}\"", excerpt(s)),
         Value::Table(_) => "a table".to_string(),
-        Value::Array(_) => format!("the list {v}"),
-        other => other.to_string(),
+        Value::Array(_) => format!("the list {}", excerpt(&v.to_string())),
+        other => excerpt(&other.to_string()),
     }
 }
 

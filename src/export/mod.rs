@@ -37,6 +37,7 @@ pub use svg_writer::svg_string;
 use crate::cam::{CamLeg, CamStage};
 use crate::design::Design;
 use crate::trajectory::{HipTrajectories, Leg};
+use crate::units::display_si;
 use biarc::FitFailure;
 use serde::Serialize;
 
@@ -161,7 +162,12 @@ impl ExportOptions {
             return Err(ExportError::Option {
                 field: "chordal_tolerance_m",
                 value: t,
-                reason: format!("must be between {CHORDAL_TOLERANCE_MIN_M:e} m and {CHORDAL_TOLERANCE_MAX_M:e} m"),
+                reason: format!(
+                    "must be between {} and {}, got {}",
+                    display_si(CHORDAL_TOLERANCE_MIN_M, "m", 4),
+                    display_si(CHORDAL_TOLERANCE_MAX_M, "m", 4),
+                    display_si(t, "m", 4)
+                ),
             });
         }
         let d = self.bore_diameter_m;
@@ -169,7 +175,7 @@ impl ExportOptions {
             return Err(ExportError::Option {
                 field: "bore_diameter_m",
                 value: d,
-                reason: "must be > 0".into(),
+                reason: format!("must be > 0, got {}", display_si(d, "m", 3)),
             });
         }
         Ok(())

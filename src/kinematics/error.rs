@@ -20,7 +20,8 @@ pub enum AssemblyFailure {
     /// Slider-crank synthesis: the coupler cannot bridge the distance `c` of the crank pin from the guide
     /// line, |c| > r3.
     #[error(
-        "no assembly: |c| = {c_abs_m:.4} m > r3 = {r3_m:.4} m (crank pin too far from the guide)"
+        "no assembly: r3 is {:.1} mm short (the crank pin is |c| = {:.1} mm from the guide, r3 = {:.1} mm): lengthen r3, or shorten r4 or move the pivots to bring the pin nearer the guide",
+        1e3 * (c_abs_m - r3_m), 1e3 * c_abs_m, 1e3 * r3_m
     )]
     PinBeyondCoupler {
         /// |c|, distance of the crank pin B from the guide line, in metres.
@@ -43,7 +44,8 @@ pub enum AssemblyFailure {
     /// Dyad closure (forward slider crank, four-bar): the two links cannot reach from one end to the
     /// other, distance > coupler + crank.
     #[error(
-        "no assembly: pivot distance {distance_m:.4} m > coupler + crank = {reach_m:.4} m (links too short)"
+        "no assembly: coupler + crank are {:.1} mm short of the pivot distance ({:.1} mm > {:.1} mm): lengthen the coupler or the crank, or bring the pivots nearer",
+        1e3 * (distance_m - reach_m), 1e3 * distance_m, 1e3 * reach_m
     )]
     DyadTooShort {
         /// Distance between the two ends the dyad must join, in metres.
@@ -54,7 +56,8 @@ pub enum AssemblyFailure {
     /// Dyad closure: the ends are closer than the difference of the link lengths, distance <
     /// |coupler - crank|.
     #[error(
-        "no assembly: pivot distance {distance_m:.4} m < |coupler - crank| = {min_m:.4} m (ends too close)"
+        "no assembly: the pivots are {:.1} mm too close (distance {:.1} mm < |coupler - crank| = {:.1} mm): make coupler and crank nearer in length, or move the pivots apart",
+        1e3 * (min_m - distance_m), 1e3 * distance_m, 1e3 * min_m
     )]
     DyadTooClose {
         /// Distance between the two ends the dyad must join, in metres.
@@ -222,9 +225,9 @@ impl fmt::Display for SynthesisFailure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "synthesis failed at sample {} (theta4 = {:.6} rad){}: {}",
+            "synthesis failed at sample {} (theta4 = {:.4} deg){}: {}",
             self.sample_index,
-            self.theta4_rad,
+            self.theta4_rad.to_degrees(),
             newton_part(&self.condition, self.iterations, self.residual_m),
             self.condition
         )

@@ -161,8 +161,11 @@ mod tests {
                 min_m: 1.0
             }
         );
-        assert!(near
+        assert!(near.to_string().contains(
+            "the pivots are 500.0 mm too close (distance 500.0 mm < |coupler - crank| = 1000.0 mm)"
+        ));
+        assert!(far
             .to_string()
-            .contains("0.5000 m < |coupler - crank| = 1.0000 m"));
+            .contains("coupler + crank are 1000.0 mm short of the pivot distance"));
     }
 }

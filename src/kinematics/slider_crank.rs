@@ -1070,7 +1070,8 @@ mod tests {
             }
         );
         assert!(
-            e.to_string().contains("|c| = 0.1270 m > r3 = 0.0940 m"),
+            e.to_string()
+                .contains("r3 is 33.0 mm short (the crank pin is |c| = 127.0 mm from the guide, r3 = 94.0 mm)"),
             "{e}"
         );
         // Newton reports the same condition rather than a bare non-convergence.
@@ -1090,8 +1091,9 @@ mod tests {
             }
         );
         assert!(
-            f.to_string()
-                .contains("0.2540 m > coupler + crank = 0.1600 m"),
+            f.to_string().contains(
+                "coupler + crank are 94.0 mm short of the pivot distance (254.0 mm > 160.0 mm)"
+            ),
             "{f}"
         );
     }

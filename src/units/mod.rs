@@ -89,7 +89,7 @@ pub fn parse_si(text: &str, dimension: Dimension) -> Result<f64, UnitError> {
     let lower = number.to_ascii_lowercase();
     if lower.contains("nan") || lower.contains("inf") {
         return Err(UnitError::NotFinite {
-            text: text.to_string(),
+            text: excerpt(text),
         });
     }
     let value: f64 = match number.parse() {
@@ -102,11 +102,11 @@ pub fn parse_si(text: &str, dimension: Dimension) -> Result<f64, UnitError> {
                 || word.starts_with("-inf")
             {
                 return Err(UnitError::NotFinite {
-                    text: text.to_string(),
+                    text: excerpt(text),
                 });
             }
             return Err(UnitError::NotANumber {
-                text: text.to_string(),
+                text: excerpt(text),
                 dimension,
                 example: dimension.example(),
             });
@@ -114,12 +114,12 @@ pub fn parse_si(text: &str, dimension: Dimension) -> Result<f64, UnitError> {
     };
     if !value.is_finite() {
         return Err(UnitError::NotFinite {
-            text: text.to_string(),
+            text: excerpt(text),
         });
     }
     if unit.is_empty() {
         return Err(UnitError::MissingUnit {
-            text: text.to_string(),
+            text: excerpt(text),
             dimension,
             example: dimension.example(),
         });
@@ -127,13 +127,13 @@ pub fn parse_si(text: &str, dimension: Dimension) -> Result<f64, UnitError> {
     match table::lookup(unit) {
         Some((found, factor, offset)) if found == dimension => Ok(value * factor + offset),
         Some((found, _, _)) => Err(UnitError::WrongDimension {
-            text: text.to_string(),
+            text: excerpt(text),
             found,
             dimension,
             known: unit_names(dimension).join(", "),
         }),
         None => Err(UnitError::UnknownUnit {
-            text: text.to_string(),
+            text: excerpt(text),
             unit: unit.to_string(),
             dimension,
             known: unit_names(dimension).join(", "),
@@ -185,6 +185,21 @@ fn number_prefix_len(s: &str) -> usize {
         }
     }
     i
+}
+
+/// Characters of an offending value that messages quote: a longer value is cut, with its length said.
+pub const EXCERPT_CHARS: usize = 40;
+
+/// `text` as an error message quotes it: whole when short, else its first [`EXCERPT_CHARS`] characters,
+/// an ellipsis and the full length ("xxxx... (306 characters)").
+pub fn excerpt(text: &str) -> String {
+    let n = text.chars().count();
+    if n <= EXCERPT_CHARS {
+        text.to_string()
+    } else {
+        let head: String = text.chars().take(EXCERPT_CHARS).collect();
+        format!("{head}... ({n} characters)")
+    }
 }
 
 /// An SI value in its display unit ([`DisplayUnit::of`]: m as mm, rad as deg, Pa as MPa, N as kN, ...)

@@ -66,3 +66,13 @@ fn garbage_is_not_a_number() {
     let e = parse_si("five in", Dimension::Length).unwrap_err();
     assert!(matches!(e, UnitError::NotANumber { .. }), "{e}");
 }
+
+/// Issue 11 item 13: messages quote at most a short excerpt of a value, counting characters, not bytes.
+#[test]
+fn excerpt_cuts_long_values_and_says_how_long() {
+    assert_eq!(excerpt("5 in"), "5 in");
+    let long = "é".repeat(100);
+    let e = excerpt(&long);
+    assert!(e.starts_with(&"é".repeat(EXCERPT_CHARS)));
+    assert!(e.ends_with("... (100 characters)"), "{e}");
+}

@@ -93,7 +93,7 @@ fn impossible_geometry_exits_1_with_the_reason() {
     assert!(
         r.stderr.contains("infeasible design")
             && r.stderr.contains("no assembly")
-            && r.stderr.contains("> r3"),
+            && r.stderr.contains("r3 is 39.5 mm short"),
         "{}",
         r.stderr
     );

@@ -363,3 +363,84 @@ fn ranges_are_checked_where_a_later_stage_would_fail() {
         rejects(&thesis_with(from, to), &[fragment]);
     }
 }
+
+/// Issue 11 item 13: an offending value is quoted as a short excerpt with its length, and a value that
+/// came from `--set` is blamed on `--set`.
+#[test]
+fn long_values_are_cut_and_set_values_blamed_on_set() {
+    let long = "x".repeat(5000);
+    let set = format!("hip-cam.r3=\"{long} mm\"");
+    let r = gaitcam(&["validate", "designs/reference_exact.toml", "--set", &set]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.len() < 600,
+        "{} bytes: {}",
+        r.stderr.len(),
+        r.stderr
+    );
+    assert!(r.stderr.contains("hip-cam.r3:"), "{}", r.stderr);
+    assert!(r.stderr.contains("... (5003 characters)"), "{}", r.stderr);
+    assert!(r.stderr.contains("(from --set hip-cam.r3="), "{}", r.stderr);
+    // A problem of the file itself is not blamed on an unrelated --set.
+    let text = thesis_with("r3 = \"3.7 in\"", "r3 = \"-1 mm\"");
+    let (_dir, path) = temp_file("d.toml", &text);
+    let r = gaitcam(&[
+        "validate",
+        path.to_str().unwrap(),
+        "--set",
+        "hip-cam.r4=\"2.6 in\"",
+    ]);
+    assert_eq!(r.code, 2);
+    assert!(r.stderr.contains("hip-cam.r3:"), "{}", r.stderr);
+    assert!(!r.stderr.contains("from --set"), "{}", r.stderr);
+}
+
+/// Issue 11 item 13: fields named as the user writes them, options as flags.
+#[test]
+fn fields_and_options_are_named_as_written() {
+    let r = gaitcam(&[
+        "validate",
+        "designs/thesis_foot_release.toml",
+        "--set",
+        "foot-release.worm.pressure-angle=\"95 deg\"",
+    ]);
+    assert_eq!(r.code, 2);
+    assert!(
+        r.stderr
+            .contains("foot-release.worm.pressure-angle: must be within"),
+        "{}",
+        r.stderr
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("d");
+    let r = gaitcam(&[
+        "export",
+        "--tolerance",
+        "0 mm",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, 2);
+    assert!(
+        r.stderr
+            .contains("--tolerance: must be between 0.0001 mm and 1.0000 mm, got 0.0000 mm"),
+        "{}",
+        r.stderr
+    );
+    assert!(!r.stderr.contains("chordal_tolerance_m"), "{}", r.stderr);
+}
+
+/// Issue 11 item 13: a loop that cannot close says which link to change and by how much.
+#[test]
+fn a_loop_that_cannot_close_names_the_link_and_the_margin() {
+    let r = gaitcam(&[
+        "cam",
+        "designs/thesis_foot_release.toml",
+        "--set",
+        "hip-cam.r3=\"1 mm\"",
+    ]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(r.stderr.contains("r3 is 63.9 mm short"), "{}", r.stderr);
+    assert!(r.stderr.contains("lengthen r3"), "{}", r.stderr);
+    assert!(!r.stderr.contains(" rad"), "{}", r.stderr);
+}
