@@ -60,13 +60,13 @@ pub struct ExportArgs {
     /// Largest distance of the exported arcs from the exact flanks, with its unit.
     #[arg(long, default_value = "0.01 mm")]
     tolerance: String,
-    /// Bore (shaft) diameter, with its unit (default: hip-cam.shaft.diameter, or the strength checks'
-    /// least shaft diameter rounded up to 0.5 mm).
+    /// Bore (shaft) diameter, with its unit (default: hip-cam.shaft.diameter, or the smallest preferred
+    /// metric bore at least the strength checks' least shaft diameter).
     #[arg(long)]
     bore: Option<String>,
-    /// Keyway standard.
-    #[arg(long, value_enum, default_value = "ansi")]
-    keyway: KeywayArg,
+    /// Keyway standard (default: the bore's unit system, DIN for a metric bore, ANSI for an inch one).
+    #[arg(long, value_enum)]
+    keyway: Option<KeywayArg>,
     /// DXF contours as arcs and lines, or as polylines with bulges.
     #[arg(long, value_enum, default_value = "arcs")]
     contour: ContourArg,
@@ -91,9 +91,10 @@ impl ExportArgs {
                 None => ExportOptions::default().bore_diameter_m,
             },
             keyway: match self.keyway {
-                KeywayArg::Ansi => KeyStandard::AnsiB17_1,
-                KeywayArg::Din => KeyStandard::Din6885,
-                KeywayArg::None => KeyStandard::None,
+                Some(KeywayArg::Ansi) => KeyStandard::AnsiB17_1,
+                Some(KeywayArg::Din) => KeyStandard::Din6885,
+                Some(KeywayArg::None) => KeyStandard::None,
+                None => ExportOptions::default().keyway,
             },
             contour: match self.contour {
                 ContourArg::Arcs => ContourForm::Arcs,
@@ -139,11 +140,14 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
     let mut options = options;
     if args.bore.is_none() {
         let drive = gaitcam::drive::run_drive_checks(&design, &stage)?;
-        options.bore_diameter_m = gaitcam::drive::bore_diameter_m(&design, &drive);
+        options.bore_diameter_m = gaitcam::export::cam_bore_m(&design, &drive);
         printer.note(&format!(
             "bore {:.2} mm (from the cam shaft's strength check)",
             1e3 * options.bore_diameter_m
         ));
+    }
+    if args.keyway.is_none() {
+        options.keyway = KeyStandard::for_bore(options.bore_diameter_m);
     }
     let export = match export_cams(&design, &traj, &stage, &options) {
         Ok(e) => e,

@@ -129,15 +129,14 @@ pub fn run(
             any_check_failed |= !drive.all_pass;
             files::drive_files(&drive, &mut outputs, &mut summaries)?;
             progress("drawing the cams");
-            match crate::export::export_cams(
-                design,
-                &trajectories,
-                &stage,
-                &crate::export::ExportOptions {
-                    bore_diameter_m: crate::drive::bore_diameter_m(design, &drive),
+            match crate::export::export_cams(design, &trajectories, &stage, &{
+                let bore_diameter_m = crate::export::cam_bore_m(design, &drive);
+                crate::export::ExportOptions {
+                    bore_diameter_m,
+                    keyway: crate::export::KeyStandard::for_bore(bore_diameter_m),
                     ..Default::default()
-                },
-            ) {
+                }
+            }) {
                 Ok(export) => {
                     summaries.push(export.summary());
                     outputs.extend(export.files.into_iter().map(|(name, bytes)| OutputFile {

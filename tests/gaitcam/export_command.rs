@@ -360,3 +360,29 @@ fn run_includes_the_drawings() {
     }
     assert!(r.stdout.contains("cam drawings: 6 files"), "{}", r.stdout);
 }
+
+/// Issue 11 item 14: the bore is a preferred metric size with a metric key; an inch bore gets an inch key.
+#[test]
+fn a_metric_bore_from_the_preferred_sizes_gets_a_metric_keyway() {
+    let dir = tempfile::tempdir().unwrap();
+    let keyway_line = |args: &[&str], name: &str| {
+        let out = dir.path().join(name);
+        let mut all = vec!["export", "--format", "svg", "--out", out.to_str().unwrap()];
+        all.extend_from_slice(args);
+        let r = gaitcam(&all);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        let svg = std::fs::read_to_string(out.join("hip_cam_left_mm.svg")).unwrap();
+        (
+            r.stderr,
+            svg.lines()
+                .find(|l| l.contains("KEYWAY FOR"))
+                .unwrap_or("")
+                .to_string(),
+        )
+    };
+    let (note, metric) = keyway_line(&[], "metric");
+    assert!(note.contains("bore 22.00 mm"), "{note}");
+    assert!(metric.contains("6 x 6 mm KEY, DIN 6885-1"), "{metric}");
+    let (_, inch) = keyway_line(&["--bore", "0.75 in"], "inch");
+    assert!(inch.contains("3/16 x 3/16 in KEY"), "{inch}");
+}
