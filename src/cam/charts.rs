@@ -18,6 +18,7 @@ pub fn cam_charts(
     design_name: &str,
     settings: &CamSettings,
     cam: &CamLeg,
+    toe_off_fraction: f64,
 ) -> Result<Vec<(String, String)>, PlotError> {
     let leg = cam.leg.name();
     let mm = |v: [f64; 2]| (1e3 * v[0], 1e3 * v[1]);
@@ -72,24 +73,29 @@ pub fn cam_charts(
     out.push((format!("cam_r2_{leg}.svg"), render_svg(&r2)?));
 
     let lim = settings.limits.pressure_angle_max_rad.to_degrees();
+    let pressure: Vec<(f64, f64)> = pts
+        .iter()
+        .map(|p| (deg(p), p.pressure_angle_rad.to_degrees()))
+        .collect();
     let span = vec![(0.0, lim), (360.0, lim)];
     let pa = chart(
         format!("{design_name}: {leg} leg, pressure angle"),
         x_label,
         "pressure angle (deg)",
         vec![
-            Series::line(
-                "pressure angle",
-                pts.iter()
-                    .map(|p| (deg(p), p.pressure_angle_rad.to_degrees()))
-                    .collect(),
-            ),
-            Series::dashed(format!("limit +{lim:.0} deg"), span.clone()),
+            Series::line("pressure angle", pressure.clone()),
+            Series::dashed(format!("limit +{lim:.0} deg"), span.clone()).warning(),
             Series::dashed(
                 format!("limit -{lim:.0} deg"),
                 span.iter().map(|&(x, y)| (x, -y)).collect(),
-            ),
+            )
+            .warning(),
         ],
+    );
+    let pa = with_events(
+        with_violations(pa, &pressure, |y| y.abs() > lim, "deg"),
+        cam.heel_strike_fraction,
+        toe_off_fraction,
     );
     out.push((format!("cam_pressure_angle_{leg}.svg"), render_svg(&pa)?));
 
@@ -97,26 +103,32 @@ pub fn cam_charts(
         settings.limits.transmission_angle_min_rad.to_degrees(),
         settings.limits.transmission_angle_max_rad.to_degrees(),
     );
+    let transmission: Vec<(f64, f64)> = pts
+        .iter()
+        .map(|p| (deg(p), p.transmission_angle_rad.to_degrees()))
+        .collect();
     let ta = chart(
         format!("{design_name}: {leg} leg, transmission angle"),
         x_label,
         "transmission angle (deg)",
         vec![
-            Series::line(
-                "transmission angle",
-                pts.iter()
-                    .map(|p| (deg(p), p.transmission_angle_rad.to_degrees()))
-                    .collect(),
-            ),
+            Series::line("transmission angle", transmission.clone()),
             Series::dashed(
                 format!("limit {mu0:.0} deg"),
                 vec![(0.0, mu0), (360.0, mu0)],
-            ),
+            )
+            .warning(),
             Series::dashed(
                 format!("limit {mu1:.0} deg"),
                 vec![(0.0, mu1), (360.0, mu1)],
-            ),
+            )
+            .warning(),
         ],
+    );
+    let ta = with_events(
+        with_violations(ta, &transmission, |y| y < mu0 || y > mu1, "deg"),
+        cam.heel_strike_fraction,
+        toe_off_fraction,
     );
     out.push((
         format!("cam_transmission_angle_{leg}.svg"),
@@ -168,4 +180,72 @@ pub fn cam_charts(
         render_svg_stack(&svaj_phi)?,
     ));
     Ok(out)
+}
+
+/// Adds the stretches of `curve` where `violates` holds, in the warning colour, and its worst point
+/// (largest |y| among them) labelled with its value.
+fn with_violations(
+    mut chart: Chart,
+    curve: &[(f64, f64)],
+    violates: impl Fn(f64) -> bool,
+    unit: &str,
+) -> Chart {
+    let bad: Vec<usize> = (0..curve.len()).filter(|&i| violates(curve[i].1)).collect();
+    if bad.is_empty() {
+        return chart;
+    }
+    // Each violating sample contributes the segments to its violating neighbours (a lone sample a dot).
+    let mut stretch = Vec::new();
+    for &i in &bad {
+        let next = i + 1;
+        if next < curve.len() && violates(curve[next].1) {
+            stretch.extend([curve[i], curve[next]]);
+        } else {
+            stretch.extend([curve[i], curve[i]]);
+        }
+    }
+    let peak = bad
+        .iter()
+        .map(|&i| curve[i])
+        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+        .unwrap_or(curve[bad[0]]);
+    chart
+        .series
+        .push(Series::segments("beyond the limit", stretch).warning());
+    chart.series.push(
+        Series::points(
+            format!("peak {:.2} {unit} at {:.1} deg", peak.1, peak.0),
+            vec![peak],
+        )
+        .warning(),
+    );
+    chart
+}
+
+/// Adds vertical lines at the leg's heel strike and toe-off (x = 360 deg x stride fraction) over the
+/// chart's y range.
+fn with_events(mut chart: Chart, heel_strike_fraction: f64, toe_off_fraction: f64) -> Chart {
+    let ys = chart
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .filter(|y| y.is_finite());
+    let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+        (a.min(y), b.max(y))
+    });
+    if !(lo.is_finite() && hi.is_finite()) {
+        return chart;
+    }
+    let at = |f: f64| 360.0 * f.rem_euclid(1.0);
+    let hs = at(heel_strike_fraction);
+    let to = at(heel_strike_fraction + toe_off_fraction);
+    chart.series.push(Series::segments(
+        format!("heel strike ({hs:.0} deg)"),
+        vec![(hs, lo), (hs, hi)],
+    ));
+    chart.series.push(Series::dashed(
+        format!("toe-off ({to:.0} deg)"),
+        vec![(to, lo), (to, hi)],
+    ));
+    chart
 }

@@ -239,3 +239,52 @@ fn infeasible_designs_say_why() {
     let e = synthesize_cam(&CamSettings::from_design(&d), &traj.given).unwrap_err();
     assert!(e.to_string().to_lowercase().contains("converge"), "{e}");
 }
+
+/// Issue 11 item 15: the limits in the warning colour, the stretch beyond them and its peak marked, and
+/// each leg's own heel strike and toe-off on the angle charts; a chart within its limits has no
+/// violation series.
+#[test]
+fn angle_charts_mark_the_violation_its_peak_and_the_gait_events() {
+    let d = design("thesis", &[]);
+    let s = CamSettings::from_design(&d);
+    let traj = hip_trajectories(&d).unwrap();
+    let cam = synthesize_cam(&s, traj.leg(Leg::Right)).unwrap();
+    let charts = super::cam_charts("t", &s, &cam, 0.62).unwrap();
+    let svg = |name: &str| {
+        charts
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, svg)| svg.clone())
+            .unwrap()
+    };
+    let pa = svg("cam_pressure_angle_right.svg");
+    let warning = format!(
+        "stroke=\"#{:02X}{:02X}{:02X}\"",
+        crate::plot::WARNING.0,
+        crate::plot::WARNING.1,
+        crate::plot::WARNING.2
+    );
+    assert!(pa.contains(&warning));
+    assert!(pa.contains("beyond the limit"));
+    let peak = cam
+        .points
+        .iter()
+        .map(|p| p.pressure_angle_rad.to_degrees())
+        .fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a });
+    assert!(pa.contains(&format!("peak {peak:.2} deg")), "{peak}");
+    // The right leg strikes at 26/51 of the stride, toes off 62 % later.
+    assert!(pa.contains("heel strike (184 deg)"));
+    assert!(pa.contains("toe-off (47 deg)"));
+    assert!(svg("cam_transmission_angle_right.svg").contains("beyond the limit"));
+    // Loosened limits: nothing beyond them.
+    let loose = design("thesis", &["limits.pressure-angle-max=\"60 deg\""]);
+    let s = CamSettings::from_design(&loose);
+    let cam = synthesize_cam(&s, hip_trajectories(&loose).unwrap().leg(Leg::Right)).unwrap();
+    let charts = super::cam_charts("t", &s, &cam, 0.62).unwrap();
+    let pa = &charts
+        .iter()
+        .find(|(n, _)| n == "cam_pressure_angle_right.svg")
+        .unwrap()
+        .1;
+    assert!(!pa.contains("beyond the limit"));
+}

@@ -63,7 +63,12 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
     let mut charts = Vec::new();
     if args.plot.is_some() {
         for leg in &stage.legs {
-            charts.extend(cam_charts(&design.name, &settings, leg)?);
+            charts.extend(cam_charts(
+                &design.name,
+                &settings,
+                leg,
+                design.gait.toe_off_fraction,
+            )?);
         }
     }
     let report = stage.report(&design.name);

@@ -83,7 +83,12 @@ pub(super) fn cam_files(
             name: format!("cam_points_{}.csv", leg.leg.name()),
             bytes: points_csv(leg).into_bytes(),
         });
-        for (name, svg) in cam_charts(&design.name, &stage.settings, leg)? {
+        for (name, svg) in cam_charts(
+            &design.name,
+            &stage.settings,
+            leg,
+            design.gait.toe_off_fraction,
+        )? {
             out.push(OutputFile {
                 name,
                 bytes: svg.into_bytes(),

@@ -30,15 +30,26 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// How to draw it.
     pub mark: Mark,
+    /// Drawn in the warning colour ([`WARNING`]): a limit, the stretch that violates it, its peak.
+    pub warning: bool,
 }
 
 impl Series {
+    /// The same series in the warning colour.
+    pub fn warning(self) -> Self {
+        Series {
+            warning: true,
+            ..self
+        }
+    }
+
     /// A line series.
     pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
         Series {
             label: label.into(),
             points,
             mark: Mark::Line,
+            warning: false,
         }
     }
     /// A point series.
@@ -47,6 +58,7 @@ impl Series {
             label: label.into(),
             points,
             mark: Mark::Points,
+            warning: false,
         }
     }
     /// Separate segments from consecutive point pairs.
@@ -55,6 +67,7 @@ impl Series {
             label: label.into(),
             points,
             mark: Mark::Segments,
+            warning: false,
         }
     }
     /// A dashed series (for limits).
@@ -63,6 +76,7 @@ impl Series {
             label: label.into(),
             points,
             mark: Mark::Dashed,
+            warning: false,
         }
     }
 }
@@ -92,9 +106,13 @@ pub struct PlotError {
     pub reason: String,
 }
 
+/// The warning colour of limits and violations: a strong orange-red, readable on white and on dark
+/// backgrounds, and apart from every colour of the palette.
+pub const WARNING: RGBColor = RGBColor(230, 60, 0);
+
 const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
+    RGBColor(23, 190, 207),
     RGBColor(44, 160, 44),
     RGBColor(255, 127, 14),
     RGBColor(148, 103, 189),
@@ -205,7 +223,11 @@ fn draw(
         .draw()
         .map_err(|e| err(&e))?;
     for (i, s) in chart.series.iter().enumerate() {
-        let color = PALETTE[i % PALETTE.len()];
+        let color = if s.warning {
+            WARNING
+        } else {
+            PALETTE[i % PALETTE.len()]
+        };
         let pts: Vec<(f64, f64)> = s
             .points
             .iter()
