@@ -18,6 +18,7 @@ pub fn cam_charts(
     design_name: &str,
     settings: &CamSettings,
     cam: &CamLeg,
+    toe_off_fraction: f64,
 ) -> Result<Vec<(String, String)>, PlotError> {
     let leg = cam.leg.name();
     let mm = |v: [f64; 2]| (1e3 * v[0], 1e3 * v[1]);
@@ -32,8 +33,8 @@ pub fn cam_charts(
         }
         v
     };
-    let zero = pts
-        .first()
+    let heel_strike = cam
+        .heel_strike_point()
         .map(|p| mm(p.outer_flank_m))
         .unwrap_or((0.0, 0.0));
     let profile = Chart {
@@ -46,7 +47,10 @@ pub fn cam_charts(
             Series::dashed("pitch curve (roller centre)", closed(&|p| mm(p.pitch_m))),
             Series::line("inner flank", closed(&|p| mm(p.inner_flank_m))),
             Series::line("outer flank", closed(&|p| mm(p.outer_flank_m))),
-            Series::line("heel strike (t = 0)", vec![(0.0, 0.0), zero]),
+            Series::line(
+                format!("{leg} heel strike (t = {:.3})", cam.heel_strike_fraction),
+                vec![(0.0, 0.0), heel_strike],
+            ),
             Series::points("cam centre", vec![(0.0, 0.0)]),
         ],
         equal_aspect: true,
@@ -56,7 +60,7 @@ pub fn cam_charts(
     let deg = |p: &super::CamPoint| {
         p.cam_angle_rad.to_degrees() - settings.linkage.theta2_rad.to_degrees()
     };
-    let x_label = "cam rotation from heel strike (deg)";
+    let x_label = "cam rotation from t = 0 (deg)";
     let r2 = chart(
         format!("{design_name}: {leg} leg, follower position r2"),
         x_label,
@@ -69,24 +73,29 @@ pub fn cam_charts(
     out.push((format!("cam_r2_{leg}.svg"), render_svg(&r2)?));
 
     let lim = settings.limits.pressure_angle_max_rad.to_degrees();
+    let pressure: Vec<(f64, f64)> = pts
+        .iter()
+        .map(|p| (deg(p), p.pressure_angle_rad.to_degrees()))
+        .collect();
     let span = vec![(0.0, lim), (360.0, lim)];
     let pa = chart(
         format!("{design_name}: {leg} leg, pressure angle"),
         x_label,
         "pressure angle (deg)",
         vec![
-            Series::line(
-                "pressure angle",
-                pts.iter()
-                    .map(|p| (deg(p), p.pressure_angle_rad.to_degrees()))
-                    .collect(),
-            ),
-            Series::dashed(format!("limit +{lim:.0} deg"), span.clone()),
+            Series::line("pressure angle", pressure.clone()),
+            Series::dashed(format!("limit +{lim:.0} deg"), span.clone()).warning(),
             Series::dashed(
                 format!("limit -{lim:.0} deg"),
                 span.iter().map(|&(x, y)| (x, -y)).collect(),
-            ),
+            )
+            .warning(),
         ],
+    );
+    let pa = with_events(
+        with_violations(pa, &pressure, |y| y.abs() > lim, "deg"),
+        cam.heel_strike_fraction,
+        toe_off_fraction,
     );
     out.push((format!("cam_pressure_angle_{leg}.svg"), render_svg(&pa)?));
 
@@ -94,26 +103,32 @@ pub fn cam_charts(
         settings.limits.transmission_angle_min_rad.to_degrees(),
         settings.limits.transmission_angle_max_rad.to_degrees(),
     );
+    let transmission: Vec<(f64, f64)> = pts
+        .iter()
+        .map(|p| (deg(p), p.transmission_angle_rad.to_degrees()))
+        .collect();
     let ta = chart(
         format!("{design_name}: {leg} leg, transmission angle"),
         x_label,
         "transmission angle (deg)",
         vec![
-            Series::line(
-                "transmission angle",
-                pts.iter()
-                    .map(|p| (deg(p), p.transmission_angle_rad.to_degrees()))
-                    .collect(),
-            ),
+            Series::line("transmission angle", transmission.clone()),
             Series::dashed(
                 format!("limit {mu0:.0} deg"),
                 vec![(0.0, mu0), (360.0, mu0)],
-            ),
+            )
+            .warning(),
             Series::dashed(
                 format!("limit {mu1:.0} deg"),
                 vec![(0.0, mu1), (360.0, mu1)],
-            ),
+            )
+            .warning(),
         ],
+    );
+    let ta = with_events(
+        with_violations(ta, &transmission, |y| y < mu0 || y > mu1, "deg"),
+        cam.heel_strike_fraction,
+        toe_off_fraction,
     );
     out.push((
         format!("cam_transmission_angle_{leg}.svg"),
@@ -165,4 +180,72 @@ pub fn cam_charts(
         render_svg_stack(&svaj_phi)?,
     ));
     Ok(out)
+}
+
+/// Adds the stretches of `curve` where `violates` holds, in the warning colour, and its worst point
+/// (largest |y| among them) labelled with its value.
+fn with_violations(
+    mut chart: Chart,
+    curve: &[(f64, f64)],
+    violates: impl Fn(f64) -> bool,
+    unit: &str,
+) -> Chart {
+    let bad: Vec<usize> = (0..curve.len()).filter(|&i| violates(curve[i].1)).collect();
+    if bad.is_empty() {
+        return chart;
+    }
+    // Each violating sample contributes the segments to its violating neighbours (a lone sample a dot).
+    let mut stretch = Vec::new();
+    for &i in &bad {
+        let next = i + 1;
+        if next < curve.len() && violates(curve[next].1) {
+            stretch.extend([curve[i], curve[next]]);
+        } else {
+            stretch.extend([curve[i], curve[i]]);
+        }
+    }
+    let peak = bad
+        .iter()
+        .map(|&i| curve[i])
+        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+        .unwrap_or(curve[bad[0]]);
+    chart
+        .series
+        .push(Series::segments("beyond the limit", stretch).warning());
+    chart.series.push(
+        Series::points(
+            format!("peak {:.2} {unit} at {:.1} deg", peak.1, peak.0),
+            vec![peak],
+        )
+        .warning(),
+    );
+    chart
+}
+
+/// Adds vertical lines at the leg's heel strike and toe-off (x = 360 deg x stride fraction) over the
+/// chart's y range.
+fn with_events(mut chart: Chart, heel_strike_fraction: f64, toe_off_fraction: f64) -> Chart {
+    let ys = chart
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .filter(|y| y.is_finite());
+    let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+        (a.min(y), b.max(y))
+    });
+    if !(lo.is_finite() && hi.is_finite()) {
+        return chart;
+    }
+    let at = |f: f64| 360.0 * f.rem_euclid(1.0);
+    let hs = at(heel_strike_fraction);
+    let to = at(heel_strike_fraction + toe_off_fraction);
+    chart.series.push(Series::segments(
+        format!("heel strike ({hs:.0} deg)"),
+        vec![(hs, lo), (hs, hi)],
+    ));
+    chart.series.push(Series::dashed(
+        format!("toe-off ({to:.0} deg)"),
+        vec![(to, lo), (to, hi)],
+    ));
+    chart
 }

@@ -145,14 +145,14 @@ pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
     let ankle_of = |t| if variant.orthosis() { still() } else { rad(t) };
     let legs = [
         LegSeries {
-            hip: rad(&hip.right),
-            knee: knee_of(&knee.right),
-            ankle: ankle_of(&ankle.right),
+            hip: rad(&hip.given),
+            knee: knee_of(&knee.given),
+            ankle: ankle_of(&ankle.given),
         },
         LegSeries {
-            hip: rad(&hip.left),
-            knee: knee_of(&knee.left),
-            ankle: ankle_of(&ankle.left),
+            hip: rad(&hip.opposite),
+            knee: knee_of(&knee.opposite),
+            ankle: ankle_of(&ankle.opposite),
         },
     ];
     let left_phase = match gait.opposite_leg {
@@ -165,6 +165,7 @@ pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
         .unwrap_or_else(|| flat_foot_inclination(&legs[0], gait.stride_period_s));
     Ok(WalkingModel {
         body,
+        leg_names: hip.data_order().map(|l| l.name()),
         legs,
         leg_phase: [0.0, left_phase],
         sole: s.sole.clone(),

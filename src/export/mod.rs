@@ -28,7 +28,20 @@ mod svg_writer;
 mod tests;
 
 pub use dxf_writer::{dxf_bytes, dxf_entity_counts};
-pub use keyway::{keyway_for_bore, KeyStandard, Keyway};
+pub use keyway::{
+    keyway_for_bore, preferred_bore_m, KeyStandard, Keyway, PREFERRED_METRIC_BORES_MM,
+};
+
+/// The cam's bore: the design's shaft diameter when it names one, otherwise the smallest preferred
+/// metric bore ([`PREFERRED_METRIC_BORES_MM`]) at least the strength checks' least shaft diameter
+/// (that diameter rounded up to 0.5 mm above the table).
+pub fn cam_bore_m(design: &Design, drive: &crate::drive::DriveStage) -> f64 {
+    let rounded = crate::drive::bore_diameter_m(design, drive);
+    match design.hip_cam.shaft.diameter_m {
+        Some(d) => d,
+        None => preferred_bore_m(rounded).unwrap_or(rounded),
+    }
+}
 pub use points_csv::points_csv;
 pub use profile::{fit_curve, Curve, FittedCurve};
 pub use sheet::{cam_drawing, CamSheet};
@@ -37,6 +50,7 @@ pub use svg_writer::svg_string;
 use crate::cam::{CamLeg, CamStage};
 use crate::design::Design;
 use crate::trajectory::{HipTrajectories, Leg};
+use crate::units::display_si;
 use biarc::FitFailure;
 use serde::Serialize;
 
@@ -72,6 +86,14 @@ impl DrawingUnits {
         match self {
             DrawingUnits::Mm => 2,
             DrawingUnits::In => 4,
+        }
+    }
+
+    /// Decimals of point coordinates in the CSV point file: 6 in mm (1 nm), 7 in inches (2.5 nm).
+    pub fn point_decimals(self) -> usize {
+        match self {
+            DrawingUnits::Mm => 6,
+            DrawingUnits::In => 7,
         }
     }
 }
@@ -153,7 +175,12 @@ impl ExportOptions {
             return Err(ExportError::Option {
                 field: "chordal_tolerance_m",
                 value: t,
-                reason: format!("must be between {CHORDAL_TOLERANCE_MIN_M:e} m and {CHORDAL_TOLERANCE_MAX_M:e} m"),
+                reason: format!(
+                    "must be between {} and {}, got {}",
+                    display_si(CHORDAL_TOLERANCE_MIN_M, "m", 4),
+                    display_si(CHORDAL_TOLERANCE_MAX_M, "m", 4),
+                    display_si(t, "m", 4)
+                ),
             });
         }
         let d = self.bore_diameter_m;
@@ -161,7 +188,7 @@ impl ExportOptions {
             return Err(ExportError::Option {
                 field: "bore_diameter_m",
                 value: d,
-                reason: "must be > 0".into(),
+                reason: format!("must be > 0, got {}", display_si(d, "m", 3)),
             });
         }
         Ok(())

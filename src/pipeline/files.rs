@@ -83,7 +83,12 @@ pub(super) fn cam_files(
             name: format!("cam_points_{}.csv", leg.leg.name()),
             bytes: points_csv(leg).into_bytes(),
         });
-        for (name, svg) in cam_charts(&design.name, &stage.settings, leg)? {
+        for (name, svg) in cam_charts(
+            &design.name,
+            &stage.settings,
+            leg,
+            design.gait.toe_off_fraction,
+        )? {
             out.push(OutputFile {
                 name,
                 bytes: svg.into_bytes(),
@@ -109,7 +114,9 @@ pub(super) fn cam_files(
     }
     if let Some(c) = &report.leg_comparison {
         summaries.push(format!(
-            "left cam vs right cam turned half a revolution: largest r2 difference {:.4} mm ({})",
+            "{} cam vs {} cam turned half a revolution: largest r2 difference {:.4} mm ({})",
+            c.leg.name(),
+            c.reference.name(),
             1e3 * c.max_difference_m,
             if c.same_profile_turned_half {
                 "one profile serves both legs"

@@ -93,7 +93,7 @@ fn impossible_geometry_exits_1_with_the_reason() {
     assert!(
         r.stderr.contains("infeasible design")
             && r.stderr.contains("no assembly")
-            && r.stderr.contains("> r3"),
+            && r.stderr.contains("r3 is 39.5 mm short"),
         "{}",
         r.stderr
     );
@@ -121,4 +121,81 @@ fn newton_failure_exits_1_with_the_reason() {
         v["reason"]
     );
     assert!(r.stderr.to_lowercase().contains("converge"), "{}", r.stderr);
+}
+
+/// Issue 11 item 12: the built-in (study's) design's data are its left hip; the right leg's heel strike
+/// is 26/51 of a stride later, and each leg's report says where its own heel strike is.
+#[test]
+fn each_leg_reports_its_own_heel_strike_the_data_leg_left() {
+    let r = gaitcam(&["cam"]);
+    // The study's design fails a check (exit 1); the report is printed all the same.
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    let line = |leg: &str| {
+        r.stdout
+            .lines()
+            .find(|l| l.starts_with(&format!("{leg} leg hip cam")))
+            .unwrap_or_else(|| panic!("no {leg} leg in\n{}", r.stdout))
+            .to_string()
+    };
+    assert!(
+        line("left").contains("heel strike at t = 0.000"),
+        "{}",
+        line("left")
+    );
+    assert!(
+        line("right").contains("heel strike at t = 0.510"),
+        "{}",
+        line("right")
+    );
+    assert!(
+        r.stdout.contains("right cam vs left cam turned"),
+        "{}",
+        r.stdout
+    );
+}
+
+/// Issue 11 item 13: text tables in one display unit per quantity kind, CSV with a fixed precision.
+#[test]
+fn tables_show_people_units_and_csv_a_fixed_precision() {
+    let text = gaitcam(&["cam", "--leg", "left"]).stdout;
+    assert!(text.contains("pitch_curvature.convex"), "{text}");
+    for bad in ["0.000000", "e8", "e9", " Pa ", " rad "] {
+        assert!(!text.contains(bad), "{bad:?} in\n{text}");
+    }
+    let row = |id: &str| {
+        text.lines()
+            .find(|l| l.trim_start().starts_with(id))
+            .unwrap()
+            .to_string()
+    };
+    assert!(
+        row("undercut.inner").contains(" 0  count"),
+        "{}",
+        row("undercut.inner")
+    );
+    assert!(
+        row("pitch_curvature.convex").contains(" mm "),
+        "{}",
+        row("pitch_curvature.convex")
+    );
+    let check = gaitcam(&["check"]).stdout;
+    assert!(
+        check.contains("874.5") && check.contains(" MPa "),
+        "{check}"
+    );
+    assert!(
+        check.contains("14.490") && check.contains(" kN "),
+        "{check}"
+    );
+    let csv = gaitcam(&["cam", "--leg", "left", "--format", "csv"]).stdout;
+    for line in csv.lines().skip(1) {
+        for cell in line.split(',') {
+            assert_eq!(
+                cell.split_once('.').map_or(0, |(_, d)| d.len()),
+                12,
+                "{cell}"
+            );
+        }
+    }
+    assert!(csv.contains(",-86.400000000000,"), "the second cam angle");
 }

@@ -202,7 +202,7 @@ fn svg_files_render_at_true_scale_with_the_cam_in_place() {
     let stage = run_cam_stage(&CamSettings::from_design(&design), &traj, &Leg::BOTH).unwrap();
 
     for cam in &stage.legs {
-        // CSV round trip: the same numbers as the synthesis, units in the header.
+        // CSV: the synthesis's numbers to the stated 6 decimals in mm, units in the header.
         let csv_path = out.join(format!(
             "{}_points.csv",
             file_stem(cam.leg, DrawingUnits::Mm)
@@ -213,7 +213,7 @@ fn svg_files_render_at_true_scale_with_the_cam_in_place() {
         assert_eq!(rows.len(), cam.points.len());
         for (row, p) in rows.iter().zip(&cam.points) {
             let x: f64 = row[3].parse().unwrap();
-            assert_eq!(x, p.inner_flank_m[0] * 1e3);
+            assert!((x - p.inner_flank_m[0] * 1e3).abs() <= 0.5e-6, "{x}");
         }
 
         let svg_path = out.join(format!("{}.svg", file_stem(cam.leg, DrawingUnits::Mm)));
@@ -359,4 +359,30 @@ fn run_includes_the_drawings() {
         }
     }
     assert!(r.stdout.contains("cam drawings: 6 files"), "{}", r.stdout);
+}
+
+/// Issue 11 item 14: the bore is a preferred metric size with a metric key; an inch bore gets an inch key.
+#[test]
+fn a_metric_bore_from_the_preferred_sizes_gets_a_metric_keyway() {
+    let dir = tempfile::tempdir().unwrap();
+    let keyway_line = |args: &[&str], name: &str| {
+        let out = dir.path().join(name);
+        let mut all = vec!["export", "--format", "svg", "--out", out.to_str().unwrap()];
+        all.extend_from_slice(args);
+        let r = gaitcam(&all);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        let svg = std::fs::read_to_string(out.join("hip_cam_left_mm.svg")).unwrap();
+        (
+            r.stderr,
+            svg.lines()
+                .find(|l| l.contains("KEYWAY FOR"))
+                .unwrap_or("")
+                .to_string(),
+        )
+    };
+    let (note, metric) = keyway_line(&[], "metric");
+    assert!(note.contains("bore 22.00 mm"), "{note}");
+    assert!(metric.contains("6 x 6 mm KEY, DIN 6885-1"), "{metric}");
+    let (_, inch) = keyway_line(&["--bore", "0.75 in"], "inch");
+    assert!(inch.contains("3/16 x 3/16 in KEY"), "{inch}");
 }
