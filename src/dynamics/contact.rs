@@ -65,23 +65,67 @@ pub fn friction(law: &FrictionLaw, fn_n: f64, vx: f64, z_m: f64) -> Friction {
                 bristle_rate_m_per_s: 0.0,
             }
         }
-        FrictionLaw::LuGre {
-            static_coefficient: mu_s,
-            kinetic_coefficient: mu_k,
-            stribeck_speed_m_per_s: vs,
-            bristle_stiffness_per_m: s0,
-            bristle_damping_s_per_m: s1,
-            viscous_s_per_m: s2,
-        } => {
-            let g = stribeck(mu_s, mu_k, vs, vx);
-            let zdot = vx - s0 * vx.abs() * z_m / g;
-            let mu = s0 * z_m + s1 * zdot + s2 * vx;
-            Friction {
-                fx_n: -fn_n * mu,
-                dfx_dvx: -fn_n * (s1 + s2),
-                dfx_dfn: -mu,
-                bristle_rate_m_per_s: zdot,
-            }
+        FrictionLaw::LuGre { .. } => {
+            let p = Bristles::of(law);
+            let zdot = vx - p.s0 * vx.abs() * z_m / p.g(vx);
+            let mu = p.s0 * z_m + p.s1 * zdot + p.s2 * vx;
+            p.force(fn_n, mu, p.s1 + p.s2, zdot)
+        }
+    }
+}
+
+/// LuGre's parameters, normalised by the normal force.
+struct Bristles {
+    mu_s: f64,
+    mu_k: f64,
+    vs: f64,
+    s0: f64,
+    s1: f64,
+    s2: f64,
+}
+
+impl Bristles {
+    /// The parameters of a LuGre law (zeros for another law; only called on LuGre).
+    fn of(law: &FrictionLaw) -> Bristles {
+        match *law {
+            FrictionLaw::LuGre {
+                static_coefficient,
+                kinetic_coefficient,
+                stribeck_speed_m_per_s,
+                bristle_stiffness_per_m,
+                bristle_damping_s_per_m,
+                viscous_s_per_m,
+            } => Bristles {
+                mu_s: static_coefficient,
+                mu_k: kinetic_coefficient,
+                vs: stribeck_speed_m_per_s,
+                s0: bristle_stiffness_per_m,
+                s1: bristle_damping_s_per_m,
+                s2: viscous_s_per_m,
+            },
+            FrictionLaw::PseudoCoulomb { .. } => Bristles {
+                mu_s: 0.0,
+                mu_k: 0.0,
+                vs: 1.0,
+                s0: 0.0,
+                s1: 0.0,
+                s2: 0.0,
+            },
+        }
+    }
+
+    /// g(v), dimensionless.
+    fn g(&self, v: f64) -> f64 {
+        stribeck(self.mu_s, self.mu_k, self.vs, v)
+    }
+
+    /// The force on the foot for the friction coefficient `mu` = F_x / -F_n and its velocity derivative.
+    fn force(&self, fn_n: f64, mu: f64, dmu_dv: f64, zdot: f64) -> Friction {
+        Friction {
+            fx_n: -fn_n * mu,
+            dfx_dvx: -fn_n * dmu_dv,
+            dfx_dfn: -mu,
+            bristle_rate_m_per_s: zdot,
         }
     }
 }
@@ -92,30 +136,15 @@ pub fn friction(law: &FrictionLaw, fn_n: f64, vx: f64, z_m: f64) -> Friction {
 pub fn friction_step(law: &FrictionLaw, fn_n: f64, vx: f64, z_m: f64, h_s: f64) -> (Friction, f64) {
     match *law {
         FrictionLaw::PseudoCoulomb { .. } => (friction(law, fn_n, vx, z_m), z_m),
-        FrictionLaw::LuGre {
-            static_coefficient: mu_s,
-            kinetic_coefficient: mu_k,
-            stribeck_speed_m_per_s: vs,
-            bristle_stiffness_per_m: s0,
-            bristle_damping_s_per_m: s1,
-            viscous_s_per_m: s2,
-        } => {
-            let g = stribeck(mu_s, mu_k, vs, vx);
-            let den = 1.0 + h_s * s0 * vx.abs() / g;
+        FrictionLaw::LuGre { .. } => {
+            let p = Bristles::of(law);
+            let den = 1.0 + h_s * p.s0 * vx.abs() / p.g(vx);
             let z_new = (z_m + h_s * vx) / den;
             let dz_dv = h_s / den;
             let zdot = (z_new - z_m) / h_s;
-            let mu = s0 * z_new + s1 * zdot + s2 * vx;
-            let dmu_dv = s0 * dz_dv + s1 * dz_dv / h_s + s2;
-            (
-                Friction {
-                    fx_n: -fn_n * mu,
-                    dfx_dvx: -fn_n * dmu_dv,
-                    dfx_dfn: -mu,
-                    bristle_rate_m_per_s: zdot,
-                },
-                z_new,
-            )
+            let mu = p.s0 * z_new + p.s1 * zdot + p.s2 * vx;
+            let dmu_dv = p.s0 * dz_dv + p.s1 * dz_dv / h_s + p.s2;
+            (p.force(fn_n, mu, dmu_dv, zdot), z_new)
         }
     }
 }
