@@ -2,35 +2,25 @@
 
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
-use clap::{Args, ValueEnum};
+use clap::Args;
 use gaitcam::design::Override;
+use gaitcam::dynamics::settings::Variant;
 use gaitcam::dynamics::{report, simulate, Outcome as Walk};
 use gaitcam::output::write_atomic;
 use std::path::PathBuf;
 
-/// The walking variant.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Variant {
-    /// Normal walking, no orthosis.
-    Normal,
-    /// The reference PGO: knee locked, hip cam, footplate released in swing.
-    FootRelease,
-    /// Hip and knee cams, no release.
-    KneeRelease,
-    /// Hip and knee cams and foot release.
-    FootKneeRelease,
-}
-
-impl Variant {
-    fn settings(self) -> gaitcam::dynamics::settings::Variant {
-        use gaitcam::dynamics::settings::Variant as V;
-        match self {
-            Variant::Normal => V::Normal,
-            Variant::FootRelease => V::FootRelease,
-            Variant::KneeRelease => V::KneeRelease,
-            Variant::FootKneeRelease => V::FootKneeRelease,
-        }
-    }
+/// A variant's name as `Variant::name` spells it.
+fn parse_variant(text: &str) -> Result<Variant, String> {
+    Variant::ALL
+        .into_iter()
+        .find(|v| v.name() == text)
+        .ok_or_else(|| {
+            let names: Vec<&str> = Variant::ALL.iter().map(|v| v.name()).collect();
+            format!(
+                "unknown variant \"{text}\"; expected one of {}",
+                names.join(", ")
+            )
+        })
 }
 
 #[derive(Debug, Args)]
@@ -38,7 +28,8 @@ pub struct SimulateArgs {
     /// The design file (TOML); without it, the built-in reference design.
     design: Option<PathBuf>,
     /// What walks (default: the design's dynamics.variant, normal walking unless it says otherwise).
-    #[arg(long, value_enum)]
+    /// (normal, foot-release, knee-release, foot-knee-release).
+    #[arg(long, value_parser = parse_variant)]
     variant: Option<Variant>,
     /// Strides to simulate (the first is discarded); overrides dynamics.strides.
     #[arg(long, value_parser = clap::value_parser!(u32).range(3..=50))]
@@ -54,7 +45,7 @@ pub struct SimulateArgs {
 pub fn run(args: &SimulateArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
     let mut design = load(args.design.as_deref(), set)?;
     if let Some(v) = args.variant {
-        design.dynamics.variant = v.settings();
+        design.dynamics.variant = v;
     }
     if let Some(n) = args.strides {
         design.dynamics.strides = n as usize;

@@ -72,12 +72,7 @@ pub(super) fn dynamics_spec(
     let variant = d
         .choice(
             "variant",
-            &[
-                ("normal", Variant::Normal),
-                ("foot-release", Variant::FootRelease),
-                ("knee-release", Variant::KneeRelease),
-                ("foot-knee-release", Variant::FootKneeRelease),
-            ],
+            &Variant::ALL.map(|v| (v.name(), v)),
             Some(d0.variant),
             p,
         )
