@@ -278,7 +278,7 @@ pub fn text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck) -> Strin
         ),
         Status::FeasibleNotConverged { stop } => format!("result: feasible, local phase stopped ({stop:?}) before the KKT tolerance (stationarity {:.2e})\n", o.kkt_stationarity),
         Status::Infeasible { most_violated, violation, at_stride_fraction } => format!(
-            "result: NO FEASIBLE DESIGN within the bounds; least infeasible point violates {most_violated:?} by {:.3} % of its limit at {:.1} % of the stride\n",
+            "result: NO FEASIBLE DESIGN within the bounds; least infeasible point violates {most_violated} by {:.3} % of its limit at {:.1} % of the stride\n",
             100.0 * violation,
             100.0 * at_stride_fraction
         ),
@@ -335,7 +335,7 @@ pub fn text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck) -> Strin
             .constraints
             .iter()
             .filter(|c| !c.satisfied)
-            .map(|c| format!("{:?}", c.group))
+            .map(|c| c.group.to_string())
             .collect();
         t.push_str(&format!(
             "  the starting design is infeasible (violates {}): a larger objective is the price of meeting every limit\n",
@@ -351,7 +351,7 @@ pub fn text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck) -> Strin
         ));
     }
     t.push_str(&format!(
-        "\n  {:<18} {:>12} {:>12}   (scaled: g <= 0 is satisfied, 0 is on the limit)\n",
+        "\n  {:<24} {:>12} {:>12}   (scaled: g <= 0 is satisfied, 0 is on the limit)\n",
         "constraint", "start", "optimum"
     ));
     for c in &o.optimum.constraints {
@@ -363,8 +363,8 @@ pub fn text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck) -> Strin
             .map(|x| format!("{:+.4}", x.worst_g))
             .unwrap_or_else(|| "-".into());
         t.push_str(&format!(
-            "  {:<18} {:>12} {:>+12.4}   {}{}\n",
-            format!("{:?}", c.group),
+            "  {:<24} {:>12} {:>+12.4}   {}{}\n",
+            c.group.to_string(),
             a,
             c.worst_g,
             if c.satisfied { "ok" } else { "VIOLATED" },

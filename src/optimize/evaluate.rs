@@ -32,31 +32,78 @@ use crate::trajectory::LegTrajectory;
 use serde::Serialize;
 use std::f64::consts::TAU;
 
-/// Which rule a constraint row belongs to.
+/// Which rule a constraint row belongs to. Each is named (in JSON and text) by the id of the check
+/// that `gaitcam cam` / `gaitcam check` reports for the same rule ([`Group::id`]); a rule over both
+/// flanks is named by the ids' common prefix.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
-#[serde(rename_all = "kebab-case")]
 pub enum Group {
-    /// The loop assembles on the design's branch.
+    /// The loop assembles on the design's branch (no check of its own: synthesis is infeasible).
+    #[serde(rename = "assembly")]
     Assembly,
     /// |pressure angle| within the limit.
+    #[serde(rename = "pressure_angle")]
     PressureAngle,
-    /// Flank radii of curvature within the limit (no undercut).
+    /// Flank radii of curvature within the limit (no undercut), both flanks.
+    #[serde(rename = "flank_curvature")]
     FlankCurvature,
     /// Transmission angle above its minimum.
+    #[serde(rename = "transmission_angle.min")]
     TransmissionMin,
     /// Transmission angle below its maximum.
+    #[serde(rename = "transmission_angle.max")]
     TransmissionMax,
     /// r2 at least the least cam-centre to roller-centre distance.
+    #[serde(rename = "shaft.r2_min")]
     LeastRadius,
     /// Peak follower force within the follower's rating over the safety factor.
+    #[serde(rename = "follower.capacity")]
     FollowerForce,
     /// Hertz pressure of the load-path force within the allowable, both flanks.
+    #[serde(rename = "contact")]
     ContactStress,
     /// Hertz pressure of the load case's simulated follower force within the allowable, both flanks.
+    #[serde(rename = "contact.simulated_force")]
     ContactSimulated,
 }
 
+impl std::fmt::Display for Group {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.id())
+    }
+}
+
 impl Group {
+    /// The name of the rule: the check id of `gaitcam cam` / `gaitcam check` for the same rule (or the
+    /// ids' common prefix for a rule over both flanks, `flank_curvature` and `contact`).
+    pub fn id(self) -> &'static str {
+        match self {
+            Group::Assembly => "assembly",
+            Group::PressureAngle => "pressure_angle",
+            Group::FlankCurvature => "flank_curvature",
+            Group::TransmissionMin => "transmission_angle.min",
+            Group::TransmissionMax => "transmission_angle.max",
+            Group::LeastRadius => "shaft.r2_min",
+            Group::FollowerForce => "follower.capacity",
+            Group::ContactStress => "contact",
+            Group::ContactSimulated => "contact.simulated_force",
+        }
+    }
+
+    /// The check ids of the same rule (both flanks' for a rule over both flanks).
+    pub fn check_ids(self) -> &'static [&'static str] {
+        match self {
+            Group::Assembly => &[],
+            Group::PressureAngle => &["pressure_angle"],
+            Group::FlankCurvature => &["flank_curvature.inner", "flank_curvature.outer"],
+            Group::TransmissionMin => &["transmission_angle.min"],
+            Group::TransmissionMax => &["transmission_angle.max"],
+            Group::LeastRadius => &["shaft.r2_min"],
+            Group::FollowerForce => &["follower.capacity"],
+            Group::ContactStress => &["contact.inner_flank", "contact.outer_flank"],
+            Group::ContactSimulated => &["contact.simulated_force"],
+        }
+    }
+
     /// Every group, in report order.
     pub const ALL: [Group; 9] = [
         Group::Assembly,
@@ -335,6 +382,30 @@ mod tests {
                         .fold(f64::NEG_INFINITY, f64::max);
                 assert!(worst.abs() < 1e-9, "{leg:?} {group:?}: {worst}");
             }
+        }
+    }
+
+    #[test]
+    fn every_constraint_is_named_by_the_checks_it_stands_for() {
+        // The ids a user reads in `gaitcam cam` / `gaitcam check` for the same rules.
+        let (_, _, _, drive, _) = offset_reference();
+        let d = load_design(&DesignSource::builtin(), &[]).unwrap();
+        let traj = hip_trajectories(&d).unwrap();
+        let stage = run_cam_stage(&CamSettings::from_design(&d), &traj, &Leg::BOTH).unwrap();
+        let mut ids: Vec<String> = stage.legs[0].checks.iter().map(|c| c.id.clone()).collect();
+        let strength = drive.legs.values().next().unwrap();
+        ids.extend(strength.checks.iter().map(|c| c.id.clone()));
+        // A check the design cannot evaluate (its roller is not in the catalog) keeps its id.
+        ids.extend(strength.not_evaluated.iter().map(|c| c.id.clone()));
+        for g in Group::ALL {
+            for id in g.check_ids() {
+                assert!(
+                    ids.iter().any(|x| x == id),
+                    "{g:?}: no check {id} in {ids:?}"
+                );
+                assert!(id.starts_with(g.id()), "{g:?}: {id} vs {}", g.id());
+            }
+            assert_eq!(serde_json::to_value(g).unwrap(), g.id());
         }
     }
 }

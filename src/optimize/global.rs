@@ -10,7 +10,8 @@ use argmin::core::observers::{Observe, ObserverMode};
 use argmin::core::{CostFunction, Error, Executor, PopulationState, State, KV};
 use argmin::solver::particleswarm::{Particle, ParticleSwarm};
 use rand::SeedableRng;
-use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// Penalty weight per unit of scaled constraint violation.
 pub const PENALTY: f64 = 100.0;
@@ -47,6 +48,30 @@ impl CostFunction for PenaltyCost<'_, '_> {
 struct ProgressObserver {
     report: Arc<dyn Fn(Progress) + Send + Sync>,
     total: u64,
+    evaluations: Arc<AtomicUsize>,
+    history: Arc<Mutex<Vec<GlobalIterate>>>,
+}
+
+/// One iteration of the swarm: the best penalty cost so far and the model evaluations spent so far.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GlobalIterate {
+    /// Swarm iteration (0: the initial population).
+    pub iteration: u64,
+    /// Model evaluations of the problem so far (the problem's own counter).
+    pub evaluations: usize,
+    /// Best penalty cost so far.
+    pub best_cost: f64,
+}
+
+/// What the swarm found.
+#[derive(Debug, Clone)]
+pub struct SwarmResult {
+    /// The best point (normalised variables).
+    pub best: Vec<f64>,
+    /// Its penalty cost.
+    pub best_cost: f64,
+    /// The best cost after each iteration.
+    pub history: Vec<GlobalIterate>,
 }
 
 impl Observe<PopulationState<Particle<Vec<f64>, f64>, f64>> for ProgressObserver {
@@ -55,6 +80,13 @@ impl Observe<PopulationState<Particle<Vec<f64>, f64>, f64>> for ProgressObserver
         state: &PopulationState<Particle<Vec<f64>, f64>, f64>,
         _kv: &KV,
     ) -> Result<(), Error> {
+        if let Ok(mut h) = self.history.lock() {
+            h.push(GlobalIterate {
+                iteration: state.get_iter(),
+                evaluations: self.evaluations.load(Ordering::Relaxed),
+                best_cost: state.get_best_cost(),
+            });
+        }
         (self.report)(Progress::Global {
             iteration: state.get_iter(),
             of: self.total,
@@ -64,14 +96,15 @@ impl Observe<PopulationState<Particle<Vec<f64>, f64>, f64>> for ProgressObserver
     }
 }
 
-/// The best point the swarm found and its cost.
+/// The best point the swarm found, its cost and the history of the best cost.
 pub fn particle_swarm(
     problem: &CamProblem<'_>,
     seed: u64,
     particles: usize,
     iterations: u64,
     report: Arc<dyn Fn(Progress) + Send + Sync>,
-) -> Result<(Vec<f64>, f64), String> {
+) -> Result<SwarmResult, String> {
+    let history = Arc::new(Mutex::new(Vec::new()));
     let n = problem.vars.len();
     let solver = ParticleSwarm::new((vec![0.0; n], vec![1.0; n]), particles)
         .with_rng_generator(rand::rngs::StdRng::seed_from_u64(seed));
@@ -81,6 +114,8 @@ pub fn particle_swarm(
             ProgressObserver {
                 report,
                 total: iterations,
+                evaluations: problem.evaluations.clone(),
+                history: history.clone(),
             },
             ObserverMode::Always,
         )
@@ -90,5 +125,10 @@ pub fn particle_swarm(
         .state()
         .get_best_param()
         .ok_or("particle swarm returned no best point")?;
-    Ok((best.position.clone(), result.state().get_best_cost()))
+    let history = history.lock().map(|h| h.clone()).unwrap_or_default();
+    Ok(SwarmResult {
+        best: best.position.clone(),
+        best_cost: result.state().get_best_cost(),
+        history,
+    })
 }

@@ -164,7 +164,7 @@ pub fn build_problem<'a>(
         limits: limits.clone(),
         terms: spec.terms.clone(),
         scales: spec.terms.iter().map(|(t, _)| nominal_scale(*t)).collect(),
-        evaluations: AtomicUsize::new(0),
+        evaluations: Arc::new(AtomicUsize::new(0)),
     };
     let xi0: Vec<f64> = spec
         .variables
@@ -206,7 +206,7 @@ pub fn optimize(
     let traj = hip_trajectories(design)?;
     let (problem, xi0) = build_problem(design, spec, limits, &traj);
 
-    let (xi_global, global_cost) = global::particle_swarm(
+    let swarm = global::particle_swarm(
         &problem,
         spec.seed,
         spec.particles,
@@ -214,6 +214,7 @@ pub fn optimize(
         progress.clone(),
     )
     .map_err(OptimizeError::Global)?;
+    let xi_global = swarm.best.clone();
     let global_evaluations = problem.evaluations.load(Ordering::Relaxed);
 
     let settings = sqp::SqpSettings::default();
@@ -227,11 +228,12 @@ pub fn optimize(
                 .all(|g| *g <= crate::tolerance::CONSTRAINT_SATISFIED)
         })
         .map(|ev| problem.objective(&ev));
-    let mut runs: Vec<(usize, sqp::SqpResult)> = Vec::new();
+    // (start index, the problem's evaluation count when the run began, the run)
+    let mut runs: Vec<(usize, usize, sqp::SqpResult)> = Vec::new();
     for (k, start) in [xi_global.clone(), xi0.clone()].into_iter().enumerate() {
         // The second start, the design itself, is needed only when the first run did not end at a
         // feasible KKT point at least as good as the starting design.
-        if let Some((_, first)) = runs.first() {
+        if let Some((_, _, first)) = runs.first() {
             let settled = first.stop == sqp::SqpStop::Converged
                 && first.infeasibility <= tol
                 && start_objective
@@ -244,18 +246,19 @@ pub fn optimize(
             continue;
         };
         let x = problem.lift(&start, &ev);
+        let before = problem.evaluations.load(Ordering::Relaxed);
         let r = sqp::solve(&problem, &x, &settings);
         progress(Progress::Local { start: k });
-        runs.push((k, r));
+        runs.push((k, before, r));
     }
     // Best: feasible with the least objective; otherwise the least infeasible.
     runs.sort_by(|a, b| {
-        let fa = a.1.infeasibility <= tol;
-        let fb = b.1.infeasibility <= tol;
+        let fa = a.2.infeasibility <= tol;
+        let fb = b.2.infeasibility <= tol;
         fb.cmp(&fa).then(if fa && fb {
-            a.1.objective.total_cmp(&b.1.objective)
+            a.2.objective.total_cmp(&b.2.objective)
         } else {
-            a.1.infeasibility.total_cmp(&b.1.infeasibility)
+            a.2.infeasibility.total_cmp(&b.2.infeasibility)
         })
     });
     let evaluations = problem.evaluations.load(Ordering::Relaxed);
@@ -264,8 +267,7 @@ pub fn optimize(
         design,
         spec,
         &xi0,
-        &xi_global,
-        global_cost,
+        &swarm,
         global_evaluations,
         runs,
         evaluations,

@@ -34,7 +34,7 @@ pub struct CamProblem<'a> {
     /// Scale of each term (its value at the start, or a typical size), SI.
     pub scales: Vec<f64>,
     /// Evaluations so far.
-    pub evaluations: AtomicUsize,
+    pub evaluations: std::sync::Arc<AtomicUsize>,
 }
 
 impl CamProblem<'_> {

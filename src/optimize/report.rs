@@ -104,6 +104,9 @@ pub struct HistoryRow {
     pub objective: f64,
     /// Largest constraint violation (global: not tracked, 0).
     pub infeasibility: f64,
+    /// Model evaluations spent when this row was reached, counted from the start of the optimization
+    /// (the same counter as the outcome's `evaluations`).
+    pub evaluations: usize,
 }
 
 /// Everything the optimizer found.
@@ -225,32 +228,47 @@ pub(super) fn build(
     _design: &Design,
     spec: &OptimizeSpec,
     xi0: &[f64],
-    xi_global: &[f64],
-    global_cost: f64,
+    swarm: &super::global::SwarmResult,
     global_evaluations: usize,
-    runs: Vec<(usize, SqpResult)>,
+    runs: Vec<(usize, usize, SqpResult)>,
     evaluations: usize,
     _tol: f64,
 ) -> Result<OptimizeOutcome, OptimizeError> {
     let n = problem.vars.len();
     let start = candidate(problem, xi0);
-    let best = runs.first().map(|(_, r)| r);
+    let best = runs.first().map(|(_, _, r)| r);
+    let best_offset = runs.first().map_or(0, |(_, before, _)| *before);
     let xi_opt: Vec<f64> = best
         .map(|r| r.x[..n].to_vec())
-        .unwrap_or_else(|| xi_global.to_vec());
+        .unwrap_or_else(|| swarm.best.clone());
     let optimum = candidate(problem, &xi_opt);
-    let mut history = vec![HistoryRow {
-        phase: "global",
-        iteration: spec.iterations as usize,
-        objective: global_cost,
-        infeasibility: 0.0,
-    }];
+    let mut history: Vec<HistoryRow> = swarm
+        .history
+        .iter()
+        .map(|h| HistoryRow {
+            phase: "global",
+            iteration: h.iteration as usize,
+            objective: h.best_cost,
+            infeasibility: 0.0,
+            evaluations: h.evaluations,
+        })
+        .collect();
+    if history.is_empty() {
+        history.push(HistoryRow {
+            phase: "global",
+            iteration: spec.iterations as usize,
+            objective: swarm.best_cost,
+            infeasibility: 0.0,
+            evaluations: global_evaluations,
+        });
+    }
     if let Some(r) = best {
         history.extend(r.history.iter().map(|h| HistoryRow {
             phase: "local",
             iteration: h.iteration,
             objective: h.objective,
             infeasibility: h.infeasibility,
+            evaluations: best_offset + h.evaluations,
         }));
     }
     let result = if optimum.feasible {
@@ -312,45 +330,71 @@ pub(super) fn build(
     })
 }
 
-/// The convergence history as CSV: `phase,iteration,objective_scaled,infeasibility`.
+/// The convergence history as CSV: `phase,iteration,evaluations,objective_scaled,infeasibility`
+/// (global rows: the swarm's best penalty cost, which equals the scaled objective at a feasible point).
 pub fn history_csv(o: &OptimizeOutcome) -> String {
-    let mut s = String::from("phase,iteration,objective_scaled,infeasibility\n");
+    let mut s = String::from("phase,iteration,evaluations,objective_scaled,infeasibility\n");
     for h in &o.history {
         s.push_str(&format!(
-            "{},{},{},{}\n",
-            h.phase, h.iteration, h.objective, h.infeasibility
+            "{},{},{},{},{}\n",
+            h.phase, h.iteration, h.evaluations, h.objective, h.infeasibility
         ));
     }
     s
 }
 
-/// The local phase's convergence: scaled objective and infeasibility against iteration.
-pub fn history_chart(o: &OptimizeOutcome, design: &str) -> crate::plot::Chart {
+/// The convergence of both phases against the model evaluations spent (the counter the console and
+/// `evaluations` report): the swarm's best penalty cost above, the SQP iterates' scaled objective and
+/// largest constraint violation below.
+pub fn history_charts(o: &OptimizeOutcome, design: &str) -> Vec<crate::plot::Chart> {
     use crate::plot::{Chart, Series};
-    let local: Vec<&HistoryRow> = o.history.iter().filter(|h| h.phase == "local").collect();
-    Chart {
-        title: format!(
-            "{design}: optimizer convergence (seed {}, {} evaluations)",
-            o.seed, o.evaluations
-        ),
-        x_label: "SQP iteration".into(),
-        y_label: "scaled objective (1 = starting design)".into(),
-        series: vec![
-            Series::line(
-                "objective",
-                local
-                    .iter()
-                    .map(|h| (h.iteration as f64, h.objective))
-                    .collect(),
+    let rows = |phase: &str, f: fn(&HistoryRow) -> f64| -> Vec<(f64, f64)> {
+        o.history
+            .iter()
+            .filter(|h| h.phase == phase)
+            .map(|h| (h.evaluations as f64, f(h)))
+            .collect()
+    };
+    let x_label = format!(
+        "model evaluations ({} in all: {} global, {} local)",
+        o.evaluations,
+        o.global_evaluations,
+        o.evaluations - o.global_evaluations.min(o.evaluations)
+    );
+    vec![
+        Chart {
+            title: format!(
+                "{design}: optimizer convergence, global phase (particle swarm, seed {})",
+                o.seed
             ),
-            Series::points(
-                "objective at each iterate",
-                local
-                    .iter()
-                    .map(|h| (h.iteration as f64, h.objective))
-                    .collect(),
+            x_label: x_label.clone(),
+            y_label: "best penalty cost (1 = starting design)".into(),
+            series: vec![
+                Series::line("best cost so far", rows("global", |h| h.objective)),
+                Series::points(
+                    "after each swarm iteration",
+                    rows("global", |h| h.objective),
+                ),
+            ],
+            equal_aspect: false,
+        },
+        Chart {
+            title: format!(
+                "{design}: optimizer convergence, local phase (SQP, {} iterations)",
+                o.local_iterations
             ),
-        ],
-        equal_aspect: false,
-    }
+            x_label,
+            y_label: "scaled objective; largest violation".into(),
+            series: vec![
+                Series::line("objective", rows("local", |h| h.objective)),
+                Series::points("objective at each iterate", rows("local", |h| h.objective)),
+                Series::dashed(
+                    "largest constraint violation",
+                    rows("local", |h| h.infeasibility),
+                )
+                .warning(),
+            ],
+            equal_aspect: false,
+        },
+    ]
 }

@@ -96,6 +96,8 @@ pub struct SqpIterate {
     pub radius: f64,
     /// Stationarity residual.
     pub stationarity: f64,
+    /// Problem evaluations of this run so far.
+    pub evaluations: usize,
 }
 
 /// The SQP result.
@@ -447,6 +449,7 @@ pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) 
                 infeasibility: infeas,
                 radius,
                 stationarity: stat,
+                evaluations,
             });
             stop = SqpStop::Converged;
             break;
@@ -468,6 +471,7 @@ pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) 
                 infeasibility: infeas,
                 radius,
                 stationarity: stat,
+                evaluations,
             });
             stop = if stat <= crate::tolerance::KKT_STATIONARITY_ROUNDOFF {
                 SqpStop::Converged
@@ -529,6 +533,7 @@ pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) 
             infeasibility: max_violation(&lin.g),
             radius,
             stationarity: stat,
+            evaluations,
         });
         if radius < crate::tolerance::STEP_NEGLIGIBLE {
             stop = SqpStop::StepTooSmall;

@@ -197,7 +197,7 @@ pub(super) fn optimize_files(
     });
     out.push(OutputFile {
         name: "optimize_convergence.svg".into(),
-        bytes: render_svg(&crate::optimize::report::history_chart(
+        bytes: crate::plot::render_svg_stack(&crate::optimize::report::history_charts(
             outcome,
             &design.name,
         ))?
@@ -223,7 +223,7 @@ pub(super) fn optimize_files(
     let infeasible = matches!(outcome.result, Status::Infeasible { .. });
     summaries.push(match &outcome.result {
         Status::Infeasible { most_violated, violation, .. } => {
-            format!("optimizer: no feasible design in the bounds; most violated {most_violated:?} by {:.2} % of its limit", 100.0 * violation)
+            format!("optimizer: no feasible design in the bounds; most violated {most_violated} by {:.2} % of its limit", 100.0 * violation)
         }
         _ => format!(
             "optimizer ({}): {} -> {} ({:+.2} %){}, seed {}, {} evaluations; written {name}.toml",

@@ -136,6 +136,106 @@ pub struct CamProfile {
     cos_m: Vec<f64>,
     /// Sine coefficients b_0..b_M (b_0 = 0), in metres.
     sin_m: Vec<f64>,
+    /// For more than [`EXACT_JET_MAX_SAMPLES`] samples: the interpolant on a finer grid, read in O(1).
+    table: Option<JetTable>,
+}
+
+/// Up to this many samples per revolution, [`CamProfile::jet`] sums the series (O(N) a call: a
+/// study that evaluates the profile at every sample is O(N^2), 17 million terms at this size). Above
+/// it, the series is evaluated once on a grid [`JET_TABLE_REFINEMENT`] times finer by inverse FFT
+/// (O(N log N)) and read between grid points by quintic Hermite interpolation (O(1) a call), so that
+/// a study over N samples is linear in N.
+pub const EXACT_JET_MAX_SAMPLES: usize = 4096;
+
+/// Grid refinement of the jet table: L = 8 N points per revolution. Quintic Hermite interpolation of
+/// a harmonic of order j on a grid of step h errs by about (j h)^6 / 46080 of its amplitude in value
+/// (O(h^6)), (j h)^5 / 1920 in slope; at the highest harmonic N / 2, j h = pi / 8 and the value error
+/// is below 1e-7 of that harmonic's amplitude, which for a cam made by synthesis is itself far below
+/// a micrometre (the test `large_profiles_read_the_table_to_1e_12_m` measures it).
+pub const JET_TABLE_REFINEMENT: usize = 8;
+
+/// The interpolant r2 and its first two derivatives on the grid x_k = 2 pi k / L.
+#[derive(Debug, Clone, PartialEq)]
+struct JetTable {
+    /// [r2, r2', r2''] at x_k, in m, m/rad, m/rad^2.
+    nodes: Vec<[f64; 3]>,
+    /// Grid step 2 pi / L, in radians.
+    step_rad: f64,
+}
+
+impl JetTable {
+    /// The series a_j, b_j evaluated on L = refinement x N points by three inverse FFTs:
+    /// p(x) = Re sum_j d_j e^{i j x} with d_j = a_j - i b_j, p' from i j d_j, p'' from -j^2 d_j.
+    fn new(cos_m: &[f64], sin_m: &[f64], n: usize) -> Self {
+        let l = JET_TABLE_REFINEMENT * n;
+        let ifft = FftPlanner::new().plan_fft_inverse(l);
+        let mut columns = [(); 3].map(|_| vec![Complex::new(0.0, 0.0); l]);
+        for (j, (&a, &b)) in cos_m.iter().zip(sin_m).enumerate() {
+            let d = Complex::new(a, -b);
+            let jf = j as f64;
+            columns[0][j] = d;
+            columns[1][j] = d * Complex::new(0.0, jf);
+            columns[2][j] = d * -(jf * jf);
+        }
+        for c in &mut columns {
+            ifft.process(c);
+        }
+        let nodes = (0..l)
+            .map(|k| [columns[0][k].re, columns[1][k].re, columns[2][k].re])
+            .collect();
+        JetTable {
+            nodes,
+            step_rad: TAU / l as f64,
+        }
+    }
+
+    /// [p, p', p''] at x in [0, 2 pi): the quintic Hermite interpolant of the two neighbouring nodes'
+    /// values, slopes and curvatures, and its derivatives.
+    fn jet(&self, x: f64) -> [f64; 3] {
+        let l = self.nodes.len();
+        let u = x / self.step_rad;
+        let k = (u.floor() as usize).min(l - 1);
+        let t = (u - k as f64).clamp(0.0, 1.0);
+        let (f0, f1) = (self.nodes[k], self.nodes[(k + 1) % l]);
+        let h = self.step_rad;
+        // Basis: value, slope (x h), curvature (x h^2) at each end, and their t-derivatives.
+        let (t2, t3) = (t * t, t * t * t);
+        let (t4, t5) = (t3 * t, t3 * t2);
+        let b = [
+            1.0 - 10.0 * t3 + 15.0 * t4 - 6.0 * t5,
+            t - 6.0 * t3 + 8.0 * t4 - 3.0 * t5,
+            0.5 * (t2 - 3.0 * t3 + 3.0 * t4 - t5),
+            10.0 * t3 - 15.0 * t4 + 6.0 * t5,
+            -4.0 * t3 + 7.0 * t4 - 3.0 * t5,
+            0.5 * (t3 - 2.0 * t4 + t5),
+        ];
+        let db = [
+            -30.0 * t2 + 60.0 * t3 - 30.0 * t4,
+            1.0 - 18.0 * t2 + 32.0 * t3 - 15.0 * t4,
+            0.5 * (2.0 * t - 9.0 * t2 + 12.0 * t3 - 5.0 * t4),
+            30.0 * t2 - 60.0 * t3 + 30.0 * t4,
+            -12.0 * t2 + 28.0 * t3 - 15.0 * t4,
+            0.5 * (3.0 * t2 - 8.0 * t3 + 5.0 * t4),
+        ];
+        let ddb = [
+            -60.0 * t + 180.0 * t2 - 120.0 * t3,
+            -36.0 * t + 96.0 * t2 - 60.0 * t3,
+            0.5 * (2.0 - 18.0 * t + 36.0 * t2 - 20.0 * t3),
+            60.0 * t - 180.0 * t2 + 120.0 * t3,
+            -24.0 * t + 84.0 * t2 - 60.0 * t3,
+            0.5 * (6.0 * t - 24.0 * t2 + 20.0 * t3),
+        ];
+        let w = [
+            f0[0],
+            h * f0[1],
+            h * h * f0[2],
+            f1[0],
+            h * f1[1],
+            h * h * f1[2],
+        ];
+        let dot = |basis: &[f64; 6]| basis.iter().zip(&w).map(|(b, w)| b * w).sum::<f64>();
+        [dot(&b), dot(&db) / h, dot(&ddb) / (h * h)]
+    }
 }
 
 impl CamProfile {
@@ -167,11 +267,13 @@ impl CamProfile {
             cos_m.push(w * c.re);
             sin_m.push(if j == 0 || 2 * j == n { 0.0 } else { -w * c.im });
         }
+        let table = (n > EXACT_JET_MAX_SAMPLES).then(|| JetTable::new(&cos_m, &sin_m, n));
         Ok(CamProfile {
             start_rad,
             samples_m,
             cos_m,
             sin_m,
+            table,
         })
     }
 
@@ -341,8 +443,17 @@ impl CamProfile {
     }
 
     /// [r2, dr2/dpsi, d2r2/dpsi2] at psi, in m, m/rad, m/rad^2 (derivatives of the interpolant).
+    /// Exact sum of the series up to [`EXACT_JET_MAX_SAMPLES`] samples, the jet table above.
     pub fn jet(&self, psi_rad: f64) -> [f64; 3] {
         let x = (psi_rad - self.start_rad).rem_euclid(TAU);
+        if let Some(table) = &self.table {
+            return table.jet(x);
+        }
+        self.series_jet(x)
+    }
+
+    /// The series summed at x = psi - psi_0 in [0, 2 pi).
+    fn series_jet(&self, x: f64) -> [f64; 3] {
         let (s1, c1) = x.sin_cos();
         let (mut s, mut c) = (0.0, 1.0);
         let mut out = [self.cos_m[0], 0.0, 0.0];
@@ -516,5 +627,38 @@ mod tests {
         assert!(e.to_string().contains("no cam_angle_deg column"), "{e}");
         let e = CamProfile::from_csv("cam_angle_deg,r2_m\n0,abc\n", 0.0).unwrap_err();
         assert!(e.to_string().contains("line 2"), "{e}");
+    }
+
+    #[test]
+    fn large_profiles_read_the_table_to_1e_12_m() {
+        // A cam-like profile (mean 70 mm, a few harmonics of millimetres, a small high-order ripple)
+        // just above the exact-sum limit, odd and even N: table against the series summed directly.
+        for n in [EXACT_JET_MAX_SAMPLES + 1, 2 * EXACT_JET_MAX_SAMPLES] {
+            let f = |x: f64| {
+                0.07 + 0.008 * x.sin()
+                    + 0.003 * (2.0 * x + 0.4).cos()
+                    + 0.0005 * (7.0 * x).sin()
+                    + 1e-6 * (300.0 * x).cos()
+            };
+            let ys = (0..n).map(|k| f(0.2 + TAU * k as f64 / n as f64)).collect();
+            let p = CamProfile::from_uniform(0.2, ys).unwrap();
+            assert!(p.table.is_some());
+            let mut worst = [0.0f64; 3];
+            for i in 0..4001 {
+                let psi = -1.0 + 8.0 * i as f64 / 4001.0;
+                let x = (psi - 0.2).rem_euclid(TAU);
+                let (fast, exact) = (p.jet(psi), p.series_jet(x));
+                for d in 0..3 {
+                    worst[d] = worst[d].max((fast[d] - exact[d]).abs());
+                }
+            }
+            assert!(worst[0] < 1e-12, "n {n}: value error {worst:?}");
+            assert!(worst[1] < 1e-10, "n {n}: slope error {worst:?}");
+            assert!(worst[2] < 1e-7, "n {n}: curvature error {worst:?}");
+            // At the samples the table reproduces the data.
+            for k in (0..n).step_by(97) {
+                assert!((p.r2_m(p.sample_angle_rad(k)) - p.samples_m()[k]).abs() < 1e-12);
+            }
+        }
     }
 }

@@ -217,7 +217,7 @@ fn an_infeasible_problem_names_the_most_violated_constraint() {
     ]);
     assert_eq!(r.code, 1, "{}", r.stderr);
     assert!(
-        r.stdout.contains("NO FEASIBLE DESIGN") && r.stdout.contains("PressureAngle"),
+        r.stdout.contains("NO FEASIBLE DESIGN") && r.stdout.contains("violates pressure_angle"),
         "{}",
         r.stdout
     );
