@@ -22,7 +22,7 @@ pub mod synthesis;
 pub use charts::cam_charts;
 pub use checks::{kinematic_checks, FlankDefect};
 pub use pair::{compare_legs, LegComparison};
-pub use stage::{points_csv, run_cam_stage, CamStage};
+pub use stage::{legs_synthesized_on_this_thread, points_csv, run_cam_stage, CamStage};
 pub use summary::{CamLegSummary, CamReport, PointSummary};
 pub use synthesis::{point_at, stride_fractions, synthesize_points, CamPoint, Infeasible};
 

@@ -50,6 +50,7 @@ pub fn run_cam_stage(
 ) -> Result<CamStage, Infeasible> {
     let mut out = Vec::new();
     for &leg in legs {
+        SYNTHESES.with(|n| n.set(n.get() + 1));
         out.push(synthesize_cam(settings, traj.leg(leg))?);
     }
     let comparison = out
@@ -62,6 +63,16 @@ pub fn run_cam_stage(
         legs: out,
         comparison,
     })
+}
+
+thread_local! {
+    static SYNTHESES: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// How many legs [`run_cam_stage`] has synthesized on this thread so far: instrumentation for the test
+/// that one `gaitcam run` synthesizes the starting design's cams once (`analysis`).
+pub fn legs_synthesized_on_this_thread() -> usize {
+    SYNTHESES.with(|n| n.get())
 }
 
 /// Decimals of every number in [`points_csv`]: 12 (1 pm for lengths in metres, 1e-12 deg for angles),

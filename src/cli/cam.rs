@@ -3,10 +3,11 @@
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::cam::{cam_charts, points_csv, run_cam_stage, CamLegSummary, CamSettings};
+use gaitcam::analysis::{Analysis, Scope};
+use gaitcam::cam::{cam_charts, points_csv, CamLegSummary};
 use gaitcam::design::Override;
 use gaitcam::output::write_atomic;
-use gaitcam::trajectory::{hip_trajectories, Leg};
+use gaitcam::trajectory::Leg;
 use std::path::PathBuf;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -43,14 +44,14 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
         });
     }
     let design = load(args.design.as_deref(), &set)?;
-    let traj = hip_trajectories(&design)?;
     let legs: Vec<Leg> = match args.leg {
         LegChoice::Left => vec![Leg::Left],
         LegChoice::Right => vec![Leg::Right],
         LegChoice::Both => Leg::BOTH.to_vec(),
     };
-    let settings = CamSettings::from_design(&design);
-    let stage = match run_cam_stage(&settings, &traj, &legs) {
+    let analysis = Analysis::of(&design, &Scope::cams(&legs))?;
+    let settings = &analysis.cam_settings;
+    let stage = match &analysis.cams {
         Ok(s) => s,
         Err(infeasible) => {
             if args.format == Format::Json {

@@ -3,10 +3,9 @@
 use super::{load, Failure, Outcome, ReportFormat as Format};
 use crate::cli::printer::{check_table, location, Printer};
 use clap::Args;
-use gaitcam::cam::{run_cam_stage, CamSettings};
+use gaitcam::analysis::Analysis;
 use gaitcam::design::Override;
-use gaitcam::drive::{run_drive_checks, DriveStage};
-use gaitcam::trajectory::{hip_trajectories, Leg};
+use gaitcam::drive::DriveStage;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -24,20 +23,23 @@ pub struct CheckArgs {
 
 pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
     let design = load(args.design.as_deref(), set)?;
-    let traj = hip_trajectories(&design)?;
-    let settings = CamSettings::from_design(&design);
-    let cams = match run_cam_stage(&settings, &traj, &Leg::BOTH) {
-        Ok(c) => c,
-        Err(e) => {
+    let analysis = Analysis::full(&design)?;
+    let (cams, stage) = match (&analysis.cams, &analysis.drive) {
+        (Ok(c), Some(d)) => (c, d),
+        (Err(e), _) => {
             printer.error(&format!("infeasible design: {e}"));
             return Ok(Outcome::CheckFailed);
         }
+        (Ok(_), None) => {
+            return Err(Failure(
+                "internal error: the strength checks did not run".into(),
+            ))
+        }
     };
-    let stage = run_drive_checks(&design, &cams)?;
     let kinematics_pass = cams.all_pass();
     match args.format {
-        Format::Json => printer.result(&serde_json::to_string_pretty(&stage)?),
-        Format::Text => printer.result(&text(&stage, kinematics_pass)),
+        Format::Json => printer.result(&serde_json::to_string_pretty(stage)?),
+        Format::Text => printer.result(&text(stage, kinematics_pass)),
     }
     let not_evaluated = stage.legs.values().any(|r| !r.not_evaluated.is_empty());
     Ok(

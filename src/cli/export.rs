@@ -3,13 +3,13 @@
 use super::{default_out_dir, load, Failure, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::cam::{run_cam_stage, CamSettings};
+use gaitcam::analysis::{Analysis, Scope};
 use gaitcam::design::Override;
 use gaitcam::export::{
     export_cams, ContourForm, DrawingUnits, ExportError, ExportOptions, Formats, KeyStandard,
 };
 use gaitcam::output::{check_target, write_atomic};
-use gaitcam::trajectory::{hip_trajectories, Leg};
+use gaitcam::trajectory::Leg;
 use gaitcam::units::{parse_si, Dimension};
 use std::path::PathBuf;
 
@@ -128,9 +128,16 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
         .out
         .clone()
         .unwrap_or_else(|| default_out_dir(&design).join("drawings"));
-    let traj = hip_trajectories(&design)?;
-    let settings = CamSettings::from_design(&design);
-    let stage = match run_cam_stage(&settings, &traj, &Leg::BOTH) {
+    let analysis = Analysis::of(
+        &design,
+        &Scope {
+            legs: Leg::BOTH.to_vec(),
+            // The bore comes from the cam shaft's strength check unless --bore gives it.
+            strength: args.bore.is_none(),
+        },
+    )?;
+    let traj = &analysis.trajectories;
+    let stage = match &analysis.cams {
         Ok(s) => s,
         Err(infeasible) => {
             printer.error(&format!("infeasible design, no cam to draw: {infeasible}"));
@@ -138,9 +145,8 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
         }
     };
     let mut options = options;
-    if args.bore.is_none() {
-        let drive = gaitcam::drive::run_drive_checks(&design, &stage)?;
-        options.bore_diameter_m = gaitcam::export::cam_bore_m(&design, &drive);
+    if let Some(drive) = &analysis.drive {
+        options.bore_diameter_m = gaitcam::export::cam_bore_m(&design, drive);
         printer.note(&format!(
             "bore {:.2} mm (from the cam shaft's strength check)",
             1e3 * options.bore_diameter_m
@@ -149,7 +155,7 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
     if args.keyway.is_none() {
         options.keyway = KeyStandard::for_bore(options.bore_diameter_m);
     }
-    let export = match export_cams(&design, &traj, &stage, &options) {
+    let export = match export_cams(&design, traj, stage, &options) {
         Ok(e) => e,
         Err(e) if e.is_design_outcome() => {
             printer.error(&format!("drawings NOT MADE: {e}"));

@@ -82,6 +82,9 @@ pub fn run(
         ));
     }
     let design = load(args.design.as_deref(), &set)?;
+    // The starting design analysed once: its cams and strength checks give the optimizer's limits, its
+    // roller selection, its drive parts and the re-check's comparison.
+    let start = gaitcam::analysis::Analysis::full(&design)?;
     let spec = OptimizeSpec::from_design(&design);
     if let Some(n) = args.pareto {
         // Each point of the front is a whole optimization: 1e9 was accepted before.
@@ -93,7 +96,7 @@ pub fn run(
         // With the roller among the variables, the front is drawn for the roller the optimizer chooses
         // (the roller is not varied along the front).
         let front_design = if spec.choose_roller {
-            let chosen = optimize_design(&design, &spec, Arc::new(|_| {}))?;
+            let chosen = optimize_design(&design, &start, &spec, Arc::new(|_| {}))?;
             if let Some(r) = chosen.rollers.iter().find(|r| r.chosen) {
                 printer.note(&format!(
                     "note: the front is drawn for the roller the optimizer chooses, {} ({:.1} mm)",
@@ -105,11 +108,22 @@ pub fn run(
         } else {
             design.clone()
         };
-        let (limits, notes) = limits_from_checks(&front_design);
+        let front_start = if spec.choose_roller {
+            gaitcam::analysis::Analysis::full(&front_design)?
+        } else {
+            start.clone()
+        };
+        let (limits, notes) = limits_from_checks(&front_design, &front_start);
         for n in &notes {
             printer.note(&format!("note: {n}"));
         }
-        let front = gaitcam::optimize::pareto::pareto_front(&front_design, &spec, &limits, n)?;
+        let front = gaitcam::optimize::pareto::pareto_front(
+            &front_design,
+            &front_start.trajectories,
+            &spec,
+            &limits,
+            n,
+        )?;
         if let Some(path) = &args.plot {
             let svg = gaitcam::plot::render_svg(&gaitcam::optimize::pareto::pareto_chart(
                 &front,
@@ -194,7 +208,7 @@ pub fn run(
             }
         }
     });
-    let optimized = optimize_design(&design, &spec, progress)?;
+    let optimized = optimize_design(&design, &start, &spec, progress)?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
@@ -206,7 +220,7 @@ pub fn run(
         Some(p) => DesignSource::from_path(p)?,
         None => DesignSource::builtin(),
     };
-    let (written, full) = write_and_recheck(&design, &source, &set, &optimized)?;
+    let (written, full) = write_and_recheck(&design, &start, &source, &set, &optimized)?;
     if let Some(path) = &args.write {
         let text = relocate_paths(&written, &source.base_dir, path)?;
         write_atomic(path, text.as_bytes(), args.force)?;

@@ -11,7 +11,8 @@
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, Subcommand, ValueEnum};
-use gaitcam::cam::{run_cam_stage, stride_fractions, CamSettings};
+use gaitcam::analysis::{Analysis, Scope};
+use gaitcam::cam::{stride_fractions, CamSettings};
 use gaitcam::design::{Design, Override};
 use gaitcam::kinematics::{FourBar, FourBarBranch};
 use gaitcam::output::write_atomic;
@@ -201,9 +202,9 @@ fn run_step_length(
         toe_off_fraction: args.toe_off.unwrap_or(design.gait.toe_off_fraction),
     };
     settings.validate()?;
-    let traj = hip_trajectories(&design)?;
-    let cam_settings = CamSettings::from_design(&design);
-    let stage = match run_cam_stage(&cam_settings, &traj, &Leg::BOTH) {
+    let analysis = Analysis::of(&design, &Scope::cams(&Leg::BOTH))?;
+    let traj = &analysis.trajectories;
+    let stage = match &analysis.cams {
         Ok(s) => s,
         Err(infeasible) => {
             printer.error(&format!(
@@ -218,7 +219,7 @@ fn run_step_length(
             "internal error: the cam stage did not synthesize both legs".into(),
         ));
     };
-    let study = step_length_study(&design, &traj, given, opposite, &settings)?;
+    let study = step_length_study(&design, traj, given, opposite, &settings)?;
     match args.format {
         Format::Json => printer.result(&serde_json::to_string_pretty(&study)?),
         Format::Csv => printer.result(&step_length_csv(&study)),

@@ -252,13 +252,49 @@ pub struct LoadCase {
     /// Optional CSV of the hip moment over the stride (`stride_fraction,hip_moment_n_m`).
     pub hip_moment_curve: Option<String>,
     /// The curve's samples (empty without a curve).
-    pub hip_moment_samples: Vec<crate::strength::MomentSample>,
+    pub hip_moment_samples: Vec<crate::loads::MomentSample>,
     /// Peak hip power.
     pub hip_power_peak_w: Option<f64>,
     /// Peak cam-follower contact force from the study's simulation.
     pub follower_force_peak_n: f64,
     /// Peak vertical ground force on one foot.
     pub ground_force_peak_n: f64,
+}
+
+impl LoadCase {
+    /// The load case as the load history the strength checks and the optimizer read.
+    pub fn load_history(&self) -> crate::loads::LoadHistory {
+        use crate::loads::{HipMoment, LoadHistory, LoadSource};
+        let (source, hip_moment) =
+            match (&self.hip_moment_curve, self.hip_moment_samples.is_empty()) {
+                (Some(file), false) => (
+                    LoadSource::LoadCaseCurve { file: file.clone() },
+                    HipMoment::Curve {
+                        samples: self.hip_moment_samples.clone(),
+                    },
+                ),
+                _ => (
+                    LoadSource::LoadCaseEnvelope,
+                    HipMoment::Envelope {
+                        peak_n_m: self.hip_moment_peak_n_m,
+                    },
+                ),
+            };
+        LoadHistory {
+            source,
+            hip_moment,
+            follower_force_peak_n: Some(self.follower_force_peak_n),
+            hip_power_peak_w: self.hip_power_peak_w,
+            ground_force_peak_n: self.ground_force_peak_n,
+        }
+    }
+}
+
+impl Design {
+    /// The loads of one stride the strength checks and the optimizer read (the design's load case).
+    pub fn load_history(&self) -> crate::loads::LoadHistory {
+        self.load_case.load_history()
+    }
 }
 
 /// The foot-release drive (brief section 5).

@@ -522,7 +522,7 @@ fn load_case_spec(root: &Section, base_dir: &std::path::Path, p: &mut Problems) 
     if let Some(rel) = &lc.hip_moment_curve {
         let path = base_dir.join(rel);
         match crate::input::read_text(&path) {
-            Ok(text) => match crate::strength::parse_hip_moment_csv(&text) {
+            Ok(text) => match crate::loads::parse_hip_moment_csv(&text) {
                 Ok(s) => lc.hip_moment_samples = s,
                 Err(e) => p.push(
                     "load-case.hip-moment-curve",

@@ -9,7 +9,7 @@ pub mod parts;
 use crate::cam::{CamLeg, CamSettings, CamStage};
 use crate::design::Design;
 use crate::strength::{
-    check_strength, DriveState, FollowerSpec, FootReleaseInput, HipLinkage, HipLoad, StrengthError,
+    check_strength, DriveState, FollowerSpec, FootReleaseInput, HipLinkage, StrengthError,
     StrengthInput, StrengthReport,
 };
 use crate::trajectory::Leg;
@@ -53,16 +53,7 @@ pub fn strength_input(d: &Design, settings: &CamSettings) -> StrengthInput {
             crank_length_m: settings.linkage.r4_m,
             guide_offset_m: settings.linkage.guide_offset_m,
         },
-        hip_load: if d.load_case.hip_moment_samples.is_empty() {
-            HipLoad::Envelope {
-                peak_n_m: d.load_case.hip_moment_peak_n_m,
-            }
-        } else {
-            HipLoad::Curve {
-                samples: d.load_case.hip_moment_samples.clone(),
-            }
-        },
-        follower_force_simulated_n: Some(d.load_case.follower_force_peak_n),
+        loads: d.load_history(),
         cam_material: c.cam_material.clone(),
         follower: FollowerSpec {
             designation: c.follower.clone(),

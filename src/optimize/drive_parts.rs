@@ -6,17 +6,17 @@
 //! on the starting design with the chosen roller, and holds for the optimum; the re-check confirms it.
 
 use super::OptimizeError;
-use crate::cam::{run_cam_stage, CamSettings};
+use crate::analysis::Analysis;
 use crate::design::Design;
 use crate::drive::parts::{foot_release_parts, hip_motor_part, PartChoice, PartRole};
-use crate::drive::run_drive_checks;
 use crate::strength::hip_motor::HipDemand;
-use crate::trajectory::{hip_trajectories, Leg};
 
 /// The chosen parts for `roles`, and notes on the choice (a part no catalog entry can supply is kept as
-/// the design has it, and the note says so).
+/// the design has it, and the note says so). The hip motor is chosen from the hip demand of the starting
+/// design's analysis `start` (the cam torque T = M dtheta4/dphi depends on neither links nor roller).
 pub fn choose_drive_parts(
     d: &Design,
+    start: &Analysis,
     roles: &[PartRole],
 ) -> Result<(Vec<PartChoice>, Vec<String>), OptimizeError> {
     let mut parts = Vec::new();
@@ -31,17 +31,18 @@ pub fn choose_drive_parts(
         }
     }
     if roles.contains(&PartRole::HipMotor) {
-        let traj = hip_trajectories(d)?;
-        match run_cam_stage(&CamSettings::from_design(d), &traj, &Leg::BOTH) {
-            Ok(cams) => {
-                let stage = run_drive_checks(d, &cams)?;
+        match (&start.cams, &start.drive) {
+            (Ok(_), Some(stage)) => {
                 let demands: Vec<&HipDemand> =
                     stage.legs.values().map(|r| &r.hip_drive.demand).collect();
                 parts.push(hip_motor_part(d, &demands));
             }
-            Err(e) => notes.push(format!(
+            (Err(e), _) => notes.push(format!(
                 "hip-motor: the starting design's cams cannot be synthesized ({e}): not chosen"
             )),
+            (Ok(_), None) => notes.push(
+                "hip-motor: the starting design's strength checks were not run: not chosen".into(),
+            ),
         }
     }
     for p in &parts {

@@ -6,47 +6,33 @@
 //! again in full afterwards.
 
 use super::{ContactLimit, LoadLimits};
-use crate::cam::{run_cam_stage, CamSettings};
+use crate::analysis::Analysis;
 use crate::design::Design;
-use crate::drive::run_drive_checks;
 use crate::strength::FollowerSelection;
-use crate::trajectory::{hip_trajectories, Leg};
 
-fn starting_stage(design: &Design) -> Option<crate::cam::CamStage> {
-    let settings = CamSettings::from_design(design);
-    hip_trajectories(design)
-        .ok()
-        .and_then(|t| run_cam_stage(&settings, &t, &Leg::BOTH).ok())
-}
-
-/// The follower selection of the starting design's strength checks (`None` when it cannot be synthesized
-/// or checked).
-pub fn starting_selection(design: &Design) -> Option<FollowerSelection> {
-    let stage = starting_stage(design)?;
-    let drive = run_drive_checks(design, &stage).ok()?;
-    drive
+/// The follower selection of the starting design's strength checks (`None` when its cams cannot be
+/// synthesized).
+pub fn starting_selection(start: &Analysis) -> Option<FollowerSelection> {
+    start
+        .drive
+        .as_ref()?
         .legs
         .values()
         .map(|r| r.follower.selection.clone())
         .max_by(|a, b| a.required_capacity_n.total_cmp(&b.required_capacity_n))
 }
 
-/// The limits, with notes saying where each came from or why it is missing.
-pub fn limits_from_checks(design: &Design) -> (LoadLimits, Vec<String>) {
+/// The limits of `design`, from its analysis `start`, with notes saying where each came from or why it
+/// is missing.
+pub fn limits_from_checks(design: &Design, start: &Analysis) -> (LoadLimits, Vec<String>) {
     let mut limits = LoadLimits {
         hip_moment_peak_n_m: design.load_case.hip_moment_peak_n_m,
         ..LoadLimits::default()
     };
     let mut notes = Vec::new();
-    let Some(stage) = starting_stage(design) else {
-        notes.push("the starting design cannot be synthesized: no strength limits (least r2, follower force) applied".into());
-        return (limits, notes);
-    };
-    match run_drive_checks(design, &stage) {
-        Err(e) => notes.push(format!(
-            "strength checks of the starting design failed ({e}): no strength limits applied"
-        )),
-        Ok(drive) => {
+    match &start.drive {
+        None => notes.push("the starting design cannot be synthesized: no strength limits (least r2, follower force) applied".into()),
+        Some(drive) => {
             let r2 = drive
                 .legs
                 .values()
@@ -71,7 +57,7 @@ pub fn limits_from_checks(design: &Design) -> (LoadLimits, Vec<String>) {
                         contact.roller_width_m,
                         compliance,
                         allow,
-                        Some(design.load_case.follower_force_peak_n),
+                        start.loads.follower_force_peak_n,
                     ));
                     notes.push(format!(
                         "Hertz pressure at most {:.0} MPa on both flanks ({}), roller width {:.1} mm, also under the load case's {:.0} N",

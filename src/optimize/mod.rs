@@ -28,7 +28,7 @@ pub use variables::{Bounded, Variable, VariableAccess};
 
 use crate::cam::{stride_fractions, CamSettings};
 use crate::design::Design;
-use crate::trajectory::{hip_trajectories, Leg};
+use crate::trajectory::Leg;
 use problem::CamProblem;
 use serde::Serialize;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -96,6 +96,15 @@ pub enum OptimizeError {
     /// The specification is unusable.
     #[error("optimize: {0}")]
     Spec(String),
+}
+
+impl From<crate::analysis::AnalysisError> for OptimizeError {
+    fn from(e: crate::analysis::AnalysisError) -> Self {
+        match e {
+            crate::analysis::AnalysisError::Gait(e) => OptimizeError::Gait(e),
+            crate::analysis::AnalysisError::Strength(e) => OptimizeError::Strength(e),
+        }
+    }
 }
 
 /// Typical size of each term, used to scale when the starting design does not assemble.
@@ -180,20 +189,21 @@ pub fn build_problem<'a>(
 }
 
 /// The report of a design as it stands (its variables, objective terms and constraint groups) under
-/// `limits`, without optimizing.
+/// `limits`, without optimizing (`traj`: the design's trajectories, from its analysis).
 pub fn evaluate_start(
     design: &Design,
+    traj: &crate::trajectory::HipTrajectories,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
 ) -> Result<CandidateReport, OptimizeError> {
-    let traj = hip_trajectories(design)?;
-    let (problem, xi0) = build_problem(design, spec, limits, &traj);
+    let (problem, xi0) = build_problem(design, spec, limits, traj);
     Ok(report::candidate(&problem, &xi0))
 }
 
-/// Runs the optimizer on a design.
+/// Runs the optimizer on a design (`traj`: the design's trajectories, from its analysis).
 pub fn optimize(
     design: &Design,
+    traj: &crate::trajectory::HipTrajectories,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
@@ -203,8 +213,7 @@ pub fn optimize(
             "needs at least one variable and one objective term".into(),
         ));
     }
-    let traj = hip_trajectories(design)?;
-    let (problem, xi0) = build_problem(design, spec, limits, &traj);
+    let (problem, xi0) = build_problem(design, spec, limits, traj);
 
     let swarm = global::particle_swarm(
         &problem,

@@ -49,8 +49,11 @@ fn point(o: &OptimizeOutcome, eps: f64) -> ParetoPoint {
 }
 
 /// The front with `points` designs (at least 2), from the smallest cam to the least follower force.
+///
+/// `traj`: the design's trajectories (from its analysis).
 pub fn pareto_front(
     design: &Design,
+    traj: &crate::trajectory::HipTrajectories,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
     points: usize,
@@ -62,9 +65,10 @@ pub fn pareto_front(
         ..spec.clone()
     };
     let size_first = with(vec![(Term::CamSize, 1.0), (Term::FollowerForce, 0.0)]);
-    let smallest = optimize(design, &size_first, limits, quiet.clone())?;
+    let smallest = optimize(design, traj, &size_first, limits, quiet.clone())?;
     let least_force = optimize(
         design,
+        traj,
         &with(vec![(Term::FollowerForce, 1.0), (Term::CamSize, 0.0)]),
         limits,
         quiet.clone(),
@@ -82,7 +86,7 @@ pub fn pareto_front(
             ..limits.clone()
         };
         front.push(point(
-            &optimize(design, &size_first, &lim, quiet.clone())?,
+            &optimize(design, traj, &size_first, &lim, quiet.clone())?,
             eps,
         ));
     }

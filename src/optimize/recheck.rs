@@ -3,11 +3,9 @@
 //! starting design shows with the same value is marked *unchanged*: it does not depend on the
 //! optimizer's variables (the foot-release motor, say), so no choice of them can mend it.
 
-use crate::cam::{run_cam_stage, CamSettings};
+use crate::analysis::{Analysis, CheckRow};
 use crate::check::Check;
 use crate::design::Design;
-use crate::drive::run_drive_checks;
-use crate::trajectory::{hip_trajectories, Leg};
 use serde::Serialize;
 
 /// One failing check of the optimized design.
@@ -34,29 +32,12 @@ pub struct Recheck {
     pub failures: Vec<RecheckFailure>,
 }
 
-type Rows = Vec<(String, &'static str, Check)>;
-
-fn all_checks(d: &Design) -> Result<Rows, String> {
-    let traj = hip_trajectories(d).map_err(|e| e.to_string())?;
-    let stage = run_cam_stage(&CamSettings::from_design(d), &traj, &Leg::BOTH)
-        .map_err(|e| e.to_string())?;
-    let mut rows = Vec::new();
-    for leg in &stage.legs {
-        for c in &leg.checks {
-            rows.push((leg.leg.name().to_string(), "kinematic", c.clone()));
-        }
-    }
-    let drive = run_drive_checks(d, &stage).map_err(|e| e.to_string())?;
-    for (leg, r) in &drive.legs {
-        for c in &r.checks {
-            rows.push((leg.to_string(), "strength", c.clone()));
-        }
-    }
-    Ok(rows)
+fn all_checks(d: &Design) -> Result<Vec<CheckRow>, String> {
+    Analysis::full(d).map_err(|e| e.to_string())?.check_rows()
 }
 
-/// Checks `optimized` in full and compares its failures with `start`.
-pub fn recheck(start: &Design, optimized: &Design) -> Recheck {
+/// Checks `optimized` in full and compares its failures with the starting design's analysis `start`.
+pub fn recheck(start: &Analysis, optimized: &Design) -> Recheck {
     let rows = match all_checks(optimized) {
         Ok(r) => r,
         Err(e) => {
@@ -67,7 +48,7 @@ pub fn recheck(start: &Design, optimized: &Design) -> Recheck {
             }
         }
     };
-    let before = all_checks(start).unwrap_or_default();
+    let before = start.check_rows().unwrap_or_default();
     let failures: Vec<RecheckFailure> = rows
         .into_iter()
         .filter(|(_, _, c)| !c.pass)
@@ -111,6 +92,7 @@ pub enum RecheckError {
 /// text is loaded again exactly as every command loads a design file.
 pub fn write_and_recheck(
     start: &Design,
+    analysis: &Analysis,
     source: &crate::design::DesignSource,
     overrides: &[crate::design::Override],
     optimized: &super::roller::Optimized,
@@ -132,7 +114,7 @@ pub fn write_and_recheck(
         },
         &[],
     )?;
-    Ok((text, recheck(start, &reloaded)))
+    Ok((text, recheck(analysis, &reloaded)))
 }
 
 #[cfg(test)]
@@ -145,7 +127,8 @@ mod tests {
     #[test]
     fn unchanged_failures_are_the_ones_the_variables_do_not_reach() {
         let start = load_design(&DesignSource::builtin(), &[]).unwrap();
-        let same = recheck(&start, &start);
+        let analysis = Analysis::full(&start).unwrap();
+        let same = recheck(&analysis, &start);
         assert!(!same.passes);
         assert!(same.failures.iter().all(|f| f.unchanged_from_start));
         let ids: Vec<&str> = same.failures.iter().map(|f| f.check.id.as_str()).collect();
@@ -161,7 +144,7 @@ mod tests {
             &["hip-cam.r4=2.7 in".parse().unwrap()],
         )
         .unwrap();
-        let moved = recheck(&start, &other);
+        let moved = recheck(&analysis, &other);
         for f in &moved.failures {
             match f.check.id.as_str() {
                 "motor.foot_release.starting_torque" | "follower.diameter" => {

@@ -15,6 +15,7 @@ use super::{
     nominal_scale, optimize, CandidateReport, OptimizeError, OptimizeOutcome, OptimizeSpec,
     Progress, Status,
 };
+use crate::analysis::Analysis;
 use crate::design::Design;
 use crate::strength::FollowerEntry;
 use rayon::prelude::*;
@@ -107,13 +108,14 @@ fn violation(o: &OptimizeOutcome) -> f64 {
 /// The link lengths alone, with the design's own roller (and a note on why, if any).
 fn with_own_roller(
     design: &Design,
+    start: &Analysis,
     spec: &OptimizeSpec,
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
     note: Option<String>,
 ) -> Result<Optimized, OptimizeError> {
-    let (limits, mut notes) = limits_from_checks(design);
+    let (limits, mut notes) = limits_from_checks(design, start);
     notes.extend(note);
-    let outcome = optimize(design, spec, &limits, progress)?;
+    let outcome = optimize(design, &start.trajectories, spec, &limits, progress)?;
     Ok(Optimized {
         evaluations: outcome.evaluations,
         outcome,
@@ -128,14 +130,18 @@ fn with_own_roller(
 /// Optimizes a design: the link lengths alone, or (with `spec.choose_roller`) for every adequate,
 /// undominated catalog roller, keeping the best feasible one (else the least infeasible one); then the
 /// drive parts among the variables (module `drive_parts`).
+///
+/// `start` is the analysis of `design` (its cams and strength checks, computed once by the caller).
 pub fn optimize_design(
     design: &Design,
+    start: &Analysis,
     spec: &OptimizeSpec,
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
 ) -> Result<Optimized, OptimizeError> {
-    let mut o = optimize_links(design, spec, progress)?;
+    let mut o = optimize_links(design, start, spec, progress)?;
     if !spec.drive_parts.is_empty() {
-        let (parts, notes) = super::drive_parts::choose_drive_parts(&o.design, &spec.drive_parts)?;
+        let (parts, notes) =
+            super::drive_parts::choose_drive_parts(&o.design, start, &spec.drive_parts)?;
         o.parts = parts;
         o.notes.extend(notes);
     }
@@ -144,15 +150,16 @@ pub fn optimize_design(
 
 fn optimize_links(
     design: &Design,
+    start: &Analysis,
     spec: &OptimizeSpec,
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
 ) -> Result<Optimized, OptimizeError> {
     if !spec.choose_roller {
-        return with_own_roller(design, spec, progress, None);
+        return with_own_roller(design, start, spec, progress, None);
     }
     // The starting design's selection (load case and load-path peak); when it cannot be synthesized,
     // the load case's simulated force alone.
-    let selection = super::limits::starting_selection(design).unwrap_or_else(|| {
+    let selection = super::limits::starting_selection(start).unwrap_or_else(|| {
         crate::strength::follower::select_follower(
             &design.catalog,
             design.load_case.follower_force_peak_n,
@@ -178,7 +185,7 @@ fn optimize_links(
             "roller: no catalog follower carries {:.0} N x SF {} = {:.0} N; the design's own roller is kept",
             selection.design_force_n, selection.safety_factor, selection.required_capacity_n
         );
-        return with_own_roller(design, spec, progress, Some(note));
+        return with_own_roller(design, start, spec, progress, Some(note));
     }
     let mut trials: Vec<RollerTrial> = adequate
         .iter()
@@ -229,8 +236,10 @@ fn optimize_links(
         .par_iter()
         .map(|&i| {
             let d = with_follower(design, adequate[i].0);
-            let (limits, notes) = limits_from_checks(&d);
-            let o = optimize(&d, spec, &limits, quiet.clone())?;
+            // The candidate roller's own cams and strength checks (another design than the start).
+            let candidate = Analysis::full(&d)?;
+            let (limits, notes) = limits_from_checks(&d, &candidate);
+            let o = optimize(&d, &start.trajectories, spec, &limits, quiet.clone())?;
             let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
             progress(Progress::Roller {
                 done: k,
@@ -272,8 +281,8 @@ fn optimize_links(
     let (i, d, mut notes, mut outcome) = best.expect("at least one undominated candidate");
     trials[i].chosen = true;
     // Compare with the design as given, with its own roller and the limits that roller has.
-    let (own_limits, _) = limits_from_checks(design);
-    outcome.start = super::evaluate_start(design, spec, &own_limits)?;
+    let (own_limits, _) = limits_from_checks(design, start);
+    outcome.start = super::evaluate_start(design, &start.trajectories, spec, &own_limits)?;
     let start_value = weighted(spec, &outcome.start);
     outcome.optimum.objective_scaled = comparison(spec, &outcome) / start_value;
     outcome.objective_change = outcome.optimum.objective_scaled - 1.0;
@@ -312,7 +321,8 @@ mod tests {
         let spec = OptimizeSpec::from_design(&d);
         assert!(spec.choose_roller);
         let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
-        let o = optimize_design(&d, &spec, quiet.clone()).unwrap();
+        let start = Analysis::full(&d).unwrap();
+        let o = optimize_design(&d, &start, &spec, quiet.clone()).unwrap();
         let chosen = o.rollers.iter().find(|t| t.chosen).unwrap();
         assert_eq!(
             o.design.hip_cam.follower.as_deref(),
@@ -340,8 +350,8 @@ mod tests {
             assert!(by.roller_diameter_m <= t.roller_diameter_m && by.capacity_n >= t.capacity_n);
             let entry = d.catalog.entry_named(&t.designation).unwrap();
             let dd = with_follower(&d, entry);
-            let (limits, _) = limits_from_checks(&dd);
-            let run = optimize(&dd, &spec, &limits, quiet.clone()).unwrap();
+            let (limits, _) = limits_from_checks(&dd, &Analysis::full(&dd).unwrap());
+            let run = optimize(&dd, &start.trajectories, &spec, &limits, quiet.clone()).unwrap();
             let mine = comparison(&spec, &run);
             let theirs = by.comparison.unwrap();
             assert!(

@@ -164,6 +164,7 @@ pub(super) fn drive_files(
 /// optimizer found no feasible design or the optimized design fails a check.
 pub(super) fn optimize_files(
     design: &Design,
+    analysis: &crate::analysis::Analysis,
     source: &crate::design::DesignSource,
     overrides: &[crate::design::Override],
     out_dir: &std::path::Path,
@@ -175,11 +176,11 @@ pub(super) fn optimize_files(
     use crate::optimize::write::relocate_paths;
     use crate::optimize::{OptimizeSpec, Status};
     let spec = OptimizeSpec::from_design(design);
-    let optimized = optimize_design(design, &spec, std::sync::Arc::new(|_| {}))?;
+    let optimized = optimize_design(design, analysis, &spec, std::sync::Arc::new(|_| {}))?;
     let outcome = &optimized.outcome;
     let chosen = optimized.rollers.iter().find(|r| r.chosen);
     let name = format!("{}_optimized", design.name);
-    let (text, full) = write_and_recheck(design, source, overrides, &optimized)?;
+    let (text, full) = write_and_recheck(design, analysis, source, overrides, &optimized)?;
     let report = serde_json::json!({
         "notes": optimized.notes,
         "rollers": optimized.rollers,

@@ -10,11 +10,11 @@ mod files;
 
 pub use crate::output::OutputFile;
 
-use crate::cam::{run_cam_stage, CamSettings, CamStage};
+use crate::analysis::{Analysis, AnalysisError};
+use crate::cam::CamStage;
 use crate::design::Design;
-use crate::drive::run_drive_checks;
 use crate::output::{check_folder_target, replace_folder, WriteError};
-use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
+use crate::trajectory::HipTrajectories;
 use std::path::{Path, PathBuf};
 
 /// Why a run stopped with an error (bad input or internal failure; exit code 2).
@@ -54,6 +54,15 @@ pub enum RunError {
     },
 }
 
+impl From<AnalysisError> for RunError {
+    fn from(e: AnalysisError) -> Self {
+        match e {
+            AnalysisError::Gait(e) => RunError::Gait(e),
+            AnalysisError::Strength(e) => RunError::Strength(e),
+        }
+    }
+}
+
 /// What a finished run produced.
 #[derive(Debug)]
 pub struct RunReport {
@@ -88,13 +97,14 @@ pub fn run(
     progress: &mut dyn FnMut(&str),
 ) -> Result<RunReport, RunError> {
     check_folder_target(out_dir)?;
-    progress("fitting hip trajectories");
-    let trajectories = hip_trajectories(design)?;
     let mut outputs = Vec::new();
     let mut summaries = Vec::new();
     let mut any_check_failed = false;
     files::design_files(design, &mut outputs)?;
-    files::trajectory_files(design, &trajectories, &mut outputs, &mut summaries)?;
+    progress("fitting hip trajectories, synthesizing the hip cams, strength and drive checks");
+    let analysis = Analysis::full(design)?;
+    let trajectories = &analysis.trajectories;
+    files::trajectory_files(design, trajectories, &mut outputs, &mut summaries)?;
 
     progress("walking dynamics");
     match crate::dynamics::simulate(design)? {
@@ -117,26 +127,25 @@ pub fn run(
         }
     }
 
-    progress("synthesizing the hip cams");
-    let settings = CamSettings::from_design(design);
     let mut complete = true;
-    let cams = match run_cam_stage(&settings, &trajectories, &Leg::BOTH) {
+    match &analysis.cams {
         Ok(stage) => {
             any_check_failed |= !stage.all_pass();
-            files::cam_files(design, &stage, &mut outputs, &mut summaries)?;
-            progress("strength and drive checks");
-            let drive = run_drive_checks(design, &stage)?;
-            any_check_failed |= !drive.all_pass;
-            files::drive_files(&drive, &mut outputs, &mut summaries)?;
+            files::cam_files(design, stage, &mut outputs, &mut summaries)?;
+            let mut bore_diameter_m = crate::export::ExportOptions::default().bore_diameter_m;
+            // A full analysis of cams that could be made always has its strength checks.
+            if let Some(drive) = &analysis.drive {
+                any_check_failed |= !drive.all_pass;
+                files::drive_files(drive, &mut outputs, &mut summaries)?;
+                bore_diameter_m = crate::export::cam_bore_m(design, drive);
+            }
             progress("drawing the cams");
-            match crate::export::export_cams(design, &trajectories, &stage, &{
-                let bore_diameter_m = crate::export::cam_bore_m(design, &drive);
-                crate::export::ExportOptions {
-                    bore_diameter_m,
-                    keyway: crate::export::KeyStandard::for_bore(bore_diameter_m),
-                    ..Default::default()
-                }
-            }) {
+            let options = crate::export::ExportOptions {
+                bore_diameter_m,
+                keyway: crate::export::KeyStandard::for_bore(bore_diameter_m),
+                ..Default::default()
+            };
+            match crate::export::export_cams(design, trajectories, stage, &options) {
                 Ok(export) => {
                     summaries.push(export.summary());
                     outputs.extend(export.files.into_iter().map(|(name, bytes)| OutputFile {
@@ -150,8 +159,6 @@ pub fn run(
                     summaries.push(format!("cam drawings: NOT MADE: {e}"));
                 }
             }
-
-            Some(stage)
         }
         Err(infeasible) => {
             any_check_failed = true;
@@ -162,13 +169,13 @@ pub fn run(
                 name: "cam.json".into(),
                 bytes: files::json("cam.json", &diag)?,
             });
-            None
         }
-    };
+    }
 
     progress("optimizing the link lengths");
     if files::optimize_files(
         design,
+        &analysis,
         source,
         overrides,
         out_dir,
@@ -186,9 +193,30 @@ pub fn run(
         out_dir: out_dir.to_path_buf(),
         files: written,
         stage_summaries: summaries,
-        trajectories,
-        cams,
+        trajectories: analysis.trajectories.clone(),
+        cams: analysis.cams.ok(),
         any_check_failed,
         complete,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{load_design, DesignSource};
+
+    /// One `gaitcam run` synthesizes the starting design's cams once (both legs), and the optimized
+    /// design's once for its re-check: four legs on this thread. (The optimizer's roller candidates are
+    /// other designs, analysed on rayon's threads.) Before the one analysis, the optimizer's limits, its
+    /// roller selection, its drive parts and the re-check each synthesized the starting cams again.
+    #[test]
+    fn a_run_synthesizes_the_starting_cams_once() {
+        let source = DesignSource::builtin();
+        let design = load_design(&source, &[]).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let before = crate::cam::legs_synthesized_on_this_thread();
+        let report = run(&design, &source, &[], &dir.path().join("out"), &mut |_| {}).unwrap();
+        assert!(report.complete);
+        assert_eq!(crate::cam::legs_synthesized_on_this_thread() - before, 4);
+    }
 }

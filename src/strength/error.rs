@@ -31,14 +31,9 @@ pub enum StrengthError {
         /// What is wrong.
         message: String,
     },
-    /// A hip-moment CSV is malformed.
-    #[error("hip-moment CSV, line {line}: {message}")]
-    MomentCsv {
-        /// 1-based line number (1 = header).
-        line: usize,
-        /// What is wrong.
-        message: String,
-    },
+    /// The loads are malformed (a hip-moment curve, a peak out of range).
+    #[error(transparent)]
+    Loads(#[from] crate::loads::LoadError),
 }
 
 impl StrengthError {

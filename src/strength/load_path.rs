@@ -33,12 +33,13 @@
 //!    roller's reaction: T = N (A x n_c). Virtual work: T omega = M dtheta4/dt at every phase, because
 //!    n_c is perpendicular to v_rel (tested to `tolerance::RELATIVE` on states built from the closed form).
 //!
-//! Given only a peak moment (`HipLoad::Envelope`), |M| = peak is applied at every phase; the loads are then
+//! Given only a peak moment (`HipMoment::Envelope`), |M| = peak is applied at every phase; the loads are then
 //! computed with M = +peak and reported as magnitudes, and both flanks are checked at every phase.
 
 use serde::{Deserialize, Serialize};
 
-use super::error::{finite, positive, StrengthError};
+use super::error::StrengthError;
+use crate::loads::HipMoment;
 use crate::tolerance;
 
 /// The mechanism state at one phase, from the cam synthesis (see the module doc for the conventions).
@@ -78,185 +79,6 @@ pub struct HipLinkage {
     /// Guide offset e from O along n, in metres. Default 0 (guide through O).
     #[serde(default)]
     pub guide_offset_m: f64,
-}
-
-/// One sample of a hip-moment curve.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MomentSample {
-    /// Stride fraction in [0, 1].
-    pub stride_fraction: f64,
-    /// Hip moment M (drive on leg, sense of theta4), in N*m.
-    pub hip_moment_n_m: f64,
-}
-
-/// The hip load: a peak applied at every phase, or a curve over the stride.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
-pub enum HipLoad {
-    /// |M| = `peak_n_m` at every phase (an envelope: signs and flanks unknown).
-    Envelope {
-        /// Peak hip moment, in N*m (> 0).
-        peak_n_m: f64,
-    },
-    /// M(t) by periodic linear interpolation of the samples (stride fractions increasing in [0, 1]).
-    Curve {
-        /// The samples.
-        samples: Vec<MomentSample>,
-    },
-}
-
-impl HipLoad {
-    /// Checks the load.
-    pub fn validate(&self) -> Result<(), StrengthError> {
-        match self {
-            Self::Envelope { peak_n_m } => positive("hip_load.peak_n_m", *peak_n_m),
-            Self::Curve { samples } => {
-                if samples.len() < 2 {
-                    return Err(StrengthError::input(
-                        "hip_load.samples",
-                        "needs at least 2 samples",
-                    ));
-                }
-                for (i, s) in samples.iter().enumerate() {
-                    finite(
-                        &format!("hip_load.samples[{i}].hip_moment_n_m"),
-                        s.hip_moment_n_m,
-                    )?;
-                    let t = s.stride_fraction;
-                    if !(0.0..=1.0).contains(&t) {
-                        return Err(StrengthError::input(
-                            format!("hip_load.samples[{i}].stride_fraction"),
-                            format!("must lie in [0, 1], got {t}"),
-                        ));
-                    }
-                    if i > 0 && t <= samples[i - 1].stride_fraction {
-                        return Err(StrengthError::input(
-                            format!("hip_load.samples[{i}].stride_fraction"),
-                            format!(
-                                "must increase, got {t} after {}",
-                                samples[i - 1].stride_fraction
-                            ),
-                        ));
-                    }
-                }
-                Ok(())
-            }
-        }
-    }
-
-    /// True for an envelope.
-    pub fn is_envelope(&self) -> bool {
-        matches!(self, Self::Envelope { .. })
-    }
-
-    /// M at stride fraction t (periodic, period 1): the peak for an envelope, else linear interpolation
-    /// between neighbouring samples, across the end of the stride between the last and the first.
-    pub fn moment_at_n_m(&self, t: f64) -> f64 {
-        match self {
-            Self::Envelope { peak_n_m } => *peak_n_m,
-            Self::Curve { samples } => {
-                let t = t - t.floor();
-                let n = samples.len();
-                let (lo, hi) = match samples.iter().position(|s| s.stride_fraction > t) {
-                    Some(0) | None => {
-                        let last = samples[n - 1];
-                        let first = samples[0];
-                        let t0 = last.stride_fraction;
-                        let t1 = first.stride_fraction + 1.0;
-                        let tt = if t < first.stride_fraction {
-                            t + 1.0
-                        } else {
-                            t
-                        };
-                        return lerp(tt, t0, last.hip_moment_n_m, t1, first.hip_moment_n_m);
-                    }
-                    Some(k) => (samples[k - 1], samples[k]),
-                };
-                lerp(
-                    t,
-                    lo.stride_fraction,
-                    lo.hip_moment_n_m,
-                    hi.stride_fraction,
-                    hi.hip_moment_n_m,
-                )
-            }
-        }
-    }
-
-    /// The largest |M|.
-    pub fn peak_n_m(&self) -> f64 {
-        match self {
-            Self::Envelope { peak_n_m } => *peak_n_m,
-            Self::Curve { samples } => samples
-                .iter()
-                .map(|s| s.hip_moment_n_m.abs())
-                .fold(0.0, f64::max),
-        }
-    }
-}
-
-fn lerp(t: f64, t0: f64, y0: f64, t1: f64, y1: f64) -> f64 {
-    if t1 - t0 <= tolerance::STRIDE_FRACTION {
-        return y0;
-    }
-    y0 + (y1 - y0) * (t - t0) / (t1 - t0)
-}
-
-/// Reads a hip-moment curve from CSV text: a header `stride_fraction,hip_moment_n_m`, then one row per
-/// sample (stride fraction in [0, 1], increasing; moment in N*m, sense of theta4). Other columns are errors.
-pub fn parse_hip_moment_csv(text: &str) -> Result<Vec<MomentSample>, StrengthError> {
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let headers = reader
-        .headers()
-        .map_err(|e| StrengthError::MomentCsv {
-            line: 1,
-            message: e.to_string(),
-        })?
-        .clone();
-    let expected = ["stride_fraction", "hip_moment_n_m"];
-    if headers.len() != 2 || headers.iter().zip(expected).any(|(h, e)| h != e) {
-        return Err(StrengthError::MomentCsv {
-            line: 1,
-            message: format!(
-                "header must be exactly \"stride_fraction,hip_moment_n_m\", got \"{}\"",
-                headers.iter().collect::<Vec<_>>().join(",")
-            ),
-        });
-    }
-    let mut samples = Vec::new();
-    for (i, record) in reader.records().enumerate() {
-        let line = i + 2;
-        let record = record.map_err(|e| StrengthError::MomentCsv {
-            line,
-            message: e.to_string(),
-        })?;
-        let number = |k: usize| -> Result<f64, StrengthError> {
-            let text = record.get(k).unwrap_or("");
-            text.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| StrengthError::MomentCsv {
-                    line,
-                    message: format!("{}: expected a finite number, got \"{text}\"", expected[k]),
-                })
-        };
-        samples.push(MomentSample {
-            stride_fraction: number(0)?,
-            hip_moment_n_m: number(1)?,
-        });
-    }
-    HipLoad::Curve {
-        samples: samples.clone(),
-    }
-    .validate()
-    .map_err(|e| StrengthError::MomentCsv {
-        line: 0,
-        message: e.to_string(),
-    })?;
-    Ok(samples)
 }
 
 /// The loads at one phase (signs as in the module doc; for an envelope, computed with M = +peak).
@@ -407,7 +229,7 @@ pub fn validate_states(states: &[DriveState]) -> Result<(), StrengthError> {
 pub fn hip_drive_loads(
     states: &[DriveState],
     linkage: &HipLinkage,
-    load: &HipLoad,
+    load: &HipMoment,
 ) -> Result<Vec<PhaseLoads>, StrengthError> {
     states
         .iter()
@@ -458,51 +280,6 @@ pub fn cycle_weights(stride_fractions: &[f64]) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn curve_interpolates_periodically() {
-        let load = HipLoad::Curve {
-            samples: vec![
-                MomentSample {
-                    stride_fraction: 0.1,
-                    hip_moment_n_m: 10.0,
-                },
-                MomentSample {
-                    stride_fraction: 0.5,
-                    hip_moment_n_m: -30.0,
-                },
-                MomentSample {
-                    stride_fraction: 0.9,
-                    hip_moment_n_m: 50.0,
-                },
-            ],
-        };
-        load.validate().unwrap();
-        assert!((load.moment_at_n_m(0.3) + 10.0).abs() < 1e-12);
-        // Across the end: 0.9 -> 50, 1.1 -> 10, so t = 0.0 (= 1.0) -> 30 and t = 0.95 -> 40.
-        assert!((load.moment_at_n_m(0.0) - 30.0).abs() < 1e-12);
-        assert!((load.moment_at_n_m(0.95) - 40.0).abs() < 1e-12);
-        assert!((load.moment_at_n_m(1.0) - 30.0).abs() < 1e-12);
-        assert_eq!(load.peak_n_m(), 50.0);
-        assert!(!load.is_envelope());
-    }
-
-    #[test]
-    fn csv_reads_and_rejects() {
-        let s =
-            parse_hip_moment_csv("stride_fraction,hip_moment_n_m\n0,1.5\n0.5,-2\n1,1.5\n").unwrap();
-        assert_eq!(s.len(), 3);
-        assert_eq!(s[1].hip_moment_n_m, -2.0);
-        let e = parse_hip_moment_csv("t,moment\n0,1\n").unwrap_err();
-        assert!(matches!(e, StrengthError::MomentCsv { line: 1, .. }), "{e}");
-        let e = parse_hip_moment_csv("stride_fraction,hip_moment_n_m\n0,1\n0.5,abc\n").unwrap_err();
-        assert!(
-            e.to_string().contains("line 3") && e.to_string().contains("abc"),
-            "{e}"
-        );
-        let e = parse_hip_moment_csv("stride_fraction,hip_moment_n_m\n0.5,1\n0.2,1\n").unwrap_err();
-        assert!(e.to_string().contains("must increase"), "{e}");
-    }
 
     #[test]
     fn weights_drop_a_repeated_end_sample() {

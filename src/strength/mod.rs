@@ -48,16 +48,12 @@ mod tests;
 
 use std::collections::BTreeMap;
 
-use serde::{Deserialize, Serialize};
-
 pub use crate::check::{Check, CheckList, Location, NotEvaluated, Sense};
 pub use contact::{ContactReport, Flank};
 pub use error::StrengthError;
 pub use follower::{FollowerCatalog, FollowerEntry, FollowerSelection, FollowerSpec};
 pub use foot_release::{FootReleaseGeometry, FootReleaseInput};
-pub use load_path::{
-    parse_hip_moment_csv, DriveState, HipLinkage, HipLoad, MomentSample, PhaseLoads,
-};
+pub use load_path::{DriveState, HipLinkage, PhaseLoads};
 pub use material::Material;
 pub use motor::{Motor, MotorKind};
 pub use report::{StrengthReport, WormGearReport};
@@ -65,25 +61,22 @@ pub use shaft::{ShaftSpec, ShaftSupports};
 pub use step_motor::{PullOutPoint, StepMotor};
 pub use worm::{WheelMaterial, WormGeometry};
 
-use error::{positive, positive_opt};
+use crate::loads::{HipMoment, LoadHistory};
+use error::positive;
 use load_path::{cycle_weights, hip_drive_loads, validate_states};
 use motor::{MotorDemand, MotorPoint};
 use report::{FollowerReport, HipDriveReport, Peak};
 use worm::{check_worm, WormDemand};
 
 /// Everything the strength checks need besides the mechanism states (SI units throughout).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct StrengthInput {
     /// Duration of one stride, in s.
     pub stride_period_s: f64,
     /// Crank length and guide offset of the hip linkage.
     pub hip_linkage: HipLinkage,
-    /// The hip moment: a peak (envelope) or a curve.
-    pub hip_load: HipLoad,
-    /// Peak cam-follower contact force from the load case's simulation, in N (study: 7245 N). Default none.
-    #[serde(default)]
-    pub follower_force_simulated_n: Option<f64>,
+    /// The loads of one stride: the hip moment (a peak or a curve), a simulated follower force.
+    pub loads: LoadHistory,
     /// The cam's material (hardness for the track capacity and the allowable contact stress).
     pub cam_material: Material,
     /// The design's roller follower.
@@ -92,17 +85,13 @@ pub struct StrengthInput {
     pub catalog: FollowerCatalog,
     /// The cam shaft.
     pub shaft: ShaftSpec,
-    /// The hip drive's worm reducer (motor -> cam shaft). Default none: motor demand not computed.
-    #[serde(default)]
+    /// The hip drive's worm reducer (motor -> cam shaft). None: motor demand not computed.
     pub hip_reducer: Option<WormGeometry>,
-    /// The hip drive's motor behind `hip_reducer`. Default none: motor not checked.
-    #[serde(default)]
+    /// The hip drive's motor behind `hip_reducer`. None: motor not checked.
     pub hip_motor: Option<Motor>,
-    /// A gearmotor on the cam shaft (module `hip_motor`). Default none.
-    #[serde(default)]
+    /// A gearmotor on the cam shaft (module `hip_motor`). None: not checked.
     pub hip_gearmotor: Option<motor_catalog::Gearmotor>,
     /// The foot-release drive, if the design has one.
-    #[serde(default)]
     pub foot_release: Option<FootReleaseInput>,
 }
 
@@ -118,11 +107,7 @@ impl StrengthInput {
             "hip_linkage.guide_offset_m",
             self.hip_linkage.guide_offset_m,
         )?;
-        self.hip_load.validate()?;
-        positive_opt(
-            "follower_force_simulated_n",
-            self.follower_force_simulated_n,
-        )?;
+        self.loads.validate()?;
         self.cam_material.validate("cam_material")?;
         self.follower.validate()?;
         self.shaft.validate()?;
@@ -146,10 +131,10 @@ pub fn check_strength(
 ) -> Result<StrengthReport, StrengthError> {
     input.validate()?;
     validate_states(states)?;
-    let phases = hip_drive_loads(states, &input.hip_linkage, &input.hip_load)?;
+    let phases = hip_drive_loads(states, &input.hip_linkage, &input.loads.hip_moment)?;
     let fractions: Vec<f64> = phases.iter().map(|p| p.stride_fraction).collect();
     let weights = cycle_weights(&fractions);
-    let envelope = input.hip_load.is_envelope();
+    let envelope = input.loads.hip_moment.is_envelope();
     let mut list = CheckList::default();
     let mut worm_gears = BTreeMap::new();
 
@@ -170,7 +155,7 @@ pub fn check_strength(
             cam: &input.cam_material,
             roller: &input.follower.roller_material,
             envelope,
-            simulated_force_n: input.follower_force_simulated_n,
+            simulated_force_n: input.loads.follower_force_peak_n,
         },
     );
     list.append(contact_checks);
@@ -208,13 +193,13 @@ fn peak_by(phases: &[PhaseLoads], value: impl Fn(&PhaseLoads) -> f64) -> Peak {
     }
 }
 
-fn load_basis(load: &HipLoad) -> String {
+fn load_basis(load: &HipMoment) -> String {
     match load {
-        HipLoad::Envelope { peak_n_m } => format!(
+        HipMoment::Envelope { peak_n_m } => format!(
             "hip moment envelope: |M| = {peak_n_m} N*m applied at every phase (no hip-moment curve given); \
              forces, torques and powers are upper bounds, both groove flanks are checked at every phase"
         ),
-        HipLoad::Curve { samples } => format!("hip-moment curve of {} samples, linear between samples", samples.len()),
+        HipMoment::Curve { samples } => format!("hip-moment curve of {} samples, linear between samples", samples.len()),
     }
 }
 
@@ -225,8 +210,8 @@ fn hip_drive_report(
     list: &mut CheckList,
     worm_gears: &mut BTreeMap<String, WormGearReport>,
 ) -> HipDriveReport {
-    let envelope = input.hip_load.is_envelope();
-    let basis = load_basis(&input.hip_load);
+    let envelope = input.loads.hip_moment.is_envelope();
+    let basis = load_basis(&input.loads.hip_moment);
     let cam_torque = peak_by(phases, |p| p.cam_torque_n_m);
     let mut motor_phases = Vec::new();
     let mut motor = None;
@@ -299,7 +284,7 @@ fn hip_drive_report(
     HipDriveReport {
         envelope,
         load_basis: basis,
-        hip_moment_peak_n_m: input.hip_load.peak_n_m(),
+        hip_moment_peak_n_m: input.loads.hip_moment.peak_n_m(),
         coupler_force_peak_n: peak_by(phases, |p| p.coupler_force_n),
         normal_force_peak_n: peak_by(phases, |p| p.normal_force_n),
         side_force_peak_n: peak_by(phases, |p| p.side_force_n),
@@ -323,7 +308,7 @@ fn follower_report(
 ) -> (FollowerReport, f64, String) {
     let spec = &input.follower;
     let catalog = &input.catalog;
-    let (design_force, force_basis) = match input.follower_force_simulated_n {
+    let (design_force, force_basis) = match input.loads.follower_force_peak_n {
         Some(f) if f > normal_peak_n => (
             f,
             format!("the load case's simulated {f:.0} N (load path peak {normal_peak_n:.0} N)"),

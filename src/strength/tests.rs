@@ -8,6 +8,7 @@ use std::f64::consts::{PI, TAU};
 
 use super::*;
 use crate::kinematics::{Branch, SliderCrank};
+use crate::loads::{parse_hip_moment_csv, HipMoment, LoadHistory, LoadSource, MomentSample};
 use crate::tolerance;
 
 const IN: f64 = 0.0254;
@@ -141,8 +142,13 @@ pub(crate) fn reference_input() -> StrengthInput {
             crank_length_m: 2.6 * IN,
             guide_offset_m: 0.0,
         },
-        hip_load: HipLoad::Envelope { peak_n_m: 77.5 },
-        follower_force_simulated_n: Some(7245.0),
+        loads: LoadHistory {
+            source: LoadSource::LoadCaseEnvelope,
+            hip_moment: HipMoment::Envelope { peak_n_m: 77.5 },
+            follower_force_peak_n: Some(7245.0),
+            hip_power_peak_w: None,
+            ground_force_peak_n: 1000.0,
+        },
         cam_material: Material {
             name: "AISI 8620 carburised, case 58 HRC".into(),
             youngs_modulus_pa: 207e9,
@@ -212,7 +218,7 @@ fn study_step_motor() -> crate::strength::StepMotor {
     .clone()
 }
 
-fn power_scale(states: &[DriveState], moment: &HipLoad) -> f64 {
+fn power_scale(states: &[DriveState], moment: &HipMoment) -> f64 {
     let w_max = states
         .iter()
         .map(|s| s.dtheta4_dt_rad_s.abs())
@@ -246,7 +252,7 @@ fn virtual_work_on_an_offset_mechanism_with_a_moment_curve() {
             hip_moment_n_m: 40.0 * (TAU * s.stride_fraction + 0.3).sin() + 12.0,
         })
         .collect();
-    let load = HipLoad::Curve {
+    let load = HipMoment::Curve {
         samples: samples.clone(),
     };
     let link = HipLinkage {
@@ -293,7 +299,7 @@ fn virtual_work_on_an_offset_mechanism_with_a_moment_curve() {
 fn virtual_work_and_pressure_angle_on_the_reference_mechanism() {
     let sc = reference_linkage();
     let states = states_from_closed_form(&sc, &reference_theta4(), 1.1, 100);
-    let load = HipLoad::Envelope { peak_n_m: 77.5 };
+    let load = HipMoment::Envelope { peak_n_m: 77.5 };
     let link = HipLinkage {
         crank_length_m: sc.r4_m,
         guide_offset_m: 0.0,
@@ -453,8 +459,8 @@ fn reference_json_fields() {
 fn strict_exit_code_follows_the_checks() {
     let mut input = reference_input();
     input.foot_release = None;
-    input.follower_force_simulated_n = None;
-    input.hip_load = HipLoad::Envelope { peak_n_m: 0.5 };
+    input.loads.follower_force_peak_n = None;
+    input.loads.hip_moment = HipMoment::Envelope { peak_n_m: 0.5 };
     input.follower.roller_diameter_m = 0.016;
     let states = states_from_closed_form(&reference_linkage(), &reference_theta4(), 1.1, 100);
     let report = check_strength(&input, &states).unwrap();
@@ -587,7 +593,7 @@ fn moment_curve_from_csv_through_the_whole_check() {
         csv.push_str(&format!("{t},{}\n", 77.5 * (TAU * t).sin()));
     }
     let mut input = reference_input();
-    input.hip_load = HipLoad::Curve {
+    input.loads.hip_moment = HipMoment::Curve {
         samples: parse_hip_moment_csv(&csv).unwrap(),
     };
     let states = states_from_closed_form(&reference_linkage(), &reference_theta4(), 1.1, 100);

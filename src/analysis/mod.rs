@@ -1,0 +1,187 @@
+//! One analysis of a design, computed once and passed down: its trajectories, its loads, its cams (or
+//! why they cannot be made) and the strength and drive checks of both legs.
+//!
+//! Every command that needs more than the design reads an [`Analysis`]: `gaitcam run` (the pipeline),
+//! `cam`, `check`, `export`, the step-length and forward studies, the optimizer's starting point (its
+//! strength limits, its roller selection, its drive parts) and the optimizer's re-check, which compares
+//! the optimized design's checks with the starting design's. Each stage has one implementation with its
+//! own inputs (`trajectory::hip_trajectories`, `cam::run_cam_stage`, `drive::run_drive_checks`); this
+//! module only runs them in data-flow order, once:
+//!
+//! ```text
+//! Design --hip_trajectories--> HipTrajectories
+//! Design --load_history--> LoadHistory (the design's load case; the dynamics' loads to come)
+//! HipTrajectories + CamSettings --run_cam_stage--> CamStage | Infeasible (an outcome, not an error)
+//! Design + CamStage + LoadHistory --run_drive_checks--> DriveStage (per leg: Strength report)
+//! ```
+
+use crate::cam::{run_cam_stage, CamSettings, CamStage, Infeasible};
+use crate::check::Check;
+use crate::design::Design;
+use crate::drive::{run_drive_checks, DriveStage};
+use crate::loads::LoadHistory;
+use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
+
+/// How much of the chain to run: which legs' cams, and whether to run the strength checks after them.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Scope {
+    /// The legs whose cams are synthesized, in this order.
+    pub legs: Vec<Leg>,
+    /// Run the strength and drive checks on the cams (when they can be made).
+    pub strength: bool,
+}
+
+impl Scope {
+    /// Both legs, every check: what `run`, `check`, `export` and the optimizer need.
+    pub fn full() -> Self {
+        Scope {
+            legs: Leg::BOTH.to_vec(),
+            strength: true,
+        }
+    }
+
+    /// The cams of `legs` and their kinematic checks only (`gaitcam cam --leg`).
+    pub fn cams(legs: &[Leg]) -> Self {
+        Scope {
+            legs: legs.to_vec(),
+            strength: false,
+        }
+    }
+}
+
+/// Why an analysis could not be made: bad input (exit 2), never a failing check or an infeasible design.
+#[derive(Debug, thiserror::Error)]
+pub enum AnalysisError {
+    /// The gait data could not be fitted.
+    #[error(transparent)]
+    Gait(#[from] crate::gait::GaitError),
+    /// The strength checks could not run (bad input).
+    #[error(transparent)]
+    Strength(#[from] crate::strength::StrengthError),
+}
+
+/// One design analysed: every stage's result, computed once.
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    /// The design's name.
+    pub design_name: String,
+    /// Both legs' hip trajectories.
+    pub trajectories: HipTrajectories,
+    /// The loads the strength checks read.
+    pub loads: LoadHistory,
+    /// The cam settings of the design (linkage, roller, sampling, limits).
+    pub cam_settings: CamSettings,
+    /// The cams of the scope's legs, or why they cannot be made.
+    pub cams: Result<CamStage, Infeasible>,
+    /// The strength and drive checks, when the scope asks for them and the cams could be made.
+    pub drive: Option<DriveStage>,
+}
+
+/// One row of every check of an analysis: (leg, "kinematic" or "strength", the check).
+pub type CheckRow = (String, &'static str, Check);
+
+impl Analysis {
+    /// Analyses `design` as far as `scope` says.
+    pub fn of(design: &Design, scope: &Scope) -> Result<Self, AnalysisError> {
+        let trajectories = hip_trajectories(design)?;
+        let cam_settings = CamSettings::from_design(design);
+        let cams = run_cam_stage(&cam_settings, &trajectories, &scope.legs);
+        let drive = match (&cams, scope.strength) {
+            (Ok(stage), true) => Some(run_drive_checks(design, stage)?),
+            _ => None,
+        };
+        Ok(Analysis {
+            design_name: design.name.clone(),
+            trajectories,
+            loads: design.load_history(),
+            cam_settings,
+            cams,
+            drive,
+        })
+    }
+
+    /// Both legs and every check ([`Scope::full`]).
+    pub fn full(design: &Design) -> Result<Self, AnalysisError> {
+        Self::of(design, &Scope::full())
+    }
+
+    /// The cams, when they could be made.
+    pub fn feasible_cams(&self) -> Option<&CamStage> {
+        self.cams.as_ref().ok()
+    }
+
+    /// True when the cams could be made, every kinematic check passes and (when run) every strength
+    /// and drive check passes.
+    pub fn all_pass(&self) -> bool {
+        self.feasible_cams().is_some_and(CamStage::all_pass)
+            && self.drive.as_ref().is_none_or(|d| d.all_pass)
+    }
+
+    /// Every check, kinematic then strength, leg by leg; `Err` with the reason when the cams cannot be
+    /// made.
+    pub fn check_rows(&self) -> Result<Vec<CheckRow>, String> {
+        let stage = self.cams.as_ref().map_err(|e| e.to_string())?;
+        let mut rows = Vec::new();
+        for leg in &stage.legs {
+            for c in &leg.checks {
+                rows.push((leg.leg.name().to_string(), "kinematic", c.clone()));
+            }
+        }
+        if let Some(drive) = &self.drive {
+            for (leg, r) in &drive.legs {
+                for c in &r.checks {
+                    rows.push((leg.to_string(), "strength", c.clone()));
+                }
+            }
+        }
+        Ok(rows)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::{load_design, DesignSource};
+
+    #[test]
+    fn the_scope_decides_what_runs() {
+        let d = load_design(&DesignSource::builtin(), &[]).unwrap();
+        let before = crate::cam::legs_synthesized_on_this_thread();
+        let right = Analysis::of(&d, &Scope::cams(&[Leg::Right])).unwrap();
+        assert_eq!(crate::cam::legs_synthesized_on_this_thread() - before, 1);
+        assert!(right.drive.is_none());
+        assert_eq!(right.feasible_cams().unwrap().legs.len(), 1);
+        let full = Analysis::full(&d).unwrap();
+        assert_eq!(full.feasible_cams().unwrap().legs.len(), 2);
+        let drive = full.drive.as_ref().unwrap();
+        assert_eq!(drive.legs.len(), 2);
+        // The rows are the cams' checks and the strength checks, nothing dropped.
+        let rows = full.check_rows().unwrap();
+        let kinematic: usize = full
+            .feasible_cams()
+            .unwrap()
+            .legs
+            .iter()
+            .map(|l| l.checks.len())
+            .sum();
+        let strength: usize = drive.legs.values().map(|r| r.checks.len()).sum();
+        assert_eq!(rows.len(), kinematic + strength);
+        assert_eq!(
+            full.all_pass(),
+            full.feasible_cams().unwrap().all_pass() && drive.all_pass
+        );
+    }
+
+    #[test]
+    fn an_infeasible_design_is_an_outcome() {
+        // A coupler far too short for the loop to close.
+        let d = load_design(
+            &DesignSource::builtin(),
+            &["hip-cam.r3=1 in".parse().unwrap()],
+        )
+        .unwrap();
+        let a = Analysis::full(&d).unwrap();
+        assert!(a.cams.is_err() && a.drive.is_none() && !a.all_pass());
+        assert!(a.check_rows().is_err());
+    }
+}

@@ -1,0 +1,353 @@
+//! Loads as vocabulary: what the mechanism must carry over one stride, and where those figures came
+//! from. Below `strength` and `optimize`, which read loads only through [`LoadHistory`].
+//!
+//! Today a design's `[load-case]` gives them: a peak hip moment applied at every phase (an envelope) or a
+//! hip-moment curve from a CSV file, the study's simulated peak follower force, hip power and ground force.
+//! The walking dynamics (`dynamics`) produce the same quantities from gait and body (issue: loads from the
+//! dynamics), and will fill the same type.
+//!
+//! Conventions: the hip moment M is the moment the drive applies to the leg about the hip pivot,
+//! counter-clockwise positive (the sense of theta4, `strength::load_path`); stride fractions t in [0, 1],
+//! 0 at the leg's heel strike.
+
+use serde::{Deserialize, Serialize};
+
+use crate::tolerance;
+
+/// Bad load data (a field out of range, a malformed hip-moment CSV).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LoadError {
+    /// A field is missing, not finite or out of range.
+    #[error("{field}: {message}")]
+    Input {
+        /// Field path, e.g. `hip_load.samples[3].stride_fraction`.
+        field: String,
+        /// What is wrong, with the value found.
+        message: String,
+    },
+    /// A hip-moment CSV is malformed.
+    #[error("hip-moment CSV, line {line}: {message}")]
+    MomentCsv {
+        /// 1-based line number (1 = header).
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+impl LoadError {
+    /// An input error for `field`.
+    pub fn input(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Self::Input {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+}
+
+fn positive(field: &str, value: f64) -> Result<(), LoadError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(LoadError::input(
+            field,
+            format!("must be finite and > 0, got {value}"),
+        ))
+    }
+}
+
+fn finite(field: &str, value: f64) -> Result<(), LoadError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(LoadError::input(
+            field,
+            format!("must be finite, got {value}"),
+        ))
+    }
+}
+
+/// Where a load history's figures came from (reported beside every load-reading check).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum LoadSource {
+    /// The design file's `[load-case]`: a peak hip moment applied at every phase.
+    LoadCaseEnvelope,
+    /// The design file's `[load-case]` with a hip-moment curve read from this file.
+    LoadCaseCurve {
+        /// The CSV file, as the design names it.
+        file: String,
+    },
+}
+
+impl std::fmt::Display for LoadSource {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LoadSource::LoadCaseEnvelope => {
+                f.write_str("the design's load case (peak hip moment at every phase)")
+            }
+            LoadSource::LoadCaseCurve { file } => {
+                write!(f, "the design's load case (hip-moment curve {file})")
+            }
+        }
+    }
+}
+
+/// The loads of one stride: one vocabulary for every check and constraint that reads a load.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoadHistory {
+    /// Where the figures came from.
+    pub source: LoadSource,
+    /// The hip moment over the stride (a peak at every phase, or a curve).
+    pub hip_moment: HipMoment,
+    /// Peak cam-follower contact force of a simulation of the whole mechanism, in N, when the source
+    /// gives one (the study's 7245 N): checked beside the force the load path derives from the hip moment.
+    pub follower_force_peak_n: Option<f64>,
+    /// Peak hip power, in W, when the source gives one.
+    pub hip_power_peak_w: Option<f64>,
+    /// Peak vertical ground force on one foot, in N.
+    pub ground_force_peak_n: f64,
+}
+
+impl LoadHistory {
+    /// Checks every figure; errors name the field.
+    pub fn validate(&self) -> Result<(), LoadError> {
+        self.hip_moment.validate()?;
+        if let Some(f) = self.follower_force_peak_n {
+            positive("follower_force_simulated_n", f)?;
+        }
+        if let Some(p) = self.hip_power_peak_w {
+            positive("hip_power_peak_w", p)?;
+        }
+        finite("ground_force_peak_n", self.ground_force_peak_n)
+    }
+}
+
+/// One sample of a hip-moment curve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MomentSample {
+    /// Stride fraction in [0, 1].
+    pub stride_fraction: f64,
+    /// Hip moment M (drive on leg, sense of theta4), in N*m.
+    pub hip_moment_n_m: f64,
+}
+
+/// The hip load: a peak applied at every phase, or a curve over the stride.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum HipMoment {
+    /// |M| = `peak_n_m` at every phase (an envelope: signs and flanks unknown).
+    Envelope {
+        /// Peak hip moment, in N*m (> 0).
+        peak_n_m: f64,
+    },
+    /// M(t) by periodic linear interpolation of the samples (stride fractions increasing in [0, 1]).
+    Curve {
+        /// The samples.
+        samples: Vec<MomentSample>,
+    },
+}
+
+impl HipMoment {
+    /// Checks the load.
+    pub fn validate(&self) -> Result<(), LoadError> {
+        match self {
+            Self::Envelope { peak_n_m } => positive("hip_load.peak_n_m", *peak_n_m),
+            Self::Curve { samples } => {
+                if samples.len() < 2 {
+                    return Err(LoadError::input(
+                        "hip_load.samples",
+                        "needs at least 2 samples",
+                    ));
+                }
+                for (i, s) in samples.iter().enumerate() {
+                    finite(
+                        &format!("hip_load.samples[{i}].hip_moment_n_m"),
+                        s.hip_moment_n_m,
+                    )?;
+                    let t = s.stride_fraction;
+                    if !(0.0..=1.0).contains(&t) {
+                        return Err(LoadError::input(
+                            format!("hip_load.samples[{i}].stride_fraction"),
+                            format!("must lie in [0, 1], got {t}"),
+                        ));
+                    }
+                    if i > 0 && t <= samples[i - 1].stride_fraction {
+                        return Err(LoadError::input(
+                            format!("hip_load.samples[{i}].stride_fraction"),
+                            format!(
+                                "must increase, got {t} after {}",
+                                samples[i - 1].stride_fraction
+                            ),
+                        ));
+                    }
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// True for an envelope.
+    pub fn is_envelope(&self) -> bool {
+        matches!(self, Self::Envelope { .. })
+    }
+
+    /// M at stride fraction t (periodic, period 1): the peak for an envelope, else linear interpolation
+    /// between neighbouring samples, across the end of the stride between the last and the first.
+    pub fn moment_at_n_m(&self, t: f64) -> f64 {
+        match self {
+            Self::Envelope { peak_n_m } => *peak_n_m,
+            Self::Curve { samples } => {
+                let t = t - t.floor();
+                let n = samples.len();
+                let (lo, hi) = match samples.iter().position(|s| s.stride_fraction > t) {
+                    Some(0) | None => {
+                        let last = samples[n - 1];
+                        let first = samples[0];
+                        let t0 = last.stride_fraction;
+                        let t1 = first.stride_fraction + 1.0;
+                        let tt = if t < first.stride_fraction {
+                            t + 1.0
+                        } else {
+                            t
+                        };
+                        return lerp(tt, t0, last.hip_moment_n_m, t1, first.hip_moment_n_m);
+                    }
+                    Some(k) => (samples[k - 1], samples[k]),
+                };
+                lerp(
+                    t,
+                    lo.stride_fraction,
+                    lo.hip_moment_n_m,
+                    hi.stride_fraction,
+                    hi.hip_moment_n_m,
+                )
+            }
+        }
+    }
+
+    /// The largest |M|.
+    pub fn peak_n_m(&self) -> f64 {
+        match self {
+            Self::Envelope { peak_n_m } => *peak_n_m,
+            Self::Curve { samples } => samples
+                .iter()
+                .map(|s| s.hip_moment_n_m.abs())
+                .fold(0.0, f64::max),
+        }
+    }
+}
+
+fn lerp(t: f64, t0: f64, y0: f64, t1: f64, y1: f64) -> f64 {
+    if t1 - t0 <= tolerance::STRIDE_FRACTION {
+        return y0;
+    }
+    y0 + (y1 - y0) * (t - t0) / (t1 - t0)
+}
+
+/// Reads a hip-moment curve from CSV text: a header `stride_fraction,hip_moment_n_m`, then one row per
+/// sample (stride fraction in [0, 1], increasing; moment in N*m, sense of theta4). Other columns are errors.
+pub fn parse_hip_moment_csv(text: &str) -> Result<Vec<MomentSample>, LoadError> {
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let headers = reader
+        .headers()
+        .map_err(|e| LoadError::MomentCsv {
+            line: 1,
+            message: e.to_string(),
+        })?
+        .clone();
+    let expected = ["stride_fraction", "hip_moment_n_m"];
+    if headers.len() != 2 || headers.iter().zip(expected).any(|(h, e)| h != e) {
+        return Err(LoadError::MomentCsv {
+            line: 1,
+            message: format!(
+                "header must be exactly \"stride_fraction,hip_moment_n_m\", got \"{}\"",
+                headers.iter().collect::<Vec<_>>().join(",")
+            ),
+        });
+    }
+    let mut samples = Vec::new();
+    for (i, record) in reader.records().enumerate() {
+        let line = i + 2;
+        let record = record.map_err(|e| LoadError::MomentCsv {
+            line,
+            message: e.to_string(),
+        })?;
+        let number = |k: usize| -> Result<f64, LoadError> {
+            let text = record.get(k).unwrap_or("");
+            text.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| LoadError::MomentCsv {
+                    line,
+                    message: format!("{}: expected a finite number, got \"{text}\"", expected[k]),
+                })
+        };
+        samples.push(MomentSample {
+            stride_fraction: number(0)?,
+            hip_moment_n_m: number(1)?,
+        });
+    }
+    HipMoment::Curve {
+        samples: samples.clone(),
+    }
+    .validate()
+    .map_err(|e| LoadError::MomentCsv {
+        line: 0,
+        message: e.to_string(),
+    })?;
+    Ok(samples)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn curve_interpolates_periodically() {
+        let load = HipMoment::Curve {
+            samples: vec![
+                MomentSample {
+                    stride_fraction: 0.1,
+                    hip_moment_n_m: 10.0,
+                },
+                MomentSample {
+                    stride_fraction: 0.5,
+                    hip_moment_n_m: -30.0,
+                },
+                MomentSample {
+                    stride_fraction: 0.9,
+                    hip_moment_n_m: 50.0,
+                },
+            ],
+        };
+        load.validate().unwrap();
+        assert!((load.moment_at_n_m(0.3) + 10.0).abs() < 1e-12);
+        // Across the end: 0.9 -> 50, 1.1 -> 10, so t = 0.0 (= 1.0) -> 30 and t = 0.95 -> 40.
+        assert!((load.moment_at_n_m(0.0) - 30.0).abs() < 1e-12);
+        assert!((load.moment_at_n_m(0.95) - 40.0).abs() < 1e-12);
+        assert!((load.moment_at_n_m(1.0) - 30.0).abs() < 1e-12);
+        assert_eq!(load.peak_n_m(), 50.0);
+        assert!(!load.is_envelope());
+    }
+
+    #[test]
+    fn csv_reads_and_rejects() {
+        let s =
+            parse_hip_moment_csv("stride_fraction,hip_moment_n_m\n0,1.5\n0.5,-2\n1,1.5\n").unwrap();
+        assert_eq!(s.len(), 3);
+        assert_eq!(s[1].hip_moment_n_m, -2.0);
+        let e = parse_hip_moment_csv("t,moment\n0,1\n").unwrap_err();
+        assert!(matches!(e, LoadError::MomentCsv { line: 1, .. }), "{e}");
+        let e = parse_hip_moment_csv("stride_fraction,hip_moment_n_m\n0,1\n0.5,abc\n").unwrap_err();
+        assert!(
+            e.to_string().contains("line 3") && e.to_string().contains("abc"),
+            "{e}"
+        );
+        let e = parse_hip_moment_csv("stride_fraction,hip_moment_n_m\n0.5,1\n0.2,1\n").unwrap_err();
+        assert!(e.to_string().contains("must increase"), "{e}");
+    }
+}
