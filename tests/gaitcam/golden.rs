@@ -1,4 +1,5 @@
-//! Golden output: the reference designs' cam figures, pinned. Refresh after an intended change with
+//! Golden output: the reference designs' cam figures, strength checks and optimum, pinned. Refresh after
+//! an intended change with
 //! `GAITCAM_BLESS=1 cargo test golden`, then review the diff of `tests/golden/` like code.
 
 use crate::common::*;
@@ -71,8 +72,102 @@ fn same(a: &Value, b: &Value, path: &str) {
     }
 }
 
+/// The strength and drive checks of `gaitcam check --format json`: every check's id, value, limit and
+/// verdict, what could not be evaluated, the hip drive's peaks and the shaft's sizes, per leg.
+fn strength_figures(design: &str) -> Value {
+    let r = gaitcam(&["check", design, "--format", "json"]);
+    assert!(r.code <= 1, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let mut legs = serde_json::Map::new();
+    for (leg, l) in v["legs"].as_object().unwrap() {
+        let checks: Vec<Value> = l["checks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| json!({"id": c["id"], "value": c["value"], "limit": c["limit"], "unit": c["unit"], "pass": c["pass"]}))
+            .collect();
+        let skipped: Vec<Value> = l["not_evaluated"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["id"].clone())
+            .collect();
+        let h = &l["hip_drive"];
+        let peak = |k: &str| h[k]["value"].clone();
+        legs.insert(
+            leg.clone(),
+            json!({
+                "all_pass": l["all_pass"],
+                "checks": checks,
+                "not_evaluated": skipped,
+                "hip_drive": {
+                    "load_basis": h["load_basis"],
+                    "hip_moment_peak_n_m": h["hip_moment_peak_n_m"],
+                    "coupler_force_peak_n": peak("coupler_force_peak_n"),
+                    "normal_force_peak_n": peak("normal_force_peak_n"),
+                    "side_force_peak_n": peak("side_force_peak_n"),
+                    "cam_torque_peak_n_m": peak("cam_torque_peak_n_m"),
+                    "cam_power_peak_w": peak("cam_power_peak_w"),
+                },
+                "shaft": {
+                    "least_diameter_m": l["shaft"]["least_diameter_m"],
+                    "static_diameter_m": l["shaft"]["static_diameter_m"],
+                    "r2_lower_bound_m": l["shaft"]["r2_lower_bound_m"],
+                },
+            }),
+        );
+    }
+    json!({"all_pass": v["all_pass"], "legs": legs})
+}
+
+/// The optimum of `gaitcam optimize --format json`: the result, the variables, objective terms and
+/// constraints at the start and at the optimum, the evaluation counts, the chosen roller and the re-check.
+fn optimum_figures(design: &str) -> Value {
+    let r = gaitcam(&["optimize", design, "--format", "json", "--quiet"]);
+    assert!(r.code <= 1, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let o = &v["outcome"];
+    let candidate = |c: &Value| {
+        json!({
+            "variables": c["variables"],
+            "objective_terms": c["objective_terms"],
+            "objective_scaled": c["objective_scaled"],
+            "constraints": c["constraints"],
+            "feasible": c["feasible"],
+        })
+    };
+    let chosen: Vec<Value> = v["rollers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["chosen"] == true)
+        .map(|r| r["designation"].clone())
+        .collect();
+    let failures: Vec<Value> = v["recheck"]["failures"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| json!({"leg": f["leg"], "id": f["check"]["id"], "unchanged_from_start": f["unchanged_from_start"]}))
+        .collect();
+    json!({
+        "result": o["result"],
+        "seed": o["seed"],
+        "evaluations": o["evaluations"],
+        "global_evaluations": o["global_evaluations"],
+        "evaluations_all_rollers": v["evaluations_all_rollers"],
+        "local_iterations": o["local_iterations"],
+        "start": candidate(&o["start"]),
+        "optimum": candidate(&o["optimum"]),
+        "chosen_roller": chosen,
+        "recheck": {"passes": v["recheck"]["passes"], "failures": failures},
+    })
+}
+
 fn check_golden(design: &str, golden: &str) {
-    let got = figures(design);
+    compare_golden(figures(design), golden);
+}
+
+fn compare_golden(got: Value, golden: &str) {
     let path = repo().join("tests/golden").join(golden);
     if std::env::var_os("GAITCAM_BLESS").is_some() {
         std::fs::write(&path, serde_json::to_string_pretty(&got).unwrap() + "\n").unwrap();
@@ -96,4 +191,36 @@ fn golden_thesis_foot_release_cam() {
 #[test]
 fn golden_reference_exact_cam() {
     check_golden("designs/reference_exact.toml", "reference_exact_cam.json");
+}
+
+#[test]
+fn golden_thesis_foot_release_check() {
+    compare_golden(
+        strength_figures("designs/thesis_foot_release.toml"),
+        "thesis_foot_release_check.json",
+    );
+}
+
+#[test]
+fn golden_reference_exact_check() {
+    compare_golden(
+        strength_figures("designs/reference_exact.toml"),
+        "reference_exact_check.json",
+    );
+}
+
+#[test]
+fn golden_thesis_foot_release_optimize() {
+    compare_golden(
+        optimum_figures("designs/thesis_foot_release.toml"),
+        "thesis_foot_release_optimize.json",
+    );
+}
+
+#[test]
+fn golden_reference_exact_optimize() {
+    compare_golden(
+        optimum_figures("designs/reference_exact.toml"),
+        "reference_exact_optimize.json",
+    );
 }
