@@ -4,6 +4,7 @@
 use super::problems::Problems;
 use super::reader::Section;
 use super::types::HipCamSpec;
+use crate::strength::shaft;
 use crate::strength::{
     FollowerCatalog, FootReleaseGeometry, Material, Motor, MotorKind, ShaftSpec, ShaftSupports,
     WheelMaterial, WormGeometry,
@@ -133,11 +134,11 @@ pub fn shaft(cam: &Section, p: &mut Problems) -> ShaftSpec {
     let spec = ShaftSpec {
         material,
         supports,
-        safety_factor: s.number("safety-factor", Some(2.0), p),
-        bending_stress_concentration: s.number("keyseat-kf", Some(2.14), p),
-        torsion_stress_concentration: s.number("keyseat-kfs", Some(3.0), p),
-        hub_wall_m: s.positive("hub-wall", Length, Some(0.003), p),
-        clearance_m: s.positive("clearance", Length, Some(0.001), p),
+        safety_factor: s.number("safety-factor", Some(shaft::DEFAULT_SAFETY_FACTOR), p),
+        bending_stress_concentration: s.number("keyseat-kf", Some(shaft::KEYSEAT_KF), p),
+        torsion_stress_concentration: s.number("keyseat-kfs", Some(shaft::KEYSEAT_KFS), p),
+        hub_wall_m: s.positive("hub-wall", Length, Some(shaft::DEFAULT_HUB_WALL_M), p),
+        clearance_m: s.positive("clearance", Length, Some(shaft::DEFAULT_CLEARANCE_M), p),
         diameter_m: optional(&s, "diameter", Length, p),
     };
     s.finish(p);

@@ -379,7 +379,7 @@ fn hip_cam_spec(root: &Section, drive: &DriveCatalogs, p: &mut Problems) -> (Hip
     let c = root
         .section("hip-cam", true, p)
         .unwrap_or_else(|| Section::absent(&root.path_of("hip-cam"), &empty));
-    let in_m = 0.0254;
+    let in_m = crate::units::INCH_M;
     let spec = HipCamSpec {
         // `run` holds about 25 KB a sample (its files about 5 KB a sample) and its optimizer's time grows
         // with them: 100 000 samples (0.0036 deg of cam angle) need about 2.5 GB; 1 000 000 needed 17 GB.
@@ -404,7 +404,11 @@ fn hip_cam_spec(root: &Section, drive: &DriveCatalogs, p: &mut Problems) -> (Hip
         roller_width_m: c
             .has("roller-width")
             .then(|| c.positive("roller-width", Length, None, p)),
-        follower_safety_factor: c.number("follower-safety-factor", Some(2.0), p),
+        follower_safety_factor: c.number(
+            "follower-safety-factor",
+            Some(crate::strength::follower::DEFAULT_SAFETY_FACTOR),
+            p,
+        ),
         cam_material: sf::material(&c, "cam-material", sf::default_cam_material(), p),
         roller_material: sf::material(
             &c,

@@ -36,7 +36,7 @@ pub struct Keyway {
     pub top_from_center_m: f64,
 }
 
-const IN: f64 = 0.0254;
+const IN: f64 = crate::units::INCH_M;
 const MM: f64 = 1e-3;
 
 /// ANSI B17.1 table 1, square keys: (shaft diameter over, up to and including, key width = height), in.

@@ -69,7 +69,7 @@ impl DrawingUnits {
     pub fn per_metre(self) -> f64 {
         match self {
             DrawingUnits::Mm => 1e3,
-            DrawingUnits::In => 1.0 / 0.0254,
+            DrawingUnits::In => 1.0 / crate::units::INCH_M,
         }
     }
 
@@ -152,7 +152,7 @@ impl Default for ExportOptions {
         ExportOptions {
             units: DrawingUnits::Mm,
             chordal_tolerance_m: 1e-5,
-            bore_diameter_m: 0.75 * 0.0254,
+            bore_diameter_m: 0.75 * crate::units::INCH_M,
             keyway: KeyStandard::AnsiB17_1,
             contour: ContourForm::Arcs,
             formats: Formats::default(),

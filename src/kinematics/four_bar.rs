@@ -530,7 +530,7 @@ mod tests {
             GrashofClass::ChangePoint
         );
         // 2, 3, 4, 5 in: 2 + 5 = 3 + 4 up to the rounding of the inch conversion.
-        let inch = 0.0254;
+        let inch = crate::units::INCH_M;
         assert_eq!(
             links(5.0 * inch, 2.0 * inch, 3.0 * inch, 4.0 * inch).grashof(),
             GrashofClass::ChangePoint

@@ -16,7 +16,7 @@
 //! roller width as contact length, the roller's and the cam's E and nu, and the force |N| of the load path.
 //! Under a load envelope both flanks are checked at every phase with |N|; under a curve only the loaded one.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::check::{Check, CheckList, Location};
 use super::hertz::line_contact;
@@ -24,7 +24,7 @@ use super::load_path::PhaseLoads;
 use super::material::Material;
 
 /// Which groove flank.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Flank {
     /// The flank on the cam-centre side of the pitch curve (loaded when the cam pushes outward, N > 0).
@@ -52,7 +52,7 @@ impl Flank {
 }
 
 /// The contact at one phase on one flank.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ContactPhase {
     /// Stride fraction.
     pub stride_fraction: f64,
@@ -71,7 +71,7 @@ pub struct ContactPhase {
 }
 
 /// The peak on one flank.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FlankPeak {
     /// Largest Hertz pressure, in Pa.
     pub max_pressure_pa: f64,
@@ -80,7 +80,7 @@ pub struct FlankPeak {
 }
 
 /// The roller-on-flank contact over the cycle.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ContactReport {
     /// Roller diameter, in m.
     pub roller_diameter_m: f64,

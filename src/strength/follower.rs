@@ -19,7 +19,7 @@
 
 use std::collections::BTreeMap;
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::error::{positive, positive_opt, StrengthError};
 use super::material::{interpolate_clamped_above, Material};
@@ -30,7 +30,7 @@ use crate::units::{parse_si, Dimension};
 pub const ROLLER_LIFE_EXPONENT: f64 = 10.0 / 3.0;
 
 /// The shape of a follower's outer ring.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum OuterRing {
     /// Cylindrical running surface: line contact.
@@ -40,7 +40,7 @@ pub enum OuterRing {
 }
 
 /// A track-capacity hardness-factor table: k(HRC), equal to 1 at the catalog's reference hardness.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TrackFactorTable {
     /// Where the table comes from.
     pub source: String,
@@ -65,7 +65,7 @@ impl TrackFactorTable {
 }
 
 /// One catalog follower (SI).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FollowerEntry {
     /// Designation ("IKO CF 16 WBUUR/SG").
     pub designation: String,
@@ -100,7 +100,7 @@ pub struct FollowerEntry {
 }
 
 /// A roller-follower catalog.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FollowerCatalog {
     /// Hardness-factor tables by name.
     pub track_factor_tables: BTreeMap<String, TrackFactorTable>,
@@ -426,32 +426,26 @@ fn parse_entry(
     Ok(e)
 }
 
-fn default_safety_factor() -> f64 {
-    2.0
-}
+/// Default safety factor on the design force for the follower selection (`hip-cam.follower-safety-factor`):
+/// THK's static safety factor for impact loads is 2 to 3, and walking loads start with a heel strike.
+pub const DEFAULT_SAFETY_FACTOR: f64 = 2.0;
 
 /// The design's roller follower.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FollowerSpec {
     /// Catalog designation of the follower in use; `None`: the first catalog entry of the diameter.
-    #[serde(default)]
     pub designation: Option<String>,
     /// Roller diameter the cam was synthesised with, in m.
     pub roller_diameter_m: f64,
     /// Roller width (contact length), in m. Default: the width of the catalog entry of this diameter,
     /// else of the entry nearest in diameter (the report says which).
-    #[serde(default)]
     pub roller_width_m: Option<f64>,
     /// Roller material. Default: bearing steel, E = 208 GPa, nu = 0.3, 58 HRC.
-    #[serde(default = "Material::bearing_steel")]
     pub roller_material: Material,
     /// Safety factor on the design force for the selection. Default 2.0 (THK's static safety factor for
     /// impact loads is 2 to 3; walking loads start with a heel strike).
-    #[serde(default = "default_safety_factor")]
     pub safety_factor: f64,
     /// Required L10 life, in hours of walking. Default: none (life reported, not checked).
-    #[serde(default)]
     pub required_life_h: Option<f64>,
 }
 
@@ -467,7 +461,7 @@ impl FollowerSpec {
 }
 
 /// What limits a candidate's capacity.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum CapacityLimit {
     /// The basic static rating C0.
@@ -490,7 +484,7 @@ impl CapacityLimit {
 }
 
 /// One catalog entry rated for this cam.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CandidateRating {
     /// Designation.
     pub designation: String,
@@ -511,7 +505,7 @@ pub struct CandidateRating {
 }
 
 /// The result of the follower selection.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FollowerSelection {
     /// The force the follower is sized for, in N.
     pub design_force_n: f64,
@@ -615,7 +609,7 @@ pub fn select_follower(
 }
 
 /// The rating life of a follower over the gait cycle.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct RatingLife {
     /// Cycle equivalent load P, in N.
     pub equivalent_load_n: f64,

@@ -40,7 +40,7 @@
 //! retracted position away from it. For the reference (S = 30 mm, stack 100 mm): a = 20 sqrt(2) - 10 =
 //! 18.28 mm.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::error::{finite, non_negative, positive, StrengthError};
 use super::step_motor::StepMotor;
@@ -51,18 +51,15 @@ use crate::tolerance;
 pub const DEFAULT_SWEEP_RAD: f64 = 2.0 * std::f64::consts::PI / 3.0;
 
 /// The foot-release crank-slider.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FootReleaseGeometry {
     /// Crank radius a, in m.
     pub crank_radius_m: f64,
     /// Connecting rod length b, in m (b > a + |e|).
     pub rod_length_m: f64,
     /// Offset e of the slider axis from the crank pivot, in m. Default 0.
-    #[serde(default)]
     pub offset_m: f64,
     /// Crank angle theta_e at the extended position, in rad. Default 0 (the dead centre for e = 0).
-    #[serde(default)]
     pub extended_crank_angle_rad: f64,
     /// Retraction stroke S, in m (brief: 30 mm).
     pub stroke_m: f64,
@@ -200,13 +197,8 @@ impl FootReleaseGeometry {
     }
 }
 
-fn default_positions() -> usize {
-    121
-}
-
 /// The foot-release drive as the strength checks need it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FootReleaseInput {
     /// The crank-slider.
     pub geometry: FootReleaseGeometry,
@@ -226,7 +218,6 @@ pub struct FootReleaseInput {
     /// Required safety factor of the worm wheel's momentary overload capacity over the held torque.
     pub worm_overload_safety_factor: f64,
     /// Positions along the stroke for the torque curve. Default 121.
-    #[serde(default = "default_positions")]
     pub positions: usize,
 }
 
@@ -263,7 +254,7 @@ impl FootReleaseInput {
 }
 
 /// One position of the stroke.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct StrokePoint {
     /// Crank angle, in rad.
     pub crank_angle_rad: f64,
@@ -274,7 +265,7 @@ pub struct StrokePoint {
 }
 
 /// The release motion's speeds.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ReleaseMotion {
     /// Time of the retraction (half the release interval), in s.
     pub retraction_time_s: f64,

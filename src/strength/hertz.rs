@@ -14,7 +14,7 @@
 //! The largest subsurface shear is 0.30 p_max at depth 0.786 b (nu = 0.3; Shigley Fig. 3-37).
 //! Validity: elastic, frictionless, l much larger than b, uniform load along l (no edge loading, no crown).
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// Largest subsurface shear stress of a line contact as a fraction of p_max (nu = 0.3), Shigley Fig. 3-37.
 pub const MAX_SHEAR_RATIO: f64 = 0.300;
@@ -23,7 +23,7 @@ pub const MAX_SHEAR_RATIO: f64 = 0.300;
 pub const MAX_SHEAR_DEPTH_RATIO: f64 = 0.786;
 
 /// The result of a Hertz line-contact computation.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LineContact {
     /// Half-width b of the contact band, in metres.
     pub half_width_m: f64,
@@ -81,10 +81,10 @@ pub fn force_at_pressure_n(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::strength::material::PA_PER_PSI;
+    use crate::units::PA_PER_PSI;
 
-    const IN: f64 = 0.0254;
-    const LBF: f64 = 4.448_221_615_260_5;
+    const IN: f64 = crate::units::INCH_M;
+    const LBF: f64 = crate::units::LBF_N;
 
     /// RBC Bearings cam follower catalog, eq. (1), from Roark's Formulas for Stress and Strain: a steel
     /// roller of diameter D and contact length l on a flat steel track under F carries

@@ -14,14 +14,14 @@
 //! are the load path's signed torques; with only a peak hip moment (an envelope applied at every phase)
 //! they are upper bounds and so are T_rms and P_mean: the report says which.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::check::{Check, CheckList, Location};
 use super::load_path::PhaseLoads;
 use super::motor_catalog::Gearmotor;
 
 /// What the cam shaft asks of the hip gearmotor.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct HipDemand {
     /// Peak |cam torque|, in N*m.
     pub torque_peak_n_m: f64,

@@ -36,15 +36,14 @@
 //! Given only a peak moment (`HipMoment::Envelope`), |M| = peak is applied at every phase; the loads are then
 //! computed with M = +peak and reported as magnitudes, and both flanks are checked at every phase.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::error::StrengthError;
 use crate::loads::HipMoment;
 use crate::tolerance;
 
 /// The mechanism state at one phase, from the cam synthesis (see the module doc for the conventions).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct DriveState {
     /// Stride fraction t in [0, 1] (0 = heel strike).
     pub stride_fraction: f64,
@@ -71,18 +70,16 @@ pub struct DriveState {
 }
 
 /// The hip linkage data the statics need besides the state.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct HipLinkage {
     /// Crank length r4 = |HB|, in metres.
     pub crank_length_m: f64,
     /// Guide offset e from O along n, in metres. Default 0 (guide through O).
-    #[serde(default)]
     pub guide_offset_m: f64,
 }
 
 /// The loads at one phase (signs as in the module doc; for an envelope, computed with M = +peak).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct PhaseLoads {
     /// Stride fraction.
     pub stride_fraction: f64,

@@ -6,12 +6,11 @@
 //! adjustment factors, RBC cam follower catalog, section 2.2). A material may instead state its allowable
 //! contact stress directly (for example from AGMA 2001 for gear steels, or a test).
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::error::{positive, positive_opt, StrengthError};
 
-/// Pascals per psi (1 lbf / in^2, exact from 1 lbf = 4.4482216152605 N, 1 in = 0.0254 m).
-pub const PA_PER_PSI: f64 = 4.448_221_615_260_5 / (0.0254 * 0.0254);
+use crate::units::PA_PER_PSI;
 
 /// RBC Bearings, cam follower catalog, Table 1 "Track Capacity Adjustment Factors": track hardness (HRC),
 /// material (ultimate tensile) strength (ksi), track-capacity factor relative to HRC 40. The catalog PDF
@@ -30,8 +29,7 @@ pub const RBC_TRACK_TABLE: [(f64, f64, f64); 10] = [
 ];
 
 /// A structural material. Strengths are optional because not every check needs every one.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Material {
     /// Name, free text ("AISI 4140, through-hardened 50 HRC").
     pub name: String,
@@ -41,25 +39,20 @@ pub struct Material {
     pub poisson: f64,
     /// Surface hardness, Rockwell C. Needed for the track-capacity scaling of the follower selection and
     /// for the allowable contact stress when `allowable_contact_stress_pa` is not given. Default: none.
-    #[serde(default)]
     pub hardness_hrc: Option<f64>,
     /// Tensile yield strength S_y, in Pa (shaft static check). Default: none.
-    #[serde(default)]
     pub yield_strength_pa: Option<f64>,
     /// Ultimate tensile strength S_ut, in Pa (shaft fatigue check). Default: none.
-    #[serde(default)]
     pub ultimate_strength_pa: Option<f64>,
     /// Fully corrected endurance limit S_e of the part, in Pa (Marin factors applied; shaft fatigue check).
     /// Default: none (fatigue not checked).
-    #[serde(default)]
     pub endurance_limit_pa: Option<f64>,
     /// Allowable Hertz contact stress, in Pa; overrides the value derived from `hardness_hrc`. Default: none.
-    #[serde(default)]
     pub allowable_contact_stress_pa: Option<f64>,
 }
 
 /// An allowable contact stress and where it comes from.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ContactAllowable {
     /// Allowable Hertz pressure, in Pa.
     pub stress_pa: f64,

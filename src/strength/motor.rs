@@ -16,14 +16,14 @@
 //! against the rated (continuous) torque, its peak torque against the peak rating if given, its speed and
 //! its power.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::check::{Check, CheckList, Location};
 use super::error::{positive, positive_opt, StrengthError};
 use super::worm::WormGeometry;
 
 /// The kind of motor.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum MotorKind {
     /// Step motor, open loop.
@@ -33,8 +33,7 @@ pub enum MotorKind {
 }
 
 /// A motor's ratings.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Motor {
     /// Model name.
     pub model: String,
@@ -43,13 +42,10 @@ pub struct Motor {
     /// Rated torque, in N*m: holding torque of a step motor, continuous torque of a DC motor.
     pub rated_torque_n_m: f64,
     /// Peak (intermittent) torque, in N*m. Default: none.
-    #[serde(default)]
     pub peak_torque_n_m: Option<f64>,
     /// Highest usable speed, in rad/s. Default: none (speed not checked).
-    #[serde(default)]
     pub max_speed_rad_s: Option<f64>,
     /// Rated output power, in W. Default: none (power not checked).
-    #[serde(default)]
     pub rated_power_w: Option<f64>,
 }
 
@@ -64,7 +60,7 @@ impl Motor {
 }
 
 /// The motor side of a worm reducer at one instant.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MotorPoint {
     /// Motor torque, in N*m (> 0: the motor drives).
     pub torque_n_m: f64,
@@ -94,7 +90,7 @@ pub fn through_reducer(
 }
 
 /// What a motor must deliver, with where each peak occurs.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MotorDemand {
     /// Peak |torque|, in N*m.
     pub torque_peak_n_m: f64,
@@ -186,15 +182,16 @@ pub fn check_motor(name: &str, motor: &Motor, demand: &MotorDemand) -> CheckList
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::strength::worm::{WheelMaterial, M_PER_IN};
+    use crate::strength::worm::WheelMaterial;
+    use crate::units::INCH_M;
 
     fn set() -> WormGeometry {
         WormGeometry {
             designation: String::new(),
             wheel_teeth: 20,
             starts: 1,
-            wheel_pitch_diameter_m: 2.0 * M_PER_IN,
-            worm_pitch_diameter_m: 1.25 * M_PER_IN,
+            wheel_pitch_diameter_m: 2.0 * INCH_M,
+            worm_pitch_diameter_m: 1.25 * INCH_M,
             normal_pressure_angle_rad: 14.5f64.to_radians(),
             friction_coefficient: 0.1,
             center_distance_m: None,

@@ -3,7 +3,7 @@
 //! brushless motor with its gearhead). Every entry says where its figures come from and which of them are
 //! assumed; the report repeats both.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::catalog_entry::{entries, parse_text, Entry};
 use super::error::StrengthError;
@@ -14,7 +14,7 @@ use crate::units::Dimension;
 pub const KG_M2_PER_G_CM2: f64 = 1e-7;
 
 /// A motor with its gearhead, as it drives the hip cam shaft (SI).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Gearmotor {
     /// Model name (motor and gearhead).
     pub model: String,
@@ -59,7 +59,7 @@ impl Gearmotor {
 }
 
 /// The motor catalog.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct MotorCatalog {
     /// Step motors, in file order.
     pub step_motors: Vec<StepMotor>,

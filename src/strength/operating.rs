@@ -14,15 +14,15 @@
 //! Efficiencies as in `worm` (Shigley, worm-gearing force analysis): eta_f falls as f rises, so the
 //! running case (lower friction) never needs more worm torque than the starting case.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::worm::{
     agma_friction_coefficient, back_driving_efficiency, forward_efficiency, WormGeometry,
-    M_S_PER_FT_MIN,
 };
+use crate::units::M_S_PER_FT_MIN;
 
 /// A driving case (running or starting).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DrivingCase {
     /// Friction coefficient of this case.
     pub friction_coefficient: f64,
@@ -41,7 +41,7 @@ pub struct DrivingCase {
 }
 
 /// The holding case.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct HoldingCase {
     /// tan(lambda) < f_s.
     pub self_locking: bool,
@@ -56,7 +56,7 @@ pub struct HoldingCase {
 }
 
 /// The three operating cases of a worm drive.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OperatingCases {
     /// Running at the peak worm speed.
     pub running: DrivingCase,

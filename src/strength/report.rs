@@ -6,7 +6,7 @@
 
 use std::collections::BTreeMap;
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::check::{Check, Location, NotEvaluated};
 use super::contact::ContactReport;
@@ -21,7 +21,7 @@ use super::step_motor::{StepDemand, StepMotor};
 use super::worm::AgmaRating;
 
 /// A peak value and where it occurs.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Peak {
     /// The value (unit in the field name that holds it).
     pub value: f64,
@@ -30,7 +30,7 @@ pub struct Peak {
 }
 
 /// The hip drive's load path over the cycle.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct HipDriveReport {
     /// True when only a peak hip moment was given and applied at every phase.
     pub envelope: bool,
@@ -61,7 +61,7 @@ pub struct HipDriveReport {
 }
 
 /// The roller follower.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FollowerReport {
     /// The design's roller diameter, in m.
     pub roller_diameter_m: f64,
@@ -74,7 +74,7 @@ pub struct FollowerReport {
 }
 
 /// One worm set: `worm_gears.<name>` in the JSON.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct WormGearReport {
     /// Catalog designation.
     pub designation: String,
@@ -119,7 +119,7 @@ pub struct WormGearReport {
 }
 
 /// The foot-release drive.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FootReleaseReport {
     /// The crank-slider used.
     pub geometry: FootReleaseGeometry,
@@ -150,7 +150,7 @@ pub struct FootReleaseReport {
 }
 
 /// Everything the strength and drive checks found.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StrengthReport {
     /// True when every evaluated check passes.
     pub all_pass: bool,

@@ -20,7 +20,7 @@
 //! - The least distance from the cam centre to the roller centre:
 //!   r2_min = d / 2 + hub wall + roller radius + clearance.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::error::{non_negative, positive, positive_opt, StrengthError};
 use super::material::Material;
@@ -31,8 +31,8 @@ pub const KEYSEAT_KF: f64 = 2.14;
 pub const KEYSEAT_KFS: f64 = 3.0;
 
 /// Where the cam sits relative to the shaft's bearings.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
 pub enum ShaftSupports {
     /// Between two bearings `span_m` apart, the cam `cam_position_m` from one of them.
     Between {
@@ -48,25 +48,15 @@ pub enum ShaftSupports {
     },
 }
 
-fn default_safety_factor() -> f64 {
-    2.0
-}
-fn default_kf() -> f64 {
-    KEYSEAT_KF
-}
-fn default_kfs() -> f64 {
-    KEYSEAT_KFS
-}
-fn default_hub_wall_m() -> f64 {
-    0.003
-}
-fn default_clearance_m() -> f64 {
-    0.001
-}
+/// Default safety factor of the shaft on yield and fatigue (`hip-cam.shaft.safety-factor`).
+pub const DEFAULT_SAFETY_FACTOR: f64 = 2.0;
+/// Default wall of the cam hub around the shaft, in m (`hip-cam.shaft.hub-wall`).
+pub const DEFAULT_HUB_WALL_M: f64 = 0.003;
+/// Default clearance between the hub and the roller, in m (`hip-cam.shaft.clearance`).
+pub const DEFAULT_CLEARANCE_M: f64 = 0.001;
 
 /// The cam shaft.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ShaftSpec {
     /// Shaft material: needs `yield_strength_pa`; `ultimate_strength_pa` and `endurance_limit_pa` for the
     /// fatigue check.
@@ -74,22 +64,16 @@ pub struct ShaftSpec {
     /// Bearing layout.
     pub supports: ShaftSupports,
     /// Safety factor n on yield and fatigue. Default 2.0.
-    #[serde(default = "default_safety_factor")]
     pub safety_factor: f64,
     /// Bending fatigue stress-concentration factor K_f. Default 2.14 (end-milled keyseat).
-    #[serde(default = "default_kf")]
     pub bending_stress_concentration: f64,
     /// Torsional fatigue stress-concentration factor K_fs. Default 3.0 (end-milled keyseat).
-    #[serde(default = "default_kfs")]
     pub torsion_stress_concentration: f64,
     /// Radial wall of the cam hub between the shaft bore and the roller's groove, in m. Default 3 mm.
-    #[serde(default = "default_hub_wall_m")]
     pub hub_wall_m: f64,
     /// Running clearance between the roller and the hub, in m. Default 1 mm.
-    #[serde(default = "default_clearance_m")]
     pub clearance_m: f64,
     /// The shaft diameter chosen, in m. Default: none (the least diameter is used for the r2 bound).
-    #[serde(default)]
     pub diameter_m: Option<f64>,
 }
 
@@ -158,7 +142,7 @@ pub fn static_diameter_m(
 }
 
 /// The loads of the DE-Goodman shaft equation.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FatigueLoads {
     /// Alternating bending moment M_a, in N*m.
     pub bending_alternating_n_m: f64,
@@ -189,7 +173,7 @@ pub fn de_goodman_diameter_m(
 }
 
 /// The shaft results.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ShaftReport {
     /// Lever from follower force to bending moment, in m.
     pub bending_lever_m: f64,

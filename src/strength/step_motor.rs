@@ -20,7 +20,7 @@
 //! of the wheel's pitch diameter D (the threaded length spans about the wheel): J = pi rho d^4 D / 32,
 //! rho = 7850 kg/m^3 (Shigley Table A-5), an estimate the report names.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::check::{Check, CheckList, Location};
 use super::error::{positive, StrengthError};
@@ -33,7 +33,7 @@ pub const STEP_MOTOR_SAFETY_FACTOR: f64 = 1.5;
 pub const STEEL_DENSITY_KG_M3: f64 = 7850.0;
 
 /// One point of a pull-out curve.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PullOutPoint {
     /// Full-step rate, in steps/s.
     pub step_rate_hz: f64,
@@ -42,7 +42,7 @@ pub struct PullOutPoint {
 }
 
 /// A step motor (catalog entry or the design's own figures), SI.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StepMotor {
     /// Model name.
     pub model: String,
@@ -121,7 +121,7 @@ impl StepMotor {
 }
 
 /// What the release motion asks of the step motor.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StepDemand {
     /// Motor step angle, in rad.
     pub step_angle_rad: f64,

@@ -11,7 +11,7 @@ use crate::kinematics::{Branch, SliderCrank};
 use crate::loads::{parse_hip_moment_csv, HipMoment, LoadHistory, LoadSource, MomentSample};
 use crate::tolerance;
 
-const IN: f64 = 0.0254;
+const IN: f64 = crate::units::INCH_M;
 
 /// A periodic hip-angle series theta4(t) = sum (a_k cos 2 pi k t + b_k sin 2 pi k t) + mean, t the stride
 /// fraction, with its first three derivatives in t.
@@ -133,7 +133,7 @@ pub(crate) fn reference_input() -> StrengthInput {
         face_width_m: None,
         wheel_material: WheelMaterial::Bronze,
         bending_stress_factor_pa: None,
-        catalog_output_torque_n_m: Some(470.0 * worm::N_M_PER_LBF_IN),
+        catalog_output_torque_n_m: Some(470.0 * crate::units::N_M_PER_LBF_IN),
         catalog_speed_rad_s: Some(100.0 * TAU / 60.0),
     };
     StrengthInput {
@@ -449,9 +449,11 @@ fn reference_json_fields() {
     ] {
         assert!(c.get(key).is_some(), "check field {key} missing: {c}");
     }
-    // Round trip.
-    let back: StrengthReport = serde_json::from_value(json).unwrap();
-    assert_eq!(back.checks.len(), report.checks.len());
+    // Every check is in the JSON (the report is an output: nothing reads it back).
+    assert_eq!(
+        json["checks"].as_array().unwrap().len(),
+        report.checks.len()
+    );
 }
 
 /// A design whose every check passes exits 0 under --strict; one failing check makes it 1.

@@ -13,26 +13,20 @@
 //!   W_t,all = C_s D^0.8 F_e C_m C_v (lbf; D the wheel pitch diameter and F_e the effective face width in
 //!   inches), see [`agma_rating`] for the factors and the validity conditions.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::check::{Check, CheckList, Location};
 use super::error::{positive, positive_opt, StrengthError};
-use super::material::PA_PER_PSI;
 use super::report::WormGearReport;
+use crate::units::{INCH_M, M_S_PER_FT_MIN, N_M_PER_LBF_IN, PA_PER_PSI};
 
-/// Metres per inch (exact).
-pub const M_PER_IN: f64 = 0.0254;
-/// Newton-metres per lbf*in (exact from the lbf and the inch).
-pub const N_M_PER_LBF_IN: f64 = 4.448_221_615_260_5 * M_PER_IN;
-/// Metres per second per foot per minute (exact).
-pub const M_S_PER_FT_MIN: f64 = 12.0 * M_PER_IN / 60.0;
 /// Root length of a wheel tooth as a fraction of the axial pitch, l_r = 0.3686 p (Stokes 1992).
 pub const ROOT_LENGTH_PER_PITCH: f64 = 0.3686;
 /// Bending stress factor S_bw of a bronze wheel, 10000 psi (Stokes 1992), in psi.
 pub const BRONZE_BENDING_STRESS_FACTOR_PSI: f64 = 10_000.0;
 
 /// What the wheel is made of (the AGMA rating covers bronze wheels on hardened steel worms).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum WheelMaterial {
     /// Sand-cast bronze.
@@ -67,11 +61,9 @@ impl WheelMaterial {
 }
 
 /// A worm and wheel set (all SI).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct WormGeometry {
     /// Catalog designation, free text.
-    #[serde(default)]
     pub designation: String,
     /// Number of wheel teeth N_wheel.
     pub wheel_teeth: u32,
@@ -86,28 +78,18 @@ pub struct WormGeometry {
     /// Coefficient of friction between worm and wheel (used for self-locking and both efficiencies).
     pub friction_coefficient: f64,
     /// Centre distance, in m. Default: (D + d) / 2.
-    #[serde(default)]
     pub center_distance_m: Option<f64>,
     /// Wheel face width F_G, in m. Default: none (the AGMA rating is then not evaluated).
-    #[serde(default)]
     pub face_width_m: Option<f64>,
     /// Wheel material. Default: bronze (casting method not stated).
-    #[serde(default = "default_wheel_material")]
     pub wheel_material: WheelMaterial,
     /// Bending stress factor S_bw of the momentary-overload formula, in Pa. Default: 10000 psi for a bronze
     /// wheel (Stokes 1992); required for other materials.
-    #[serde(default)]
     pub bending_stress_factor_pa: Option<f64>,
     /// Catalog output torque rating, in N*m. Default: none.
-    #[serde(default)]
     pub catalog_output_torque_n_m: Option<f64>,
     /// Worm speed at which the catalog rating holds, in rad/s. Default: none.
-    #[serde(default)]
     pub catalog_speed_rad_s: Option<f64>,
-}
-
-fn default_wheel_material() -> WheelMaterial {
-    WheelMaterial::Bronze
 }
 
 impl WormGeometry {
@@ -275,7 +257,7 @@ pub fn agma_friction_coefficient(sliding_speed_ft_min: f64) -> f64 {
 }
 
 /// The AGMA rating of a worm set at one sliding speed.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AgmaRating {
     /// Materials factor C_s.
     pub materials_factor: f64,
@@ -318,9 +300,9 @@ pub fn agma_rating(worm: &WormGeometry, worm_speed_rad_s: f64) -> Result<AgmaRat
                 .to_string(),
         );
     }
-    let c_in = worm.center_distance_or_default_m() / M_PER_IN;
-    let d_in = worm.worm_pitch_diameter_m / M_PER_IN;
-    let big_d_in = worm.wheel_pitch_diameter_m / M_PER_IN;
+    let c_in = worm.center_distance_or_default_m() / INCH_M;
+    let d_in = worm.worm_pitch_diameter_m / INCH_M;
+    let big_d_in = worm.wheel_pitch_diameter_m / INCH_M;
     let (d_lo, d_hi) = (c_in.powf(0.875) / 3.0, c_in.powf(0.875) / 1.6);
     if d_in < d_lo || d_in > d_hi {
         reasons.push(format!(
@@ -381,14 +363,14 @@ pub fn agma_rating(worm: &WormGeometry, worm_speed_rad_s: f64) -> Result<AgmaRat
     } else {
         65.52 * v_ft.powf(-0.774)
     };
-    let f_e_in = (face / M_PER_IN).min(0.67 * d_in);
+    let f_e_in = (face / INCH_M).min(0.67 * d_in);
     let w_lbf = c_s * big_d_in.powf(0.8) * f_e_in * c_m * c_v;
-    let w_n = w_lbf * 4.448_221_615_260_5;
+    let w_n = w_lbf * crate::units::LBF_N;
     Ok(AgmaRating {
         materials_factor: c_s,
         ratio_factor: c_m,
         velocity_factor: c_v,
-        effective_face_width_m: f_e_in * M_PER_IN,
+        effective_face_width_m: f_e_in * INCH_M,
         sliding_speed_m_s: v_s,
         allowable_tangential_force_n: w_n,
         allowable_wheel_torque_n_m: w_n * 0.5 * worm.wheel_pitch_diameter_m,
@@ -526,11 +508,11 @@ pub(crate) mod tests {
             designation: "stock worm set, ratio 20, 1.625 in centre distance".into(),
             wheel_teeth: 20,
             starts: 1,
-            wheel_pitch_diameter_m: 2.0 * M_PER_IN,
-            worm_pitch_diameter_m: 1.25 * M_PER_IN,
+            wheel_pitch_diameter_m: 2.0 * INCH_M,
+            worm_pitch_diameter_m: 1.25 * INCH_M,
             normal_pressure_angle_rad: 14.5f64.to_radians(),
             friction_coefficient: 0.1,
-            center_distance_m: Some(1.625 * M_PER_IN),
+            center_distance_m: Some(1.625 * INCH_M),
             face_width_m: None,
             wheel_material: WheelMaterial::Bronze,
             bending_stress_factor_pa: None,
@@ -544,12 +526,12 @@ pub(crate) mod tests {
     #[test]
     fn reference_geometry() {
         let w = reference_set();
-        assert!((w.axial_pitch_m() / M_PER_IN - std::f64::consts::PI / 10.0).abs() < 1e-14);
+        assert!((w.axial_pitch_m() / INCH_M - std::f64::consts::PI / 10.0).abs() < 1e-14);
         assert!((w.lead_angle_rad().tan() - 0.08).abs() < 1e-15);
         assert!((w.lead_angle_rad().to_degrees() - 4.573_921_259_900_861).abs() < 1e-12);
-        assert!((w.axial_module_m() / M_PER_IN - 0.1).abs() < 1e-15);
+        assert!((w.axial_module_m() / INCH_M - 0.1).abs() < 1e-15);
         assert_eq!(w.ratio(), 20.0);
-        assert!((w.center_distance_or_default_m() - 1.625 * M_PER_IN).abs() < 1e-15);
+        assert!((w.center_distance_or_default_m() - 1.625 * INCH_M).abs() < 1e-15);
     }
 
     /// Hand calculation, Shigley's efficiency formulas with phi_n = 14.5 deg (cos = 0.968148), tan(lambda) =
@@ -625,12 +607,12 @@ pub(crate) mod tests {
             designation: String::new(),
             wheel_teeth: 30,
             starts: 1,
-            wheel_pitch_diameter_m: 3.2 * M_PER_IN,
-            worm_pitch_diameter_m: 0.8 * M_PER_IN,
+            wheel_pitch_diameter_m: 3.2 * INCH_M,
+            worm_pitch_diameter_m: 0.8 * INCH_M,
             normal_pressure_angle_rad: 20f64.to_radians(),
             friction_coefficient: 0.05,
-            center_distance_m: Some(2.0 * M_PER_IN),
-            face_width_m: Some(0.5 * M_PER_IN),
+            center_distance_m: Some(2.0 * INCH_M),
+            face_width_m: Some(0.5 * INCH_M),
             wheel_material: WheelMaterial::SandCastBronze,
             bending_stress_factor_pa: None,
             catalog_output_torque_n_m: None,
@@ -649,11 +631,11 @@ pub(crate) mod tests {
             "{}",
             r.velocity_factor
         );
-        assert!((r.effective_face_width_m / M_PER_IN - 0.5).abs() < 1e-12);
-        let w_lbf = r.allowable_tangential_force_n / 4.448_221_615_260_5;
+        assert!((r.effective_face_width_m / INCH_M - 0.5).abs() < 1e-12);
+        let w_lbf = r.allowable_tangential_force_n / crate::units::LBF_N;
         assert!((w_lbf - 363.67).abs() < 0.01, "{w_lbf}");
         assert!(
-            (r.allowable_wheel_torque_n_m - r.allowable_tangential_force_n * 1.6 * M_PER_IN).abs()
+            (r.allowable_wheel_torque_n_m - r.allowable_tangential_force_n * 1.6 * INCH_M).abs()
                 < 1e-9
         );
     }

@@ -6,7 +6,7 @@
 //! `worm`) carries the held wheel torque times the required safety factor, and whose catalog rating, where
 //! it has one, carries the peak running wheel torque.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::catalog_entry::{entries, parse_text, Entry};
 use super::error::StrengthError;
@@ -14,7 +14,7 @@ use super::worm::{WheelMaterial, WormGeometry};
 use crate::units::Dimension;
 
 /// One stock worm set.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct WormSetEntry {
     /// The set (its `designation` is the catalog name).
     pub set: WormGeometry,
@@ -25,7 +25,7 @@ pub struct WormSetEntry {
 }
 
 /// The worm-set catalog.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct WormSetCatalog {
     /// The sets, smallest first.
     pub sets: Vec<WormSetEntry>,
@@ -106,7 +106,7 @@ impl WormSetCatalog {
 }
 
 /// One candidate set against the demand.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct WormSetTrial {
     /// Catalog designation.
     pub designation: String,

@@ -420,7 +420,7 @@ mod tests {
     use crate::kinematics::Branch;
     use std::f64::consts::PI;
 
-    const IN: f64 = 0.0254;
+    const IN: f64 = crate::units::INCH_M;
 
     fn reference() -> SliderCrank {
         SliderCrank {

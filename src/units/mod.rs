@@ -13,7 +13,7 @@ mod table;
 
 pub use display::{display, DisplayUnit};
 
-pub use table::{unit_names, Dimension, INCH_M, LBF_N};
+pub use table::{unit_names, Dimension, INCH_M, LBF_N, M_S_PER_FT_MIN, N_M_PER_LBF_IN, PA_PER_PSI};
 
 /// Standard gravity, m/s^2 (exact by definition, CGPM 1901).
 pub const STANDARD_GRAVITY_M_PER_S2: f64 = 9.806_65;

@@ -94,6 +94,12 @@ impl fmt::Display for Dimension {
 pub const INCH_M: f64 = 0.0254;
 /// International avoirdupois pound-force: 0.45359237 kg * 9.80665 m/s^2 (exact by definition).
 pub const LBF_N: f64 = 4.448_221_615_260_5;
+/// One lbf*in in N*m (exact from the lbf and the inch).
+pub const N_M_PER_LBF_IN: f64 = LBF_N * INCH_M;
+/// One psi (lbf / in^2) in Pa (exact from the lbf and the inch).
+pub const PA_PER_PSI: f64 = LBF_N / (INCH_M * INCH_M);
+/// One foot per minute in m/s (exact).
+pub const M_S_PER_FT_MIN: f64 = 12.0 * INCH_M / 60.0;
 const DEG_RAD: f64 = std::f64::consts::PI / 180.0;
 
 /// (unit, dimension, factor to SI, offset to SI). Matching is exact; a few spellings are listed twice.
