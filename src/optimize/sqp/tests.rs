@@ -1,0 +1,153 @@
+//! Tests of the SQP method on small problems with known solutions.
+
+use super::*;
+
+/// Powell's example of the Maratos effect (Nocedal & Wright, Example 15.4): min 2 (x^2 + y^2 - 1) - x
+/// on the unit circle (two inequalities), optimum (1, 0), multiplier of the circle 3/2. Started on the
+/// circle far from the optimum, steps along the circle leave a second-order violation that the merit
+/// function punishes; a bound (y >= -0.2, active nowhere near the optimum) is there so that the
+/// correction has bounds to respect.
+struct Maratos;
+impl SmoothProblem for Maratos {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![-2.0, -0.2], vec![2.0, 2.0])
+    }
+    fn evaluate(&self, x: &[f64]) -> Option<(f64, Vec<f64>)> {
+        let c = x[0] * x[0] + x[1] * x[1] - 1.0;
+        Some((2.0 * c - x[0], vec![c, -c]))
+    }
+}
+
+/// The second-order correction lets the trust region grow along the circle: the optimum is reached
+/// in few iterations (without the correction the radius stays small and the run takes many times more).
+#[test]
+fn maratos_example_converges_quickly() {
+    let t = 2.0f64;
+    let r = solve(&Maratos, &[t.cos(), t.sin()], &SqpSettings::default());
+    assert_eq!(r.stop, SqpStop::Converged, "{r:?}");
+    assert!(
+        (r.x[0] - 1.0).abs() < 1e-6 && r.x[1].abs() < 1e-6,
+        "{:?}",
+        r.x
+    );
+    assert!(r.iterations <= 25, "{} iterations", r.iterations);
+}
+
+/// min x + y s.t. x^2 + y^2 <= 1: optimum (-1/sqrt 2, -1/sqrt 2), multiplier 1/sqrt 2.
+struct Disc;
+impl SmoothProblem for Disc {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![-3.0; 2], vec![3.0; 2])
+    }
+    fn evaluate(&self, x: &[f64]) -> Option<(f64, Vec<f64>)> {
+        Some((x[0] + x[1], vec![x[0] * x[0] + x[1] * x[1] - 1.0]))
+    }
+}
+
+#[test]
+fn linear_objective_on_a_disc() {
+    let r = solve(&Disc, &[2.0, 0.5], &SqpSettings::default());
+    assert_eq!(r.stop, SqpStop::Converged, "{r:?}");
+    let s = -std::f64::consts::FRAC_1_SQRT_2;
+    assert!(
+        (r.x[0] - s).abs() < 1e-6 && (r.x[1] - s).abs() < 1e-6,
+        "{:?}",
+        r.x
+    );
+    assert!((r.multipliers[0] + s).abs() < 1e-5, "{:?}", r.multipliers);
+}
+
+/// Rosenbrock on the unit disc (Wolfram/Mathworks test problem): optimum near (0.7864, 0.6177).
+struct RosenDisc;
+impl SmoothProblem for RosenDisc {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![-2.0; 2], vec![2.0; 2])
+    }
+    fn evaluate(&self, x: &[f64]) -> Option<(f64, Vec<f64>)> {
+        let f = 100.0 * (x[1] - x[0] * x[0]).powi(2) + (1.0 - x[0]).powi(2);
+        Some((f, vec![x[0] * x[0] + x[1] * x[1] - 1.0]))
+    }
+}
+
+#[test]
+fn rosenbrock_on_the_disc() {
+    let r = solve(&RosenDisc, &[-1.0, 0.0], &SqpSettings::default());
+    assert_eq!(
+        r.stop,
+        SqpStop::Converged,
+        "{:?} at {:?}, stat {} infeas {} iters {}",
+        r.stop,
+        r.x,
+        r.stationarity,
+        r.infeasibility,
+        r.iterations
+    );
+    // KKT point by hand: on the circle x^2 + y^2 = 1, grad f parallel to -(x, y).
+    let (x, y) = (r.x[0], r.x[1]);
+    assert!((x * x + y * y - 1.0).abs() < 1e-8);
+    let gx = -400.0 * x * (y - x * x) - 2.0 * (1.0 - x);
+    let gy = 200.0 * (y - x * x);
+    assert!(
+        (gx * y - gy * x).abs() < 1e-5,
+        "gradient not normal to the circle"
+    );
+    assert!(
+        (x - 0.786_415).abs() < 1e-5 && (y - 0.617_698).abs() < 1e-5,
+        "{x} {y}"
+    );
+}
+
+/// A bound-constrained quadratic: min (x - 2)^2 + (y + 1)^2 on [0, 1]^2 -> (1, 0).
+struct Boxed;
+impl SmoothProblem for Boxed {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![0.0; 2], vec![1.0; 2])
+    }
+    fn evaluate(&self, x: &[f64]) -> Option<(f64, Vec<f64>)> {
+        Some(((x[0] - 2.0).powi(2) + (x[1] + 1.0).powi(2), vec![]))
+    }
+}
+
+#[test]
+fn bounds_are_respected_and_active() {
+    let r = solve(&Boxed, &[0.5, 0.5], &SqpSettings::default());
+    assert_eq!(r.stop, SqpStop::Converged);
+    assert!(
+        (r.x[0] - 1.0).abs() < 1e-9 && r.x[1].abs() < 1e-9,
+        "{:?}",
+        r.x
+    );
+}
+
+/// An infeasible problem ends at the least infeasible point: x >= 2 and x <= 1.
+struct Infeasible;
+impl SmoothProblem for Infeasible {
+    fn dimension(&self) -> usize {
+        1
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![-5.0], vec![5.0])
+    }
+    fn evaluate(&self, x: &[f64]) -> Option<(f64, Vec<f64>)> {
+        Some((x[0] * x[0], vec![2.0 - x[0], x[0] - 1.0]))
+    }
+}
+
+#[test]
+fn an_infeasible_problem_is_not_converged() {
+    let r = solve(&Infeasible, &[0.0], &SqpSettings::default());
+    assert_ne!(r.stop, SqpStop::Converged);
+    assert!(r.infeasibility >= 0.5 - 1e-6, "{r:?}");
+}

@@ -1,0 +1,120 @@
+//! The SQP method's step: the predicted decrease of the exact penalty phi(x) = f + nu sum max(0, g_i)
+//! along the subproblem's step, the trial point with Fletcher's second-order correction, and the
+//! acceptance test with the update of the trust radius.
+
+use nalgebra::DVector;
+
+use super::kkt::violation;
+use super::linearization::linearize;
+use super::{SmoothProblem, Sqp};
+
+/// The penalty function at the current point and the decrease its model predicts along a step.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct MeritModel {
+    /// phi(x) = f + nu sum max(0, g_i).
+    pub(super) phi: f64,
+    /// phi(x) - m(d), with the model m(d) = f + grad f' d + 1/2 d' B d + nu sum max(0, g_i + J_i d).
+    pub(super) predicted: f64,
+}
+
+impl MeritModel {
+    /// The predicted decrease is at round-off level of phi: nothing left to gain.
+    pub(super) fn negligible(&self) -> bool {
+        self.predicted <= crate::tolerance::PREDICTED_DECREASE_NEGLIGIBLE * (1.0 + self.phi.abs())
+    }
+}
+
+impl<P: SmoothProblem> Sqp<'_, P> {
+    /// phi at the current point and the predicted decrease of its model along `d`.
+    pub(super) fn merit_model(&self, d: &DVector<f64>) -> MeritModel {
+        let lin = &self.lin;
+        let lin_g: Vec<f64> = (0..lin.g.len())
+            .map(|i| lin.g[i] + (lin.jac.row(i) * d)[0])
+            .collect();
+        let model =
+            lin.grad.dot(d) + 0.5 * (d.transpose() * &self.b * d)[0] + self.nu * violation(&lin_g);
+        let penalty = self.nu * violation(&lin.g);
+        MeritModel {
+            phi: lin.f + penalty,
+            predicted: penalty - model,
+        }
+    }
+
+    /// x + d clamped to the bounds.
+    fn clamped_step(&self, d: &DVector<f64>) -> Vec<f64> {
+        (0..self.n)
+            .map(|j| (self.x[j] + d[j]).clamp(self.lo[j], self.hi[j]))
+            .collect()
+    }
+
+    /// The trial point x + d (within the bounds) and the ratio of phi's actual to predicted decrease
+    /// there (-1 where the model is undefined or nothing is predicted); replaced by the second-order
+    /// correction when the ratio is at most `correction_ratio` and the correction's ratio is larger.
+    pub(super) fn trial(&mut self, d: &DVector<f64>, merit: &MeritModel) -> (Vec<f64>, f64) {
+        let xt = self.clamped_step(d);
+        let trial = self.problem.evaluate(&xt);
+        self.evaluations += 1;
+        let pred = merit.predicted;
+        let ratio = match &trial {
+            Some((ft, gt)) if pred > 0.0 => (merit.phi - (ft + self.nu * violation(gt))) / pred,
+            _ => -1.0,
+        };
+        if ratio <= self.settings.correction_ratio && pred > 0.0 {
+            if let Some((_, gt)) = &trial {
+                if let Some((xs, r)) = self.second_order_correction(d, gt, merit) {
+                    if r > ratio {
+                        return (xs, r);
+                    }
+                }
+            }
+        }
+        (xt, ratio)
+    }
+
+    /// Second-order correction (Fletcher's Sl1QP; Nocedal & Wright, sec. 15.5) against the Maratos
+    /// effect: along a curved active constraint the step leaves a violation of second order that the
+    /// merit function punishes, so the trust region cannot grow. The subproblem is solved again with
+    /// the constraints shifted by what the linearisation missed, g(x + d) - J d (`g_trial` = g(x + d)),
+    /// which moves the step back onto the curved constraints. Returns the corrected point and its ratio.
+    fn second_order_correction(
+        &mut self,
+        d: &DVector<f64>,
+        g_trial: &[f64],
+        merit: &MeritModel,
+    ) -> Option<(Vec<f64>, f64)> {
+        let mut shifted = self.lin.clone();
+        for (i, s) in shifted.g.iter_mut().enumerate() {
+            *s = g_trial[i] - (self.lin.jac.row(i) * d)[0];
+        }
+        let step = self.subproblem_at(&shifted)?;
+        let xs = self.clamped_step(&step.d);
+        self.evaluations += 1;
+        let (fs, gs) = self.problem.evaluate(&xs)?;
+        let ratio = (merit.phi - (fs + self.nu * violation(&gs))) / merit.predicted;
+        Some((xs, ratio))
+    }
+
+    /// Accepts the trial point `xt` when its `ratio` exceeds `accept_ratio` and the model is defined
+    /// there (linearising it), and updates the trust radius: a step of infinity norm `step_norm` that
+    /// reaches the trust region and predicts well (`grow_ratio`) grows it by `radius_grow`, up to
+    /// `max_radius`; a rejected step shrinks it to `radius_shrink` times the smaller of the step and the
+    /// radius, an undefined model at an accepted point by `radius_shrink`.
+    pub(super) fn update_trust_region(&mut self, xt: Vec<f64>, ratio: f64, step_norm: f64) {
+        let s = self.settings;
+        if ratio > s.accept_ratio {
+            if let Some((new_lin, e)) = linearize(self.problem, &xt, s.fd_step, &self.lo, &self.hi)
+            {
+                self.evaluations += e;
+                self.x = xt;
+                self.lin = new_lin;
+                if ratio > s.grow_ratio && step_norm >= s.boundary_fraction * self.radius {
+                    self.radius = (s.radius_grow * self.radius).min(s.max_radius);
+                }
+            } else {
+                self.radius *= s.radius_shrink;
+            }
+        } else {
+            self.radius = s.radius_shrink * step_norm.min(self.radius);
+        }
+    }
+}
