@@ -24,7 +24,7 @@ pub struct SynthesisGuess {
 
 /// The design study's first guess (brief section 3): r2 = 1 in (0.0254 m exactly), theta3 = 150 deg.
 pub const STUDY_FIRST_GUESS: SynthesisGuess = SynthesisGuess {
-    r2_m: 0.0254,
+    r2_m: crate::units::INCH_M,
     theta3_rad: 150.0 * PI / 180.0,
 };
 

@@ -9,7 +9,7 @@ use super::{Branch, Jet, SliderCrank};
 use crate::kinematics::wrap_angle_rad;
 
 /// One inch in metres (exact by definition).
-pub(super) const IN: f64 = 0.0254;
+pub(super) const IN: f64 = crate::units::INCH_M;
 
 /// The study's final hip cam (brief section 3).
 pub(super) fn reference(branch: Branch) -> SliderCrank {
