@@ -1,10 +1,5 @@
-//! Roller (cam) followers: the catalog file, the selection of the smallest adequate follower and its
-//! rating life.
-//!
-//! A catalog (`designs/catalogs/rollers.toml`, editable) lists stud-type cam followers with their roller
-//! diameter and width, stud diameter, basic dynamic rating C, basic static rating C0, an optional maximum
-//! static load (stud strength), and a track capacity with the track hardness it refers to and the name of
-//! the manufacturer's hardness-factor table. Quantities carry units ("16 mm", "3660 N", "0.625 in").
+//! Roller (cam) followers: the selection of the smallest adequate follower from the catalog
+//! (`follower_catalog`), its rating life, and the follower's part of the strength checks.
 //!
 //! **Selection.** The follower must carry F_design x SF, where F_design is the larger of the load path's
 //! peak normal force and the load case's simulated follower force. An entry's capacity is
@@ -17,414 +12,17 @@
 //! P = (sum w_k v_k |F_k|^(10/3) / sum w_k v_k)^(3/10) (w_k time weights, v_k the roller's rolling speed,
 //! taken as the pitch-curve speed) and the roller revolutions per stride sum(w_k v_k) T / (pi D).
 
-use std::collections::BTreeMap;
-
 use serde::Serialize;
 
+use super::check::{Check, CheckList, Location};
 use super::error::{positive, positive_opt, StrengthError};
-use super::material::{interpolate_clamped_above, Material};
-use crate::tolerance;
-use crate::units::{parse_si, Dimension};
+pub use super::follower_catalog::{FollowerCatalog, FollowerEntry, OuterRing, TrackFactorTable};
+use super::load_path::PhaseLoads;
+use super::material::Material;
+use super::StrengthInput;
 
 /// Load-life exponent of roller bearings (ISO 281).
 pub const ROLLER_LIFE_EXPONENT: f64 = 10.0 / 3.0;
-
-/// The shape of a follower's outer ring.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum OuterRing {
-    /// Cylindrical running surface: line contact.
-    Cylindrical,
-    /// Crowned running surface: point-like contact, lower track capacity, tolerant of misalignment.
-    Crowned,
-}
-
-/// A track-capacity hardness-factor table: k(HRC), equal to 1 at the catalog's reference hardness.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct TrackFactorTable {
-    /// Where the table comes from.
-    pub source: String,
-    /// Track hardness, Rockwell C, increasing.
-    pub hardness_hrc: Vec<f64>,
-    /// Factor at each hardness.
-    pub factor: Vec<f64>,
-}
-
-impl TrackFactorTable {
-    /// k at `hrc` by linear interpolation; the last value above the table (conservative, k increases with
-    /// hardness); `None` below it.
-    pub fn factor_at(&self, hrc: f64) -> Option<f64> {
-        let rows: Vec<(f64, f64)> = self
-            .hardness_hrc
-            .iter()
-            .copied()
-            .zip(self.factor.iter().copied())
-            .collect();
-        interpolate_clamped_above(&rows, hrc)
-    }
-}
-
-/// One catalog follower (SI).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FollowerEntry {
-    /// Designation ("IKO CF 16 WBUUR/SG").
-    pub designation: String,
-    /// Manufacturer.
-    pub manufacturer: String,
-    /// Outer-ring shape.
-    pub outer_ring: OuterRing,
-    /// Roller (outer ring) diameter D, in m.
-    pub roller_diameter_m: f64,
-    /// Roller (outer ring) width, in m.
-    pub roller_width_m: f64,
-    /// Stud diameter, in m.
-    pub stud_diameter_m: f64,
-    /// Basic dynamic load rating C, in N.
-    pub dynamic_rating_n: f64,
-    /// Basic static load rating C0, in N.
-    pub static_rating_n: f64,
-    /// Maximum static load set by the stud's strength, in N (if the catalog gives one).
-    pub max_static_load_n: Option<f64>,
-    /// Track capacity at `track_hardness_hrc`, in N.
-    pub track_capacity_n: f64,
-    /// The track hardness the capacity refers to, HRC.
-    pub track_hardness_hrc: f64,
-    /// Name of the hardness-factor table in the catalog.
-    pub track_factor_table: String,
-    /// Where the figures come from.
-    pub source: String,
-    /// True when any figure is assumed or estimated rather than published.
-    pub assumed: bool,
-    /// What is assumed, or anything else to know.
-    pub note: String,
-}
-
-/// A roller-follower catalog.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FollowerCatalog {
-    /// Hardness-factor tables by name.
-    pub track_factor_tables: BTreeMap<String, TrackFactorTable>,
-    /// The followers, in file order.
-    pub followers: Vec<FollowerEntry>,
-}
-
-const ENTRY_KEYS: [&str; 15] = [
-    "designation",
-    "manufacturer",
-    "outer-ring",
-    "roller-diameter",
-    "roller-width",
-    "stud-diameter",
-    "dynamic-rating",
-    "static-rating",
-    "max-static-load",
-    "track-capacity",
-    "track-hardness-hrc",
-    "track-factor-table",
-    "source",
-    "assumed",
-    "note",
-];
-
-impl FollowerCatalog {
-    /// Reads a catalog from TOML text (see `designs/catalogs/rollers.toml` for the format). Unknown keys,
-    /// missing fields, quantities of the wrong dimension and references to missing tables are errors that
-    /// name the entry and the field.
-    pub fn from_toml_str(text: &str) -> Result<Self, StrengthError> {
-        let top: toml::Table = toml::from_str(text).map_err(|e| StrengthError::Catalog {
-            entry: "file".into(),
-            field: "-".into(),
-            message: e.to_string(),
-        })?;
-        let file_err = |field: &str, message: String| StrengthError::Catalog {
-            entry: "file".into(),
-            field: field.into(),
-            message,
-        };
-        for key in top.keys() {
-            if !["schema-version", "track-factor-tables", "follower"].contains(&key.as_str()) {
-                return Err(file_err(
-                    key,
-                    "unknown key (expected schema-version, track-factor-tables, follower)".into(),
-                ));
-            }
-        }
-        match top.get("schema-version").and_then(toml::Value::as_integer) {
-            Some(1) => {}
-            other => {
-                return Err(file_err(
-                    "schema-version",
-                    format!("must be 1, got {other:?}"),
-                ))
-            }
-        }
-        let mut tables = BTreeMap::new();
-        if let Some(t) = top.get("track-factor-tables") {
-            let t = t
-                .as_table()
-                .ok_or_else(|| file_err("track-factor-tables", "must be a table".into()))?;
-            for (name, v) in t {
-                tables.insert(name.clone(), parse_table(name, v)?);
-            }
-        }
-        let list = top
-            .get("follower")
-            .and_then(toml::Value::as_array)
-            .ok_or_else(|| file_err("follower", "needs at least one [[follower]] entry".into()))?;
-        let mut followers = Vec::with_capacity(list.len());
-        for (i, v) in list.iter().enumerate() {
-            followers.push(parse_entry(i, v, &tables)?);
-        }
-        if followers.is_empty() {
-            return Err(file_err(
-                "follower",
-                "needs at least one [[follower]] entry".into(),
-            ));
-        }
-        Ok(Self {
-            track_factor_tables: tables,
-            followers,
-        })
-    }
-
-    /// The first entry whose roller diameter equals `diameter_m` within `tolerance::CATALOG_DIAMETER_M`.
-    pub fn entry_with_diameter(&self, diameter_m: f64) -> Option<&FollowerEntry> {
-        self.followers
-            .iter()
-            .find(|e| (e.roller_diameter_m - diameter_m).abs() < tolerance::CATALOG_DIAMETER_M)
-    }
-
-    /// The entry with this designation.
-    pub fn entry_named(&self, designation: &str) -> Option<&FollowerEntry> {
-        self.followers.iter().find(|e| e.designation == designation)
-    }
-
-    /// The follower in use: the named entry when a designation is given, else the first entry with
-    /// the roller diameter.
-    pub fn entry_in_use(
-        &self,
-        designation: Option<&str>,
-        diameter_m: f64,
-    ) -> Option<&FollowerEntry> {
-        match designation {
-            Some(d) => self.entry_named(d),
-            None => self.entry_with_diameter(diameter_m),
-        }
-    }
-
-    /// The entry whose roller diameter is nearest to `diameter_m` (first of equals).
-    pub fn nearest_diameter(&self, diameter_m: f64) -> &FollowerEntry {
-        let mut best = &self.followers[0];
-        for e in &self.followers {
-            if (e.roller_diameter_m - diameter_m).abs()
-                < (best.roller_diameter_m - diameter_m).abs()
-            {
-                best = e;
-            }
-        }
-        best
-    }
-}
-
-fn parse_table(name: &str, v: &toml::Value) -> Result<TrackFactorTable, StrengthError> {
-    let entry = format!("track-factor-tables.{name}");
-    let err = |field: &str, message: String| StrengthError::Catalog {
-        entry: entry.clone(),
-        field: field.into(),
-        message,
-    };
-    let t = v
-        .as_table()
-        .ok_or_else(|| err("-", "must be a table".into()))?;
-    for key in t.keys() {
-        if !["source", "hardness-hrc", "factor"].contains(&key.as_str()) {
-            return Err(err(
-                key,
-                "unknown key (expected source, hardness-hrc, factor)".into(),
-            ));
-        }
-    }
-    let numbers = |field: &str| -> Result<Vec<f64>, StrengthError> {
-        let a = t
-            .get(field)
-            .and_then(toml::Value::as_array)
-            .ok_or_else(|| err(field, "missing array".into()))?;
-        a.iter()
-            .map(|x| {
-                x.as_float()
-                    .or_else(|| x.as_integer().map(|i| i as f64))
-                    .ok_or_else(|| err(field, format!("expected numbers, got {x}")))
-            })
-            .collect()
-    };
-    let hardness = numbers("hardness-hrc")?;
-    let factor = numbers("factor")?;
-    if hardness.len() != factor.len() || hardness.len() < 2 {
-        return Err(err(
-            "factor",
-            "needs as many factors as hardnesses, at least 2".into(),
-        ));
-    }
-    if hardness
-        .windows(2)
-        .any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
-    {
-        return Err(err("hardness-hrc", "must increase".into()));
-    }
-    if factor.iter().any(|f| !(f.is_finite() && *f > 0.0)) {
-        return Err(err("factor", "factors must be > 0".into()));
-    }
-    let source = t
-        .get("source")
-        .and_then(toml::Value::as_str)
-        .ok_or_else(|| err("source", "missing (say where the table comes from)".into()))?
-        .to_string();
-    Ok(TrackFactorTable {
-        source,
-        hardness_hrc: hardness,
-        factor,
-    })
-}
-
-fn parse_entry(
-    index: usize,
-    v: &toml::Value,
-    tables: &BTreeMap<String, TrackFactorTable>,
-) -> Result<FollowerEntry, StrengthError> {
-    let t = v.as_table().ok_or_else(|| StrengthError::Catalog {
-        entry: format!("follower[{index}]"),
-        field: "-".into(),
-        message: "must be a table".into(),
-    })?;
-    let name = t
-        .get("designation")
-        .and_then(toml::Value::as_str)
-        .unwrap_or("?");
-    let entry = format!("follower[{index}] \"{name}\"");
-    let err = |field: &str, message: String| StrengthError::Catalog {
-        entry: entry.clone(),
-        field: field.into(),
-        message,
-    };
-    for key in t.keys() {
-        if !ENTRY_KEYS.contains(&key.as_str()) {
-            return Err(err(
-                key,
-                format!("unknown key (expected one of {})", ENTRY_KEYS.join(", ")),
-            ));
-        }
-    }
-    let text = |field: &str| -> Result<String, StrengthError> {
-        t.get(field)
-            .and_then(toml::Value::as_str)
-            .map(str::to_string)
-            .ok_or_else(|| err(field, "missing text".into()))
-    };
-    let quantity = |field: &str, dim: Dimension| -> Result<Option<f64>, StrengthError> {
-        match t.get(field) {
-            None => Ok(None),
-            Some(toml::Value::String(s)) => {
-                let v = parse_si(s, dim).map_err(|e| err(field, e.to_string()))?;
-                positive(field, v).map_err(|_| err(field, format!("must be > 0, got \"{s}\"")))?;
-                Ok(Some(v))
-            }
-            Some(other) => Err(err(
-                field,
-                format!(
-                    "expected a quantity with its unit, e.g. \"{}\", got {other}",
-                    dim.example()
-                ),
-            )),
-        }
-    };
-    let required = |field: &str, dim: Dimension| -> Result<f64, StrengthError> {
-        quantity(field, dim)?.ok_or_else(|| {
-            err(
-                field,
-                format!("missing (a {dim}, e.g. \"{}\")", dim.example()),
-            )
-        })
-    };
-    let outer_ring = match text("outer-ring")?.as_str() {
-        "cylindrical" => OuterRing::Cylindrical,
-        "crowned" => OuterRing::Crowned,
-        other => {
-            return Err(err(
-                "outer-ring",
-                format!("must be \"cylindrical\" or \"crowned\", got \"{other}\""),
-            ))
-        }
-    };
-    let hardness = t
-        .get("track-hardness-hrc")
-        .and_then(|x| x.as_float().or_else(|| x.as_integer().map(|i| i as f64)))
-        .filter(|h| h.is_finite())
-        .ok_or_else(|| {
-            err(
-                "track-hardness-hrc",
-                "missing finite number (Rockwell C)".into(),
-            )
-        })?;
-    let table = text("track-factor-table")?;
-    let factors = tables.get(&table).ok_or_else(|| {
-        err(
-            "track-factor-table",
-            format!("no table \"{table}\" under [track-factor-tables]"),
-        )
-    })?;
-    if factors.factor_at(hardness).is_none() {
-        return Err(err(
-            "track-hardness-hrc",
-            format!("HRC {hardness} is below table \"{table}\""),
-        ));
-    }
-    let assumed = match t.get("assumed") {
-        Some(toml::Value::Boolean(b)) => *b,
-        Some(other) => {
-            return Err(err(
-                "assumed",
-                format!("must be true or false, got {other}"),
-            ))
-        }
-        None => {
-            return Err(err(
-                "assumed",
-                "missing (true if any figure is assumed or estimated)".into(),
-            ))
-        }
-    };
-    let note = t
-        .get("note")
-        .and_then(toml::Value::as_str)
-        .unwrap_or("")
-        .to_string();
-    if assumed && note.trim().is_empty() {
-        return Err(err(
-            "note",
-            "an assumed entry must say what is assumed".into(),
-        ));
-    }
-    let e = FollowerEntry {
-        designation: text("designation")?,
-        manufacturer: text("manufacturer")?,
-        outer_ring,
-        roller_diameter_m: required("roller-diameter", Dimension::Length)?,
-        roller_width_m: required("roller-width", Dimension::Length)?,
-        stud_diameter_m: required("stud-diameter", Dimension::Length)?,
-        dynamic_rating_n: required("dynamic-rating", Dimension::Force)?,
-        static_rating_n: required("static-rating", Dimension::Force)?,
-        max_static_load_n: quantity("max-static-load", Dimension::Force)?,
-        track_capacity_n: required("track-capacity", Dimension::Force)?,
-        track_hardness_hrc: hardness,
-        track_factor_table: table,
-        source: text("source")?,
-        assumed,
-        note,
-    };
-    positive_opt("max-static-load", e.max_static_load_n)
-        .map_err(|x| err("max-static-load", x.to_string()))?;
-    Ok(e)
-}
 
 /// Default safety factor on the design force for the follower selection (`hip-cam.follower-safety-factor`):
 /// THK's static safety factor for impact loads is 2 to 3, and walking loads start with a heel strike.
@@ -654,6 +252,197 @@ pub fn rating_life(
         l10_strides: strides,
         l10_hours: strides * stride_period_s / 3600.0,
     })
+}
+
+/// The roller follower.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FollowerReport {
+    /// The design's roller diameter, in m.
+    pub roller_diameter_m: f64,
+    /// The catalog entry of the design's roller diameter, if there is one.
+    pub in_use: Option<String>,
+    /// The selection from the catalog.
+    pub selection: FollowerSelection,
+    /// Rating life of the roller in use over the cycle, if it is in the catalog.
+    pub rating_life: Option<RatingLife>,
+}
+
+/// The follower report and checks; returns it with the contact width and where the width comes from.
+pub fn check_follower(
+    input: &StrengthInput,
+    phases: &[PhaseLoads],
+    weights: &[f64],
+    normal_peak_n: f64,
+) -> (FollowerReport, CheckList, f64, String) {
+    let mut list = CheckList::default();
+    let spec = &input.follower;
+    let catalog = &input.catalog;
+    let (design_force, force_basis) = match input.loads.follower_force_peak_n {
+        Some(f) if f > normal_peak_n => (
+            f,
+            format!("the load case's simulated {f:.0} N (load path peak {normal_peak_n:.0} N)"),
+        ),
+        _ => (
+            normal_peak_n,
+            format!("the load path's peak normal force {normal_peak_n:.0} N"),
+        ),
+    };
+    let selection = select_follower(
+        catalog,
+        design_force,
+        spec.safety_factor,
+        &input.cam_material,
+    );
+    let method =
+        "capacity = min(C0, stud max static load, track capacity x k(H_cam) / k(H_ref)) >= F x SF \
+                  (catalog track-capacity hardness factors)";
+    let hardness_note = match input.cam_material.hardness_hrc {
+        Some(h) => format!("track capacities scaled to the cam's HRC {h}"),
+        None => "the cam's hardness is unknown: track capacity not applied".to_string(),
+    };
+    match selection.selected() {
+        Some(sel) => {
+            let e = &catalog.followers[selection.selected.unwrap_or(0)];
+            list.push(
+                Check::at_most(
+                    "follower.selection",
+                    selection.required_capacity_n,
+                    sel.capacity_n,
+                    "N",
+                )
+                .describe(format!(
+                    "smallest catalog follower carrying {force_basis} x SF {}: {} (D = {:.2} mm)",
+                    spec.safety_factor,
+                    sel.designation,
+                    sel.roller_diameter_m * 1e3
+                ))
+                .method(method)
+                .at(Location::WholeCycle)
+                .note(format!(
+                    "limited by {}; {hardness_note}",
+                    sel.limited_by.label()
+                ))
+                .note(if e.assumed {
+                    format!("catalog entry has assumed figures: {}", e.note)
+                } else {
+                    format!("source: {}", e.source)
+                }),
+            );
+            list.push(
+                Check::at_least("follower.diameter", spec.roller_diameter_m, sel.roller_diameter_m, "m")
+                    .describe(format!(
+                        "design roller diameter {:.2} mm against the smallest adequate catalog roller {:.2} mm",
+                        spec.roller_diameter_m * 1e3,
+                        sel.roller_diameter_m * 1e3
+                    ))
+                    .method(method)
+                    .at(Location::WholeCycle),
+            );
+        }
+        None => {
+            let best = selection
+                .candidates
+                .iter()
+                .map(|c| c.capacity_n)
+                .fold(0.0, f64::max);
+            list.push(
+                Check::at_most(
+                    "follower.selection",
+                    selection.required_capacity_n,
+                    best,
+                    "N",
+                )
+                .describe(format!(
+                    "no catalog follower carries {force_basis} x SF {}",
+                    spec.safety_factor
+                ))
+                .method(method)
+                .at(Location::WholeCycle)
+                .note(hardness_note.clone()),
+            );
+            list.skip("follower.diameter", "no catalog follower is adequate");
+        }
+    }
+    let in_use = catalog.entry_in_use(spec.designation.as_deref(), spec.roller_diameter_m);
+    let mut rating_life = None;
+    match in_use {
+        Some(e) => {
+            let r = rate_entry(
+                catalog,
+                e,
+                input.cam_material.hardness_hrc,
+                selection.required_capacity_n,
+            );
+            list.push(
+                Check::at_most(
+                    "follower.capacity",
+                    selection.required_capacity_n,
+                    r.capacity_n,
+                    "N",
+                )
+                .describe(format!(
+                    "the design's roller {} against {force_basis} x SF {}",
+                    e.designation, spec.safety_factor
+                ))
+                .method(method)
+                .at(Location::WholeCycle)
+                .note(format!("limited by {}", r.limited_by.label())),
+            );
+            let forces: Vec<f64> = phases.iter().map(|p| p.normal_force_n).collect();
+            let speeds: Vec<f64> = phases.iter().map(|p| p.pitch_speed_m_s).collect();
+            rating_life = self::rating_life(
+                e.dynamic_rating_n,
+                e.roller_diameter_m,
+                input.stride_period_s,
+                &forces,
+                &speeds,
+                weights,
+            );
+            match (spec.required_life_h, rating_life) {
+                (Some(req), Some(life)) => list.push(
+                    Check::at_least("follower.rating_life", life.l10_hours, req, "h")
+                        .describe(format!("L10 life of {} over the gait cycle (P = {:.0} N)", e.designation, life.equivalent_load_n))
+                        .method("L10 = (C / P)^(10/3) 1e6 rev (ISO 281), P cube-mean over the cycle weighted by rolling")
+                        .at(Location::WholeCycle),
+                ),
+                (None, _) => list.skip("follower.rating_life", "no required life given (life is reported)"),
+                (Some(_), None) => list.skip("follower.rating_life", "the roller does not roll or carries no load"),
+            }
+        }
+        None => {
+            let reason = format!(
+                "the design's roller ({:.2} mm) is not in the catalog: its ratings are unknown",
+                spec.roller_diameter_m * 1e3
+            );
+            list.skip("follower.capacity", reason.clone());
+            list.skip("follower.rating_life", reason);
+        }
+    }
+    let (width, source) = match (spec.roller_width_m, in_use) {
+        (Some(w), _) => (w, "design".to_string()),
+        (None, Some(e)) => (e.roller_width_m, format!("catalog entry {}", e.designation)),
+        (None, None) => {
+            let e = catalog.nearest_diameter(spec.roller_diameter_m);
+            (
+                e.roller_width_m,
+                format!(
+                    "assumed: width of {}, the catalog entry nearest in diameter",
+                    e.designation
+                ),
+            )
+        }
+    };
+    (
+        FollowerReport {
+            roller_diameter_m: spec.roller_diameter_m,
+            in_use: in_use.map(|e| e.designation.clone()),
+            selection,
+            rating_life,
+        },
+        list,
+        width,
+        source,
+    )
 }
 
 #[cfg(test)]

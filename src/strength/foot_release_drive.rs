@@ -14,12 +14,18 @@ use super::worm::{check_worm, WormDemand};
 /// Samples of the release motion for its peak crank speed.
 const RELEASE_SAMPLES: usize = 400;
 
-pub(super) fn foot_release_report(
+/// The foot-release drive's strength and drive checks (self-locked test load, release motion, worm set,
+/// step motor in its operating cases), with the worm set's report.
+pub fn check_foot_release(
     f: &FootReleaseInput,
     stride_period_s: f64,
-    list: &mut CheckList,
-    worm_gears: &mut BTreeMap<String, WormGearReport>,
-) -> FootReleaseReport {
+) -> (
+    FootReleaseReport,
+    CheckList,
+    BTreeMap<String, WormGearReport>,
+) {
+    let mut list = CheckList::default();
+    let mut worm_gears = BTreeMap::new();
     let g = &f.geometry;
     let worm = &f.worm;
     let mut report = FootReleaseReport {
@@ -49,7 +55,7 @@ pub(super) fn foot_release_report(
             for id in ["worm.foot_release", "motor.foot_release"] {
                 list.skip(id, "the crank-slider does not reach the stroke");
             }
-            return report;
+            return (report, list, worm_gears);
         }
     };
     report.retracted_crank_angle_rad = Some(theta_r);
@@ -110,7 +116,7 @@ pub(super) fn foot_release_report(
     report.holding_worm_torque_n_m = Some(cases.holding.worm_torque_n_m);
     report.operating = Some(cases);
     report.step = Some(step);
-    report
+    (report, list, worm_gears)
 }
 
 /// The foot-release drive's checks alone (for rating catalog parts): its report and check list.
@@ -119,8 +125,6 @@ pub fn foot_release_checks(
     stride_period_s: f64,
 ) -> Result<(FootReleaseReport, CheckList), super::StrengthError> {
     f.validate()?;
-    let mut list = CheckList::default();
-    let mut gears = BTreeMap::new();
-    let report = foot_release_report(f, stride_period_s, &mut list, &mut gears);
+    let (report, list, _) = check_foot_release(f, stride_period_s);
     Ok((report, list))
 }

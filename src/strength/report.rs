@@ -8,70 +8,15 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use super::check::{Check, Location, NotEvaluated};
+use super::check::{Check, NotEvaluated};
 use super::contact::ContactReport;
-use super::follower::{FollowerSelection, RatingLife};
+pub use super::follower::FollowerReport;
 use super::foot_release::{FootReleaseGeometry, ReleaseMotion, StrokePoint};
-use super::hip_motor::HipDemand;
-use super::load_path::PhaseLoads;
-use super::motor::{MotorDemand, MotorPoint};
+pub use super::hip_drive::{HipDriveReport, Peak};
 use super::operating::OperatingCases;
 use super::shaft::ShaftReport;
 use super::step_motor::{StepDemand, StepMotor};
 use super::worm::AgmaRating;
-
-/// A peak value and where it occurs.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Peak {
-    /// The value (unit in the field name that holds it).
-    pub value: f64,
-    /// Where it occurs.
-    pub location: Location,
-}
-
-/// The hip drive's load path over the cycle.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct HipDriveReport {
-    /// True when only a peak hip moment was given and applied at every phase.
-    pub envelope: bool,
-    /// How the loads were applied, in words (printed with the report).
-    pub load_basis: String,
-    /// Largest |hip moment|, in N*m.
-    pub hip_moment_peak_n_m: f64,
-    /// Largest |coupler force|, in N.
-    pub coupler_force_peak_n: Peak,
-    /// Largest |normal force| of the cam on the roller, in N.
-    pub normal_force_peak_n: Peak,
-    /// Largest |guide side force|, in N.
-    pub side_force_peak_n: Peak,
-    /// Largest |pressure angle|, in rad.
-    pub pressure_angle_peak_rad: Peak,
-    /// Largest |cam shaft torque|, in N*m.
-    pub cam_torque_peak_n_m: Peak,
-    /// Largest |cam power| (= |hip power|), in W.
-    pub cam_power_peak_w: Peak,
-    /// Motor demand through the hip reducer, if one is given.
-    pub motor: Option<MotorDemand>,
-    /// What the cam shaft asks of a gearmotor on it: peak and RMS torque, speed, powers.
-    pub demand: HipDemand,
-    /// The loads at every phase.
-    pub phases: Vec<PhaseLoads>,
-    /// The motor side at every phase (empty without a hip reducer).
-    pub motor_phases: Vec<MotorPoint>,
-}
-
-/// The roller follower.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FollowerReport {
-    /// The design's roller diameter, in m.
-    pub roller_diameter_m: f64,
-    /// The catalog entry of the design's roller diameter, if there is one.
-    pub in_use: Option<String>,
-    /// The selection from the catalog.
-    pub selection: FollowerSelection,
-    /// Rating life of the roller in use over the cycle, if it is in the catalog.
-    pub rating_life: Option<RatingLife>,
-}
 
 /// One worm set: `worm_gears.<name>` in the JSON.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -22,8 +22,11 @@
 
 use serde::Serialize;
 
+use super::check::{Check, CheckList, Location};
 use super::error::{non_negative, positive, positive_opt, StrengthError};
+use super::load_path::PhaseLoads;
 use super::material::Material;
+use super::StrengthInput;
 
 /// Bending fatigue stress-concentration factor of an end-milled keyseat, Shigley Table 7-1.
 pub const KEYSEAT_KF: f64 = 2.14;
@@ -277,6 +280,76 @@ pub fn analyse_shaft(
         roller_radius_m,
         r2_lower_bound_m: 0.5 * used + spec.hub_wall_m + roller_radius_m + spec.clearance_m,
     }
+}
+
+/// The cam shaft's sizes for the cycle's loads and its checks (chosen diameter, fatigue, least r2).
+pub fn check_shaft(
+    input: &StrengthInput,
+    phases: &[PhaseLoads],
+    envelope: bool,
+) -> (ShaftReport, CheckList) {
+    let mut list = CheckList::default();
+    let forces: Vec<f64> = phases.iter().map(|p| p.normal_force_n).collect();
+    let torques: Vec<f64> = phases
+        .iter()
+        .map(|p| {
+            if envelope {
+                p.cam_torque_n_m.abs()
+            } else {
+                p.cam_torque_n_m
+            }
+        })
+        .collect();
+    let fractions: Vec<f64> = phases.iter().map(|p| p.stride_fraction).collect();
+    let spec = &input.shaft;
+    let r = analyse_shaft(
+        spec,
+        &forces,
+        &torques,
+        &fractions,
+        envelope,
+        0.5 * input.follower.roller_diameter_m,
+    );
+    let time_of = |t: f64| t * input.stride_period_s;
+    let method = format!(
+        "static: d = (16 n sqrt(4 M^2 + 3 T^2) / (pi S_y))^(1/3) (von Mises, Shigley sec. 7-4) = {:.2} mm; \
+         fatigue: DE-Goodman (Shigley eq. 7-8) = {}",
+        r.static_diameter_m * 1e3,
+        r.fatigue_diameter_m.map_or("not evaluated".to_string(), |d| format!("{:.2} mm", d * 1e3))
+    );
+    match spec.diameter_m {
+        Some(d) => list.push(
+            Check::at_least("shaft.diameter", d, r.least_diameter_m, "m")
+                .describe(format!("chosen cam shaft diameter against the least for bending {:.1} N*m and torsion {:.1} N*m", r.bending_peak_n_m, r.torque_peak_n_m))
+                .method(method)
+                .at(Location::stride(r.static_stride_fraction, time_of(r.static_stride_fraction))),
+        ),
+        None => list.skip("shaft.diameter", format!("no shaft diameter chosen; the least is {:.2} mm ({method})", r.least_diameter_m * 1e3)),
+    }
+    if r.fatigue_diameter_m.is_none() {
+        list.skip("shaft.fatigue", "the shaft material needs ultimate_strength_pa and endurance_limit_pa for the fatigue check");
+    }
+    let closest = phases
+        .iter()
+        .min_by(|a, b| {
+            a.roller_radius_from_cam_centre_m
+                .total_cmp(&b.roller_radius_from_cam_centre_m)
+        })
+        .expect("validated: at least two phases");
+    list.push(
+        Check::at_least("shaft.r2_min", closest.roller_radius_from_cam_centre_m, r.r2_lower_bound_m, "m")
+            .describe(format!(
+                "least cam-centre to roller-centre distance against shaft radius + hub wall + roller radius + clearance \
+                 = {:.2} + {:.2} + {:.2} + {:.2} mm",
+                0.5 * r.diameter_used_m * 1e3,
+                spec.hub_wall_m * 1e3,
+                r.roller_radius_m * 1e3,
+                spec.clearance_m * 1e3
+            ))
+            .method("r2_min = d/2 + hub wall + R_roller + clearance (the optimizer's lower bound on r2)")
+            .at(Location::stride(closest.stride_fraction, closest.time_s)),
+    );
+    (r, list)
 }
 
 #[cfg(test)]
