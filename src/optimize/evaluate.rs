@@ -151,12 +151,12 @@ impl ContactLimit {
         simulated_force_n: Option<f64>,
     ) -> Self {
         ContactLimit {
-            flat_track_force_n: std::f64::consts::PI
-                * width_m
-                * compliance_per_pa
-                * allowable_pa
-                * allowable_pa
-                * roller_radius_m,
+            flat_track_force_n: crate::strength::hertz::flat_track_force_n(
+                allowable_pa,
+                width_m,
+                roller_radius_m,
+                compliance_per_pa,
+            ),
             simulated_force_n,
         }
     }
@@ -258,11 +258,15 @@ pub fn evaluate(
             if let Some(r2_min) = limits.r2_min_m {
                 push(1.0 - r2[0] / r2_min, Group::LeastRadius);
             }
-            // Follower normal force for |M| = peak (module strength::load_path, step 2):
-            // |N| = |M| |cos(theta3 - theta2)| / (r4 |sin(theta3 - theta4)| cos(alpha)).
-            let force = limits.hip_moment_peak_n_m
-                * (lj.theta3_rad[0] - link.theta2_rad).cos().abs()
-                / (link.r4_m * (lj.theta3_rad[0] - jet[0]).sin().abs() * alpha.cos());
+            // Follower normal force for |M| = peak: the strength module's per-sample statics.
+            let force = crate::strength::load_path::normal_force_magnitude_n(
+                limits.hip_moment_peak_n_m,
+                link.r4_m,
+                link.theta2_rad,
+                lj.theta3_rad[0],
+                jet[0],
+                alpha,
+            );
             if let Some(allow) = limits.follower_force_allow_n {
                 push(force / allow - 1.0, Group::FollowerForce);
             }

@@ -47,9 +47,11 @@ pub fn limits_from_checks(design: &Design, start: &Analysis) -> (LoadLimits, Vec
             }
             let r = drive.legs.values().next().expect("two legs");
             let contact = &r.contact;
-            match contact.allowable_pa {
-                Some(allow) => {
-                    let c = &design.hip_cam;
+            let c = &design.hip_cam;
+            // The allowable from the materials (the strength module's rule), the roller's width as the
+            // follower check chose it (the design's, else its catalog entry's).
+            match crate::strength::contact::allowable_pa(&c.cam_material, &c.roller_material) {
+                Some((allow, allowable_source)) => {
                     let compliance =
                         c.cam_material.compliance_per_pa() + c.roller_material.compliance_per_pa();
                     limits.contact = Some(ContactLimit::new(
@@ -62,7 +64,7 @@ pub fn limits_from_checks(design: &Design, start: &Analysis) -> (LoadLimits, Vec
                     notes.push(format!(
                         "Hertz pressure at most {:.0} MPa on both flanks ({}), roller width {:.1} mm, also under the load case's {:.0} N",
                         allow / 1e6,
-                        contact.allowable_source,
+                        allowable_source,
                         1e3 * contact.roller_width_m,
                         design.load_case.follower_force_peak_n
                     ));

@@ -122,6 +122,26 @@ pub struct ContactSetup<'a> {
 const METHOD: &str = "Hertz line contact, p = sqrt(F / (pi l R_eff c)), c = sum (1 - nu^2) / E \
                       (Shigley MED 10th ed. eqs. 3-73, 3-74); R_eff = R (1 -/+ R kappa) for the inner/outer flank";
 
+/// The allowable contact pressure of a cam and roller pair, in Pa, and where it comes from: the lower of
+/// the two materials' allowables (`Material::contact_allowable`), the cam's alone when the roller has none,
+/// the roller's when the cam has none; `None` when neither has one.
+pub fn allowable_pa(cam: &Material, roller: &Material) -> Option<(f64, String)> {
+    match (cam.contact_allowable(), roller.contact_allowable()) {
+        (Some(c), Some(r)) if r.stress_pa < c.stress_pa => {
+            Some((r.stress_pa, format!("roller: {}", r.source)))
+        }
+        (Some(c), _) => Some((c.stress_pa, format!("cam: {}", c.source))),
+        (None, Some(r)) => Some((
+            r.stress_pa,
+            format!(
+                "roller only (cam has no hardness or allowable): {}",
+                r.source
+            ),
+        )),
+        (None, None) => None,
+    }
+}
+
 /// Hertz stress at every phase and the contact checks (module doc).
 pub fn analyse_contact(phases: &[PhaseLoads], setup: &ContactSetup) -> (ContactReport, CheckList) {
     let r = 0.5 * setup.roller_diameter_m;
@@ -158,23 +178,7 @@ pub fn analyse_contact(phases: &[PhaseLoads], setup: &ContactSetup) -> (ContactR
             });
         }
     }
-    let allowable = match (
-        setup.cam.contact_allowable(),
-        setup.roller.contact_allowable(),
-    ) {
-        (Some(c), Some(r)) if r.stress_pa < c.stress_pa => {
-            Some((r.stress_pa, format!("roller: {}", r.source)))
-        }
-        (Some(c), _) => Some((c.stress_pa, format!("cam: {}", c.source))),
-        (None, Some(r)) => Some((
-            r.stress_pa,
-            format!(
-                "roller only (cam has no hardness or allowable): {}",
-                r.source
-            ),
-        )),
-        (None, None) => None,
-    };
+    let allowable = allowable_pa(setup.cam, setup.roller);
     let peak_of = |flank: Flank| -> Option<FlankPeak> {
         rows.iter()
             .filter(|c| c.flank == flank && c.effective_radius_m > 0.0)

@@ -78,6 +78,24 @@ pub fn force_at_pressure_n(
         / curvature_sum_per_m
 }
 
+/// The force that brings a roller of radius `roller_radius_m` on a flat track to the pressure p:
+/// F_flat = pi l c p^2 R (`force_at_pressure_n` with the curvature sum 1 / R). On a flank of pitch-curve
+/// curvature kappa the same pressure is reached at F_flat (1 -/+ R kappa) (inner/outer flank, effective
+/// radius R (1 -/+ R kappa)), which is how the optimizer's contact rows use it.
+pub fn flat_track_force_n(
+    pressure_pa: f64,
+    length_m: f64,
+    roller_radius_m: f64,
+    compliance_sum_per_pa: f64,
+) -> f64 {
+    std::f64::consts::PI
+        * length_m
+        * compliance_sum_per_pa
+        * pressure_pa
+        * pressure_pa
+        * roller_radius_m
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

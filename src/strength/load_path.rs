@@ -111,6 +111,22 @@ pub struct PhaseLoads {
     pub roller_radius_from_cam_centre_m: f64,
 }
 
+/// |N|, the cam's normal force on the roller under a hip moment of magnitude |M| (module doc, steps 1 and
+/// 2 with the pressure angle alpha): |N| = |M| |cos(theta3 - theta2)| / (r4 |sin(theta3 - theta4)| cos alpha).
+/// The per-sample formula the optimizer's follower-force and contact rows evaluate; [`phase_loads`] gives
+/// the same value with its sign from the state's velocities (tested against it).
+pub fn normal_force_magnitude_n(
+    moment_n_m: f64,
+    crank_length_m: f64,
+    theta2_rad: f64,
+    theta3_rad: f64,
+    theta4_rad: f64,
+    pressure_angle_rad: f64,
+) -> f64 {
+    moment_n_m.abs() * (theta3_rad - theta2_rad).cos().abs()
+        / (crank_length_m * (theta3_rad - theta4_rad).sin().abs() * pressure_angle_rad.cos())
+}
+
 /// The loads at one phase for the hip moment `moment_n_m` (module doc, steps 1 to 3).
 pub fn phase_loads(
     state: &DriveState,
