@@ -11,10 +11,10 @@
 //! A check that a method cannot evaluate (outside its validity range, data missing) is not a `Check` but a
 //! [`NotEvaluated`] with the reason, so that "not checked" never reads as "passed".
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// Which way a check goes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Sense {
     /// Pass when value <= limit (a demand against a capacity).
@@ -24,7 +24,7 @@ pub enum Sense {
 }
 
 /// Where in the cycle, or in which position, a check's value occurs.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "kebab-case")]
 pub enum Location {
     /// A phase of the gait cycle.
@@ -65,7 +65,7 @@ impl Location {
 }
 
 /// One check: {id, value, limit, unit, margin, safety factor, pass, method, location}.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Check {
     /// Stable identifier, dotted (`contact.inner_flank`, `worm.foot_release.momentary_overload`).
     pub id: String,
@@ -90,7 +90,7 @@ pub struct Check {
     /// Where in the cycle (or stroke) the value occurs.
     pub location: Location,
     /// Anything the reader must know to trust the number (assumptions, envelopes, clamped tables).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
 }
 
@@ -164,7 +164,7 @@ impl Check {
 }
 
 /// A check that was not evaluated, and why (method outside its validity range, data missing).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct NotEvaluated {
     /// The id the check would have had.
     pub id: String,
@@ -183,7 +183,7 @@ impl NotEvaluated {
 }
 
 /// Checks and skipped checks collected by one part of the strength analysis.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct CheckList {
     /// The checks evaluated.
     pub checks: Vec<Check>,

@@ -11,7 +11,7 @@
 use std::fmt;
 
 use nalgebra::{Matrix2, Vector2};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::error::{check_length, AssemblyFailure, GeometryError, LoopFailure};
 use super::newton::{solve_2x2, NewtonSettings};
@@ -25,7 +25,7 @@ use crate::tolerance;
 /// coupler and rocker form an open, uncrossed quadrilateral O2 A B O4 above the ground link. It is the root
 /// with the minus sign in Norton's tangent half-angle solution for theta4. `Crossed`: B mirrored in the
 /// line A O4 (plus sign), the coupler crosses the ground link's side of the quadrilateral.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum FourBarBranch {
     /// B left of A -> O4; minus sign in the half-angle formula.
@@ -85,8 +85,7 @@ pub enum GrashofClass {
 }
 
 /// A four-bar with its link lengths and the branch it is assembled on.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FourBar {
     /// Ground link |O2 O4|, in metres.
     pub a1_m: f64,
@@ -121,8 +120,7 @@ impl FourBarPose {
 }
 
 /// Starting point of a four-bar Newton iteration.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FourBarGuess {
     /// Coupler angle theta3, in radians.
     pub theta3_rad: f64,

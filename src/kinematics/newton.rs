@@ -11,12 +11,12 @@
 use std::fmt;
 
 use nalgebra::{Matrix2, Vector2};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::tolerance;
 
 /// Settings of the 2x2 Newton iteration.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct NewtonSettings {
     /// Stop when both residual components are at most this, in metres (the loop residual is a length).

@@ -10,7 +10,7 @@
 //! counter-clockwise positive (the sense of theta4, `strength::load_path`); stride fractions t in [0, 1],
 //! 0 at the leg's heel strike.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::tolerance;
 
@@ -124,8 +124,7 @@ impl LoadHistory {
 }
 
 /// One sample of a hip-moment curve.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MomentSample {
     /// Stride fraction in [0, 1].
     pub stride_fraction: f64,
@@ -134,8 +133,8 @@ pub struct MomentSample {
 }
 
 /// The hip load: a peak applied at every phase, or a curve over the stride.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
 pub enum HipMoment {
     /// |M| = `peak_n_m` at every phase (an envelope: signs and flanks unknown).
     Envelope {

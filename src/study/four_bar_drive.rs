@@ -14,7 +14,7 @@
 
 use std::f64::consts::TAU;
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::StudyError;
 use crate::kinematics::{wrap_angle_rad, AssemblyFailure, FourBar, FourBarPose, GrashofClass};
@@ -26,7 +26,7 @@ use crate::trajectory::LegTrajectory;
 pub const PHASE_SCAN_STEPS: usize = 720;
 
 /// Sense of the crank's rotation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum CrankDirection {
     /// Counter-clockwise, d = +1.

@@ -2,7 +2,7 @@
 //! synthesis pose, the closed form (circle-circle, `CrankBranch`), Newton, and a cycle of follower positions.
 
 use nalgebra::{Matrix2, Vector2};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::{CrankBranch, LoopPose, SliderCrank};
 use crate::kinematics::error::{AssemblyFailure, ForwardFailure, LoopFailure};
@@ -20,8 +20,7 @@ pub struct ForwardPose {
 }
 
 /// Starting point of a forward Newton iteration.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ForwardGuess {
     /// Coupler angle theta3, in radians.
     pub theta3_rad: f64,

@@ -4,7 +4,7 @@
 use std::f64::consts::PI;
 
 use nalgebra::{Matrix2, Vector2};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::{Branch, SliderCrank, SynthesisCycle};
 use crate::kinematics::error::{LoopFailure, SynthesisFailure};
@@ -13,8 +13,7 @@ use crate::kinematics::{chord_m, wrap_angle_rad};
 use crate::tolerance;
 
 /// Starting point of a synthesis Newton iteration.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SynthesisGuess {
     /// Follower position r2, in metres.
     pub r2_m: f64,
