@@ -21,6 +21,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, Criterion, SamplingMode};
+use gaitcam::analysis::Analysis;
 use gaitcam::design::{load_design, Design, DesignSource};
 use gaitcam::optimize::problem::CamProblem;
 use gaitcam::optimize::roller::optimize_design;
@@ -28,18 +29,20 @@ use gaitcam::optimize::sqp::{self, SqpResult, SqpSettings};
 use gaitcam::optimize::{
     build_problem, limits_from_checks, optimize, LoadLimits, OptimizeSpec, Progress,
 };
-use gaitcam::trajectory::hip_trajectories;
+use gaitcam::trajectory::HipTrajectories;
 
 /// The seed of issue 6 (also the design's default).
 const SEED: u64 = 7;
 
-/// The built-in reference design, its optimizer specification with seed 7, and the strength limits.
-fn setup() -> (Design, OptimizeSpec, LoadLimits) {
+/// The built-in reference design, its optimizer specification with seed 7, its analysis (cams and
+/// strength checks, computed once as `gaitcam optimize` does) and the strength limits.
+fn setup() -> (Design, OptimizeSpec, Analysis, LoadLimits) {
     let design = load_design(&DesignSource::builtin(), &[]).expect("the built-in design loads");
     let mut spec = OptimizeSpec::from_design(&design);
     spec.seed = SEED;
-    let (limits, _notes) = limits_from_checks(&design);
-    (design, spec, limits)
+    let analysis = Analysis::full(&design).expect("the built-in design analyses");
+    let (limits, _notes) = limits_from_checks(&design, &analysis);
+    (design, spec, analysis, limits)
 }
 
 fn no_progress() -> Arc<dyn Fn(Progress) + Send + Sync> {
@@ -55,8 +58,8 @@ fn sqp_from_start(problem: &CamProblem<'_>, xi0: &[f64]) -> SqpResult {
 }
 
 /// Prints the evaluation counts, the phase times and the SQP-from-start result once.
-fn report(design: &Design, spec: &OptimizeSpec, limits: &LoadLimits) {
-    let o = optimize(design, spec, limits, no_progress()).expect("optimize runs");
+fn report(design: &Design, traj: &HipTrajectories, spec: &OptimizeSpec, limits: &LoadLimits) {
+    let o = optimize(design, traj, spec, limits, no_progress()).expect("optimize runs");
     let value = |v: &gaitcam::optimize::report::VariableValue| {
         format!("{} {:.9} mm", v.name, 1e3 * v.value_si)
     };
@@ -90,7 +93,7 @@ fn report(design: &Design, spec: &OptimizeSpec, limits: &LoadLimits) {
             m.lock().unwrap().push((local, Instant::now()));
         });
         let t0 = Instant::now();
-        optimize(design, spec, limits, progress).expect("optimize runs");
+        optimize(design, traj, spec, limits, progress).expect("optimize runs");
         let total = t0.elapsed().as_secs_f64();
         let marks = marks.lock().unwrap();
         let global_end = marks.iter().rfind(|(l, _)| !l).expect("swarm ran").1;
@@ -120,8 +123,7 @@ fn report(design: &Design, spec: &OptimizeSpec, limits: &LoadLimits) {
         splits[0][4]
     );
 
-    let traj = hip_trajectories(design).expect("the built-in design fits");
-    let (p, xi0) = build_problem(design, spec, limits, &traj);
+    let (p, xi0) = build_problem(design, spec, limits, traj);
     let r = sqp_from_start(&p, &xi0);
     let s = p.settings(&r.x);
     let objective = p.evaluate_design(&r.x).expect("assembles").peak(0);
@@ -151,22 +153,22 @@ fn report(design: &Design, spec: &OptimizeSpec, limits: &LoadLimits) {
 }
 
 fn bench_optimize(c: &mut Criterion) {
-    let (design, spec, limits) = setup();
-    report(&design, &spec, &limits);
+    let (design, spec, analysis, limits) = setup();
+    let traj = &analysis.trajectories;
+    report(&design, traj, &spec, &limits);
     let mut group = c.benchmark_group("optimize");
     // Calls of a few hundred milliseconds: the same number of calls in every sample.
     group.sampling_mode(SamplingMode::Flat);
     group.bench_function("reference_seed7", |b| {
-        b.iter(|| optimize(black_box(&design), &spec, &limits, no_progress()).expect("runs"))
+        b.iter(|| optimize(black_box(&design), traj, &spec, &limits, no_progress()).expect("runs"))
     });
-    let traj = hip_trajectories(&design).expect("the built-in design fits");
-    let (p, xi0) = build_problem(&design, &spec, &limits, &traj);
+    let (p, xi0) = build_problem(&design, &spec, &limits, traj);
     group.bench_function("sqp_from_start", |b| {
         b.iter(|| sqp_from_start(black_box(&p), &xi0))
     });
     // The whole `gaitcam optimize` of the reference design: the roller chosen from the catalog, i.e. the
     // optimization above once for every adequate, undominated roller (in parallel), then the best.
-    let choice = optimize_design(&design, &spec, no_progress()).expect("runs");
+    let choice = optimize_design(&design, &analysis, &spec, no_progress()).expect("runs");
     println!(
         "optimize_design (roller among the variables): {} candidate rollers optimized, {} evaluations in all, chosen {}",
         choice.rollers.iter().filter(|t| t.dominated_by.is_none()).count(),
@@ -174,7 +176,9 @@ fn bench_optimize(c: &mut Criterion) {
         choice.rollers.iter().find(|t| t.chosen).map_or("-", |t| t.designation.as_str())
     );
     group.bench_function("reference_seed7_roller_choice", |b| {
-        b.iter(|| optimize_design(black_box(&design), &spec, no_progress()).expect("runs"))
+        b.iter(|| {
+            optimize_design(black_box(&design), &analysis, &spec, no_progress()).expect("runs")
+        })
     });
     group.finish();
 }
