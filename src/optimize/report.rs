@@ -398,3 +398,39 @@ pub fn history_charts(o: &OptimizeOutcome, design: &str) -> Vec<crate::plot::Cha
         },
     ]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::Analysis;
+    use crate::design::{load_design, DesignSource};
+
+    /// The convergence chart draws both phases against the evaluation counter the console reports.
+    #[test]
+    fn the_convergence_chart_has_both_phases_and_the_console_count() {
+        let d = load_design(&DesignSource::builtin(), &[]).unwrap();
+        let a = Analysis::full(&d).unwrap();
+        let spec = crate::optimize::OptimizeSpec::from_design(&d);
+        let (limits, _) = crate::optimize::limits_from_checks(&d, &a);
+        let o = crate::optimize::optimize(
+            &d,
+            &a.trajectories,
+            &spec,
+            &limits,
+            std::sync::Arc::new(|_| {}),
+        )
+        .unwrap();
+        let charts = history_charts(&o, &d.name);
+        assert_eq!(charts.len(), 2);
+        for c in &charts {
+            assert!(
+                c.x_label.contains(&format!("{} in all", o.evaluations)),
+                "{}",
+                c.x_label
+            );
+            assert!(c.series.iter().all(|s| !s.points.is_empty()), "{}", c.title);
+        }
+        let last = charts[1].series[0].points.last().unwrap().0;
+        assert!(last <= o.evaluations as f64 && last > o.global_evaluations as f64);
+    }
+}

@@ -389,3 +389,39 @@ fn what_the_optimizer_writes_loads_and_a_valid_design_never_exits_2() {
     assert!(r.code <= 1, "{}", r.stderr);
     assert!(out.join("thesis_foot_release_optimized.toml").is_file());
 }
+
+/// The convergence history has both phases, each row with the evaluations spent so far on the counter
+/// the console reports: increasing, the swarm's rows first, none past the total.
+#[test]
+fn the_history_counts_evaluations_as_the_console_does() {
+    let r = gaitcam(&[
+        "optimize",
+        "designs/reference_exact.toml",
+        "--format",
+        "json",
+        "--quiet",
+    ]);
+    assert!(r.code <= 1, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let o = &v["outcome"];
+    let total = o["evaluations"].as_u64().unwrap();
+    let global = o["global_evaluations"].as_u64().unwrap();
+    let rows = o["history"].as_array().unwrap();
+    let phase = |p: &str| rows.iter().filter(|h| h["phase"] == p).count();
+    assert!(phase("global") >= 2 && phase("local") >= 1, "{rows:?}");
+    let counts: Vec<u64> = rows
+        .iter()
+        .map(|h| h["evaluations"].as_u64().unwrap())
+        .collect();
+    assert!(counts.windows(2).all(|w| w[0] <= w[1]), "{counts:?}");
+    let last_global = rows.iter().rfind(|h| h["phase"] == "global").unwrap();
+    assert_eq!(last_global["evaluations"].as_u64().unwrap(), global);
+    assert!(*counts.last().unwrap() <= total, "{counts:?} vs {total}");
+    // The text says the same total.
+    let t = gaitcam(&["optimize", "designs/reference_exact.toml", "--quiet"]);
+    assert!(
+        t.stdout.contains(&format!("{total} evaluations")),
+        "{}",
+        t.stdout
+    );
+}
