@@ -73,16 +73,28 @@ pub fn limits_from_checks(design: &Design, start: &Analysis) -> (LoadLimits, Vec
                     notes.push("no allowable contact stress: Hertz pressure not constrained".into())
                 }
             }
-            let sel = &r.follower.selection;
-            match r.follower.in_use.as_ref().and_then(|name| sel.candidates.iter().find(|c| &c.designation == name)) {
-                Some(c) => {
-                    limits.follower_force_allow_n = Some(c.capacity_n / sel.safety_factor);
+            // The roller in use, rated from the catalog and the cam's hardness (the strength module's
+            // rule, as the follower check rates it).
+            let sf = c.follower_safety_factor;
+            let in_use = design
+                .catalog
+                .entry_in_use(c.follower.as_deref(), c.roller_diameter_m);
+            match in_use {
+                Some(e) => {
+                    let capacity = crate::strength::follower::rate_entry(
+                        &design.catalog,
+                        e,
+                        c.cam_material.hardness_hrc,
+                        r.follower.selection.required_capacity_n,
+                    )
+                    .capacity_n;
+                    limits.follower_force_allow_n = Some(capacity / sf);
                     notes.push(format!(
                         "follower force at most {:.0} N: capacity {:.0} N of {} over safety factor {}",
-                        c.capacity_n / sel.safety_factor,
-                        c.capacity_n,
-                        c.designation,
-                        sel.safety_factor
+                        capacity / sf,
+                        capacity,
+                        e.designation,
+                        sf
                     ));
                 }
                 None => notes.push(format!(
