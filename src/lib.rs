@@ -14,6 +14,7 @@
 //! study         a given cam with changed links: forward solve, step length, four-bar drive
 //! optimize      link lengths: particle swarm (argmin) + SQP (clarabel)
 //! export        manufacturing drawings: DXF, SVG, CSV of the cams
+//! report        the run's engineering report (report.html: minijinja template, inline SVG)
 //! plot, output  SVG charts, atomic file writes
 //! input         bounded reads of regular input files
 //! pipeline      the main job: every stage on one design
@@ -38,6 +39,7 @@ pub mod optimize;
 pub mod output;
 pub mod pipeline;
 pub mod plot;
+pub mod report;
 pub mod strength;
 pub mod study;
 pub mod tolerance;

@@ -160,8 +160,9 @@ pub(super) fn drive_files(
 }
 
 /// The optimizer's report (`optimize.json`), its history (`optimize_history.csv`, `optimize_convergence.svg`)
-/// and the optimized design file (`<name>_optimized.toml`), checked again in full. Returns true when the
-/// optimizer found no feasible design or the optimized design fails a check.
+/// and the optimized design file (`<name>_optimized.toml`), checked again in full. Returns the
+/// optimizer's result and the re-check (for the report), and whether the optimizer found no feasible
+/// design or the optimized design fails a check.
 pub(super) fn optimize_files(
     design: &Design,
     analysis: &crate::analysis::Analysis,
@@ -170,7 +171,7 @@ pub(super) fn optimize_files(
     out_dir: &std::path::Path,
     out: &mut Vec<OutputFile>,
     summaries: &mut Vec<String>,
-) -> Result<bool, RunError> {
+) -> Result<OptimizerResult, RunError> {
     use crate::optimize::recheck::write_and_recheck;
     use crate::optimize::roller::optimize_design;
     use crate::optimize::write::relocate_paths;
@@ -258,7 +259,22 @@ pub(super) fn optimize_files(
             }
         });
     }
-    Ok(infeasible || !full.passes)
+    Ok(OptimizerResult {
+        failed: infeasible || !full.passes,
+        optimized,
+        recheck: full,
+    })
+}
+
+/// What the optimizer stage found: its result, the re-check of the optimized design, and whether that
+/// counts as a failure of the run.
+pub(super) struct OptimizerResult {
+    /// The optimizer found no feasible design, or the optimized design fails a check.
+    pub failed: bool,
+    /// The optimizer's result (`optimize.json`'s outcome, rollers, notes).
+    pub optimized: crate::optimize::roller::Optimized,
+    /// The optimized design checked in full (`optimize.json`'s recheck).
+    pub recheck: crate::optimize::recheck::Recheck,
 }
 
 fn show(v: f64, unit: &str) -> String {

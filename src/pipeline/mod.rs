@@ -44,6 +44,9 @@ pub enum RunError {
     /// A file could not be written.
     #[error(transparent)]
     Write(#[from] WriteError),
+    /// The report could not be rendered (a bug).
+    #[error(transparent)]
+    Report(#[from] crate::report::ReportError),
     /// Serialisation failed (a bug).
     #[error("internal error serialising {what}: {reason}")]
     Serialize {
@@ -107,14 +110,15 @@ pub fn run(
     files::trajectory_files(design, trajectories, &mut outputs, &mut summaries)?;
 
     progress("walking dynamics");
-    match crate::dynamics::simulate(design)? {
+    let dynamics = crate::dynamics::simulate(design)?;
+    match &dynamics {
         crate::dynamics::Outcome::Walked(sim) => {
             let f = &sim.figures;
             summaries.push(format!(
                 "walking dynamics (normal walking): peak vertical ground force {:.1} N, stance {:.1} %, step {:.1} mm, stride {:.1} mm, slip {:.1} mm per stance, vertical force {:.3} body weights RMS from Winter's",
                 f.peak_vertical_force_n, f.stance_percent, 1e3 * f.step_length_m, 1e3 * f.stride_length_m, 1e3 * f.slip_per_stance_m, f.vertical_force_rms_vs_winter_bw
             ));
-            for (name, bytes) in crate::dynamics::report::files(&design.name, &sim)? {
+            for (name, bytes) in crate::dynamics::report::files(&design.name, sim)? {
                 outputs.push(OutputFile {
                     name: format!("dynamics/{name}"),
                     bytes,
@@ -128,6 +132,7 @@ pub fn run(
     }
 
     let mut complete = true;
+    let mut drawings_error = None;
     match &analysis.cams {
         Ok(stage) => {
             any_check_failed |= !stage.all_pass();
@@ -157,6 +162,7 @@ pub fn run(
                     any_check_failed = true;
                     complete = false;
                     summaries.push(format!("cam drawings: NOT MADE: {e}"));
+                    drawings_error = Some(e.to_string());
                 }
             }
         }
@@ -173,7 +179,7 @@ pub fn run(
     }
 
     progress("optimizing the link lengths");
-    if files::optimize_files(
+    let optimizer = files::optimize_files(
         design,
         &analysis,
         source,
@@ -181,9 +187,27 @@ pub fn run(
         out_dir,
         &mut outputs,
         &mut summaries,
-    )? {
-        any_check_failed = true;
-    }
+    )?;
+    any_check_failed |= optimizer.failed;
+
+    progress("writing the report");
+    let source_name = Path::new(&source.name)
+        .file_name()
+        .map_or_else(|| source.name.clone(), |n| n.to_string_lossy().into_owned());
+    let html = crate::report::report_html(&crate::report::ReportInput {
+        design,
+        source_name: &source_name,
+        analysis: &analysis,
+        dynamics: Some(&dynamics),
+        optimizer: Some((&optimizer.optimized, &optimizer.recheck)),
+        drawings_error: drawings_error.as_deref(),
+        files: &outputs,
+        stage_summaries: &summaries,
+    })?;
+    outputs.push(OutputFile {
+        name: crate::report::REPORT_FILE.into(),
+        bytes: html.into_bytes(),
+    });
 
     progress("writing files");
     let about = format!("design {}, hash {}", design.name, design.content_hash);

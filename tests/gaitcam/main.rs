@@ -12,6 +12,7 @@ mod gait_sampling;
 mod golden;
 mod optimize_command;
 mod options_refused;
+mod report_html;
 mod run_command;
 mod run_folder;
 mod safe_writes;

@@ -1,0 +1,72 @@
+use super::*;
+use crate::check::Check;
+
+#[test]
+fn a_failed_check_shows_its_value_limit_unit_margin_and_hint() {
+    let c = Check::at_most("pressure_angle", 34.1785, 30.0, "deg");
+    let line = CheckLine::new("right", "kinematic", &c);
+    assert_eq!(line.value, "34.18");
+    assert_eq!(line.limit, "<= 30.00");
+    assert_eq!(line.unit, "deg");
+    assert_eq!(line.margin, "-13.9 %");
+    assert!(!line.pass);
+    assert!(line.hint.contains("optimizer"), "{}", line.hint);
+}
+
+#[test]
+fn strength_units_are_shown_for_people() {
+    let c = Check::at_least("follower.diameter", 0.01524, 0.0347, "m");
+    let line = CheckLine::new("left", "strength", &c);
+    assert_eq!(
+        (line.value.as_str(), line.limit.as_str(), line.unit.as_str()),
+        ("15.240", ">= 34.700", "mm")
+    );
+    let c = Check::at_most("contact.inner_flank", 1.5e9, 2.0e9, "Pa");
+    assert_eq!(CheckLine::new("left", "strength", &c).unit, "MPa");
+}
+
+#[test]
+fn no_hint_where_no_remedy_is_obvious() {
+    assert_eq!(what_to_change("newton_closed_form_agreement"), None);
+    assert!(what_to_change("motor.foot_release.starting_torque").is_some());
+}
+
+/// The built-in design's report: every failed check of the analysis is on the first screen (before the
+/// first section), the SVG charts are inline and nothing is fetched from the network.
+#[test]
+fn the_report_of_the_builtin_design_lists_every_failed_check_first() {
+    let source = crate::design::DesignSource::builtin();
+    let design = crate::design::load_design(&source, &[]).unwrap();
+    let analysis = Analysis::full(&design).unwrap();
+    let chart = "<svg width=\"10\" height=\"10\" xmlns=\"http://www.w3.org/2000/svg\"></svg>";
+    let files = vec![OutputFile {
+        name: "hip_trajectory.svg".into(),
+        bytes: chart.as_bytes().to_vec(),
+    }];
+    let html = report_html(&ReportInput {
+        design: &design,
+        source_name: "built-in",
+        analysis: &analysis,
+        dynamics: None,
+        optimizer: None,
+        drawings_error: None,
+        files: &files,
+        stage_summaries: &[],
+    })
+    .unwrap();
+    let first_screen = &html[..html.find("<section").unwrap()];
+    let rows = analysis.check_rows().unwrap();
+    let failed: Vec<_> = rows.iter().filter(|(_, _, c)| !c.pass).collect();
+    assert!(!failed.is_empty());
+    for (_, _, c) in failed {
+        assert!(
+            first_screen.contains(&format!("<code>{}</code>", c.id)),
+            "{} missing",
+            c.id
+        );
+    }
+    assert!(first_screen.contains(&design.content_hash));
+    assert!(html.contains(chart), "the chart is embedded as written");
+    assert!(!html.contains("<script"));
+    assert!(!html.contains("href=\"http"));
+}

@@ -1,0 +1,232 @@
+//! `report.html` of `gaitcam run`: self-contained, every failed check of the JSON files on its first
+//! screen, same bytes on two runs, and rendered by a real browser (headless Chromium) to a PNG that is
+//! not blank and a PDF with a sensible page count.
+//!
+//! When the environment variable CI is set, a missing `chromium` fails the browser test; otherwise it is
+//! skipped with a note (as the interoperability tests do with ezdxf and rsvg-convert).
+
+use crate::common::*;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+const DESIGN: &str = "designs/reference_exact.toml";
+
+/// Runs `gaitcam run` on the reference design into `out`; returns the report's text.
+fn run_into(out: &Path) -> String {
+    let r = gaitcam(&["run", DESIGN, "--out", out.to_str().unwrap(), "--quiet"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("report.html"), "{}", r.stdout);
+    std::fs::read_to_string(out.join("report.html")).expect("report.html written")
+}
+
+/// One run of the reference design shared by the tests of this file (one report, one browser render).
+fn shared_run() -> &'static Path {
+    static RUN: OnceLock<PathBuf> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("report_html/run");
+        run_into(&out);
+        out
+    })
+}
+
+/// The ids of the checks that fail in a JSON file (every object with `"pass": false` and an `id`).
+fn failed_ids(value: &serde_json::Value, out: &mut Vec<String>) {
+    match value {
+        serde_json::Value::Object(map) => {
+            if map.get("pass") == Some(&serde_json::Value::Bool(false)) {
+                if let Some(id) = map.get("id").and_then(|v| v.as_str()) {
+                    out.push(id.to_string());
+                }
+            }
+            map.values().for_each(|v| failed_ids(v, out));
+        }
+        serde_json::Value::Array(items) => items.iter().for_each(|v| failed_ids(v, out)),
+        _ => {}
+    }
+}
+
+#[test]
+fn the_report_is_self_contained_and_shows_every_failed_check_first() {
+    let out = shared_run();
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let lower = html.to_lowercase();
+    for bad in [
+        "src=\"http",
+        "href=\"http",
+        "src='http",
+        "href='http",
+        "<script",
+        "@import",
+        "url(http",
+    ] {
+        assert!(!lower.contains(bad), "report.html must not contain {bad}");
+    }
+    assert!(html.matches("<svg").count() >= 10, "charts are inline SVG");
+    let first_screen = &html[..html.find("<section").expect("sections")];
+    let mut ids = Vec::new();
+    for file in ["cam.json", "strength.json"] {
+        let text = std::fs::read_to_string(out.join(file)).unwrap();
+        let before = ids.len();
+        failed_ids(&serde_json::from_str(&text).unwrap(), &mut ids);
+        assert!(
+            ids.len() > before,
+            "the reference design fails checks in {file}"
+        );
+    }
+    for id in &ids {
+        assert!(
+            first_screen.contains(&format!("<code>{id}</code>")),
+            "failed check {id} is not on the report's first screen"
+        );
+    }
+    let design: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("design.json")).unwrap()).unwrap();
+    let hash = design["content_hash"].as_str().unwrap();
+    assert!(
+        first_screen.contains(hash),
+        "content hash {hash} on the first screen"
+    );
+    assert!(first_screen.contains(env!("CARGO_PKG_VERSION")));
+    // Same input, same bytes.
+    let again = tempfile::tempdir().unwrap();
+    assert_eq!(
+        run_into(&again.path().join("run")),
+        html,
+        "report.html differs between two runs"
+    );
+}
+
+/// Runs a program, killing it after `limit`; returns whether it succeeded and its stderr.
+fn run_with_limit(cmd: &mut Command, limit: Duration) -> (bool, String) {
+    let mut child = cmd
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            let mut err = String::new();
+            if let Some(mut e) = child.stderr.take() {
+                use std::io::Read;
+                let _ = e.read_to_string(&mut err);
+            }
+            return (status.success(), err);
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            return (false, format!("killed after {limit:?}"));
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
+/// `chromium --headless` on `page` with `args`, a profile of its own in `work`.
+fn chromium(work: &Path, page: &Path, args: &[String]) {
+    let mut cmd = Command::new("chromium");
+    cmd.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--hide-scrollbars",
+    ])
+    .arg(format!(
+        "--user-data-dir={}",
+        work.join("profile").display()
+    ))
+    .args(args)
+    .arg(format!("file://{}", page.display()));
+    let (ok, err) = run_with_limit(&mut cmd, Duration::from_secs(120));
+    assert!(ok, "chromium failed: {err}");
+}
+
+/// Distinct RGBA values of a PNG, and the share of pixels that are not white.
+fn png_figures(path: &Path) -> (usize, f64) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let channels = info.color_type.samples();
+    assert_eq!(info.bit_depth, png::BitDepth::Eight);
+    let pixels: Vec<&[u8]> = buf[..info.buffer_size()].chunks(channels).collect();
+    let distinct: std::collections::BTreeSet<&[u8]> = pixels.iter().copied().collect();
+    let inked = pixels
+        .iter()
+        .filter(|p| p[..3].iter().any(|&c| c < 240))
+        .count();
+    (distinct.len(), inked as f64 / pixels.len() as f64)
+}
+
+/// Pages of a PDF: `/Type /Page` objects, not the `/Pages` tree.
+fn pdf_pages(bytes: &[u8]) -> usize {
+    let text = String::from_utf8_lossy(bytes);
+    let mut pages = 0;
+    for (i, _) in text.match_indices("/Type") {
+        let rest = text[i + 5..].trim_start();
+        if rest.starts_with("/Page") && !rest.starts_with("/Pages") {
+            pages += 1;
+        }
+    }
+    pages
+}
+
+#[test]
+fn the_report_renders_in_headless_chromium_to_a_png_and_a_pdf() {
+    let have = Command::new("chromium")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !have {
+        if std::env::var_os("CI").is_some() {
+            panic!("chromium (Debian package chromium) is required under CI");
+        }
+        eprintln!("note: chromium not available, skipping the browser test of report.html");
+        return;
+    }
+    let page = shared_run().join("report.html");
+    let work = tempfile::tempdir().unwrap();
+    let png = work.path().join("report.png");
+    let pdf = work.path().join("report.pdf");
+    chromium(
+        work.path(),
+        &page,
+        &[
+            format!("--screenshot={}", png.display()),
+            "--window-size=1280,900".into(),
+        ],
+    );
+    let (distinct, inked) = png_figures(&png);
+    eprintln!(
+        "report.png: {distinct} distinct pixel values, {:.1} % of pixels inked",
+        100.0 * inked
+    );
+    assert!(
+        distinct > 50,
+        "the screenshot is blank or nearly so: {distinct} distinct pixel values"
+    );
+    assert!(
+        inked > 0.02,
+        "the screenshot is nearly white: {:.2} % inked",
+        100.0 * inked
+    );
+    chromium(
+        work.path(),
+        &page,
+        &[
+            format!("--print-to-pdf={}", pdf.display()),
+            "--no-pdf-header-footer".into(),
+        ],
+    );
+    let bytes = std::fs::read(&pdf).unwrap();
+    assert!(bytes.starts_with(b"%PDF-"), "not a PDF");
+    let pages = pdf_pages(&bytes);
+    eprintln!("report.pdf: {pages} pages");
+    // One page break per section (8 sections); the check table and the charts run over a few pages each.
+    assert!((8..=60).contains(&pages), "{pages} pages");
+    if let Some(keep) = std::env::var_os("GAITCAM_REPORT_PNG") {
+        std::fs::copy(&png, keep).unwrap();
+    }
+}
