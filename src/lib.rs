@@ -20,6 +20,7 @@
 //! study                            a given cam with changed links: forward, step length, four-bar
 //! optimize                         link lengths: particle swarm (argmin) + SQP (clarabel)
 //! export                           manufacturing drawings: DXF, SVG, CSV of the cams
+//! report                           the run's engineering report: report.html (minijinja, inline SVG)
 //! pipeline                         the main job: every stage on one design, then all files written
 //! ```
 //!
@@ -51,6 +52,7 @@ pub mod optimize;
 pub mod output;
 pub mod pipeline;
 pub mod plot;
+pub mod report;
 pub mod strength;
 pub mod study;
 pub mod tolerance;
