@@ -126,6 +126,21 @@ pub struct Forces {
     /// Whether the vertical force dropped below the preload (the release made clearance).
     pub dropped_below_preload: bool,
 }
+/// Processed forces for people: the calibration, the samples, the vertical force against its preload and
+/// the largest friction force (`c`: N/V; `weight_n`: the calibration weight).
+pub fn forces_text(c: f64, weight_n: f64, f: &Forces) -> String {
+    format!(
+        "calibration {:.3} N/V ({:.1} N on the plate); {} samples over {:.3} s\nvertical force: preload {:.1} N, least {:.1} N{}; friction force: largest {:.1} N",
+        c,
+        weight_n,
+        f.times_s.len(),
+        f.times_s.last().unwrap_or(&0.0) - f.times_s[0],
+        f.preload_n,
+        f.vertical_min_n,
+        if f.dropped_below_preload { " (dropped below the preload: the release made clearance)" } else { " (never below the preload)" },
+        f.friction_max_n
+    )
+}
 
 /// Vertical and friction force of every sample.
 pub fn process(rec: &Recording, coefficient_n_per_v: f64) -> Forces {

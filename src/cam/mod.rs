@@ -18,13 +18,15 @@ pub mod pair;
 pub mod stage;
 pub mod summary;
 pub mod synthesis;
+mod text;
 
 pub use charts::cam_charts;
 pub use checks::{kinematic_checks, FlankDefect};
 pub use pair::{compare_legs, LegComparison};
 pub use stage::{legs_synthesized_on_this_thread, points_csv, run_cam_stage, CamStage};
-pub use summary::{CamLegSummary, CamReport, PointSummary};
+pub use summary::{infeasible_report, CamLegSummary, CamReport, PointSummary};
 pub use synthesis::{point_at, stride_fractions, synthesize_points, CamPoint, Infeasible};
+pub use text::{leg_text, report_text};
 
 use crate::check::Check;
 pub use crate::design::Sampling;

@@ -1,6 +1,6 @@
 //! The JSON contract of `gaitcam cam`: per leg, the figures an engineer reads and every check.
 
-use super::{CamLeg, FlankDefect, LegComparison};
+use super::{CamLeg, FlankDefect, Infeasible, LegComparison};
 use crate::check::Check;
 use crate::trajectory::Leg;
 use serde::Serialize;
@@ -167,4 +167,10 @@ pub struct CamReport {
     pub legs: Vec<CamLegSummary>,
     /// Left cam against the right cam turned by half a revolution (when both legs were synthesized).
     pub leg_comparison: Option<LegComparison>,
+}
+
+/// The `gaitcam cam` report of a design whose cams cannot be synthesized (`cam.json` of `gaitcam run`,
+/// `gaitcam cam --format json`): the design, `feasible: false`, the reason in words and the diagnostic.
+pub fn infeasible_report(design_name: &str, infeasible: &Infeasible) -> serde_json::Value {
+    serde_json::json!({"design": design_name, "feasible": false, "reason": infeasible.to_string(), "diagnostic": infeasible})
 }

@@ -4,7 +4,7 @@ use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
 use gaitcam::analysis::{Analysis, Scope};
-use gaitcam::cam::{cam_charts, points_csv, CamLegSummary};
+use gaitcam::cam::{cam_charts, infeasible_report, points_csv, report_text};
 use gaitcam::design::Override;
 use gaitcam::output::write_atomic;
 use gaitcam::trajectory::Leg;
@@ -55,7 +55,10 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
         Ok(s) => s,
         Err(infeasible) => {
             if args.format == Format::Json {
-                printer.result(&serde_json::to_string_pretty(&serde_json::json!({"design": design.name, "feasible": false, "reason": infeasible.to_string(), "diagnostic": infeasible}))?);
+                printer.result(&serde_json::to_string_pretty(&infeasible_report(
+                    &design.name,
+                    infeasible,
+                ))?);
             }
             printer.error(&format!("infeasible design: {infeasible}"));
             return Ok(Outcome::CheckFailed);
@@ -80,23 +83,7 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
                 printer.result(&points_csv(leg));
             }
         }
-        Format::Text => {
-            let mut text = String::new();
-            for l in &report.legs {
-                text.push_str(&leg_text(l));
-            }
-            if let Some(c) = &report.leg_comparison {
-                text.push_str(&format!(
-                    "{} cam vs {} cam turned by half a revolution: largest difference in r2 {:.4} mm at {:.1} % of the stride ({})\n",
-                    c.leg.name(),
-                    c.reference.name(),
-                    1e3 * c.max_difference_m,
-                    100.0 * c.at_stride_fraction,
-                    if c.same_profile_turned_half { "one profile serves both legs" } else { "two different profiles" }
-                ));
-            }
-            printer.result(&text);
-        }
+        Format::Text => printer.result(&report_text(&report)),
     }
     if let Some(dir) = &args.plot {
         for (name, svg) in &charts {
@@ -113,33 +100,4 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
     } else {
         Outcome::CheckFailed
     })
-}
-
-/// A leg's figures and checks as a text table.
-pub fn leg_text(l: &CamLegSummary) -> String {
-    let mut t = format!(
-        "{} leg hip cam ({} samples, turns {}; t = 0 at cam angle {:.1} deg, heel strike at t = {:.3}, cam angle {:.1} deg)\n  r2 {:.3} .. {:.3} mm, roller radius {:.3} mm, base circle {:.3} mm, groove outer radius {:.3} mm, cam outer radius {:.3} mm\n  |pressure angle| max {:.2} deg, pitch radius of curvature min {:.3} mm, transmission angle {:.2} .. {:.2} deg, Newton iterations max {}\n  follower |v| max {:.4} m/s, |a| max {:.3} m/s^2, |jerk| max {:.2} m/s^3\n",
-        l.leg.name(),
-        l.samples,
-        l.rotation,
-        l.zero_mark_cam_angle_deg,
-        l.heel_strike_fraction,
-        l.heel_strike_cam_angle_deg,
-        1e3 * l.r2_min_m,
-        1e3 * l.r2_max_m,
-        1e3 * l.roller_radius_m,
-        1e3 * l.base_circle_radius_m,
-        1e3 * l.groove_outer_radius_m,
-        1e3 * l.cam_outer_radius_m,
-        l.pressure_angle_max_deg,
-        1e3 * l.pitch_radius_of_curvature_min_m,
-        l.transmission_angle_min_deg,
-        l.transmission_angle_max_deg,
-        l.newton_iterations_max,
-        l.follower_velocity_max_m_s,
-        l.follower_acceleration_max_m_s2,
-        l.follower_jerk_max_m_s3,
-    );
-    t.push_str(&super::printer::check_table(&l.checks));
-    t
 }

@@ -1,11 +1,11 @@
 //! `gaitcam check DESIGN`: strength and drive checks of both legs.
 
 use super::{load, Failure, Outcome, ReportFormat as Format};
-use crate::cli::printer::{check_table, location, Printer};
+use crate::cli::printer::Printer;
 use clap::Args;
 use gaitcam::analysis::Analysis;
 use gaitcam::design::Override;
-use gaitcam::drive::DriveStage;
+use gaitcam::drive::drive_text;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -31,15 +31,15 @@ pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outc
             return Ok(Outcome::CheckFailed);
         }
         (Ok(_), None) => {
-            return Err(Failure(
-                "internal error: the strength checks did not run".into(),
+            return Err(Failure::message(
+                "internal error: the strength checks did not run",
             ))
         }
     };
     let kinematics_pass = cams.all_pass();
     match args.format {
         Format::Json => printer.result(&serde_json::to_string_pretty(stage)?),
-        Format::Text => printer.result(&text(stage, kinematics_pass)),
+        Format::Text => printer.result(&drive_text(stage, kinematics_pass)),
     }
     let not_evaluated = stage.legs.values().any(|r| !r.not_evaluated.is_empty());
     Ok(
@@ -49,85 +49,4 @@ pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outc
             Outcome::Ok
         },
     )
-}
-
-fn text(s: &DriveStage, kinematics_pass: bool) -> String {
-    let mut t = String::new();
-    for (leg, r) in &s.legs {
-        let h = &r.hip_drive;
-        t.push_str(&format!(
-            "{leg} leg: strength and drive checks ({})\n  hip drive: coupler force {:.0} N at {}; cam normal force {:.0} N at {}; guide side load {:.0} N at {}; cam torque {:.2} N*m at {}; cam power {:.1} W\n",
-            h.load_basis,
-            h.coupler_force_peak_n.value,
-            location(&h.coupler_force_peak_n.location),
-            h.normal_force_peak_n.value,
-            location(&h.normal_force_peak_n.location),
-            h.side_force_peak_n.value,
-            location(&h.side_force_peak_n.location),
-            h.cam_torque_peak_n_m.value,
-            location(&h.cam_torque_peak_n_m.location),
-            h.cam_power_peak_w.value,
-        ));
-        let sel = &r.follower.selection;
-        match sel.selected.and_then(|i| sel.candidates.get(i)) {
-            Some(c) => t.push_str(&format!(
-                "  roller follower: needs {:.0} N (force {:.0} N x SF {}); smallest adequate: {} ({:.1} mm, capacity {:.0} N{})\n",
-                sel.required_capacity_n,
-                sel.design_force_n,
-                sel.safety_factor,
-                c.designation,
-                1e3 * c.roller_diameter_m,
-                c.capacity_n,
-                if c.assumed { ", catalog entry marked assumed" } else { "" }
-            )),
-            None => t.push_str(&format!("  roller follower: no catalog entry carries {:.0} N\n", sel.required_capacity_n)),
-        }
-        t.push_str(&format!(
-            "  cam shaft: least diameter {:.2} mm (static {:.2} mm); least cam-centre to roller-centre distance {:.2} mm\n",
-            1e3 * r.shaft.least_diameter_m,
-            1e3 * r.shaft.static_diameter_m,
-            1e3 * r.shaft.r2_lower_bound_m
-        ));
-        t.push_str(&check_table(&r.checks));
-        for n in &r.not_evaluated {
-            t.push_str(&format!("  not evaluated: {}: {}\n", n.id, n.reason));
-        }
-        t.push('\n');
-    }
-    for (name, w) in &s.worm_gears {
-        t.push_str(&format!(
-            "worm gear {name}: lead angle {:.3} deg, self-locking {} (tan lambda {:.4} vs friction {}), efficiency forward {:.3}, back-driving {:.3}; momentary overload capacity {} vs demand {:.2} N*m ({:.1} lbf*in), safety factor {}\n",
-            w.lead_angle_deg,
-            if w.self_locking { "yes" } else { "NO" },
-            w.tan_lead_angle,
-            w.friction_coefficient,
-            w.forward_efficiency,
-            w.back_driving_efficiency,
-            w.momentary_overload_capacity_n_m.map(|c| format!("{c:.2} N*m ({:.1} lbf*in)", w.momentary_overload_capacity_lbf_in.unwrap_or(f64::NAN))).unwrap_or_else(|| "-".into()),
-            w.demand_n_m,
-            w.demand_lbf_in,
-            w.safety_factor.map(|s| format!("{s:.2}")).unwrap_or_else(|| "-".into()),
-        ));
-        for reason in &w.agma_outside_range {
-            t.push_str(&format!(
-                "  AGMA rating: outside this method's range: {reason}\n"
-            ));
-        }
-    }
-    t.push_str(&gaitcam::drive::parts::parts_text(s));
-    let failed: usize = s
-        .legs
-        .values()
-        .map(|r| r.checks.iter().filter(|c| !c.pass).count())
-        .sum();
-    t.push_str(&format!(
-        "\n{}: {failed} strength check(s) failed over both legs; kinematic checks {}\n",
-        s.design,
-        if kinematics_pass {
-            "pass"
-        } else {
-            "FAIL (see gaitcam cam)"
-        }
-    ));
-    t
 }

@@ -78,7 +78,7 @@ pub struct ExportArgs {
 impl ExportArgs {
     fn options(&self) -> Result<ExportOptions, Failure> {
         let length = |what: &str, text: &str| {
-            parse_si(text, Dimension::Length).map_err(|e| Failure(format!("--{what}: {e}")))
+            parse_si(text, Dimension::Length).map_err(|e| Failure::context(format!("--{what}"), e))
         };
         Ok(ExportOptions {
             units: match self.units {
@@ -119,7 +119,7 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
                 "bore_diameter_m" => "bore",
                 other => other,
             };
-            Failure(format!("--{flag}: {reason}"))
+            Failure::message(format!("--{flag}: {reason}"))
         }
         other => other.into(),
     })?;
@@ -168,20 +168,7 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
     for (name, _) in &export.files {
         check_target(&out_dir.join(name), args.force)?;
     }
-    let mut text = String::new();
-    for leg in &export.legs {
-        for c in &leg.curves {
-            text.push_str(&format!(
-                "{} leg {}: {} arcs, {} lines, max deviation {:.4} um, max tangent jump {:.1e} rad\n",
-                leg.leg.name(),
-                c.curve.name(),
-                c.arcs,
-                c.lines,
-                1e6 * c.max_deviation_m,
-                c.max_joint_angle_rad
-            ));
-        }
-    }
+    let mut text = export.curves_text();
     for (name, bytes) in &export.files {
         let path = out_dir.join(name);
         write_atomic(&path, bytes, args.force)?;

@@ -6,7 +6,7 @@ use clap::Args;
 use gaitcam::gait::{FitMethod, GaitTable, HarmonicSelection, PeriodConvention, StrideSampling};
 use gaitcam::output::write_atomic;
 use gaitcam::plot::render_svg;
-use gaitcam::trajectory::{fit_chart, fit_csv, run_fit, FitRequest, FitSummary};
+use gaitcam::trajectory::{fit_chart, fit_csv, fit_text, run_fit, FitRequest, FitSummary};
 use gaitcam::units::{parse_si, Dimension};
 use std::path::PathBuf;
 
@@ -73,11 +73,11 @@ fn study_harmonics(joint: &str) -> Option<Vec<u32>> {
 fn period_of(given: Option<Period>, table: &GaitTable) -> Result<PeriodConvention, Failure> {
     let sampling = table
         .sampling()
-        .map_err(|e| Failure(format!("--data: {e}")))?;
+        .map_err(|e| Failure::context("--data", e))?;
     Ok(match (given, sampling) {
         (Some(Period::Thesis), _) => PeriodConvention::Thesis,
         (Some(Period::Exact), Some(StrideSampling::Open)) => {
-            return Err(Failure(format!(
+            return Err(Failure::message(format!(
                 "--period exact drops the last row as a repeat of the first, but the data's cycle_percent shows {}: give --period open, or leave it out",
                 StrideSampling::Open
             )))
@@ -89,22 +89,24 @@ fn period_of(given: Option<Period>, table: &GaitTable) -> Result<PeriodConventio
 
 pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
     let table = match &args.data {
-        Some(p) => GaitTable::from_path(p).map_err(|e| Failure(format!("--data: {e}")))?,
+        Some(p) => GaitTable::from_path(p).map_err(|e| Failure::context("--data", e))?,
         None => GaitTable::winter(),
     };
     let selection = match (&args.harmonics, &args.max_error) {
         (Some(ks), _) => HarmonicSelection::Explicit(ks.clone()),
         (None, Some(e)) => {
             let rad =
-                parse_si(e, Dimension::Angle).map_err(|e| Failure(format!("--max-error: {e}")))?;
+                parse_si(e, Dimension::Angle).map_err(|e| Failure::context("--max-error", e))?;
             if rad <= 0.0 {
-                return Err(Failure(format!("--max-error: must be > 0, got \"{e}\"")));
+                return Err(Failure::message(format!(
+                    "--max-error: must be > 0, got \"{e}\""
+                )));
             }
             HarmonicSelection::MaxError(rad.to_degrees())
         }
         (None, None) => {
             HarmonicSelection::Explicit(study_harmonics(&args.joint).ok_or_else(|| {
-                Failure(format!(
+                Failure::message(format!(
                     "--joint {}: no default harmonic set; give --harmonics or --max-error",
                     args.joint
                 ))
@@ -113,7 +115,7 @@ pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
     };
     // The same range as the design file's gait.opposite-leg.phase-shift.
     if !(0.0..1.0).contains(&args.phase_shift) {
-        return Err(Failure(format!(
+        return Err(Failure::message(format!(
             "--phase-shift: must be a stride fraction in [0, 1), got {}",
             args.phase_shift
         )));
@@ -148,40 +150,11 @@ pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
     match args.format {
         Format::Json => printer.result(&serde_json::to_string_pretty(&summary)?),
         Format::Csv => printer.result(&fit_csv(&outcome.fit, &outcome.samples_deg)),
-        Format::Text => printer.result(&text(&summary)),
+        Format::Text => printer.result(&fit_text(&summary)),
     }
     if let (Some(path), Some(svg)) = (&args.plot, svg) {
         write_atomic(path, svg.as_bytes(), true)?;
         printer.note(&format!("plot written to {}", path.display()));
     }
     Ok(Outcome::Ok)
-}
-
-fn text(s: &FitSummary) -> String {
-    let mut out = format!(
-        "{} ({}), {} convention, {} fit, N = {} samples\ntheta(t) = mean + sum( a_k cos(2 pi k t) + b_k sin(2 pi k t) ), t = stride fraction\n\n  mean = {:>10.5} deg\n",
-        s.joint,
-        s.provenance,
-        s.period,
-        match s.method {
-            FitMethod::LeastSquares => "least-squares",
-            FitMethod::Minimax => "minimax",
-        },
-        s.samples,
-        s.mean_deg
-    );
-    out.push_str("     k      a_k (deg)      b_k (deg)  amplitude (deg)\n");
-    for t in &s.terms {
-        out.push_str(&format!(
-            "  {:>4}  {:>13.5}  {:>13.5}  {:>15.5}\n",
-            t.harmonic, t.cos_deg, t.sin_deg, t.amplitude_deg
-        ));
-    }
-    out.push_str(&format!(
-        "\n  RMS error {:.4} deg, max error {:.4} deg at {:.1} % of the stride",
-        s.rms_error_deg,
-        s.max_error_deg,
-        100.0 * s.max_error_at_fraction
-    ));
-    out
 }

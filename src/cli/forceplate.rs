@@ -4,7 +4,7 @@
 use super::{Failure, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::forceplate::{calibration_n_per_v, chart, csv, parse_recording, process};
+use gaitcam::forceplate::{calibration_n_per_v, chart, csv, forces_text, parse_recording, process};
 use gaitcam::output::write_atomic;
 use gaitcam::plot::render_svg;
 use gaitcam::units::{parse_si, Dimension};
@@ -39,15 +39,15 @@ pub struct ForcePlateArgs {
 
 pub fn run(args: &ForcePlateArgs, printer: &Printer) -> Result<Outcome, Failure> {
     let weight = parse_si(&args.calibration, Dimension::Force)
-        .map_err(|e| Failure(format!("--calibration: {e}")))?;
+        .map_err(|e| Failure::context("--calibration", e))?;
     if !(weight > 0.0 && weight.is_finite()) {
-        return Err(Failure(format!(
+        return Err(Failure::message(format!(
             "--calibration: must be > 0, got \"{}\"",
             args.calibration
         )));
     }
     let read = |p: &PathBuf, what: &str| -> Result<gaitcam::forceplate::Recording, Failure> {
-        let text = gaitcam::input::read_text(p).map_err(|e| Failure(format!("{what}: {e}")))?;
+        let text = gaitcam::input::read_text(p).map_err(|e| Failure::context(what, e))?;
         Ok(parse_recording(&p.display().to_string(), &text)?)
     };
     let cal = read(&args.calibration_file, "--calibration-file")?;
@@ -64,17 +64,7 @@ pub fn run(args: &ForcePlateArgs, printer: &Printer) -> Result<Outcome, Failure>
     }
     match args.format {
         PlateFormat::Csv => printer.result(&csv(&f)),
-        PlateFormat::Text => printer.result(&format!(
-            "calibration {:.3} N/V ({:.1} N on the plate); {} samples over {:.3} s\nvertical force: preload {:.1} N, least {:.1} N{}; friction force: largest {:.1} N",
-            c,
-            weight,
-            f.times_s.len(),
-            f.times_s.last().unwrap_or(&0.0) - f.times_s[0],
-            f.preload_n,
-            f.vertical_min_n,
-            if f.dropped_below_preload { " (dropped below the preload: the release made clearance)" } else { " (never below the preload)" },
-            f.friction_max_n
-        )),
+        PlateFormat::Text => printer.result(&forces_text(c, weight, &f)),
     }
     Ok(Outcome::Ok)
 }

@@ -9,6 +9,7 @@
 mod cam;
 mod check;
 mod export;
+mod failure;
 mod fit;
 mod forceplate;
 mod optimize;
@@ -92,14 +93,7 @@ pub enum Outcome {
     CheckFailed,
 }
 
-/// A command failure: bad input or internal error (exit 2).
-pub struct Failure(pub String);
-
-impl<E: std::fmt::Display> From<E> for Failure {
-    fn from(e: E) -> Self {
-        Failure(e.to_string())
-    }
-}
+pub use failure::Failure;
 
 /// Parses arguments, runs the command, maps the result to an exit code.
 pub fn main() -> ExitCode {
@@ -114,11 +108,11 @@ pub fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Run(a) => run::run(a, &cli.set, &printer),
         Command::Validate(a) => validate::run(a, &cli.set, &printer),
-        Command::Forceplate(_) if !cli.set.is_empty() => Err(Failure(
-            "--set: forceplate reads no design file, so there is no field to override".into(),
+        Command::Forceplate(_) if !cli.set.is_empty() => Err(Failure::message(
+            "--set: forceplate reads no design file, so there is no field to override",
         )),
-        Command::Fit(_) if !cli.set.is_empty() => Err(Failure(
-            "--set: fit reads no design file, so there is no field to override; give the fit's own options (--data, --joint, --harmonics, ...)".into(),
+        Command::Fit(_) if !cli.set.is_empty() => Err(Failure::message(
+            "--set: fit reads no design file, so there is no field to override; give the fit's own options (--data, --joint, --harmonics, ...)",
         )),
         Command::Fit(a) => fit::run(a, &printer),
         Command::Cam(a) => cam::run(a, &cli.set, &printer),
@@ -132,8 +126,8 @@ pub fn main() -> ExitCode {
     let code = match result {
         Ok(Outcome::Ok) => 0,
         Ok(Outcome::CheckFailed) => 1,
-        Err(Failure(msg)) => {
-            printer.error(&msg);
+        Err(failure) => {
+            printer.failure(&failure);
             2
         }
     };

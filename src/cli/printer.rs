@@ -78,75 +78,21 @@ impl Printer {
         Self::to_stderr(&format!("error: {text}"));
     }
 
+    /// A command failure, always printed on stderr: `error: ...`, then a `  caused by: ...` line for each
+    /// cause its message does not already say.
+    pub fn failure(&self, failure: &super::Failure) {
+        let lines = failure.lines();
+        if let Some((top, causes)) = lines.split_first() {
+            self.error(top);
+            for cause in causes {
+                Self::to_stderr(&format!("  caused by: {cause}"));
+            }
+        }
+    }
+
     /// One line on stderr; a failure there has nowhere to be reported (and must not panic, as
     /// `eprintln!` does).
     fn to_stderr(text: &str) {
         let _ = writeln!(std::io::stderr().lock(), "{text}");
     }
-}
-
-/// Where a check's value occurs, in words.
-pub fn location(l: &gaitcam::check::Location) -> String {
-    use gaitcam::check::Location::*;
-    match l {
-        StrideFraction {
-            stride_fraction,
-            time_s,
-        } => format!(
-            "{:.1} % of the stride ({time_s:.3} s)",
-            100.0 * stride_fraction
-        ),
-        CrankAngle {
-            crank_angle_rad,
-            retraction_m,
-        } => {
-            format!(
-                "crank {:.1} deg, retraction {:.2} mm",
-                crank_angle_rad.to_degrees(),
-                1e3 * retraction_m
-            )
-        }
-        ReleaseTime {
-            time_s,
-            retraction_m,
-        } => format!(
-            "{time_s:.3} s into the release, retraction {:.2} mm",
-            1e3 * retraction_m
-        ),
-        WholeCycle => "whole cycle".into(),
-        Static => "static".into(),
-    }
-}
-
-/// Checks as a table: id, value, limit, unit, margin, safety factor, pass, where.
-pub fn check_table(checks: &[gaitcam::check::Check]) -> String {
-    let mut t = format!(
-        "  {:<42} {:>13} {:>13} {:>6} {:>9} {:>7} {:>5}  {}\n",
-        "check", "value", "limit", "unit", "margin", "SF", "pass", "where"
-    );
-    for c in checks {
-        let shown = gaitcam::units::DisplayUnit::of(&c.unit);
-        let margin = if c.margin.is_finite() {
-            format!("{:.1}%", 100.0 * c.margin)
-        } else {
-            "-".into()
-        };
-        let sf = c
-            .safety_factor
-            .filter(|s| s.is_finite())
-            .map(|s| format!("{s:.2}"))
-            .unwrap_or_else(|| "-".into());
-        t.push_str(&format!(
-            "  {:<42} {:>13} {:>13} {:>6} {:>9} {:>7} {:>5}  {}\n",
-            c.id,
-            shown.table_number(c.value),
-            shown.table_number(c.limit),
-            shown.unit,
-            margin,
-            sf,
-            if c.pass { "ok" } else { "FAIL" },
-            location(&c.location)
-        ));
-    }
-    t
 }

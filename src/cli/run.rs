@@ -4,6 +4,7 @@ use super::{default_out_dir, Failure, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
 use gaitcam::design::{load_design, DesignSource, Override};
+use gaitcam::pipeline::run_text;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -32,27 +33,7 @@ pub fn run(args: &RunArgs, set: &[Override], printer: &Printer) -> Result<Outcom
     let report = gaitcam::pipeline::run(&design, &source, set, &out_dir, &mut |stage| {
         printer.progress(stage)
     })?;
-    let mut text = String::new();
-    for s in &report.stage_summaries {
-        text.push_str(s);
-        text.push('\n');
-    }
-    text.push_str(&format!(
-        "{} files written to {}:",
-        report.files.len(),
-        report.out_dir.display()
-    ));
-    for f in &report.files {
-        text.push_str(&format!("\n  {}", f.display()));
-    }
-    if report.any_check_failed {
-        text.push_str(if report.complete {
-            "\nsome checks FAILED (listed above); --strict makes that exit 1"
-        } else {
-            "\nNOT every output was made: the cams could not be synthesized or drawn (above)"
-        });
-    }
-    printer.result(&text);
+    printer.result(&run_text(&report));
     Ok(
         if !report.complete || (args.strict && report.any_check_failed) {
             Outcome::CheckFailed

@@ -17,9 +17,10 @@ use gaitcam::design::{Design, Override};
 use gaitcam::kinematics::{FourBar, FourBarBranch};
 use gaitcam::output::write_atomic;
 use gaitcam::study::{
-    design_crank_branch, fit_phase, four_bar_svg, step_length_study, step_length_svg, CamGuide,
-    CamProfile, CrankDirection, DriveComparison, ForwardProblem, ForwardReport, FourBarDrive,
-    FourBarTarget, HipFigures, StepLengthSettings, StepLengthStudy, StudyVariable,
+    design_crank_branch, fit_phase, forward_csv, forward_text, four_bar_csv, four_bar_svg,
+    four_bar_text, serde_name, step_length_csv, step_length_study, step_length_svg,
+    step_length_text, CamGuide, CamProfile, CrankDirection, ForwardProblem, ForwardReport,
+    FourBarDrive, FourBarTarget, StepLengthSettings, StudyVariable,
 };
 use gaitcam::tolerance;
 use gaitcam::trajectory::{hip_trajectories, Leg};
@@ -179,7 +180,7 @@ fn parse_offsets(text: &str) -> Result<Vec<f64>, Failure> {
     text.split(',')
         .map(str::trim)
         .filter(|s| !s.is_empty())
-        .map(|s| parse_si(s, Dimension::Length).map_err(|e| Failure(format!("--offsets: {e}"))))
+        .map(|s| parse_si(s, Dimension::Length).map_err(|e| Failure::context("--offsets", e)))
         .collect()
 }
 
@@ -215,8 +216,8 @@ fn run_step_length(
     };
     let [data_leg, other_leg] = traj.data_order();
     let (Some(given), Some(opposite)) = (stage.leg(data_leg), stage.leg(other_leg)) else {
-        return Err(Failure(
-            "internal error: the cam stage did not synthesize both legs".into(),
+        return Err(Failure::message(
+            "internal error: the cam stage did not synthesize both legs",
         ));
     };
     let study = step_length_study(&design, traj, given, opposite, &settings)?;
@@ -246,131 +247,6 @@ fn run_step_length(
     })
 }
 
-fn figures_cells(f: &HipFigures) -> String {
-    format!(
-        "{:>8.3} {:>8.3} {:>8.3}",
-        f.hip_range_deg, f.hip_at_heel_strike_deg, f.hip_at_toe_off_deg
-    )
-}
-
-fn step_length_text(s: &StepLengthStudy) -> String {
-    let mut t = format!(
-        "step-length study of {}: {} ({}) changed, design value {:.3} mm; cams kept; leg length {:.3} m\n",
-        s.design,
-        s.variable,
-        s.variable_description,
-        1e3 * s.design_value_m,
-        s.leg_length_m
-    );
-    let hs: Vec<String> = s
-        .design_legs
-        .iter()
-        .map(|l| format!("{} {:.1} %", l.leg, 100.0 * l.heel_strike_fraction))
-        .collect();
-    t.push_str(&format!(
-        "heel strike: {}; toe-off {:.0} % of the stride after heel strike; aligned: each leg's curve moved to the design's hip angle at its own heel strike\n",
-        hs.join(", "),
-        100.0 * s.toe_off_fraction
-    ));
-    let d = &s.design_legs;
-    let (first, second) = match d.as_slice() {
-        [a, b, ..] => (a.leg, b.leg),
-        _ => return t,
-    };
-    let initial = |l: Leg| l.name()[..1].to_uppercase();
-    let (a, b) = (initial(first), initial(second));
-    t.push_str(&format!(
-        "{:<12} {:>10} | {:^35} | {:^35} | {:^19}\n",
-        "",
-        "",
-        format!("{} hip (deg)", first.name()),
-        format!("{} hip (deg)", second.name()),
-        "step length (m)"
-    ));
-    t.push_str(&format!(
-        "{:<12} {:>10} | {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8} | {:>9} {:>9}\n",
-        "offset",
-        format!("{} (mm)", s.variable),
-        format!("{a} range"),
-        format!("{a} HS"),
-        format!("{a} TO"),
-        format!("{a} TO al"),
-        format!("{b} range"),
-        format!("{b} HS"),
-        format!("{b} TO"),
-        format!("{b} TO al"),
-        "step raw",
-        "aligned"
-    ));
-    t.push_str(&format!(
-        "{:<12} {:>10.3} | {} {:>8.3} | {} {:>8.3} | {:>9.4} {:>9.4}\n",
-        "design",
-        1e3 * s.design_value_m,
-        figures_cells(&d[0].figures),
-        d[0].figures.hip_at_toe_off_deg,
-        figures_cells(&d[1].figures),
-        d[1].figures.hip_at_toe_off_deg,
-        s.design_step_length_m,
-        s.design_step_length_m
-    ));
-    for v in &s.variants {
-        let label = format!("{:+.1} mm", 1e3 * v.offset_m);
-        match (
-            v.leg(first),
-            v.leg(second),
-            v.step_length_raw_m,
-            v.step_length_aligned_m,
-        ) {
-            (Some(r), Some(l), Some(raw), Some(al)) => t.push_str(&format!(
-                "{:<12} {:>10.3} | {} {:>8.3} | {} {:>8.3} | {:>9.4} {:>9.4}\n",
-                label,
-                1e3 * v.value_m,
-                figures_cells(&r.figures),
-                r.aligned_hip_at_toe_off_deg,
-                figures_cells(&l.figures),
-                l.aligned_hip_at_toe_off_deg,
-                raw,
-                al
-            )),
-            _ => {
-                for f in &v.failures {
-                    t.push_str(&format!(
-                        "{:<12} {:>10.3} | {} leg: {}\n",
-                        label,
-                        1e3 * v.value_m,
-                        f.leg,
-                        f.reason
-                    ));
-                }
-            }
-        }
-    }
-    t
-}
-
-fn step_length_csv(s: &StepLengthStudy) -> String {
-    let mut t = String::from(
-        "offset_m,value_m,leg,stride_fraction,hip_deg,hip_aligned_deg,hip_design_deg\n",
-    );
-    for v in &s.variants {
-        for l in &v.legs {
-            for p in &l.curve {
-                t.push_str(&format!(
-                    "{},{},{},{},{},{},{}\n",
-                    v.offset_m,
-                    v.value_m,
-                    l.leg,
-                    p.stride_fraction,
-                    p.hip_deg,
-                    p.hip_aligned_deg,
-                    p.hip_design_deg
-                ));
-            }
-        }
-    }
-    t
-}
-
 fn run_forward(
     args: &ForwardArgs,
     set: &[Override],
@@ -383,14 +259,11 @@ fn run_forward(
         load(args.design.as_deref(), set)?
     };
     let text = gaitcam::input::read_text(&args.cam).map_err(|e| {
-        Failure(format!(
-            "--cam: cannot read \"{}\": {e}",
-            args.cam.display()
-        ))
+        Failure::context(format!("--cam: cannot read \"{}\"", args.cam.display()), e)
     })?;
     let base_link = base.hip_cam.linkage();
     let profile = CamProfile::from_csv(&text, base_link.theta2_rad)
-        .map_err(|e| Failure(format!("{}: {e}", args.cam.display())))?;
+        .map_err(|e| Failure::context(args.cam.display(), e))?;
     let traj = hip_trajectories(&base)?;
     let leg = LegChoice::or_data_leg(args.leg, &base);
     let leg_traj = traj.leg(leg);
@@ -439,44 +312,16 @@ fn run_forward(
             });
             printer.result(&serde_json::to_string_pretty(&json)?);
         }
-        Format::Csv => {
-            let mut t = String::from("stride_fraction,cam_angle_from_mark_deg,r2_m,theta3_deg,theta4_deg,hip_deg,hip_design_deg\n");
-            for p in &report.curve {
-                t.push_str(&format!(
-                    "{},{},{},{},{},{},{}\n",
-                    p.stride_fraction, p.cam_angle_from_mark_deg, p.r2_m, p.theta3_deg, p.theta4_deg, p.hip_deg, p.hip_design_deg
-                ));
-            }
-            printer.result(&t);
-        }
-        Format::Text => printer.result(&format!(
-            "{leg} leg cam {} ({} samples per revolution) forward-solved with {} (crank branch {}):\n  hip {:.3} .. {:.3} deg, range {:.3} deg; largest difference from the design's hip curve {} at {:.1} % of the stride; Newton iterations max {}\n",
-            args.cam.display(),
+        Format::Csv => printer.result(&forward_csv(&report)),
+        Format::Text => printer.result(&forward_text(
+            &args.cam.display().to_string(),
+            leg,
             profile.len(),
-            linkage_text(&changed),
-            report.crank_branch,
-            report.hip_min_deg,
-            report.hip_max_deg,
-            report.hip_range_deg,
-            gaitcam::units::display_si(report.max_deviation_from_design_rad, "rad", 4),
-            100.0 * report.max_deviation_at_stride_fraction,
-            report.newton_iterations_max
+            &changed,
+            &report,
         )),
     }
     Ok(Outcome::Ok)
-}
-
-fn linkage_text(d: &Design) -> String {
-    let c = &d.hip_cam;
-    format!(
-        "r1 {:.3} mm, r3 {:.3} mm, r4 {:.3} mm, theta1 {:.2} deg, theta2 {:.2} deg, e {:.3} mm",
-        1e3 * c.r1_m,
-        1e3 * c.r3_m,
-        1e3 * c.r4_m,
-        c.theta1_rad.to_degrees(),
-        c.theta2_rad.to_degrees(),
-        1e3 * c.guide_offset_m
-    )
 }
 
 fn run_four_bar(
@@ -485,10 +330,10 @@ fn run_four_bar(
     printer: &Printer,
 ) -> Result<Outcome, Failure> {
     let length = |name: &str, text: &str| {
-        parse_si(text, Dimension::Length).map_err(|e| Failure(format!("--{name}: {e}")))
+        parse_si(text, Dimension::Length).map_err(|e| Failure::context(format!("--{name}"), e))
     };
     let angle = |name: &str, text: &str| {
-        parse_si(text, Dimension::Angle).map_err(|e| Failure(format!("--{name}: {e}")))
+        parse_si(text, Dimension::Angle).map_err(|e| Failure::context(format!("--{name}"), e))
     };
     let four_bar = FourBar {
         a1_m: length("a1", &args.a1)?,
@@ -545,22 +390,7 @@ fn run_four_bar(
             let json = serde_json::json!({"design": design.name, "leg": leg, "solved": true, "fitted": args.fit_phase, "comparison": cmp});
             printer.result(&serde_json::to_string_pretty(&json)?);
         }
-        Format::Csv => {
-            let mut t = String::from("stride_fraction,crank_angle_deg,rocker_angle_deg,hip_deg,target_deg,error_deg,transmission_angle_deg\n");
-            for s in &cmp.samples {
-                t.push_str(&format!(
-                    "{},{},{},{},{},{},{}\n",
-                    s.stride_fraction,
-                    s.crank_angle_deg,
-                    s.rocker_angle_deg,
-                    s.hip_deg,
-                    s.target_deg,
-                    s.error_deg,
-                    s.transmission_angle_deg
-                ));
-            }
-            printer.result(&t);
-        }
+        Format::Csv => printer.result(&four_bar_csv(&cmp)),
         Format::Text => printer.result(&four_bar_text(
             &design.name,
             leg,
@@ -573,46 +403,4 @@ fn run_four_bar(
         write_plot(path, &four_bar_svg(&design.name, &cmp)?, printer)?;
     }
     Ok(Outcome::Ok)
-}
-
-fn four_bar_text(
-    name: &str,
-    leg: Leg,
-    d: &FourBarDrive,
-    c: &DriveComparison,
-    fitted: bool,
-) -> String {
-    let f = &d.four_bar;
-    format!(
-        "four-bar hip drive against the {leg} leg of {name} ({} samples)\n  links a1 {:.3} mm, a2 {:.3} mm, a3 {:.3} mm, a4 {:.3} mm, {} branch, Grashof class {}\n  crank phase {:.3} deg{}, turning {}; rocker offset {:.3} deg{}{}\n  hip range {:.3} deg (target {:.3} deg); error mean {:.3} deg, rms {:.3} deg, max {:.3} deg at {:.1} % of the stride\n  transmission angle {:.2} .. {:.2} deg\n",
-        c.samples.len(),
-        1e3 * f.a1_m,
-        1e3 * f.a2_m,
-        1e3 * f.a3_m,
-        1e3 * f.a4_m,
-        f.branch,
-        serde_name(&c.grashof),
-        d.crank_phase_rad.to_degrees(),
-        if fitted { " (fitted)" } else { "" },
-        serde_name(&d.crank_direction),
-        d.rocker_offset_rad.to_degrees(),
-        if fitted { " (fitted)" } else { "" },
-        if d.negate_rocker { ", hip = -(rocker - offset)" } else { "" },
-        c.hip_range_deg,
-        c.target_range_deg,
-        c.mean_error_deg,
-        c.rms_error_deg,
-        c.max_abs_error_deg,
-        100.0 * c.max_error_at_stride_fraction,
-        c.transmission_angle_min_deg,
-        c.transmission_angle_max_deg
-    )
-}
-
-/// The JSON name of a unit enum ("crank-rocker", "ccw").
-fn serde_name(v: &impl serde::Serialize) -> String {
-    serde_json::to_value(v)
-        .ok()
-        .and_then(|j| j.as_str().map(str::to_string))
-        .unwrap_or_default()
 }

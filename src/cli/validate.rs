@@ -3,7 +3,7 @@
 use super::{load, Failure, Outcome, ReportFormat as Format};
 use crate::cli::printer::Printer;
 use clap::Args;
-use gaitcam::design::{Design, Override};
+use gaitcam::design::{design_text, Override};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -24,7 +24,7 @@ pub fn run(args: &ValidateArgs, set: &[Override], printer: &Printer) -> Result<O
                     &serde_json::json!({"valid": false, "error": e}),
                 )?);
             }
-            return Err(Failure(e.to_string()));
+            return Err(e.into());
         }
     };
     match args.format {
@@ -32,32 +32,8 @@ pub fn run(args: &ValidateArgs, set: &[Override], printer: &Printer) -> Result<O
             let v = serde_json::json!({"valid": true, "design": design});
             printer.result(&serde_json::to_string_pretty(&v)?);
         }
-        Format::Text => printer.result(&text(&design)),
+        Format::Text => printer.result(&design_text(&design)),
     }
     printer.note(&format!("{}: valid", args.file.display()));
     Ok(Outcome::Ok)
-}
-
-/// The resolved design as `path = value unit` lines, flattened from its JSON form.
-fn text(design: &Design) -> String {
-    let value = serde_json::to_value(design).unwrap_or_default();
-    let mut lines = Vec::new();
-    flatten("", &value, &mut lines);
-    lines.join("\n")
-}
-
-fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<String>) {
-    match v {
-        serde_json::Value::Object(map) => {
-            for (k, x) in map {
-                let p = if prefix.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{prefix}.{k}")
-                };
-                flatten(&p, x, out);
-            }
-        }
-        other => out.push(format!("{prefix} = {other}")),
-    }
 }

@@ -14,6 +14,7 @@ mod overrides;
 mod problems;
 mod reader;
 mod strength_fields;
+mod text;
 mod types;
 mod validate;
 
@@ -22,6 +23,7 @@ pub use drive_fields::{BUILTIN_MOTORS, BUILTIN_WORM_SETS};
 pub use overrides::{apply_overrides, Override};
 pub use problems::{DesignError, Problem};
 pub use strength_fields::BUILTIN_CATALOG;
+pub use text::design_text;
 pub use types::*;
 
 use std::path::{Path, PathBuf};

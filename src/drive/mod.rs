@@ -5,6 +5,9 @@
 //! `strength::check_strength` -> [`DriveStage`] (one `StrengthReport` per leg).
 
 pub mod parts;
+mod text;
+
+pub use text::drive_text;
 
 use crate::cam::{CamLeg, CamSettings, CamStage};
 use crate::design::Design;

@@ -22,6 +22,7 @@ pub mod motion;
 pub mod report;
 pub mod settings;
 pub mod variants;
+pub mod variants_text;
 
 use crate::design::{Design, OppositeLeg};
 use crate::gait::{GaitError, PeriodConvention};

@@ -26,6 +26,7 @@ mod sheet;
 mod svg_writer;
 #[cfg(test)]
 mod tests;
+mod text;
 
 pub use dxf_writer::{dxf_bytes, dxf_entity_counts};
 pub use keyway::{

@@ -18,6 +18,7 @@ pub mod recheck;
 pub mod report;
 pub mod roller;
 pub mod sqp;
+pub mod text;
 pub mod variables;
 pub mod write;
 

@@ -181,13 +181,7 @@ pub(super) fn optimize_files(
     let chosen = optimized.rollers.iter().find(|r| r.chosen);
     let name = format!("{}_optimized", design.name);
     let (text, full) = write_and_recheck(design, analysis, source, overrides, &optimized)?;
-    let report = serde_json::json!({
-        "notes": optimized.notes,
-        "rollers": optimized.rollers,
-        "evaluations_all_rollers": optimized.evaluations,
-        "outcome": outcome,
-        "recheck": full,
-    });
+    let report = crate::optimize::text::optimize_json(&optimized, &full, false);
     out.push(OutputFile {
         name: "optimize.json".into(),
         bytes: json("optimize.json", &report)?,

@@ -7,8 +7,10 @@
 //! through a callback; the library never prints.
 
 mod files;
+mod text;
 
 pub use crate::output::OutputFile;
+pub use text::run_text;
 
 use crate::analysis::{Analysis, AnalysisError};
 use crate::cam::CamStage;
@@ -164,7 +166,7 @@ pub fn run(
             any_check_failed = true;
             complete = false;
             summaries.push(format!("cam synthesis: INFEASIBLE: {infeasible}"));
-            let diag = serde_json::json!({"design": design.name, "feasible": false, "reason": infeasible.to_string(), "diagnostic": infeasible});
+            let diag = crate::cam::infeasible_report(&design.name, infeasible);
             outputs.push(OutputFile {
                 name: "cam.json".into(),
                 bytes: files::json("cam.json", &diag)?,

@@ -16,6 +16,7 @@ pub mod charts;
 pub mod forward;
 pub mod four_bar_drive;
 pub mod step_length;
+mod text;
 
 pub use cam_profile::{CamProfile, ProfileError};
 pub use charts::{four_bar_svg, step_length_svg};
@@ -30,6 +31,10 @@ pub use step_length::{
     kinematic_step_length_m, step_length_study, CurvePoint, DesignLeg, HipFigures, LegResult,
     StepLengthSettings, StepLengthStudy, StepLengthVariant, StudyVariable, VariantFailure,
     WINTER_TOE_OFF_FRACTION,
+};
+pub use text::{
+    forward_csv, forward_text, four_bar_csv, four_bar_text, linkage_text, serde_name,
+    step_length_csv, step_length_text,
 };
 
 use crate::kinematics::{AssemblyFailure, GeometryError};

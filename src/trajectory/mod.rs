@@ -10,9 +10,11 @@
 
 mod request;
 mod summary;
+mod text;
 
 pub use request::{run_fit, FitOutcome, FitRequest};
 pub use summary::{fit_chart, fit_csv, hip_chart, FitSummary, TermJson};
+pub use text::fit_text;
 
 use crate::design::{Design, FitMethod, OppositeLeg};
 use crate::gait::{
