@@ -69,7 +69,7 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
         for leg in &stage.legs {
             charts.extend(cam_charts(
                 &design.name,
-                &settings,
+                settings,
                 leg,
                 design.gait.toe_off_fraction,
             )?);
