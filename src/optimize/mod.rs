@@ -228,6 +228,9 @@ pub fn optimize(
     let global_evaluations = problem.evaluations.load(Ordering::Relaxed);
 
     let settings = sqp::SqpSettings::default();
+    settings
+        .validate()
+        .map_err(|e| OptimizeError::Spec(format!("SQP settings: {e}")))?;
     let tol = settings.feasibility_tol * 1e3;
     // The starting design's scaled objective when it is feasible: the optimum may not be worse.
     let start_objective = problem
