@@ -62,11 +62,13 @@ pub fn limits_from_checks(design: &Design, start: &Analysis) -> (LoadLimits, Vec
                         start.loads.follower_force_peak_n,
                     ));
                     notes.push(format!(
-                        "Hertz pressure at most {:.0} MPa on both flanks ({}), roller width {:.1} mm, also under the load case's {:.0} N",
+                        "Hertz pressure at most {:.0} MPa on both flanks ({}), roller width {:.1} mm{}",
                         allow / 1e6,
                         allowable_source,
                         1e3 * contact.roller_width_m,
-                        design.load_case.follower_force_peak_n
+                        start.loads.follower_force_peak_n.map_or(String::new(), |f| format!(
+                            ", also under the load case's {f:.0} N"
+                        ))
                     ));
                 }
                 None => {
