@@ -35,9 +35,12 @@ use gaitcam::trajectory::HipTrajectories;
 const SEED: u64 = 7;
 
 /// The built-in reference design, its optimizer specification with seed 7, its analysis (cams and
-/// strength checks, computed once as `gaitcam optimize` does) and the strength limits.
+/// strength checks, computed once as `gaitcam optimize` does) and the strength limits. The loads are
+/// the design's load case (`load-case.use=override`: the study's 77.5 N*m envelope and 7245 N), the
+/// problem `benches/optimize_scipy.py` writes again, so the two stay comparable.
 fn setup() -> (Design, OptimizeSpec, Analysis, LoadLimits) {
-    let design = load_design(&DesignSource::builtin(), &[]).expect("the built-in design loads");
+    let set = ["load-case.use=override".parse().expect("an override")];
+    let design = load_design(&DesignSource::builtin(), &set).expect("the built-in design loads");
     let mut spec = OptimizeSpec::from_design(&design);
     spec.seed = SEED;
     let analysis = Analysis::full(&design).expect("the built-in design analyses");

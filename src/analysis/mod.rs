@@ -10,16 +10,19 @@
 //!
 //! ```text
 //! Design --hip_trajectories--> HipTrajectories
-//! Design --load_history--> LoadHistory (the design's load case; the dynamics' loads to come)
 //! HipTrajectories + CamSettings --run_cam_stage--> CamStage | Infeasible (an outcome, not an error)
-//! Design + CamStage + LoadHistory --run_drive_checks--> DriveStage (per leg: Strength report)
+//! Design --LoadStage::of--> the PGO's walk and its LegLoads (or the load-case override, or "does not walk")
+//! Design + CamStage + LegLoads --run_drive_checks--> DriveStage (per leg: Strength report)
 //! ```
+
+pub mod loads;
+
+pub use loads::LoadStage;
 
 use crate::cam::{run_cam_stage, CamSettings, CamStage, Infeasible};
 use crate::check::Check;
 use crate::design::Design;
 use crate::drive::{run_drive_checks, DriveStage};
-use crate::loads::LoadHistory;
 use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
 
 /// How much of the chain to run: which legs' cams, and whether to run the strength checks after them.
@@ -58,6 +61,9 @@ pub enum AnalysisError {
     /// The strength checks could not run (bad input).
     #[error(transparent)]
     Strength(#[from] crate::strength::StrengthError),
+    /// The walking model could not be built (bad input).
+    #[error("walking dynamics: {0}")]
+    Dynamics(#[from] crate::dynamics::DynamicsError),
 }
 
 /// One design analysed: every stage's result, computed once.
@@ -67,8 +73,11 @@ pub struct Analysis {
     pub design_name: String,
     /// Both legs' hip trajectories.
     pub trajectories: HipTrajectories,
-    /// The loads the strength checks read.
-    pub loads: LoadHistory,
+    /// The loads the strength checks read, and the walk they came from (not run without strength
+    /// checks).
+    pub loads: LoadStage,
+    /// What the design's load case says beside the loads the checks read (consistency, comparison).
+    pub load_notes: Vec<String>,
     /// The cam settings of the design (linkage, roller, sampling, limits).
     pub cam_settings: CamSettings,
     /// The cams of the scope's legs, or why they cannot be made.
@@ -86,14 +95,32 @@ impl Analysis {
         let trajectories = hip_trajectories(design)?;
         let cam_settings = CamSettings::from_design(design);
         let cams = run_cam_stage(&cam_settings, &trajectories, &scope.legs);
-        let drive = match (&cams, scope.strength) {
-            (Ok(stage), true) => Some(run_drive_checks(design, stage)?),
+        let loads = if scope.strength {
+            LoadStage::of(design, &trajectories)?
+        } else {
+            LoadStage::NotRun
+        };
+        let (load_checks, load_notes) = match (&design.load_case, scope.strength) {
+            (Some(lc), true) => loads::load_case_checks(
+                lc,
+                &trajectories,
+                design.gait.stride_period_s,
+                loads.walk().and(loads.loads()),
+            ),
+            _ => (Vec::new(), Vec::new()),
+        };
+        let drive = match (&cams, loads.loads()) {
+            (Ok(stage), Some(leg_loads)) => Some(
+                run_drive_checks(design, stage, leg_loads)?
+                    .with_load_checks(load_checks, load_notes.clone()),
+            ),
             _ => None,
         };
         Ok(Analysis {
             design_name: design.name.clone(),
             trajectories,
-            loads: design.load_history(),
+            loads,
+            load_notes,
             cam_settings,
             cams,
             drive,
@@ -115,6 +142,7 @@ impl Analysis {
     pub fn all_pass(&self) -> bool {
         self.feasible_cams().is_some_and(CamStage::all_pass)
             && self.drive.as_ref().is_none_or(|d| d.all_pass)
+            && self.loads.walking_check().is_none()
     }
 
     /// Every check, kinematic then strength, leg by leg; `Err` with the reason when the cams cannot be
@@ -127,7 +155,13 @@ impl Analysis {
                 rows.push((leg.leg.name().to_string(), "kinematic", c.clone()));
             }
         }
+        if let Some(c) = self.loads.walking_check() {
+            rows.push(("both".to_string(), "strength", c));
+        }
         if let Some(drive) = &self.drive {
+            for c in &drive.loads.checks {
+                rows.push(("both".to_string(), "strength", c.clone()));
+            }
             for (leg, r) in &drive.legs {
                 for c in &r.checks {
                     rows.push((leg.to_string(), "strength", c.clone()));
@@ -183,5 +217,110 @@ mod tests {
         let a = Analysis::full(&d).unwrap();
         assert!(a.cams.is_err() && a.drive.is_none() && !a.all_pass());
         assert!(a.check_rows().is_err());
+    }
+
+    /// Swapping the simulated loads for the design's load case (`use = "override"`) changes the checks
+    /// that read loads (follower, contact, shaft, hip motor, the load case's own) and no other: every
+    /// kinematic check and the foot-release drive's checks (sized from the design's release fields) keep
+    /// their values.
+    #[test]
+    fn swapping_the_load_source_changes_exactly_the_load_checks() {
+        let simulated =
+            Analysis::full(&load_design(&DesignSource::builtin(), &[]).unwrap()).unwrap();
+        let stated = Analysis::full(
+            &load_design(
+                &DesignSource::builtin(),
+                &["load-case.use=override".parse().unwrap()],
+            )
+            .unwrap(),
+        )
+        .unwrap();
+        assert!(matches!(simulated.loads, LoadStage::Simulated { .. }));
+        assert!(matches!(stated.loads, LoadStage::Stated(_)));
+        let reads_loads = |id: &str| {
+            [
+                "follower.",
+                "contact.",
+                "shaft.",
+                "motor.hip.",
+                "worm.hip.",
+                "load_case.",
+            ]
+            .iter()
+            .any(|p| id.starts_with(p))
+        };
+        let key = |r: &CheckRow| (r.0.clone(), r.2.id.clone());
+        let a: std::collections::BTreeMap<_, _> = simulated
+            .check_rows()
+            .unwrap()
+            .into_iter()
+            .map(|r| (key(&r), r.2))
+            .collect();
+        let b: std::collections::BTreeMap<_, _> = stated
+            .check_rows()
+            .unwrap()
+            .into_iter()
+            .map(|r| (key(&r), r.2))
+            .collect();
+        let mut changed = 0;
+        for k in a.keys().chain(b.keys()) {
+            let same = match (a.get(k), b.get(k)) {
+                (Some(x), Some(y)) => x.value == y.value && x.limit == y.limit,
+                _ => false,
+            };
+            if reads_loads(&k.1) {
+                changed += usize::from(!same);
+            } else {
+                assert!(same, "{k:?}: {:?} vs {:?}", a.get(k), b.get(k));
+            }
+        }
+        // Follower selection, both flanks' contact, the shaft, the hip motor and the load case's power
+        // check, on both legs: most load checks change.
+        assert!(changed >= 10, "{changed}");
+        // The load case that overrides is checked for its power; the one kept to compare is noted.
+        let power = b
+            .get(&("both".to_string(), "load_case.power".to_string()))
+            .unwrap();
+        assert!(
+            !power.pass && (power.value - 486.8).abs() < 1e-9,
+            "{power:?}"
+        );
+        assert!(simulated
+            .load_notes
+            .iter()
+            .any(|n| n.contains("cannot come from its hip moment")));
+    }
+
+    /// The load case's achievable power (2000 phases of the trajectory) bounds the strength checks'
+    /// envelope power at the cam's 100 phases (a subset of them) from above, and exceeds it by under 1 %.
+    #[test]
+    fn the_load_case_power_bound_agrees_with_the_strength_checks() {
+        let d = load_design(
+            &DesignSource::builtin(),
+            &[
+                "load-case.use=override".parse().unwrap(),
+                "hip-cam.links.density=0 kg/m^3".parse().unwrap(),
+                "hip-cam.links.follower-mass=0 kg".parse().unwrap(),
+            ],
+        )
+        .unwrap();
+        let a = Analysis::full(&d).unwrap();
+        let reach = loads::achievable_power_w(
+            d.load_case.as_ref().unwrap(),
+            &a.trajectories,
+            d.gait.stride_period_s,
+        );
+        let strength = a
+            .drive
+            .as_ref()
+            .unwrap()
+            .legs
+            .values()
+            .map(|r| r.hip_drive.cam_power_peak_w.value)
+            .fold(0.0, f64::max);
+        assert!(
+            reach >= strength * (1.0 - 1e-12) && reach < 1.01 * strength,
+            "{reach} vs {strength}"
+        );
     }
 }

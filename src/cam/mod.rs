@@ -46,6 +46,8 @@ pub struct CamSettings {
     pub roller_radius_m: f64,
     /// Rim of material outside the outer flank, m.
     pub rim_width_m: f64,
+    /// The links' bars and the follower's mass (the linkage's inertia at the hip).
+    pub link_bars: crate::kinematics::LinkBars,
     /// Number of samples.
     pub samples: usize,
     /// Sampling rule.
@@ -69,6 +71,7 @@ impl CamSettings {
             crank_offset_rad: c.crank_offset_rad,
             roller_radius_m: 0.5 * c.roller_diameter_m,
             rim_width_m: c.rim_width_m,
+            link_bars: c.link_bars,
             samples: c.samples,
             sampling: c.sampling,
             stride_period_s: d.gait.stride_period_s,

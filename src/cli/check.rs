@@ -30,11 +30,21 @@ pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outc
             printer.error(&format!("infeasible design: {e}"));
             return Ok(Outcome::CheckFailed);
         }
-        (Ok(_), None) => {
-            return Err(Failure::message(
-                "internal error: the strength checks did not run",
-            ))
-        }
+        (Ok(_), None) => match analysis.loads.walking_check() {
+            Some(c) => {
+                printer.error(&format!(
+                    "{}: {}",
+                    c.description,
+                    c.note.unwrap_or_default()
+                ));
+                return Ok(Outcome::CheckFailed);
+            }
+            None => {
+                return Err(Failure::message(
+                    "internal error: the strength checks did not run",
+                ))
+            }
+        },
     };
     let kinematics_pass = cams.all_pass();
     match args.format {

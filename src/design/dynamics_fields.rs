@@ -37,9 +37,13 @@ pub(super) fn dynamics_spec(
     p: &mut Problems,
 ) -> DynamicsSettings {
     let d0 = DynamicsSettings::default();
-    let orthosis = pgo_spec(root, foot_release, swing_fraction, p);
+    let (orthosis, pgo_variant) = pgo_spec(root, foot_release, swing_fraction, p);
     let Some(d) = root.section("dynamics", false, p) else {
-        return DynamicsSettings { orthosis, ..d0 };
+        return DynamicsSettings {
+            orthosis,
+            pgo_variant,
+            ..d0
+        };
     };
     let (mass, stature) = match d.section("body", false, p) {
         Some(b) => {
@@ -156,18 +160,26 @@ pub(super) fn dynamics_spec(
         strides,
         study_window_s: window,
         variant,
+        pgo_variant,
         orthosis,
     }
 }
 
-/// Reads `[pgo]`: the orthosis' masses and when the release starts.
+/// Reads `[pgo]`: the PGO variant the design is (whose walk gives the loads), the orthosis' masses and
+/// when the release starts. Default variant: foot release when the design has a `[foot-release]`
+/// section, else knee release (hip and knee cams, no release).
 fn pgo_spec(
     root: &Section,
     foot_release: Option<&super::types::FootRelease>,
     swing_fraction: Option<f64>,
     p: &mut Problems,
-) -> Orthosis {
+) -> (Orthosis, Variant) {
     let o0 = Orthosis::default();
+    let mut variant = if foot_release.is_some() {
+        Variant::FootRelease
+    } else {
+        Variant::KneeRelease
+    };
     let mut o = Orthosis {
         plate_stack_m: foot_release.map_or(o0.plate_stack_m, |f| f.plate_stack_m),
         stroke_m: foot_release.map_or(o0.stroke_m, |f| f.stroke_m),
@@ -175,6 +187,23 @@ fn pgo_spec(
         ..o0
     };
     if let Some(s) = root.section("pgo", false, p) {
+        let pgo_variants: Vec<(&str, Variant)> = Variant::ALL
+            .iter()
+            .filter(|v| v.orthosis())
+            .map(|v| (v.name(), *v))
+            .collect();
+        if let Some(v) = s.choice("variant", &pgo_variants, Some(variant), p) {
+            variant = v;
+            if v.releases() && foot_release.is_none() && s.has("variant") {
+                p.push(
+                    s.path_of("variant"),
+                    format!(
+                        "the {} PGO retracts the footplate in swing: the design needs a [foot-release] section (stroke, release-fraction) for its stroke and timing",
+                        v.name()
+                    ),
+                );
+            }
+        }
         let mass = |key: &str, default: f64, p: &mut Problems| {
             let v = s.quantity(key, Mass, Some(default), p);
             in_range(&s, key, v, 0.0, 50.0, "from 0 to 50 kg", p);
@@ -207,7 +236,7 @@ fn pgo_spec(
             );
         }
     }
-    o
+    (o, variant)
 }
 
 /// One value per point: a single quantity for all, or a list of one per point.

@@ -88,6 +88,35 @@ pub fn default_shaft_material() -> Material {
 }
 
 /// The `[hip-cam.shaft]` section.
+/// Reads `[hip-cam.links]`: the bars of the coupler and the crank and the follower's moving mass, for
+/// the linkage's inertia at the hip. Defaults (assumed, the study gives none): steel bars 1/2 in wide and
+/// 1/4 in thick, a 0.1 kg follower (a 15 to 20 mm stud roller with its slide block).
+pub fn link_bars(cam: &Section, p: &mut Problems) -> crate::kinematics::LinkBars {
+    let empty = Table::new();
+    let s = cam
+        .section("links", false, p)
+        .unwrap_or_else(|| Section::absent(&cam.path_of("links"), &empty));
+    // Zero masses are allowed: a massless linkage, the quasi-static load path alone.
+    let non_negative = |key: &str, dim, default: f64, p: &mut Problems| {
+        let v = s.quantity(key, dim, Some(default), p);
+        if v.is_nan() || v < 0.0 {
+            p.push(
+                s.path_of(key),
+                format!("must be finite and >= 0, got {}", s.raw_text(key)),
+            );
+        }
+        v
+    };
+    let bars = crate::kinematics::LinkBars {
+        width_m: s.positive("width", Length, Some(0.5 * crate::units::INCH_M), p),
+        thickness_m: s.positive("thickness", Length, Some(0.25 * crate::units::INCH_M), p),
+        density_kg_per_m3: non_negative("density", Density, 7850.0, p),
+        follower_mass_kg: non_negative("follower-mass", Mass, 0.1, p),
+    };
+    s.finish(p);
+    bars
+}
+
 pub fn shaft(cam: &Section, p: &mut Problems) -> ShaftSpec {
     let empty = Table::new();
     let s = cam

@@ -27,8 +27,9 @@ pub struct Design {
     pub limits: KinematicLimits,
     /// Newton iteration settings.
     pub solver: SolverSpec,
-    /// Loads on the hip drive.
-    pub load_case: LoadCase,
+    /// The loads the design file states (`[load-case]`), if it gives any: an override of the walking
+    /// dynamics' loads, or figures to compare them with.
+    pub load_case: Option<LoadCase>,
     /// The foot-release drive, if the design has one.
     pub foot_release: Option<FootRelease>,
     /// Optimizer settings.
@@ -214,6 +215,9 @@ pub struct HipCamSpec {
     pub gearmotor: Option<Gearmotor>,
     /// Rim of cam material outside the groove's outer flank.
     pub rim_width_m: f64,
+    /// The coupler and crank bars and the follower's moving mass (`[hip-cam.links]`), for the linkage's
+    /// inertia at the hip.
+    pub link_bars: crate::kinematics::LinkBars,
     /// Sampling rule: periodic t = i/N or the study's closed t = i/(N-1).
     pub sampling: Sampling,
     /// Newton's first guess for r2 at the first sample.
@@ -244,9 +248,23 @@ pub struct SolverSpec {
     pub max_iterations: u32,
 }
 
-/// Loads on the hip drive (brief section 4).
+/// What a design's `[load-case]` is for (`use`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LoadCaseUse {
+    /// The strength checks and the optimizer read the stated loads instead of the walking dynamics'.
+    Override,
+    /// The stated figures are reported beside the simulated loads (and checked for consistency); the
+    /// checks read the simulated loads.
+    Compare,
+}
+
+/// Loads on the hip drive stated by the design file (brief section 4).
 #[derive(Debug, Clone, Serialize)]
 pub struct LoadCase {
+    /// What the stated loads are for.
+    #[serde(rename = "use")]
+    pub use_: LoadCaseUse,
     /// Peak hip moment (applied at every phase as an envelope when no curve is given).
     pub hip_moment_peak_n_m: f64,
     /// Optional CSV of the hip moment over the stride (`stride_fraction,hip_moment_n_m`).
@@ -291,9 +309,11 @@ impl LoadCase {
 }
 
 impl Design {
-    /// The loads of one stride the strength checks and the optimizer read (the design's load case).
-    pub fn load_history(&self) -> crate::loads::LoadHistory {
-        self.load_case.load_history()
+    /// The design's load case when it overrides the walking dynamics' loads.
+    pub fn load_override(&self) -> Option<&LoadCase> {
+        self.load_case
+            .as_ref()
+            .filter(|l| l.use_ == LoadCaseUse::Override)
     }
 }
 

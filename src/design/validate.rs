@@ -426,6 +426,7 @@ fn hip_cam_spec(root: &Section, drive: &DriveCatalogs, p: &mut Problems) -> (Hip
         },
         gearmotor: super::drive_fields::hip_gearmotor(&c, drive, p),
         rim_width_m: c.positive("rim-width", Length, Some(0.005), p),
+        link_bars: sf::link_bars(&c, p),
         sampling: c
             .choice(
                 "sampling",
@@ -505,12 +506,25 @@ fn solver_spec(root: &Section, p: &mut Problems) -> SolverSpec {
     spec
 }
 
-fn load_case_spec(root: &Section, base_dir: &std::path::Path, p: &mut Problems) -> LoadCase {
-    let empty = Table::new();
-    let l = root
-        .section("load-case", true, p)
-        .unwrap_or_else(|| Section::absent(&root.path_of("load-case"), &empty));
-    let lc = LoadCase {
+fn load_case_spec(
+    root: &Section,
+    base_dir: &std::path::Path,
+    p: &mut Problems,
+) -> Option<LoadCase> {
+    let l = root.section("load-case", false, p)?;
+    let use_ = l
+        .choice(
+            "use",
+            &[
+                ("override", LoadCaseUse::Override),
+                ("compare", LoadCaseUse::Compare),
+            ],
+            Some(LoadCaseUse::Override),
+            p,
+        )
+        .unwrap_or(LoadCaseUse::Override);
+    let mut lc = LoadCase {
+        use_,
         hip_moment_peak_n_m: l.positive("hip-moment-peak", Torque, None, p),
         hip_moment_curve: l
             .has("hip-moment-curve")
@@ -522,7 +536,6 @@ fn load_case_spec(root: &Section, base_dir: &std::path::Path, p: &mut Problems) 
         ground_force_peak_n: l.positive("ground-force-peak", Force, None, p),
         hip_moment_samples: Vec::new(),
     };
-    let mut lc = lc;
     if let Some(rel) = &lc.hip_moment_curve {
         let path = base_dir.join(rel);
         match crate::input::read_text(&path) {
@@ -540,7 +553,7 @@ fn load_case_spec(root: &Section, base_dir: &std::path::Path, p: &mut Problems) 
         }
     }
     l.finish(p);
-    lc
+    Some(lc)
 }
 
 fn foot_release_spec(

@@ -11,6 +11,7 @@ pub use text::drive_text;
 
 use crate::cam::{CamLeg, CamSettings, CamStage};
 use crate::design::Design;
+use crate::loads::{LegLoads, LoadHistory};
 use crate::strength::{
     check_strength, DriveState, FollowerSpec, FootReleaseInput, HipLinkage, StrengthError,
     StrengthInput, StrengthReport,
@@ -20,13 +21,24 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::f64::consts::TAU;
 
-/// The mechanism state of every sample of a leg's cam (conventions: `strength::load_path`).
+/// The mechanism state of every sample of a leg's cam (conventions: `strength::load_path`), with the
+/// linkage's inertia moment at the hip (`SliderCrank::inertia_moment_n_m`; 0 where the loop is at a
+/// singularity, which the cam checks report).
 pub fn drive_states(cam: &CamLeg, settings: &CamSettings) -> Vec<DriveState> {
     let omega = -TAU / settings.stride_period_s; // the cam turns clockwise, one revolution per stride
     let mut out: Vec<DriveState> = cam
         .points
         .iter()
         .map(|p| DriveState {
+            linkage_inertia_moment_n_m: settings
+                .linkage
+                .inertia_moment_n_m(
+                    &settings.link_bars,
+                    p.theta4_rad,
+                    p.hip_velocity_rad_s,
+                    p.hip_acceleration_rad_s2,
+                )
+                .unwrap_or(0.0),
             stride_fraction: p.stride_fraction,
             time_s: p.time_s,
             r2_m: p.r2_m,
@@ -46,9 +58,9 @@ pub fn drive_states(cam: &CamLeg, settings: &CamSettings) -> Vec<DriveState> {
     out
 }
 
-/// The strength module's input for a design (with the linkage of `settings`, so that an optimizer's
-/// candidate is checked with its own crank length and guide offset).
-pub fn strength_input(d: &Design, settings: &CamSettings) -> StrengthInput {
+/// The strength module's input for a design under `loads` (with the linkage of `settings`, so that an
+/// optimizer's candidate is checked with its own crank length and guide offset).
+pub fn strength_input(d: &Design, settings: &CamSettings, loads: LoadHistory) -> StrengthInput {
     let c = &d.hip_cam;
     StrengthInput {
         stride_period_s: d.gait.stride_period_s,
@@ -56,7 +68,7 @@ pub fn strength_input(d: &Design, settings: &CamSettings) -> StrengthInput {
             crank_length_m: settings.linkage.r4_m,
             guide_offset_m: settings.linkage.guide_offset_m,
         },
-        loads: d.load_history(),
+        loads,
         cam_material: c.cam_material.clone(),
         follower: FollowerSpec {
             designation: c.follower.clone(),
@@ -71,18 +83,23 @@ pub fn strength_input(d: &Design, settings: &CamSettings) -> StrengthInput {
         hip_reducer: c.reducer.clone(),
         hip_motor: c.motor.clone(),
         hip_gearmotor: c.gearmotor.clone(),
-        foot_release: d.foot_release.as_ref().map(|f| FootReleaseInput {
-            geometry: f.geometry,
-            test_ground_force_n: f.test_ground_force_n,
-            wheel_running_torque_peak_n_m: f.wheel_running_torque_peak_n_m,
-            release_fraction: f.release_fraction,
-            worm: f.worm.clone(),
-            motor: f.motor.clone(),
-            motor_safety_factor: f.motor_safety_factor,
-            worm_overload_safety_factor: f.worm_overload_safety_factor,
-            positions: crate::tolerance::FOOT_RELEASE_POSITIONS,
-        }),
+        foot_release: foot_release_input(d),
     }
+}
+
+/// The strength module's input for the design's foot-release drive, if it has one.
+pub fn foot_release_input(d: &Design) -> Option<FootReleaseInput> {
+    d.foot_release.as_ref().map(|f| FootReleaseInput {
+        geometry: f.geometry,
+        test_ground_force_n: f.test_ground_force_n,
+        wheel_running_torque_peak_n_m: f.wheel_running_torque_peak_n_m,
+        release_fraction: f.release_fraction,
+        worm: f.worm.clone(),
+        motor: f.motor.clone(),
+        motor_safety_factor: f.motor_safety_factor,
+        worm_overload_safety_factor: f.worm_overload_safety_factor,
+        positions: crate::tolerance::FOOT_RELEASE_POSITIONS,
+    })
 }
 
 /// The strength checks of both legs.
@@ -99,6 +116,19 @@ pub struct DriveStage {
     /// For every drive part that fails its checks (or that the design does not name), the smallest
     /// adequate catalog part (module `parts`).
     pub parts: Vec<parts::PartChoice>,
+    /// Where the loads came from, and what the design's load case says beside them.
+    pub loads: LoadReport,
+}
+
+/// Where each leg's loads came from, the checks of a stated load case and the notes beside them.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct LoadReport {
+    /// Per leg: the source of its loads, in words.
+    pub sources: BTreeMap<&'static str, String>,
+    /// Checks of the loads themselves (a load case's power against its moment), counted in `all_pass`.
+    pub checks: Vec<crate::check::Check>,
+    /// What the design's load case says beside the loads the checks read.
+    pub notes: Vec<String>,
 }
 
 impl DriveStage {
@@ -121,11 +151,18 @@ pub fn bore_diameter_m(d: &Design, stage: &DriveStage) -> f64 {
     })
 }
 
-/// Runs the strength checks on every synthesized leg.
-pub fn run_drive_checks(d: &Design, cams: &CamStage) -> Result<DriveStage, StrengthError> {
-    let input = strength_input(d, &cams.settings);
+/// Runs the strength checks on every synthesized leg, each under its own loads.
+pub fn run_drive_checks(
+    d: &Design,
+    cams: &CamStage,
+    loads: &LegLoads,
+) -> Result<DriveStage, StrengthError> {
     let mut legs = BTreeMap::new();
+    let mut sources = BTreeMap::new();
     for cam in &cams.legs {
+        let history = loads.of(cam.leg);
+        sources.insert(cam.leg.name(), history.source.to_string());
+        let input = strength_input(d, &cams.settings, history.clone());
         let states = drive_states(cam, &cams.settings);
         legs.insert(cam.leg.name(), check_strength(&input, &states)?);
     }
@@ -143,7 +180,25 @@ pub fn run_drive_checks(d: &Design, cams: &CamStage) -> Result<DriveStage, Stren
         legs,
         worm_gears,
         parts,
+        loads: LoadReport {
+            sources,
+            ..LoadReport::default()
+        },
     })
+}
+
+impl DriveStage {
+    /// Adds the checks and notes of the design's load case (`analysis::loads`).
+    pub fn with_load_checks(
+        mut self,
+        checks: Vec<crate::check::Check>,
+        notes: Vec<String>,
+    ) -> Self {
+        self.all_pass &= checks.iter().all(|c| c.pass);
+        self.loads.checks = checks;
+        self.loads.notes = notes;
+        self
+    }
 }
 
 /// Where the design names no hip motor, the checks of the catalog's smallest adequate gearmotor take the
@@ -183,18 +238,47 @@ mod tests {
     use crate::design::{load_design, DesignSource};
     use crate::trajectory::hip_trajectories;
 
-    /// Virtual work on the synthesized reference cams: cam torque x cam speed equals hip moment x hip
-    /// speed at every phase, to 1e-9 relative (the cam states come from the synthesis, the forces from
-    /// the statics of strength::load_path).
+    /// Virtual work on the synthesized reference cams under the simulated loads: the cam torque the
+    /// strength module computes through the linkage (coupler force, cam normal force, its moment about
+    /// O) equals the virtual-work torque M(t) dtheta4/dt / omega of the walking dynamics' hip moment at
+    /// every phase, to 1e-9 relative, on both legs; the load case's envelope likewise.
     #[test]
     fn virtual_work_holds_on_the_synthesized_cams() {
-        for overrides in [vec![], vec!["hip-cam.guide-offset=5 mm".parse().unwrap()]] {
+        for overrides in [
+            vec![],
+            vec!["hip-cam.guide-offset=5 mm".parse().unwrap()],
+            vec!["load-case.use=override".parse().unwrap()],
+        ] {
             let d = load_design(&DesignSource::builtin(), &overrides).unwrap();
-            let s = CamSettings::from_design(&d);
-            let cams = run_cam_stage(&s, &hip_trajectories(&d).unwrap(), &Leg::BOTH).unwrap();
-            let stage = run_drive_checks(&d, &cams).unwrap();
-            for r in stage.legs.values() {
+            let a = crate::analysis::Analysis::full(&d).unwrap();
+            let stage = a.drive.as_ref().unwrap();
+            let loads = a.loads.loads().unwrap();
+            let cams = a.feasible_cams().unwrap();
+            for cam in &cams.legs {
+                let r = stage.leg(cam.leg).unwrap();
+                let history = loads.of(cam.leg);
+                assert_eq!(
+                    history.source.is_load_case(),
+                    overrides.len() == 1 && d.load_override().is_some()
+                );
+                let states = drive_states(cam, &cams.settings);
                 assert!(r.hip_drive.phases.len() >= 100);
+                for (ph, st) in r.hip_drive.phases.iter().zip(&states) {
+                    let m = crate::strength::load_path::drive_moment_n_m(
+                        &history.hip_moment,
+                        st.stride_fraction,
+                        st.linkage_inertia_moment_n_m,
+                    );
+                    let virtual_work = m * st.dtheta4_dt_rad_s / st.cam_speed_rad_s;
+                    let scale = virtual_work.abs().max(1.0);
+                    assert!(
+                        (ph.cam_torque_n_m - virtual_work).abs() <= 1e-9 * scale,
+                        "{:?} t = {}: {} vs {virtual_work}",
+                        cam.leg,
+                        ph.stride_fraction,
+                        ph.cam_torque_n_m
+                    );
+                }
                 for ph in &r.hip_drive.phases {
                     let scale = ph.hip_power_w.abs().max(1.0);
                     assert!(

@@ -96,7 +96,7 @@ fn shortfalls(list: &crate::check::CheckList, prefix: &str, unevaluated: bool) -
 }
 
 fn foot_input(d: &Design) -> Option<FootReleaseInput> {
-    super::strength_input(d, &crate::cam::CamSettings::from_design(d)).foot_release
+    super::foot_release_input(d)
 }
 
 /// Every catalog step motor with the worm set `worm`.

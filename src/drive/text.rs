@@ -11,7 +11,7 @@ pub fn drive_text(s: &DriveStage, kinematics_pass: bool) -> String {
     for (leg, r) in &s.legs {
         let h = &r.hip_drive;
         t.push_str(&format!(
-            "{leg} leg: strength and drive checks ({})\n  hip drive: coupler force {:.0} N at {}; cam normal force {:.0} N at {}; guide side load {:.0} N at {}; cam torque {:.2} N*m at {}; cam power {:.1} W\n",
+            "{leg} leg: strength and drive checks ({})\n  hip drive: coupler force {:.0} N at {}; cam normal force {:.0} N at {}; guide side load {:.0} N at {}; cam torque {:.2} N*m at {}; cam power {:.1} W; linkage inertia up to {:.3} N*m at {}\n",
             h.load_basis,
             h.coupler_force_peak_n.value,
             location_text(&h.coupler_force_peak_n.location),
@@ -22,6 +22,8 @@ pub fn drive_text(s: &DriveStage, kinematics_pass: bool) -> String {
             h.cam_torque_peak_n_m.value,
             location_text(&h.cam_torque_peak_n_m.location),
             h.cam_power_peak_w.value,
+            h.linkage_inertia_moment_peak_n_m.value,
+            location_text(&h.linkage_inertia_moment_peak_n_m.location),
         ));
         let sel = &r.follower.selection;
         match sel.selected.and_then(|i| sel.candidates.get(i)) {
@@ -70,11 +72,19 @@ pub fn drive_text(s: &DriveStage, kinematics_pass: bool) -> String {
         }
     }
     t.push_str(&super::parts::parts_text(s));
+    if !s.loads.checks.is_empty() {
+        t.push_str("\nthe design's load case\n");
+        t.push_str(&check_table_text(&s.loads.checks));
+    }
+    for n in &s.loads.notes {
+        t.push_str(&format!("load case: {n}\n"));
+    }
     let failed: usize = s
         .legs
         .values()
         .map(|r| r.checks.iter().filter(|c| !c.pass).count())
-        .sum();
+        .sum::<usize>()
+        + s.loads.checks.iter().filter(|c| !c.pass).count();
     t.push_str(&format!(
         "\n{}: {failed} strength check(s) failed over both legs; kinematic checks {}\n",
         s.design,

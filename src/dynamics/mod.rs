@@ -17,6 +17,7 @@ pub mod contact;
 pub mod figures;
 pub mod integrate;
 pub mod inverse;
+pub mod loads;
 pub mod model;
 pub mod motion;
 pub mod report;

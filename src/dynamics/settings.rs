@@ -276,8 +276,11 @@ pub struct DynamicsSettings {
     pub strides: usize,
     /// The study's window from rest for the power ratio, s (default 2).
     pub study_window_s: f64,
-    /// What walks (default: normal walking).
+    /// What walks in `gaitcam simulate` (default: normal walking).
     pub variant: Variant,
+    /// The PGO the design is (`[pgo] variant`): its walk gives the loads of the strength checks and the
+    /// optimizer (default: foot release with a `[foot-release]` section, else knee release).
+    pub pgo_variant: Variant,
     /// The orthosis of the PGO variants.
     pub orthosis: Orthosis,
 }
@@ -302,6 +305,7 @@ impl Default for DynamicsSettings {
             strides: 5,
             study_window_s: 2.0,
             variant: Variant::Normal,
+            pgo_variant: Variant::FootRelease,
             orthosis: Orthosis::default(),
         }
     }

@@ -24,8 +24,8 @@ pub use newton::{
     NewtonSolution,
 };
 pub use slider_crank::{
-    compose_jet, Branch, CrankBranch, ForwardGuess, ForwardPose, ForwardSolution, Jet, LoopJet,
-    LoopPose, LoopSolution, SliderCrank, SynthesisGuess, STUDY_FIRST_GUESS,
+    compose_jet, Branch, CrankBranch, ForwardGuess, ForwardPose, ForwardSolution, Jet, LinkBars,
+    LoopJet, LoopPose, LoopSolution, SliderCrank, SynthesisGuess, STUDY_FIRST_GUESS,
 };
 
 use nalgebra::Vector2;

@@ -1,14 +1,16 @@
 //! Loads as vocabulary: what the mechanism must carry over one stride, and where those figures came
 //! from. Below `strength` and `optimize`, which read loads only through [`LoadHistory`].
 //!
-//! Today a design's `[load-case]` gives them: a peak hip moment applied at every phase (an envelope) or a
-//! hip-moment curve from a CSV file, the study's simulated peak follower force, hip power and ground force.
-//! The walking dynamics (`dynamics`) produce the same quantities from gait and body (issue: loads from the
-//! dynamics), and will fill the same type.
+//! Two sources fill it: the walking dynamics of the design's PGO (`dynamics::loads`, one history per leg:
+//! the engine's hip joint moment at its output samples over the last simulated stride, the peak hip
+//! power and the peak ground force on that foot), or the design file's `[load-case]` when it is given as an
+//! override (a peak hip moment applied at every phase, an envelope, or a hip-moment curve from a CSV file;
+//! the study's simulated peak follower force, hip power and ground force).
 //!
 //! Conventions: the hip moment M is the moment the drive applies to the leg about the hip pivot,
-//! counter-clockwise positive (the sense of theta4, `strength::load_path`); stride fractions t in [0, 1],
-//! 0 at the leg's heel strike.
+//! counter-clockwise positive (the sense of theta4 = hip flexion, `strength::load_path`); stride
+//! fractions t in [0, 1] are the cam's clock (the argument of the leg's hip series, the same for both
+//! legs), so a history is read at the same t as the cam's states.
 
 use serde::Serialize;
 
@@ -78,6 +80,24 @@ pub enum LoadSource {
         /// The CSV file, as the design names it.
         file: String,
     },
+    /// The walking dynamics of the design's PGO: the engine's hip joint moment on one leg.
+    Simulated {
+        /// The PGO variant walked (`dynamics::settings::Variant::name`).
+        variant: &'static str,
+        /// The leg ("right" or "left").
+        leg: &'static str,
+        /// Start of the simulated stride the samples come from, s.
+        from_s: f64,
+        /// End of that stride, s.
+        to_s: f64,
+    },
+}
+
+impl LoadSource {
+    /// True when the figures are the design file's load case.
+    pub fn is_load_case(&self) -> bool {
+        !matches!(self, LoadSource::Simulated { .. })
+    }
 }
 
 impl std::fmt::Display for LoadSource {
@@ -89,6 +109,15 @@ impl std::fmt::Display for LoadSource {
             LoadSource::LoadCaseCurve { file } => {
                 write!(f, "the design's load case (hip-moment curve {file})")
             }
+            LoadSource::Simulated {
+                variant,
+                leg,
+                from_s,
+                to_s,
+            } => write!(
+                f,
+                "the walking dynamics of the {variant} PGO ({leg} hip joint moment, stride from {from_s:.3} s to {to_s:.3} s)"
+            ),
         }
     }
 }
@@ -120,6 +149,34 @@ impl LoadHistory {
             positive("hip_power_peak_w", p)?;
         }
         finite("ground_force_peak_n", self.ground_force_peak_n)
+    }
+}
+
+/// The loads of both legs, by leg name ("right", "left").
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LegLoads(pub std::collections::BTreeMap<&'static str, LoadHistory>);
+
+impl LegLoads {
+    /// The loads of the named legs.
+    pub fn from_pairs(pairs: [(&'static str, LoadHistory); 2]) -> Self {
+        LegLoads(pairs.into_iter().collect())
+    }
+
+    /// The loads of one leg.
+    pub fn of(&self, leg: crate::trajectory::Leg) -> &LoadHistory {
+        self.0
+            .get(leg.name())
+            .expect("a history for each leg (from_pairs)")
+    }
+
+    /// Both legs' histories, by leg name.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static str, &LoadHistory)> {
+        self.0.iter().map(|(k, v)| (*k, v))
+    }
+
+    /// True when the figures are the design file's load case.
+    pub fn from_load_case(&self) -> bool {
+        self.0.values().all(|h| h.source.is_load_case())
     }
 }
 
@@ -183,6 +240,29 @@ impl HipMoment {
                     }
                 }
                 Ok(())
+            }
+        }
+    }
+
+    /// The same load `phase` later in the stride: M'(t) = M(t - phase) (an envelope is unchanged).
+    /// A curve's samples move to (t + phase) mod 1 and are sorted; a sample landing on another's
+    /// fraction (a curve closed at both 0 and 1) is dropped.
+    pub fn shifted(&self, phase: f64) -> Self {
+        match self {
+            Self::Envelope { .. } => self.clone(),
+            Self::Curve { samples } => {
+                let mut moved: Vec<MomentSample> = samples
+                    .iter()
+                    .map(|s| MomentSample {
+                        stride_fraction: (s.stride_fraction + phase).rem_euclid(1.0),
+                        hip_moment_n_m: s.hip_moment_n_m,
+                    })
+                    .collect();
+                moved.sort_by(|a, b| a.stride_fraction.total_cmp(&b.stride_fraction));
+                moved.dedup_by(|b, a| {
+                    b.stride_fraction - a.stride_fraction <= tolerance::STRIDE_FRACTION
+                });
+                Self::Curve { samples: moved }
             }
         }
     }

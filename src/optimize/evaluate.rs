@@ -10,7 +10,8 @@
 //! flank curvature   +-kappa rho_f (k + 1) - 1               (|flank radius| >= k rho_f on both flanks)
 //! transmission      1 - mu / mu_min,  mu / mu_max - 1
 //! least r2          1 - r2 / r2_min                         (from the strength checks)
-//! follower force    |N| / N_allow - 1                       (rating over safety factor; envelope load)
+//! follower force    |N| / N_allow - 1                       (rating over safety factor; the leg's M(t)
+//!                                                            plus the linkage's inertia moment)
 //! contact stress    F / F_flat - (1 -+ rho_f kappa)         (Hertz p <= p_allow on both flanks; F = |N|
 //!                                                            and F = the load case's simulated force)
 //! ```
@@ -28,8 +29,10 @@ use super::Term;
 use crate::cam::geometry::{pitch_jet, pressure_angle_rad};
 use crate::cam::CamSettings;
 use crate::kinematics::transmission_angle_rad;
+use crate::loads::{HipMoment, LegLoads};
 use crate::trajectory::LegTrajectory;
 use serde::Serialize;
+use std::collections::BTreeMap;
 use std::f64::consts::TAU;
 
 /// Which rule a constraint row belongs to. Each is named (in JSON and text) by the id of the check
@@ -123,8 +126,9 @@ impl Group {
 pub struct LoadLimits {
     /// Least r2, m (shaft radius + hub wall + roller radius + clearance).
     pub r2_min_m: Option<f64>,
-    /// Peak hip moment applied at every phase (envelope), N*m.
-    pub hip_moment_peak_n_m: f64,
+    /// Each leg's hip moment over the stride (the analysis' load history: the walking dynamics' curve,
+    /// or the load case's envelope or curve), by leg name. A leg without one carries no moment.
+    pub hip_moment: BTreeMap<&'static str, HipMoment>,
     /// Allowed follower normal force (rating / safety factor), N.
     pub follower_force_allow_n: Option<f64>,
     /// The Hertz contact limit, when the roller's width and an allowable pressure are known.
@@ -138,6 +142,27 @@ pub struct ContactLimit {
     pub flat_track_force_n: f64,
     /// The load case's simulated follower force, applied at every phase, N.
     pub simulated_force_n: Option<f64>,
+}
+
+impl LoadLimits {
+    /// The moment the cam must deliver on leg `leg` at stride fraction `t` with the linkage's inertia
+    /// moment `inertia_n_m` (`strength::load_path::drive_moment_n_m`), N*m; a leg without a load
+    /// carries the inertia alone.
+    pub fn drive_moment_n_m(&self, leg: &str, t: f64, inertia_n_m: f64) -> f64 {
+        match self.hip_moment.get(leg) {
+            Some(m) => crate::strength::load_path::drive_moment_n_m(m, t, inertia_n_m),
+            None => inertia_n_m,
+        }
+    }
+
+    /// Every leg's hip moment from the loads `loads`.
+    pub fn with_loads(mut self, loads: &LegLoads) -> Self {
+        self.hip_moment = loads
+            .iter()
+            .map(|(leg, h)| (leg, h.hip_moment.clone()))
+            .collect();
+        self
+    }
 }
 
 impl ContactLimit {
@@ -258,9 +283,19 @@ pub fn evaluate(
             if let Some(r2_min) = limits.r2_min_m {
                 push(1.0 - r2[0] / r2_min, Group::LeastRadius);
             }
-            // Follower normal force for |M| = peak: the strength module's per-sample statics.
+            // Follower normal force under the leg's hip moment and the linkage's own inertia (which
+            // follows the candidate's link lengths): the strength module's per-sample statics.
+            let period = s.stride_period_s;
+            let inertia = link
+                .inertia_moment_n_m(
+                    &s.link_bars,
+                    jet[0],
+                    jet[1] / period,
+                    jet[2] / (period * period),
+                )
+                .unwrap_or(0.0);
             let force = crate::strength::load_path::normal_force_magnitude_n(
-                limits.hip_moment_peak_n_m,
+                limits.drive_moment_n_m(traj.leg.name(), t, inertia),
                 link.r4_m,
                 link.theta2_rad,
                 lj.theta3_rad[0],
@@ -301,49 +336,57 @@ pub fn evaluate(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::Analysis;
     use crate::cam::{run_cam_stage, stride_fractions};
     use crate::design::Design;
     use crate::design::{load_design, DesignSource};
-    use crate::drive::run_drive_checks;
     use crate::drive::DriveStage;
     use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
 
-    /// The reference design with a 3 mm guide offset (so that the offset terms count), its settings,
-    /// trajectories, strength checks on the synthesized cams and the distinct stride fractions.
-    fn offset_reference() -> (Design, CamSettings, HipTrajectories, DriveStage, Vec<f64>) {
-        let d = load_design(
-            &DesignSource::builtin(),
-            &["hip-cam.guide-offset=3 mm".parse().unwrap()],
-        )
-        .unwrap();
+    /// The reference design with a 3 mm guide offset (so that the offset terms count) and `more`
+    /// overrides, its settings, trajectories, strength checks on the synthesized cams, the loads they
+    /// read and the distinct stride fractions.
+    fn offset_reference(
+        more: &[&str],
+    ) -> (
+        Design,
+        CamSettings,
+        HipTrajectories,
+        DriveStage,
+        LegLoads,
+        Vec<f64>,
+    ) {
+        let mut set = vec!["hip-cam.guide-offset=3 mm".parse().unwrap()];
+        set.extend(more.iter().map(|o| o.parse().unwrap()));
+        let d = load_design(&DesignSource::builtin(), &set).unwrap();
         let s = CamSettings::from_design(&d);
-        let traj = hip_trajectories(&d).unwrap();
-        let stage = run_cam_stage(&s, &traj, &Leg::BOTH).unwrap();
-        let drive = run_drive_checks(&d, &stage).unwrap();
+        let a = Analysis::full(&d).unwrap();
+        let loads = a.loads.loads().unwrap().clone();
         let ts: Vec<f64> = stride_fractions(&s)
             .into_iter()
             .filter(|&t| t < 1.0)
             .collect();
-        (d, s, traj, drive, ts)
+        (d, s, a.trajectories, a.drive.unwrap(), loads, ts)
     }
 
     /// The optimizer's one-line follower force equals the peak normal force of the strength module's
-    /// vector statics (strength::load_path) on the synthesized cams, to 1e-9 relative.
+    /// vector statics (strength::load_path) on the synthesized cams, to 1e-9 relative, under the
+    /// simulated loads and under the load case's envelope.
     #[test]
     fn follower_force_agrees_with_the_strength_statics() {
-        let (d, s, traj, drive, ts) = offset_reference();
-        let limits = LoadLimits {
-            hip_moment_peak_n_m: d.load_case.hip_moment_peak_n_m,
-            ..LoadLimits::default()
-        };
-        for leg in Leg::BOTH {
-            let ev = evaluate(&s, &[traj.leg(leg)], &ts, &limits, &[Term::FollowerForce]).unwrap();
-            let statics = drive.leg(leg).unwrap().hip_drive.normal_force_peak_n.value;
-            assert!(
-                (ev.peak(0) - statics).abs() <= 1e-9 * statics,
-                "{leg:?}: {} vs {statics}",
-                ev.peak(0)
-            );
+        for more in [&[][..], &["load-case.use=override"][..]] {
+            let (_, s, traj, drive, loads, ts) = offset_reference(more);
+            let limits = LoadLimits::default().with_loads(&loads);
+            for leg in Leg::BOTH {
+                let ev =
+                    evaluate(&s, &[traj.leg(leg)], &ts, &limits, &[Term::FollowerForce]).unwrap();
+                let statics = drive.leg(leg).unwrap().hip_drive.normal_force_peak_n.value;
+                assert!(
+                    (ev.peak(0) - statics).abs() <= 1e-9 * statics,
+                    "{more:?} {leg:?}: {} vs {statics}",
+                    ev.peak(0)
+                );
+            }
         }
     }
 
@@ -352,8 +395,9 @@ mod tests {
     /// the limit), for the load-path force and for the load case's simulated force alike.
     #[test]
     fn contact_rows_agree_with_the_hertz_check() {
-        let (d, s, traj, drive, ts) = offset_reference();
+        let (d, s, traj, drive, loads, ts) = offset_reference(&["load-case.use=override"]);
         let c = &d.hip_cam;
+        let stated = d.load_case.as_ref().unwrap().follower_force_peak_n;
         let compliance = c.cam_material.compliance_per_pa() + c.roller_material.compliance_per_pa();
         for leg in Leg::BOTH {
             let r = drive.leg(leg).unwrap();
@@ -367,16 +411,16 @@ mod tests {
                 (simulated, Group::ContactSimulated),
             ] {
                 let limits = LoadLimits {
-                    hip_moment_peak_n_m: d.load_case.hip_moment_peak_n_m,
                     contact: Some(ContactLimit::new(
                         s.roller_radius_m,
                         r.contact.roller_width_m,
                         compliance,
                         allow,
-                        Some(d.load_case.follower_force_peak_n),
+                        Some(stated),
                     )),
                     ..LoadLimits::default()
-                };
+                }
+                .with_loads(&loads);
                 let ev = evaluate(&s, &[traj.leg(leg)], &ts, &limits, &[Term::CamSize]).unwrap();
                 let worst =
                     ev.g.iter()
@@ -392,7 +436,7 @@ mod tests {
     #[test]
     fn every_constraint_is_named_by_the_checks_it_stands_for() {
         // The ids a user reads in `gaitcam cam` / `gaitcam check` for the same rules.
-        let (_, _, _, drive, _) = offset_reference();
+        let (_, _, _, drive, _, _) = offset_reference(&["load-case.use=override"]);
         let d = load_design(&DesignSource::builtin(), &[]).unwrap();
         let traj = hip_trajectories(&d).unwrap();
         let stage = run_cam_stage(&CamSettings::from_design(&d), &traj, &Leg::BOTH).unwrap();

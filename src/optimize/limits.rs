@@ -2,13 +2,17 @@
 //! the least cam-centre to roller-centre distance (shaft radius + hub wall + roller radius + clearance)
 //! the roller's capacity over its safety factor when the roller in use is in the catalog, and the Hertz
 //! contact limit (the roller's width, both materials' elastic constants, the allowable pressure and the
-//! load case's simulated force). All are held fixed during the search; the optimized design is checked
-//! again in full afterwards.
+//! load case's simulated force), and each leg's hip moment over the stride from the analysis' loads (the
+//! walking dynamics of the design's PGO, or the load case that overrides them). All are held fixed during
+//! the search; the optimized design is checked again in full afterwards.
 
 use super::{ContactLimit, LoadLimits};
 use crate::analysis::Analysis;
 use crate::design::Design;
 use crate::strength::FollowerSelection;
+
+/// How the notes naming the source of each leg's loads begin (`optimize_text` prints them).
+pub const LOAD_NOTE: &str = "loads, ";
 
 /// The follower selection of the starting design's strength checks (`None` when its cams cannot be
 /// synthesized).
@@ -25,11 +29,23 @@ pub fn starting_selection(start: &Analysis) -> Option<FollowerSelection> {
 /// The limits of `design`, from its analysis `start`, with notes saying where each came from or why it
 /// is missing.
 pub fn limits_from_checks(design: &Design, start: &Analysis) -> (LoadLimits, Vec<String>) {
-    let mut limits = LoadLimits {
-        hip_moment_peak_n_m: design.load_case.hip_moment_peak_n_m,
-        ..LoadLimits::default()
-    };
+    let mut limits = LoadLimits::default();
     let mut notes = Vec::new();
+    let simulated_force_n = start.loads.loads().and_then(|l| {
+        l.iter()
+            .filter_map(|(_, h)| h.follower_force_peak_n)
+            .reduce(f64::max)
+    });
+    if let Some(loads) = start.loads.loads() {
+        limits = limits.with_loads(loads);
+        for (leg, h) in loads.iter() {
+            notes.push(format!(
+                "{LOAD_NOTE}{leg} leg: hip moment from {} (peak {:.1} N*m), plus the linkage's inertia",
+                h.source,
+                h.hip_moment.peak_n_m(),
+            ));
+        }
+    }
     match &start.drive {
         None => notes.push("the starting design cannot be synthesized: no strength limits (least r2, follower force) applied".into()),
         Some(drive) => {
@@ -59,14 +75,14 @@ pub fn limits_from_checks(design: &Design, start: &Analysis) -> (LoadLimits, Vec
                         contact.roller_width_m,
                         compliance,
                         allow,
-                        start.loads.follower_force_peak_n,
+                        simulated_force_n,
                     ));
                     notes.push(format!(
                         "Hertz pressure at most {:.0} MPa on both flanks ({}), roller width {:.1} mm{}",
                         allow / 1e6,
                         allowable_source,
                         1e3 * contact.roller_width_m,
-                        start.loads.follower_force_peak_n.map_or(String::new(), |f| format!(
+                        simulated_force_n.map_or(String::new(), |f| format!(
                             ", also under the load case's {f:.0} N"
                         ))
                     ));

@@ -97,6 +97,9 @@ pub enum OptimizeError {
     /// The specification is unusable.
     #[error("optimize: {0}")]
     Spec(String),
+    /// The walking model could not be built.
+    #[error("walking dynamics: {0}")]
+    Dynamics(#[from] crate::dynamics::DynamicsError),
 }
 
 impl From<crate::analysis::AnalysisError> for OptimizeError {
@@ -104,6 +107,7 @@ impl From<crate::analysis::AnalysisError> for OptimizeError {
         match e {
             crate::analysis::AnalysisError::Gait(e) => OptimizeError::Gait(e),
             crate::analysis::AnalysisError::Strength(e) => OptimizeError::Strength(e),
+            crate::analysis::AnalysisError::Dynamics(e) => OptimizeError::Dynamics(e),
         }
     }
 }

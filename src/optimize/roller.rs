@@ -158,15 +158,21 @@ fn optimize_links(
         return with_own_roller(design, start, spec, progress, None);
     }
     // The starting design's selection (load case and load-path peak); when it cannot be synthesized,
-    // the load case's simulated force alone.
-    let selection = super::limits::starting_selection(start).unwrap_or_else(|| {
-        crate::strength::follower::select_follower(
-            &design.catalog,
-            design.load_case.follower_force_peak_n,
-            design.hip_cam.follower_safety_factor,
-            &design.hip_cam.cam_material,
-        )
-    });
+    // the load case's simulated force alone, or (without one) the design's own roller.
+    let fallback = design.load_override().map(|l| l.follower_force_peak_n);
+    let Some(selection) = super::limits::starting_selection(start).or_else(|| {
+        fallback.map(|f| {
+            crate::strength::follower::select_follower(
+                &design.catalog,
+                f,
+                design.hip_cam.follower_safety_factor,
+                &design.hip_cam.cam_material,
+            )
+        })
+    }) else {
+        let note = "roller: the starting design has no strength checks and no stated follower force to choose a roller for; the design's own roller is kept".to_string();
+        return with_own_roller(design, start, spec, progress, Some(note));
+    };
     let catalog = &design.catalog;
     // Adequate entries with their F_flat figure of merit (width x radius; the materials are common).
     let adequate: Vec<(&FollowerEntry, f64, f64)> = selection

@@ -66,6 +66,11 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
         },
         o.global_evaluations
     ));
+    for n in &optimized.notes {
+        if let Some(line) = n.strip_prefix(super::limits::LOAD_NOTE) {
+            t.push_str(&format!("loads: {line}\n"));
+        }
+    }
     t.push_str(&match &o.result {
         Status::Optimal => format!(
             "result: optimal (KKT point: stationarity {:.2e}, infeasibility {:.2e}, complementarity {:.2e}, {} local iterations)\n",

@@ -12,7 +12,7 @@ mod text;
 pub use crate::output::OutputFile;
 pub use text::run_text;
 
-use crate::analysis::{Analysis, AnalysisError};
+use crate::analysis::{Analysis, AnalysisError, LoadStage};
 use crate::cam::CamStage;
 use crate::design::Design;
 use crate::output::{check_folder_target, replace_folder, WriteError};
@@ -64,6 +64,7 @@ impl From<AnalysisError> for RunError {
         match e {
             AnalysisError::Gait(e) => RunError::Gait(e),
             AnalysisError::Strength(e) => RunError::Strength(e),
+            AnalysisError::Dynamics(e) => RunError::Dynamics(e),
         }
     }
 }
@@ -111,13 +112,25 @@ pub fn run(
     let trajectories = &analysis.trajectories;
     files::trajectory_files(design, trajectories, &mut outputs, &mut summaries)?;
 
+    // The PGO's walk: the one the loads came from, else (a load-case override) walked here.
     progress("walking dynamics");
-    let dynamics = crate::dynamics::simulate(design)?;
+    let dynamics = match &analysis.loads {
+        LoadStage::Simulated { walk, .. } => crate::dynamics::Outcome::Walked(walk.clone()),
+        LoadStage::NotWalking { divergence, .. } => {
+            crate::dynamics::Outcome::Diverged(divergence.clone())
+        }
+        LoadStage::Stated(_) | LoadStage::NotRun => {
+            let mut d = design.clone();
+            d.dynamics.variant = d.dynamics.pgo_variant;
+            crate::dynamics::simulate(&d)?
+        }
+    };
+    let variant = design.dynamics.pgo_variant.name();
     match &dynamics {
         crate::dynamics::Outcome::Walked(sim) => {
             let f = &sim.figures;
             summaries.push(format!(
-                "walking dynamics (normal walking): peak vertical ground force {:.1} N, stance {:.1} %, step {:.1} mm, stride {:.1} mm, slip {:.1} mm per stance, vertical force {:.3} body weights RMS from Winter's",
+                "walking dynamics (the {variant} PGO): peak vertical ground force {:.1} N, stance {:.1} %, step {:.1} mm, stride {:.1} mm, slip {:.1} mm per stance, vertical force {:.3} body weights RMS from Winter's",
                 f.peak_vertical_force_n, f.stance_percent, 1e3 * f.step_length_m, 1e3 * f.stride_length_m, 1e3 * f.slip_per_stance_m, f.vertical_force_rms_vs_winter_bw
             ));
             for (name, bytes) in crate::dynamics::report::files(&design.name, sim)? {
@@ -129,9 +142,12 @@ pub fn run(
         }
         crate::dynamics::Outcome::Diverged(d) => {
             any_check_failed = true;
-            summaries.push(format!("walking dynamics: DIVERGED: {d}"));
+            summaries.push(format!(
+                "walking dynamics (the {variant} PGO): DIVERGED: {d}"
+            ));
         }
     }
+    summaries.extend(crate::analysis::loads::load_summary(&analysis));
 
     let mut complete = true;
     let mut drawings_error = None;

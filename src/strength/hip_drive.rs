@@ -13,7 +13,7 @@ use super::motor::{self, MotorDemand, MotorPoint};
 use super::report::WormGearReport;
 use super::worm::{check_worm, WormDemand};
 use super::StrengthInput;
-use crate::loads::HipMoment;
+use crate::loads::{HipMoment, LoadHistory};
 
 /// A peak value and where it occurs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -31,8 +31,11 @@ pub struct HipDriveReport {
     pub envelope: bool,
     /// How the loads were applied, in words (printed with the report).
     pub load_basis: String,
-    /// Largest |hip moment|, in N*m.
+    /// Largest |hip moment| of the load, in N*m.
     pub hip_moment_peak_n_m: f64,
+    /// Largest |moment of the linkage's own inertia| at the hip, in N*m (added to the load at every
+    /// phase).
+    pub linkage_inertia_moment_peak_n_m: Peak,
     /// Largest |coupler force|, in N.
     pub coupler_force_peak_n: Peak,
     /// Largest |normal force| of the cam on the roller, in N.
@@ -66,14 +69,15 @@ pub(super) fn peak_by(phases: &[PhaseLoads], value: impl Fn(&PhaseLoads) -> f64)
     }
 }
 
-fn load_basis(load: &HipMoment) -> String {
-    match load {
+fn load_basis(loads: &LoadHistory) -> String {
+    let how = match &loads.hip_moment {
         HipMoment::Envelope { peak_n_m } => format!(
             "hip moment envelope: |M| = {peak_n_m} N*m applied at every phase (no hip-moment curve given); \
              forces, torques and powers are upper bounds, both groove flanks are checked at every phase"
         ),
         HipMoment::Curve { samples } => format!("hip-moment curve of {} samples, linear between samples", samples.len()),
-    }
+    };
+    format!("loads from {}; {how}", loads.source)
 }
 
 /// The hip drive's load path over the cycle and its checks (motor through the hip reducer, the reducer's
@@ -86,7 +90,7 @@ pub fn check_hip_drive(
     let mut list = CheckList::default();
     let mut worm_gears = BTreeMap::new();
     let envelope = input.loads.hip_moment.is_envelope();
-    let basis = load_basis(&input.loads.hip_moment);
+    let basis = load_basis(&input.loads);
     let cam_torque = peak_by(phases, |p| p.cam_torque_n_m);
     let mut motor_phases = Vec::new();
     let mut motor = None;
@@ -160,6 +164,7 @@ pub fn check_hip_drive(
         envelope,
         load_basis: basis,
         hip_moment_peak_n_m: input.loads.hip_moment.peak_n_m(),
+        linkage_inertia_moment_peak_n_m: peak_by(phases, |p| p.linkage_inertia_moment_n_m),
         coupler_force_peak_n: peak_by(phases, |p| p.coupler_force_n),
         normal_force_peak_n: peak_by(phases, |p| p.normal_force_n),
         side_force_peak_n: peak_by(phases, |p| p.side_force_n),

@@ -67,6 +67,9 @@ pub struct DriveState {
     /// curvature on the -n_c side, towards O, as for a circle about O), < 0 where concave, 0 where straight.
     /// For a polar pitch curve r(phi): (r^2 + 2 r'^2 - r r'') / (r^2 + r'^2)^{3/2}, ' = d/dphi.
     pub pitch_curvature_per_m: f64,
+    /// The moment at the hip that accelerates the linkage's own parts, in N*m (sense of theta4;
+    /// `kinematics::SliderCrank::inertia_moment_n_m`), added to the leg's hip moment.
+    pub linkage_inertia_moment_n_m: f64,
 }
 
 /// The hip linkage data the statics need besides the state.
@@ -85,8 +88,10 @@ pub struct PhaseLoads {
     pub stride_fraction: f64,
     /// Time since heel strike, in s.
     pub time_s: f64,
-    /// Hip moment M applied, in N*m.
+    /// Hip moment M applied (the leg's load plus the linkage's inertia), in N*m.
     pub hip_moment_n_m: f64,
+    /// The linkage's inertia moment within it, in N*m.
+    pub linkage_inertia_moment_n_m: f64,
     /// Hip power M dtheta4/dt, in W.
     pub hip_power_w: f64,
     /// Coupler tension P (negative: compression), in N.
@@ -178,6 +183,7 @@ pub fn phase_loads(
         stride_fraction: state.stride_fraction,
         time_s: state.time_s,
         hip_moment_n_m: moment_n_m,
+        linkage_inertia_moment_n_m: state.linkage_inertia_moment_n_m,
         hip_power_w: moment_n_m * state.dtheta4_dt_rad_s,
         coupler_force_n: p,
         normal_force_n: normal,
@@ -218,6 +224,7 @@ pub fn validate_states(states: &[DriveState]) -> Result<(), StrengthError> {
             ("dtheta4_dt_rad_s", s.dtheta4_dt_rad_s),
             ("cam_speed_rad_s", s.cam_speed_rad_s),
             ("pitch_curvature_per_m", s.pitch_curvature_per_m),
+            ("linkage_inertia_moment_n_m", s.linkage_inertia_moment_n_m),
         ];
         if let Some((name, v)) = fields.iter().find(|(_, v)| !v.is_finite()) {
             return Err(bad(format!("{name} is not finite ({v})")));
@@ -238,7 +245,17 @@ pub fn validate_states(states: &[DriveState]) -> Result<(), StrengthError> {
     Ok(())
 }
 
-/// The loads at every phase under `load` (an envelope applies +peak at every phase).
+/// The moment the cam must deliver at the hip at stride fraction `t`: the leg's load plus the linkage's
+/// inertia moment `inertia_n_m`. An envelope (signs unknown) bounds it by peak + |inertia|.
+pub fn drive_moment_n_m(load: &HipMoment, t: f64, inertia_n_m: f64) -> f64 {
+    match load {
+        HipMoment::Envelope { peak_n_m } => peak_n_m + inertia_n_m.abs(),
+        HipMoment::Curve { .. } => load.moment_at_n_m(t) + inertia_n_m,
+    }
+}
+
+/// The loads at every phase under `load` and the linkage's inertia (an envelope applies
+/// +(peak + |inertia|) at every phase).
 pub fn hip_drive_loads(
     states: &[DriveState],
     linkage: &HipLinkage,
@@ -248,12 +265,11 @@ pub fn hip_drive_loads(
         .iter()
         .enumerate()
         .map(|(i, s)| {
-            phase_loads(s, linkage, load.moment_at_n_m(s.stride_fraction)).map_err(|message| {
-                StrengthError::State {
-                    index: i,
-                    stride_fraction: s.stride_fraction,
-                    message,
-                }
+            let moment = drive_moment_n_m(load, s.stride_fraction, s.linkage_inertia_moment_n_m);
+            phase_loads(s, linkage, moment).map_err(|message| StrengthError::State {
+                index: i,
+                stride_fraction: s.stride_fraction,
+                message,
             })
         })
         .collect()
@@ -322,6 +338,7 @@ mod tests {
             dtheta4_dt_rad_s: 0.0,
             cam_speed_rad_s: -5.0,
             pitch_curvature_per_m: 20.0,
+            linkage_inertia_moment_n_m: 0.0,
         };
         let link = HipLinkage {
             crank_length_m: 0.1,
@@ -354,6 +371,7 @@ mod tests {
             dtheta4_dt_rad_s: 1.0,
             cam_speed_rad_s: -2.0,
             pitch_curvature_per_m: 0.0,
+            linkage_inertia_moment_n_m: 0.0,
         };
         let link = HipLinkage {
             crank_length_m: 0.08,
@@ -382,6 +400,7 @@ mod tests {
             dtheta4_dt_rad_s: 0.0,
             cam_speed_rad_s: -1.0,
             pitch_curvature_per_m: 0.0,
+            linkage_inertia_moment_n_m: 0.0,
         };
         let link = HipLinkage {
             crank_length_m: 0.1,

@@ -99,6 +99,7 @@ pub(crate) fn states_from_closed_form(
                 dtheta4_dt_rad_s: th[1] / period_s,
                 cam_speed_rad_s: -TAU / period_s,
                 pitch_curvature_per_m: kappa,
+                linkage_inertia_moment_n_m: 0.0,
             }
         })
         .collect()

@@ -30,6 +30,8 @@ pub enum Dimension {
     Stiffness,
     /// Viscous damping coefficient, SI unit N*s/m.
     Damping,
+    /// Density, SI unit kg/m^3.
+    Density,
 }
 
 impl Dimension {
@@ -48,6 +50,7 @@ impl Dimension {
             Dimension::Speed => "m/s",
             Dimension::Stiffness => "N/m",
             Dimension::Damping => "N*s/m",
+            Dimension::Density => "kg/m^3",
         }
     }
 
@@ -66,6 +69,7 @@ impl Dimension {
             Dimension::Speed => "1e-5 m/s",
             Dimension::Stiffness => "25000 N/m",
             Dimension::Damping => "200 N*s/m",
+            Dimension::Density => "7850 kg/m^3",
         }
     }
 }
@@ -85,6 +89,7 @@ impl fmt::Display for Dimension {
             Dimension::Speed => "speed",
             Dimension::Stiffness => "stiffness",
             Dimension::Damping => "damping coefficient",
+            Dimension::Density => "density",
         };
         f.write_str(name)
     }
@@ -160,6 +165,14 @@ const UNITS: &[(&str, Dimension, f64, f64)] = &[
     ("N*s/m", Dimension::Damping, 1.0, 0.0),
     ("kN*s/m", Dimension::Damping, 1000.0, 0.0),
     ("lbf*s/in", Dimension::Damping, LBF_N / INCH_M, 0.0),
+    ("kg/m^3", Dimension::Density, 1.0, 0.0),
+    ("g/cm^3", Dimension::Density, 1000.0, 0.0),
+    (
+        "lb/in^3",
+        Dimension::Density,
+        0.453_592_37 / (INCH_M * INCH_M * INCH_M),
+        0.0,
+    ),
 ];
 
 /// Looks a unit up: its dimension, factor and offset to SI.

@@ -178,7 +178,17 @@ fn tables_show_people_units_and_csv_a_fixed_precision() {
         "{}",
         row("pitch_curvature.convex")
     );
-    let check = gaitcam(&["check"]).stdout;
+    // The study's load case on a massless linkage: the figures of docs/strength.md, section 8.
+    let check = gaitcam(&[
+        "check",
+        "--set",
+        "load-case.use=override",
+        "--set",
+        "hip-cam.links.density=0 kg/m^3",
+        "--set",
+        "hip-cam.links.follower-mass=0 kg",
+    ])
+    .stdout;
     assert!(
         check.contains("874.5") && check.contains(" MPa "),
         "{check}"

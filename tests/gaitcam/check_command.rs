@@ -146,13 +146,26 @@ fn holding_torque_is_not_reported_as_running_torque() {
 }
 
 /// `gaitcam check` names the smallest adequate catalog part for each failed drive check, and a catalog
-/// gearmotor where the design names no hip motor (its checks replace "not evaluated").
+/// gearmotor where the design names no hip motor (its checks replace "not evaluated"). The simulated
+/// loads of the foot-release PGO (cam torque 143 N*m) need the 400 W gearmotor; the study's 77.5 N*m
+/// envelope (36 N*m) the 200 W one.
 #[test]
 fn check_names_catalog_parts() {
+    let stated = gaitcam(&[
+        "check",
+        "designs/thesis_foot_release.toml",
+        "--set",
+        "load-case.use=override",
+    ]);
+    assert!(
+        stated.stdout.contains("hip-motor: smallest adequate catalog part: brushless 200 W + planetary 50:1 (representative)"),
+        "{}",
+        stated.stdout
+    );
     let r = gaitcam(&["check", "designs/thesis_foot_release.toml"]);
     assert_eq!(r.code, 1, "the reference design fails checks: {}", r.stderr);
     assert!(
-        r.stdout.contains("hip-motor: smallest adequate catalog part: brushless 200 W + planetary 50:1 (representative)")
+        r.stdout.contains("hip-motor: smallest adequate catalog part: brushless 400 W + planetary 50:1 (representative)")
             && r.stdout.contains("assumed: every figure"),
         "{}",
         r.stdout

@@ -444,3 +444,37 @@ fn a_loop_that_cannot_close_names_the_link_and_the_margin() {
     assert!(r.stderr.contains("lengthen r3"), "{}", r.stderr);
     assert!(!r.stderr.contains(" rad"), "{}", r.stderr);
 }
+
+/// The PGO whose walk gives the loads needs the data it walks with: a releasing variant without a
+/// `[foot-release]` section (stroke, timing) is refused naming `pgo.variant`; without the line the
+/// design is the knee-release PGO, and its checks say so.
+#[test]
+fn a_pgo_variant_needs_the_data_it_walks_with() {
+    let text = thesis_text();
+    let (start, end) = (
+        text.find("[foot-release]").unwrap(),
+        text.find("[optimize]").unwrap(),
+    );
+    let without = format!("{}{}", &text[..start], &text[end..]).replace(
+        "variables = [\"r1\", \"r3\", \"r4\", \"roller\", \"foot-release-motor\", \"worm-set\", \"hip-motor\"]",
+        "variables = [\"r1\", \"r3\", \"r4\"]",
+    );
+    rejects(
+        &format!("{without}\n[pgo]\nvariant = \"foot-release\"\n"),
+        &["pgo.variant", "[foot-release]"],
+    );
+    let (_dir, path) = temp_file("knee.toml", &without);
+    let r = gaitcam(&["check", path.to_str().unwrap()]);
+    assert!(r.code <= 1, "{}", r.stderr);
+    assert!(
+        r.stdout
+            .contains("loads from the walking dynamics of the knee-release PGO"),
+        "{}",
+        r.stdout
+    );
+    // Normal walking is no PGO.
+    rejects(
+        &format!("{without}\n[pgo]\nvariant = \"normal\"\n"),
+        &["pgo.variant"],
+    );
+}

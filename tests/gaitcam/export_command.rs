@@ -380,9 +380,14 @@ fn a_metric_bore_from_the_preferred_sizes_gets_a_metric_keyway() {
                 .to_string(),
         )
     };
-    let (note, metric) = keyway_line(&[], "metric");
+    // The study's load case: the least shaft 20.85 mm rounds up to a 22 mm bore.
+    let (note, metric) = keyway_line(&["--set", "load-case.use=override"], "metric");
     assert!(note.contains("bore 22.00 mm"), "{note}");
     assert!(metric.contains("6 x 6 mm KEY, DIN 6885-1"), "{metric}");
+    // The simulated loads of the foot-release PGO: 31.55 mm rounds up to 32 mm, a 10 x 8 mm key.
+    let (note, metric) = keyway_line(&[], "simulated");
+    assert!(note.contains("bore 32.00 mm"), "{note}");
+    assert!(metric.contains("10 x 8 mm KEY, DIN 6885-1"), "{metric}");
     let (_, inch) = keyway_line(&["--bore", "0.75 in"], "inch");
     assert!(inch.contains("3/16 x 3/16 in KEY"), "{inch}");
 }

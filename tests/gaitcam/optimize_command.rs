@@ -30,7 +30,8 @@ fn optimized_reference_design_passes_every_check_it_can_change() {
     assert_eq!(o["result"]["status"], "optimal", "{}", o["result"]);
     assert!(o["kkt_stationarity"].as_f64().unwrap() < 1e-6);
     assert!(o["kkt_infeasibility"].as_f64().unwrap() < 1e-8);
-    // The study's 0.6 in roller violates the contact limit under its own 7245 N: the start is infeasible.
+    // The study's 0.6 in roller is below the least diameter of the catalog roller its load needs: the
+    // start is infeasible.
     assert_eq!(o["start"]["feasible"], false);
     let chosen: Vec<&serde_json::Value> = v["rollers"]
         .as_array()
@@ -76,14 +77,15 @@ fn optimized_reference_design_passes_every_check_it_can_change() {
         .unwrap()
         .contains("worm_sets.toml"));
     assert!(part("foot-release-motor")["smallest_adequate"].is_null());
+    // The simulated loads of the foot-release PGO (143 N*m at the cam) need the 400 W gearmotor.
     let hip = part("hip-motor");
     assert_eq!(
         hip["smallest_adequate"],
-        "brushless 200 W + planetary 50:1 (representative)"
+        "brushless 400 W + planetary 50:1 (representative)"
     );
     assert_eq!(hip["assumed"][0], "every figure");
     let text = std::fs::read_to_string(&out).unwrap();
-    assert!(text.contains("motor = \"brushless 200 W + planetary 50:1 (representative)\""));
+    assert!(text.contains("motor = \"brushless 400 W + planetary 50:1 (representative)\""));
     // The written design loads and its cams pass every kinematic check (Newton synthesis, not the closed form).
     let c = gaitcam(&["cam", out.to_str().unwrap(), "--format", "json"]);
     assert_eq!(c.code, 0, "{}", c.stderr);
@@ -196,6 +198,8 @@ fn no_worse_than_a_feasible_start() {
         "--set",
         "limits.transmission-angle-min=30 deg",
         "--set",
+        "load-case.use=override",
+        "--set",
         "load-case.follower-force-peak=5000 N",
         "--format",
         "json",
@@ -223,10 +227,27 @@ fn an_infeasible_problem_names_the_most_violated_constraint() {
     );
     // A starting design that does not even assemble (r3 far too short; the bounds follow it): the
     // rollers are chosen for the load case's force alone, and the diagnostic still comes.
-    let r = gaitcam(&["optimize", "--set", "hip-cam.r3=1 in", "--quiet"]);
+    let r = gaitcam(&[
+        "optimize",
+        "--set",
+        "hip-cam.r3=1 in",
+        "--set",
+        "load-case.use=override",
+        "--quiet",
+    ]);
     assert_eq!(r.code, 1, "{}", r.stderr);
     assert!(
         r.stdout.contains("NO FEASIBLE DESIGN") && r.stdout.contains("(infeasible)  <- chosen"),
+        "{}",
+        r.stdout
+    );
+    // Under the simulated loads there is no follower force without a linkage that assembles: the
+    // design's own roller is kept, and the report says why.
+    let r = gaitcam(&["optimize", "--set", "hip-cam.r3=1 in", "--format", "json"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stdout
+            .contains("no stated follower force to choose a roller for"),
         "{}",
         r.stdout
     );
@@ -299,7 +320,8 @@ fn written_design_loads_from_another_folder() {
 }
 
 /// "motor-torque" is refused as an objective, and rightly: the peak cam torque of the strength checks
-/// (vector statics) is the same for two different linkages, as virtual work says (T = M dtheta4/dphi).
+/// (vector statics) is the same for two different linkages, as virtual work says (T = M dtheta4/dphi),
+/// once the linkage is massless; its own inertia moves it by about 1e-5.
 #[test]
 fn motor_torque_is_not_an_objective_of_the_linkage() {
     let r = gaitcam(&["optimize", "--objective", "motor-torque", "--quiet"]);
@@ -320,13 +342,23 @@ fn motor_torque_is_not_an_objective_of_the_linkage() {
             .as_f64()
             .unwrap()
     };
-    let a = peak(&[]);
-    let b = peak(&[
+    let massless = [
+        "hip-cam.links.density=0 kg/m^3",
+        "hip-cam.links.follower-mass=0 kg",
+    ];
+    let other = [
         "hip-cam.r4=2.9 in",
         "hip-cam.r1=5.3 in",
         "hip-cam.guide-offset=4 mm",
-    ]);
+    ];
+    let a = peak(&massless);
+    let b = peak(&[&massless[..], &other[..]].concat());
     assert!((a - b).abs() <= 1e-9 * a, "{a} vs {b}");
+    let with_mass = peak(&other);
+    assert!(
+        (with_mass - b).abs() > 1e-9 * a && (with_mass - b).abs() < 1e-3 * a,
+        "{with_mass} vs {b}"
+    );
 }
 
 /// No catalog roller carries the load: the design's own roller is kept, the report says why, and the
@@ -335,6 +367,8 @@ fn motor_torque_is_not_an_objective_of_the_linkage() {
 fn no_adequate_roller_is_reported_not_fatal() {
     let r = gaitcam(&[
         "optimize",
+        "--set",
+        "load-case.use=override",
         "--set",
         "load-case.follower-force-peak=30000 N",
         "--format",

@@ -441,3 +441,47 @@ fn data_leg_renames_the_walking_models_legs_and_changes_no_number() {
     assert_eq!(renamed, h2);
     assert_eq!(rows1, rows2);
 }
+
+/// A PGO that does not walk gives no loads: `gaitcam check` says why and exits 1 (the design is valid),
+/// and `gaitcam run` still writes its folder, listing the failed `dynamics.walks` check.
+#[test]
+fn a_pgo_that_does_not_walk_fails_its_checks_with_the_reason() {
+    let (d, path) = temp_file(
+        "soft.toml",
+        &exact_with(
+            "[limits]",
+            "[dynamics.sole]\nstiffness = \"50 N/m\"\ndamping = \"0 N*s/m\"\n\n[limits]",
+        ),
+    );
+    let r = gaitcam(&["check", path.to_str().unwrap()]);
+    assert_eq!(r.code, 1, "{}{}", r.stdout, r.stderr);
+    assert!(
+        r.stderr.contains("foot-release PGO walks") && r.stderr.contains("fell through the floor"),
+        "{}",
+        r.stderr
+    );
+    let out = d.path().join("out");
+    let run = gaitcam(&[
+        "run",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(
+        run.stdout
+            .contains("loads: NONE: the foot-release PGO does not walk"),
+        "{}",
+        run.stdout
+    );
+    assert!(out.join("report.html").exists());
+    let strict = gaitcam(&[
+        "run",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+        "--strict",
+    ]);
+    assert_eq!(strict.code, 1, "{}", strict.stderr);
+}

@@ -24,6 +24,7 @@
 mod closed_form;
 mod cycle;
 mod forward;
+mod inertia;
 mod synthesis;
 #[cfg(test)]
 mod test_support;
@@ -31,6 +32,7 @@ mod test_support;
 pub use closed_form::{compose_jet, BranchPose, Jet, LoopJet};
 pub use cycle::{CycleSample, SynthesisCycle};
 pub use forward::{ForwardGuess, ForwardPose, ForwardSolution};
+pub use inertia::LinkBars;
 pub use synthesis::{LoopSolution, SynthesisGuess, STUDY_FIRST_GUESS};
 
 use std::fmt;
