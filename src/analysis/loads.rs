@@ -199,6 +199,27 @@ pub fn achievable_power_w(
         .fold(0.0, f64::max)
 }
 
+/// The foot release's self-locked checks load the footplate with the design's test ground force; the
+/// walk's peak vertical ground force on a foot must not exceed it, or those checks do not cover walking
+/// (`foot_release.test_force`, simulated loads only).
+pub fn release_test_force_check(design: &Design, loads: &LoadStage) -> Option<Check> {
+    let release = design.foot_release.as_ref()?;
+    let walk = loads.walk()?;
+    let simulated = loads.loads()?;
+    let (leg, peak) = simulated
+        .iter()
+        .map(|(leg, h)| (leg, h.ground_force_peak_n))
+        .max_by(|a, b| a.1.total_cmp(&b.1))?;
+    Some(
+        Check::at_most("foot_release.test_force", peak, release.test_ground_force_n, "N")
+            .describe("the walk's peak vertical ground force on one foot is within the footplate's test load")
+            .method(format!(
+                "largest vertical ground force of the {} PGO's last stride ({leg} foot) against foot-release.test-ground-force, which the self-locked worm checks carry",
+                walk.model.variant.name()
+            )),
+    )
+}
+
 /// One line per leg naming where its loads came from and their peaks, then the load case's notes; for a
 /// PGO that does not walk, why (for `gaitcam run`'s summary and `gaitcam check`).
 pub fn load_summary(analysis: &super::Analysis) -> Vec<String> {

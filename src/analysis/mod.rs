@@ -100,7 +100,7 @@ impl Analysis {
         } else {
             LoadStage::NotRun
         };
-        let (load_checks, load_notes) = match (&design.load_case, scope.strength) {
+        let (mut load_checks, load_notes) = match (&design.load_case, scope.strength) {
             (Some(lc), true) => loads::load_case_checks(
                 lc,
                 &trajectories,
@@ -109,6 +109,7 @@ impl Analysis {
             ),
             _ => (Vec::new(), Vec::new()),
         };
+        load_checks.extend(loads::release_test_force_check(design, &loads));
         let drive = match (&cams, loads.loads()) {
             (Ok(stage), Some(leg_loads)) => Some(
                 run_drive_checks(design, stage, leg_loads)?
@@ -199,7 +200,7 @@ mod tests {
             .map(|l| l.checks.len())
             .sum();
         let strength: usize = drive.legs.values().map(|r| r.checks.len()).sum();
-        assert_eq!(rows.len(), kinematic + strength);
+        assert_eq!(rows.len(), kinematic + strength + drive.loads.checks.len());
         assert_eq!(
             full.all_pass(),
             full.feasible_cams().unwrap().all_pass() && drive.all_pass
@@ -220,7 +221,8 @@ mod tests {
     }
 
     /// Swapping the simulated loads for the design's load case (`use = "override"`) changes the checks
-    /// that read loads (follower, contact, shaft, hip motor, the load case's own) and no other: every
+    /// that read loads (follower, contact, shaft, hip motor, the load case's own, the footplate's test
+    /// load against the walk's ground force) and no other: every
     /// kinematic check and the foot-release drive's checks (sized from the design's release fields) keep
     /// their values.
     #[test]
@@ -245,6 +247,7 @@ mod tests {
                 "motor.hip.",
                 "worm.hip.",
                 "load_case.",
+                "foot_release.test_force",
             ]
             .iter()
             .any(|p| id.starts_with(p))
