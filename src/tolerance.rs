@@ -169,3 +169,9 @@ pub const UNCHANGED_RELATIVE: f64 = 1e-9;
 /// The optimum counts as no worse than the starting design when its scaled objective (1 = the start)
 /// exceeds the start's by at most this.
 pub const OBJECTIVE_NO_WORSE: f64 = 1e-12;
+
+/// Central-difference step of the tolerance study's sensitivity check, in metres (1 um): a tenth of
+/// the tightest usual tolerance, so the difference stays first order (the truncation error, about
+/// h^2 / 6 of the third derivative, is 1e-12 of the slope for links of 50 mm), and far above round-off
+/// (1e-16 rad over 2e-6 m is 5e-11 rad/m against slopes of about 10 rad/m).
+pub const TOLERANCE_STUDY_FD_STEP_M: f64 = 1e-6;

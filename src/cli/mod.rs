@@ -17,6 +17,7 @@ mod printer;
 mod run;
 mod simulate;
 mod study;
+mod study_tolerance;
 mod study_variants;
 mod validate;
 

@@ -4,6 +4,7 @@
 //!   forward-solve both legs, report hip figures and the kinematic step length (brief section 6).
 //! - `forward`: forward-solve an imported cam table with the design's linkage (changed by `--set`).
 //! - `four-bar`: a four-bar hip drive against the design's hip trajectory.
+//! - `tolerance`: manufacturing tolerances in a Monte Carlo of the as-built machine (`study_tolerance`).
 //!
 //! Exit codes: 0 solved; 1 a variant or drive cannot assemble or converge, or the design's cams cannot
 //! be synthesized (the diagnostic names the reason and the stride fraction); 2 bad input.
@@ -12,7 +13,7 @@ use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, Subcommand, ValueEnum};
 use gaitcam::analysis::{Analysis, Scope};
-use gaitcam::cam::{stride_fractions, CamSettings};
+use gaitcam::cam::{stride_fractions, CamSettings, CamStage};
 use gaitcam::design::{Design, Override};
 use gaitcam::kinematics::{FourBar, FourBarBranch};
 use gaitcam::output::write_atomic;
@@ -45,6 +46,8 @@ enum StudyCommand {
     Variants(super::study_variants::VariantsArgs),
     /// Sweep the foot release's start and duration: clearance, scuffs, ground force, power ratio.
     Release(super::study_variants::ReleaseArgs),
+    /// Manufacturing tolerances: Monte Carlo of the as-built machine, worst case, sensitivity.
+    Tolerance(super::study_tolerance::ToleranceArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -172,6 +175,7 @@ pub fn run(args: &StudyArgs, set: &[Override], printer: &Printer) -> Result<Outc
         StudyCommand::FourBar(a) => run_four_bar(a, set, printer),
         StudyCommand::Variants(a) => super::study_variants::run(a, set, printer),
         StudyCommand::Release(a) => super::study_variants::run_release(a, set, printer),
+        StudyCommand::Tolerance(a) => super::study_tolerance::run(a, set, printer),
     }
 }
 
@@ -190,6 +194,22 @@ fn write_plot(path: &Path, svg: &str, printer: &Printer) -> Result<(), Failure> 
     Ok(())
 }
 
+/// The analysis's cams, or `None` after saying why they cannot be synthesized (exit 1).
+pub(super) fn synthesized_cams<'a>(
+    analysis: &'a Analysis,
+    printer: &Printer,
+) -> Option<&'a CamStage> {
+    match &analysis.cams {
+        Ok(s) => Some(s),
+        Err(infeasible) => {
+            printer.error(&format!(
+                "the design's cams cannot be synthesized: {infeasible}"
+            ));
+            None
+        }
+    }
+}
+
 fn run_step_length(
     args: &StepLengthArgs,
     set: &[Override],
@@ -205,14 +225,8 @@ fn run_step_length(
     settings.validate()?;
     let analysis = Analysis::of(&design, &Scope::cams(&Leg::BOTH))?;
     let traj = &analysis.trajectories;
-    let stage = match &analysis.cams {
-        Ok(s) => s,
-        Err(infeasible) => {
-            printer.error(&format!(
-                "the design's cams cannot be synthesized: {infeasible}"
-            ));
-            return Ok(Outcome::CheckFailed);
-        }
+    let Some(stage) = synthesized_cams(&analysis, printer) else {
+        return Ok(Outcome::CheckFailed);
     };
     let [data_leg, other_leg] = traj.data_order();
     let (Some(given), Some(opposite)) = (stage.leg(data_leg), stage.leg(other_leg)) else {

@@ -15,6 +15,7 @@ mod problems;
 mod reader;
 mod strength_fields;
 mod text;
+mod tolerances;
 mod types;
 mod validate;
 
@@ -24,6 +25,7 @@ pub use overrides::{apply_overrides, Override};
 pub use problems::{DesignError, Problem};
 pub use strength_fields::BUILTIN_CATALOG;
 pub use text::design_text;
+pub use tolerances::{ManufacturingTolerances, MAX_TOLERANCE_M, TOLERANCE_KEYS};
 pub use types::*;
 
 use std::path::{Path, PathBuf};

@@ -33,6 +33,10 @@ pub struct Design {
     pub foot_release: Option<FootRelease>,
     /// Optimizer settings.
     pub optimize: OptimizeSettings,
+    /// Manufacturing tolerances (`[tolerances]`, `gaitcam study tolerance`); left out of the resolved
+    /// design's JSON (and its hash) when the file writes none, so designs without them are unchanged.
+    #[serde(skip_serializing_if = "super::ManufacturingTolerances::all_assumed")]
+    pub tolerances: super::ManufacturingTolerances,
     /// The walking model (`[dynamics]`).
     pub dynamics: crate::dynamics::settings::DynamicsSettings,
     /// Where the roller catalog came from.

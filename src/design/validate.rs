@@ -48,6 +48,7 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
     let load_case = load_case_spec(&root, &source.base_dir, &mut p);
     let foot_release = foot_release_spec(&root, &drive, &mut p);
     let optimize = optimize_spec(&root, &hip_cam, &mut p);
+    let tolerances = super::tolerances::tolerances_spec(&root, &mut p);
     let dynamics = super::dynamics_fields::dynamics_spec(
         &root,
         foot_release.as_ref(),
@@ -81,6 +82,7 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
         load_case,
         foot_release,
         optimize,
+        tolerances,
         dynamics,
         catalog_source,
         catalog,

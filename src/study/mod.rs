@@ -8,6 +8,8 @@
 //!   offsets, both legs forward-solved, hip figures and kinematic step length.
 //! - `four_bar_drive`: the older prototype's four-bar hip drive against a design's target trajectory.
 //! - `charts`: SVG plots of both.
+//! - `tolerance`: the tolerance study, a seeded Monte Carlo, worst-case corners and sensitivities of
+//!   the as-built machine (manufacturing tolerances of links, pivots, cam, roller and guide).
 //!
 //! Depends on `kinematics`, `design`, `trajectory`, `cam` and `plot`; nothing depends on it but the CLI.
 
@@ -17,6 +19,7 @@ pub mod forward;
 pub mod four_bar_drive;
 pub mod step_length;
 mod text;
+pub mod tolerance;
 
 pub use cam_profile::{CamProfile, ProfileError};
 pub use charts::{four_bar_svg, step_length_svg};
@@ -76,6 +79,12 @@ pub enum StudyError {
     /// The design's own linkage does not assemble at heel strike (its cam could not have been made).
     #[error("{0} leg: the design's linkage at heel strike: {1}")]
     DesignPose(Leg, AssemblyFailure),
+    /// A Monte Carlo sample count out of range.
+    #[error("--samples: must be 1 to {max}, got {0}", max = tolerance::MAX_TOLERANCE_SAMPLES)]
+    ToleranceSamples(usize),
+    /// The nominal machine of the tolerance study does not run on its own cam (an internal error).
+    #[error("{0} leg: the nominal machine does not run on its cam: {1}")]
+    NominalMachine(Leg, String),
     /// A target curve that cannot be compared with.
     #[error("four-bar target: {0}")]
     Target(String),

@@ -19,4 +19,5 @@ mod safe_writes;
 mod simulate_command;
 mod stdout_writes;
 mod study_command;
+mod tolerance_study;
 mod validated_designs;
