@@ -1,4 +1,6 @@
-//! `gaitcam export DESIGN --out DIR`: manufacturing drawings (DXF, SVG) and CSV points of each leg's cam.
+//! `gaitcam export DESIGN --out DIR`: manufacturing drawings (DXF, SVG) and CSV points of each leg's cam,
+//! and on request the interchange formats (SolidWorks curves, CMM point lists, OpenSim motion and hip
+//! moment, a chord-polyline DXF).
 
 use super::{default_out_dir, load, Failure, Outcome};
 use crate::cli::printer::Printer;
@@ -6,7 +8,8 @@ use clap::{Args, ValueEnum};
 use gaitcam::analysis::{Analysis, Scope};
 use gaitcam::design::Override;
 use gaitcam::export::{
-    export_cams, ContourForm, DrawingUnits, ExportError, ExportOptions, Formats, KeyStandard,
+    export_cams, opensim, ContourForm, DrawingUnits, ExportError, ExportOptions, Formats,
+    KeyStandard,
 };
 use gaitcam::output::{check_target, write_atomic};
 use gaitcam::trajectory::Leg;
@@ -18,6 +21,16 @@ enum FileFormat {
     Dxf,
     Svg,
     Csv,
+    /// SolidWorks curve files (Curve Through XYZ Points) of both flanks and the pitch curve.
+    Sldcrv,
+    /// CMM point lists of both flanks (--spacing, --decimals).
+    Cmm,
+    /// OpenSim motion of the device (device_motion.mot).
+    Mot,
+    /// OpenSim storage of the device's hip moment (device_hip_moment.sto).
+    Sto,
+    /// DXF with the flanks as chord polylines (--chord-tolerance).
+    ChordDxf,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -67,6 +80,15 @@ pub struct ExportArgs {
     /// Keyway standard (default: the bore's unit system, DIN for a metric bore, ANSI for an inch one).
     #[arg(long, value_enum)]
     keyway: Option<KeywayArg>,
+    /// CMM point spacing along each flank (arc length), with its unit.
+    #[arg(long, default_value = "0.5 mm")]
+    spacing: String,
+    /// Decimals of the CMM point lists' numbers.
+    #[arg(long, default_value_t = 4)]
+    decimals: u32,
+    /// Largest sagitta of the chord DXF's chords against the exact curves, with its unit.
+    #[arg(long, default_value = "0.01 mm")]
+    chord_tolerance: String,
     /// DXF contours as arcs and lines, or as polylines with bulges.
     #[arg(long, value_enum, default_value = "arcs")]
     contour: ContourArg,
@@ -104,7 +126,14 @@ impl ExportArgs {
                 dxf: self.format.contains(&FileFormat::Dxf),
                 svg: self.format.contains(&FileFormat::Svg),
                 csv: self.format.contains(&FileFormat::Csv),
+                sldcrv: self.format.contains(&FileFormat::Sldcrv),
+                cmm: self.format.contains(&FileFormat::Cmm),
+                opensim: self.format.contains(&FileFormat::Mot),
+                chord_dxf: self.format.contains(&FileFormat::ChordDxf),
             },
+            cmm_spacing_m: length("spacing", &self.spacing)?,
+            cmm_decimals: self.decimals,
+            chord_tolerance_m: length("chord-tolerance", &self.chord_tolerance)?,
         })
     }
 }
@@ -117,6 +146,9 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
             let flag = match field {
                 "chordal_tolerance_m" => "tolerance",
                 "bore_diameter_m" => "bore",
+                "cmm_spacing_m" => "spacing",
+                "cmm_decimals" => "decimals",
+                "chord_tolerance_m" => "chord-tolerance",
                 other => other,
             };
             Failure::message(format!("--{flag}: {reason}"))
@@ -155,7 +187,7 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
     if args.keyway.is_none() {
         options.keyway = KeyStandard::for_bore(options.bore_diameter_m);
     }
-    let export = match export_cams(&design, traj, stage, &options) {
+    let mut export = match export_cams(&design, traj, stage, &options) {
         Ok(e) => e,
         Err(e) if e.is_design_outcome() => {
             printer.error(&format!("drawings NOT MADE: {e}"));
@@ -163,6 +195,18 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
         }
         Err(e) => return Err(e.into()),
     };
+    if args.format.contains(&FileFormat::Sto) {
+        export.files.push((
+            opensim::MOMENT_FILE.to_string(),
+            opensim::device_hip_moment_sto(
+                &design,
+                &stage.settings,
+                traj.data_leg,
+                &analysis.loads,
+            )
+            .into_bytes(),
+        ));
+    }
     // Refuse before writing anything, so a refused export leaves the folder as it was. A symbolic link
     // (even a dangling one), a device or a FIFO is refused with --force too.
     for (name, _) in &export.files {

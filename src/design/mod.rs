@@ -10,6 +10,7 @@
 mod builtin;
 mod drive_fields;
 mod dynamics_fields;
+mod key_points;
 mod overrides;
 mod problems;
 mod reader;
@@ -20,6 +21,7 @@ mod validate;
 
 pub use builtin::{builtin_design_text, BUILTIN_NAME};
 pub use drive_fields::{BUILTIN_MOTORS, BUILTIN_WORM_SETS};
+pub use key_points::read_key_points;
 pub use overrides::{apply_overrides, Override};
 pub use problems::{DesignError, Problem};
 pub use strength_fields::BUILTIN_CATALOG;

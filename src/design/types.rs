@@ -62,6 +62,8 @@ pub enum DataSource {
     Winter,
     /// A CSV file (path resolved against the design file's folder).
     Csv(String),
+    /// An OpenSim Storage file, `.mot` or `.sto` (path resolved against the design file's folder).
+    Storage(String),
 }
 
 /// How the opposite leg's series is made.
@@ -152,6 +154,10 @@ pub struct JointFit {
     pub method: FitMethod,
     /// Fit the negated data, as the study did for the hip (theta4 = -series).
     pub negate: bool,
+    /// A designed trajectory (`key-points`, degrees) fitted instead of the data column: resampled on
+    /// [`crate::gait::BEZIER_RESAMPLE_POINTS`] points over the stride (closed convention).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub key_points: Option<crate::gait::BezierCurve>,
 }
 
 /// The body the orthosis fits.

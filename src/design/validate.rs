@@ -6,7 +6,9 @@ use super::reader::Section;
 use super::strength_fields as sf;
 use super::types::*;
 use super::{DesignSource, SCHEMA_VERSION};
-use crate::gait::{GaitTable, HarmonicSelection, PeriodConvention, StrideSampling};
+use crate::gait::{
+    GaitTable, HarmonicSelection, PeriodConvention, StrideSampling, BEZIER_RESAMPLE_POINTS,
+};
 use crate::kinematics::Branch;
 use crate::units::Dimension::*;
 use sha2::{Digest, Sha256};
@@ -109,11 +111,16 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
         (DataSource::Winter, Some(GaitTable::winter()))
     } else {
         let path = source.base_dir.join(&data_text);
+        let kind = if crate::gait::data::is_storage_path(&path) {
+            DataSource::Storage
+        } else {
+            DataSource::Csv
+        };
         match GaitTable::from_path(&path) {
-            Ok(t) => (DataSource::Csv(path.display().to_string()), Some(t)),
+            Ok(t) => (kind(path.display().to_string()), Some(t)),
             Err(e) => {
                 p.push(g.path_of("data"), format!("\"{data_text}\": {e}"));
-                (DataSource::Csv(data_text.clone()), None)
+                (kind(data_text.clone()), None)
             }
         }
     };
@@ -186,8 +193,22 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
         PeriodConvention::Exact => table.len().saturating_sub(1),
     };
     for (key, fit) in [("hip", &hip), ("knee", &knee), ("ankle", &ankle)] {
-        if let Err(e) = table.column(&fit.column) {
-            p.push(format!("gait.{key}.column"), e.to_string());
+        // A designed trajectory is resampled on its own points and needs no data column.
+        let n = if fit.key_points.is_some() {
+            BEZIER_RESAMPLE_POINTS
+        } else {
+            n
+        };
+        if fit.key_points.is_none() {
+            if let Err(e) = table.column(&fit.column) {
+                p.push(format!("gait.{key}.column"), e.to_string());
+            }
+        }
+        if let (Some(_), OppositeLeg::SampleShift { .. }) = (&fit.key_points, opposite_leg) {
+            p.push(
+                "gait.opposite-leg.method",
+                format!("\"sample-shift\" shifts the data table's samples, but gait.{key} is designed by key-points: use method = \"phase-shift\""),
+            );
         }
         if let HarmonicSelection::Explicit(ks) = &fit.selection {
             for &k in ks {
@@ -236,6 +257,7 @@ fn joint_fit(
             selection: HarmonicSelection::Explicit(ks.to_vec()),
             method: FitMethod::LeastSquares,
             negate: false,
+            key_points: None,
         });
     };
     let column = j.string("column", Some(default_column), p);
@@ -289,12 +311,17 @@ fn joint_fit(
         p,
     );
     let negate = j.boolean("negate", false, p);
+    // Some(None): key points given, with problems (already reported).
+    let key_points = j
+        .has("key-points")
+        .then(|| super::key_points::key_points(&j, "key-points", p));
     j.finish(p);
     Some(JointFit {
         column,
         selection: selection?,
         method: method?,
         negate,
+        key_points: key_points.map_or(Some(None), |k| k.map(Some))?,
     })
 }
 

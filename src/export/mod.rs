@@ -11,18 +11,28 @@
 //! - `keyway`: hub keyways by ANSI B17.1 and DIN 6885.
 //! - `drawing`: the format-neutral drawing; `sheet`: the cam drawing's layout.
 //! - `dxf_writer` (R2000, the `dxf` crate), `svg_writer` (the `svg` crate), `points_csv`.
+//! - Interchange formats: `sldcrv` (SolidWorks curve files), `cmm` (CMM point lists by arc length with
+//!   normals), `opensim` (the device's motion `.mot` and hip moment `.sto`), `chords` and `chord_dxf`
+//!   (flanks as chord polylines within a chord tolerance).
 //!
 //! Everything is a pure function of the design and the cam stage: identical input gives identical bytes
 //! (no dates, no random identifiers). Files are returned as bytes; the caller writes them
 //! ([`crate::output::write_atomic`]). Conventions and CAD/CAM import: `docs/export.md`.
 
 pub mod biarc;
+pub mod chord_dxf;
+pub mod chords;
+pub mod cmm;
 pub mod drawing;
 mod dxf_writer;
+#[cfg(test)]
+mod interchange_tests;
 pub mod keyway;
+pub mod opensim;
 mod points_csv;
 pub mod profile;
 mod sheet;
+pub mod sldcrv;
 mod svg_writer;
 #[cfg(test)]
 mod tests;
@@ -50,7 +60,7 @@ pub use svg_writer::svg_string;
 
 use crate::cam::{CamLeg, CamStage};
 use crate::design::Design;
-use crate::trajectory::{HipTrajectories, Leg};
+use crate::trajectory::{HipTrajectories, Leg, LegTrajectory};
 use crate::units::display_si;
 use biarc::FitFailure;
 use serde::Serialize;
@@ -118,14 +128,28 @@ pub struct Formats {
     pub svg: bool,
     /// CSV points.
     pub csv: bool,
+    /// SolidWorks curve files of both flanks and the pitch curve.
+    pub sldcrv: bool,
+    /// CMM point lists of both flanks.
+    pub cmm: bool,
+    /// OpenSim motion (`.mot`) of the device, both legs together. The hip moment (`.sto`) reads the
+    /// analysis' load history: [`opensim::device_hip_moment_sto`], which `gaitcam export` adds.
+    pub opensim: bool,
+    /// The DXF with the flanks as chord polylines.
+    pub chord_dxf: bool,
 }
 
 impl Default for Formats {
+    /// The drawings and points (DXF, SVG, CSV); the interchange formats only when asked for.
     fn default() -> Self {
         Formats {
             dxf: true,
             svg: true,
             csv: true,
+            sldcrv: false,
+            cmm: false,
+            opensim: false,
+            chord_dxf: false,
         }
     }
 }
@@ -144,8 +168,15 @@ pub struct ExportOptions {
     pub keyway: KeyStandard,
     /// DXF contour form. Default arcs and lines.
     pub contour: ContourForm,
-    /// Files to write. Default all three.
+    /// Files to write. Default DXF, SVG and CSV.
     pub formats: Formats,
+    /// Spacing of the CMM points along each flank (arc length), m; adjusted to divide the flank evenly.
+    /// Default 5e-4 (0.5 mm).
+    pub cmm_spacing_m: f64,
+    /// Decimals of the CMM point lists' numbers. Default 4 (0.1 um in mm).
+    pub cmm_decimals: u32,
+    /// Largest sagitta of the chord DXF's chords against the exact curves, m. Default 1e-5 (0.01 mm).
+    pub chord_tolerance_m: f64,
 }
 
 impl Default for ExportOptions {
@@ -157,6 +188,9 @@ impl Default for ExportOptions {
             keyway: KeyStandard::AnsiB17_1,
             contour: ContourForm::Arcs,
             formats: Formats::default(),
+            cmm_spacing_m: 5e-4,
+            cmm_decimals: 4,
+            chord_tolerance_m: 1e-5,
         }
     }
 }
@@ -168,19 +202,52 @@ const CHORDAL_TOLERANCE_MAX_M: f64 = 1e-3;
 /// SVG coordinates no longer resolve it).
 const CHORDAL_TOLERANCE_MIN_M: f64 = 1e-7;
 
+/// Smallest CMM point spacing accepted, m (1 um: finer than any probe can resolve along a flank).
+const CMM_SPACING_MIN_M: f64 = 1e-6;
+
+/// Largest CMM point spacing accepted, m (50 mm: a few points per flank).
+const CMM_SPACING_MAX_M: f64 = 5e-2;
+
+/// A length setting within [min, max] or an error naming the field.
+fn length_within(field: &'static str, v: f64, min: f64, max: f64) -> Result<(), ExportError> {
+    if v.is_finite() && (min..=max).contains(&v) {
+        return Ok(());
+    }
+    Err(ExportError::Option {
+        field,
+        value: v,
+        reason: format!(
+            "must be between {} and {}, got {}",
+            display_si(min, "m", 4),
+            display_si(max, "m", 4),
+            display_si(v, "m", 4)
+        ),
+    })
+}
+
 impl ExportOptions {
     /// Checks the settings: finite, positive, in range.
     pub fn validate(&self) -> Result<(), ExportError> {
-        let t = self.chordal_tolerance_m;
-        if !(t.is_finite() && (CHORDAL_TOLERANCE_MIN_M..=CHORDAL_TOLERANCE_MAX_M).contains(&t)) {
+        for (field, v) in [
+            ("chordal_tolerance_m", self.chordal_tolerance_m),
+            ("chord_tolerance_m", self.chord_tolerance_m),
+        ] {
+            length_within(field, v, CHORDAL_TOLERANCE_MIN_M, CHORDAL_TOLERANCE_MAX_M)?;
+        }
+        length_within(
+            "cmm_spacing_m",
+            self.cmm_spacing_m,
+            CMM_SPACING_MIN_M,
+            CMM_SPACING_MAX_M,
+        )?;
+        if self.cmm_decimals > crate::units::decimal::MAX_DECIMALS {
             return Err(ExportError::Option {
-                field: "chordal_tolerance_m",
-                value: t,
+                field: "cmm_decimals",
+                value: f64::from(self.cmm_decimals),
                 reason: format!(
-                    "must be between {} and {}, got {}",
-                    display_si(CHORDAL_TOLERANCE_MIN_M, "m", 4),
-                    display_si(CHORDAL_TOLERANCE_MAX_M, "m", 4),
-                    display_si(t, "m", 4)
+                    "must be at most {}, got {}",
+                    crate::units::decimal::MAX_DECIMALS,
+                    self.cmm_decimals
                 ),
             });
         }
@@ -239,6 +306,14 @@ pub enum ExportError {
         /// Bore diameter, m.
         bore_diameter_m: f64,
     },
+    /// The device's motion could not be solved forward from a cam (an outcome of the design).
+    #[error("{leg} leg: the device motion cannot be made: {reason}")]
+    Motion {
+        /// The leg.
+        leg: Leg,
+        /// Why.
+        reason: String,
+    },
     /// The DXF library failed (a bug).
     #[error("internal error writing the DXF of the {leg} leg: {reason}")]
     Dxf {
@@ -255,7 +330,10 @@ impl ExportError {
     pub fn is_design_outcome(&self) -> bool {
         matches!(
             self,
-            ExportError::Fit { .. } | ExportError::BoreTooLarge { .. } | ExportError::NoKey { .. }
+            ExportError::Fit { .. }
+                | ExportError::BoreTooLarge { .. }
+                | ExportError::NoKey { .. }
+                | ExportError::Motion { .. }
         )
     }
 }
@@ -291,7 +369,8 @@ pub struct CurveFit {
 /// The export of every leg: the files (name, bytes) and the fit figures.
 #[derive(Debug, Clone)]
 pub struct Export {
-    /// Files in a predictable order: per leg (right, then left as synthesized) DXF, SVG, CSV.
+    /// Files in a predictable order: per leg (right, then left as synthesized) DXF, SVG, CSV, then the
+    /// leg's SolidWorks curves, CMM lists and chord DXF; last the device motion (`.mot`).
     pub files: Vec<(String, Vec<u8>)>,
     /// Per leg.
     pub legs: Vec<LegExport>,
@@ -340,9 +419,74 @@ pub fn export_cams(
                 points_csv(cam, options.units).into_bytes(),
             ));
         }
+        interchange_files(
+            design,
+            traj.leg(cam.leg),
+            stage,
+            cam,
+            &sheet,
+            options,
+            &mut out,
+        )?;
         out.legs.push(leg_export(cam, &sheet));
     }
+    if options.formats.opensim {
+        out.files.push((
+            opensim::MOTION_FILE.to_string(),
+            opensim::device_motion_mot(design, traj, stage)?.into_bytes(),
+        ));
+    }
     Ok(out)
+}
+
+/// One leg's interchange files (SolidWorks curves, CMM point lists, chord DXF), as `options` asks.
+fn interchange_files(
+    design: &Design,
+    traj: &LegTrajectory,
+    stage: &CamStage,
+    cam: &CamLeg,
+    sheet: &CamSheet,
+    options: &ExportOptions,
+    out: &mut Export,
+) -> Result<(), ExportError> {
+    let stem = file_stem(cam.leg, options.units);
+    if options.formats.sldcrv {
+        for curve in Curve::ALL {
+            out.files.push((
+                format!("{stem}_{}.sldcrv", curve.slug()),
+                sldcrv::sldcrv_text(cam, curve, options.units).into_bytes(),
+            ));
+        }
+    }
+    if options.formats.cmm {
+        for curve in [Curve::InnerFlank, Curve::OuterFlank] {
+            let points = cmm::cmm_points(&stage.settings, traj, curve, options.cmm_spacing_m)
+                .map_err(|failure| ExportError::Fit {
+                    leg: cam.leg,
+                    curve: curve.name(),
+                    failure,
+                })?;
+            out.files.push((
+                format!("{stem}_{}_cmm.csv", curve.slug()),
+                cmm::cmm_csv(&points, options.units, options.cmm_decimals).into_bytes(),
+            ));
+        }
+    }
+    if options.formats.chord_dxf {
+        let chords = chord_dxf::chord_curves(&stage.settings, traj, options.chord_tolerance_m)?;
+        let drawing =
+            chord_dxf::chord_drawing(sheet, &chords, options.chord_tolerance_m, options.units);
+        out.files.push((
+            format!("{stem}_chords.dxf"),
+            dxf_bytes(
+                &drawing,
+                ContourForm::Polyline,
+                &design.content_hash,
+                cam.leg,
+            )?,
+        ));
+    }
+    Ok(())
 }
 
 /// The files only: (file name, bytes) for every leg, for callers that just write them.

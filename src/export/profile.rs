@@ -39,6 +39,24 @@ impl Curve {
         }
     }
 
+    /// The curve's name in file names: `pitch`, `inner_flank`, `outer_flank`.
+    pub fn slug(self) -> &'static str {
+        match self {
+            Curve::Pitch => "pitch",
+            Curve::InnerFlank => "inner_flank",
+            Curve::OuterFlank => "outer_flank",
+        }
+    }
+
+    /// This curve's point of a cam point, m.
+    pub fn point_of(self, p: &CamPoint) -> [f64; 2] {
+        match self {
+            Curve::Pitch => p.pitch_m,
+            Curve::InnerFlank => p.inner_flank_m,
+            Curve::OuterFlank => p.outer_flank_m,
+        }
+    }
+
     /// The point of this curve and the unit tangent (growing t) at a cam point; the roller radius
     /// `rho_m` recovers the tangent.
     pub fn point_and_tangent(self, p: &CamPoint, rho_m: f64) -> Result<(V2, V2), String> {

@@ -485,7 +485,7 @@ fn title_block(
 }
 
 /// The chordal tolerance in drawing units with enough digits to show it (0.01 mm, 0.0004 in).
-fn tolerance_text(tol_m: f64, units: DrawingUnits) -> String {
+pub(super) fn tolerance_text(tol_m: f64, units: DrawingUnits) -> String {
     let v = tol_m * units.per_metre();
     let s = format!("{v:.6}");
     s.trim_end_matches('0').trim_end_matches('.').to_string()

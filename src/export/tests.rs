@@ -13,7 +13,8 @@ use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-fn reference() -> &'static (Design, HipTrajectories, CamStage) {
+/// The built-in reference design, its trajectories and cams, made once for every export test.
+pub(super) fn reference() -> &'static (Design, HipTrajectories, CamStage) {
     static R: OnceLock<(Design, HipTrajectories, CamStage)> = OnceLock::new();
     R.get_or_init(|| {
         let design = load_design(&DesignSource::builtin(), &[]).unwrap();

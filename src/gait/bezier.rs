@@ -13,15 +13,17 @@
 //! d0 >= 0, d2 >= 0 and d1 >= -sqrt(d0 d2). The curve runs from x = 0 to x = 1 and is treated as periodic;
 //! give the last point the first one's y for a closed trajectory.
 
+use super::data::GaitTable;
 use super::error::GaitError;
 use super::fit::{fit_period, Fit, HarmonicSelection, PeriodConvention};
+use super::sampling::CYCLE_COLUMN;
 use crate::tolerance::{BEZIER_MAX_ITERATIONS, BEZIER_PARAMETER};
 
 /// Points per stride at which the study resampled its Bezier trajectories before fitting (brief section 2).
 pub const BEZIER_RESAMPLE_POINTS: usize = 100;
 
 /// A validated chain of cubic Bezier segments y(x) over one stride, x in [0, 1].
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct BezierCurve {
     points: Vec<[f64; 2]>,
 }
@@ -91,6 +93,20 @@ impl BezierCurve {
     /// y at x = i/n for i = 0..n-1: one period of n equispaced samples, without the repeated end point.
     pub fn resample(&self, n: usize) -> Vec<f64> {
         (0..n).map(|i| self.y_at(i as f64 / n as f64)).collect()
+    }
+}
+
+impl GaitTable {
+    /// A closed table of a key-point curve: `cycle_percent` 0, 100/n, ..., 100 and `column` = y at
+    /// x = i/n for i = 0..=n (the last row, x = 1, repeats the first: y is periodic).
+    pub fn from_bezier(curve: &BezierCurve, n: usize, column: &str) -> Self {
+        let mut y = curve.resample(n);
+        y.push(curve.y_at(1.0));
+        let cycle = (0..=n).map(|i| 100.0 * i as f64 / n as f64).collect();
+        GaitTable::from_parts(
+            vec![CYCLE_COLUMN.to_string(), column.to_string()],
+            vec![cycle, y],
+        )
     }
 }
 

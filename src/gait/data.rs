@@ -92,13 +92,23 @@ impl GaitTable {
         Ok(Self { columns, data })
     }
 
-    /// Reads and parses a CSV file; a missing or unreadable file is an error naming the path.
+    /// Reads and parses a gait data file: an OpenSim Storage file when its name ends in `.mot` or `.sto`
+    /// ([`GaitTable::from_storage_str`]), else CSV. A missing or unreadable file is an error naming the path.
     pub fn from_path(path: &Path) -> Result<Self, GaitError> {
         let text = crate::input::read_text(path).map_err(|source| GaitError::Io {
             path: path.to_path_buf(),
             source,
         })?;
-        Self::from_csv_str(&text)
+        if is_storage_path(path) {
+            Self::from_storage_str(&text)
+        } else {
+            Self::from_csv_str(&text)
+        }
+    }
+
+    /// A table from its columns (names and equally long sample columns), for readers of other formats.
+    pub(super) fn from_parts(columns: Vec<String>, data: Vec<Vec<f64>>) -> Self {
+        Self { columns, data }
     }
 
     /// Winter's natural-cadence sagittal angles (columns `cycle_percent`, `hip_deg`, `knee_deg`,
@@ -149,6 +159,13 @@ impl GaitTable {
             joint_column(name)
         }
     }
+}
+
+/// True for a file name ending in `.mot` or `.sto` (any case): an OpenSim Storage file.
+pub fn is_storage_path(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("mot") || e.eq_ignore_ascii_case("sto"))
 }
 
 fn csv_error(error: csv::Error) -> GaitError {

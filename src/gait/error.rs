@@ -26,6 +26,15 @@ pub enum GaitError {
         message: String,
     },
 
+    /// An OpenSim Storage (`.mot`, `.sto`) file that does not follow the format or lacks a joint column.
+    #[error("OpenSim storage{}: {reason}", if *line > 0 { format!(" line {line}") } else { String::new() })]
+    Storage {
+        /// 1-based line, 0 when the problem is not on one line.
+        line: usize,
+        /// What is wrong.
+        reason: String,
+    },
+
     /// No header, or a header without data rows, or an empty sample array.
     #[error("empty gait data: {what}")]
     EmptyData {

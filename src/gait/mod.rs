@@ -2,7 +2,7 @@
 //! series in the stride fraction t (period 1), the study's way (brief section 2) and the exact way.
 //!
 //! Layers, each using only those before it:
-//! `error` -> `data` (CSV gait tables, Winter's embedded), `sampling` (closed or open, from
+//! `error` -> `data` (CSV gait tables, Winter's embedded), `storage` (OpenSim `.mot`/`.sto`), `sampling` (closed or open, from
 //! `cycle_percent`) -> `series` (the Fourier series, analytic
 //! derivatives, phase shift) -> `fit` (least squares by FFT, period conventions, automatic harmonic
 //! selection) -> `minimax` (Chebyshev fit by linear program), `shift` (opposite leg), `bezier` (key-point
@@ -16,6 +16,7 @@ pub mod minimax;
 pub mod sampling;
 pub mod series;
 pub mod shift;
+pub mod storage;
 
 pub use bezier::{fit_bezier, BezierCurve, BEZIER_RESAMPLE_POINTS};
 pub use data::{joint_column, GaitTable};
@@ -28,3 +29,4 @@ pub use minimax::fit_minimax;
 pub use sampling::{StrideSampling, CYCLE_COLUMN};
 pub use series::{FourierSeries, Harmonic};
 pub use shift::{circular_shift, opposite_leg, study_shift_samples};
+pub use storage::Storage;

@@ -19,7 +19,7 @@ pub use text::fit_text;
 use crate::design::{Design, FitMethod, OppositeLeg};
 use crate::gait::{
     circular_shift, fit_least_squares, fit_minimax, Fit, FitReport, FourierSeries, GaitError,
-    HarmonicSelection, PeriodConvention,
+    GaitTable, HarmonicSelection, PeriodConvention, BEZIER_RESAMPLE_POINTS,
 };
 use serde::Serialize;
 
@@ -107,14 +107,13 @@ pub fn shift_in_period(data: &[f64], convention: PeriodConvention, shift: isize)
     shifted
 }
 
-/// Fits one period of samples by `method` in the design's period convention.
+/// Fits a 0 %..100 % table's samples by `method` in the period convention `period`.
 pub fn fit_joint_samples(
     samples: &[f64],
-    design: &Design,
+    period: PeriodConvention,
     method: FitMethod,
     selection: &HarmonicSelection,
 ) -> Result<Fit, GaitError> {
-    let period = design.gait.period;
     match method {
         FitMethod::LeastSquares => fit_least_squares(samples, period, selection),
         FitMethod::Minimax => {
@@ -142,11 +141,26 @@ pub fn joint_trajectories(
     design: &Design,
     hip: &crate::design::JointFit,
 ) -> Result<HipTrajectories, GaitError> {
-    let raw = design.gait.table.column(&hip.column)?;
+    // A designed trajectory: its key-point curve resampled as a closed table (the study's 100 points).
+    let designed = hip
+        .key_points
+        .as_ref()
+        .map(|c| GaitTable::from_bezier(c, BEZIER_RESAMPLE_POINTS, "key_points"));
+    let (raw, period, source) = match &designed {
+        Some(table) => (
+            table.column("key_points")?,
+            PeriodConvention::Exact,
+            format!("Bezier key points ({BEZIER_RESAMPLE_POINTS} samples)"),
+        ),
+        None => (
+            design.gait.table.column(&hip.column)?,
+            design.gait.period,
+            hip.column.clone(),
+        ),
+    };
     let sign = if hip.negate { -1.0 } else { 1.0 };
     let data: Vec<f64> = raw.iter().map(|x| sign * x).collect();
-    let period = design.gait.period;
-    let given_fit = fit_joint_samples(&data, design, hip.method, &hip.selection)?;
+    let given_fit = fit_joint_samples(&data, period, hip.method, &hip.selection)?;
     let negated = if hip.negate { "negated " } else { "" };
     let data_leg = design.gait.data_leg;
     let given = LegTrajectory {
@@ -155,9 +169,8 @@ pub fn joint_trajectories(
         samples_deg: period.period(&data).to_vec(),
         fit: given_fit,
         provenance: format!(
-            "{}fit of {negated}{} ({period} convention)",
+            "{}fit of {negated}{source} ({period} convention)",
             method_name(hip.method),
-            hip.column
         ),
         sign: if hip.negate { -1.0 } else { 1.0 },
     };
@@ -166,7 +179,7 @@ pub fn joint_trajectories(
     let opposite = match design.gait.opposite_leg {
         OppositeLeg::SampleShift { shift_samples } => {
             let shifted = shift_in_period(&data, period, shift_samples as isize);
-            let fit = fit_joint_samples(&shifted, design, hip.method, &hip.selection)?;
+            let fit = fit_joint_samples(&shifted, period, hip.method, &hip.selection)?;
             LegTrajectory {
                 leg: data_leg.other(),
                 heel_strike_fraction,

@@ -8,6 +8,7 @@
 //! Conversion factors are exact by definition (1 in = 0.0254 m, 1 lbf = 4.4482216152605 N,
 //! 1 oz = lbf / 16), see `docs/design-file.md`.
 
+pub mod decimal;
 mod display;
 mod table;
 

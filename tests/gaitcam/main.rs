@@ -10,6 +10,7 @@ mod export_command;
 mod fit_command;
 mod gait_sampling;
 mod golden;
+mod interchange_formats;
 mod optimize_command;
 mod options_refused;
 mod report_html;
