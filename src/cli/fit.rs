@@ -1,12 +1,19 @@
-//! `gaitcam fit`: a Fourier series fitted to one joint's gait data.
+//! `gaitcam fit`: a Fourier series fitted to one joint's gait data, or to a designed key-point trajectory.
 
 use super::{Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
-use gaitcam::gait::{FitMethod, GaitTable, HarmonicSelection, PeriodConvention, StrideSampling};
+use gaitcam::design::read_key_points;
+use gaitcam::gait::{
+    joint_column, FitMethod, GaitTable, HarmonicSelection, PeriodConvention, StrideSampling,
+    BEZIER_RESAMPLE_POINTS,
+};
+use gaitcam::input::read_text;
 use gaitcam::output::write_atomic;
 use gaitcam::plot::render_svg;
-use gaitcam::trajectory::{fit_chart, fit_csv, fit_text, run_fit, FitRequest, FitSummary};
+use gaitcam::trajectory::{
+    fit_chart, fit_csv, fit_text, key_point_series, run_fit, FitRequest, FitSummary,
+};
 use gaitcam::units::{parse_si, Dimension};
 use std::path::PathBuf;
 
@@ -22,9 +29,14 @@ enum Period {
 
 #[derive(Debug, Args)]
 pub struct FitArgs {
-    /// Gait data CSV (columns by name, degrees); default: Winter's natural-cadence table, embedded.
-    #[arg(long)]
+    /// Gait data CSV (columns by name, degrees) or OpenSim .mot/.sto; default: Winter's natural-cadence
+    /// table, embedded.
+    #[arg(long, conflicts_with = "key_points")]
     data: Option<PathBuf>,
+    /// A designed trajectory: a TOML file with key-points = [[stride fraction, "angle"], ...] (cubic
+    /// Bezier control points), resampled on 100 points and fitted.
+    #[arg(long)]
+    key_points: Option<PathBuf>,
     /// Joint (hip, knee, ankle) or column name.
     #[arg(long, default_value = "hip")]
     joint: String,
@@ -88,9 +100,19 @@ fn period_of(given: Option<Period>, table: &GaitTable) -> Result<PeriodConventio
 }
 
 pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
-    let table = match &args.data {
-        Some(p) => GaitTable::from_path(p).map_err(|e| Failure::context("--data", e))?,
-        None => GaitTable::winter(),
+    let curve = match &args.key_points {
+        Some(p) => {
+            let text = read_text(p).map_err(|e| Failure::context("--key-points", e))?;
+            Some(read_key_points(&p.display().to_string(), &text)?)
+        }
+        None => None,
+    };
+    let table = match (&args.data, &curve) {
+        (_, Some(c)) => {
+            GaitTable::from_bezier(c, BEZIER_RESAMPLE_POINTS, joint_column(&args.joint))
+        }
+        (Some(p), None) => GaitTable::from_path(p).map_err(|e| Failure::context("--data", e))?,
+        (None, None) => GaitTable::winter(),
     };
     let selection = match (&args.harmonics, &args.max_error) {
         (Some(ks), _) => HarmonicSelection::Explicit(ks.clone()),
@@ -138,11 +160,23 @@ pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
     // Draw before printing so that a failure leaves neither.
     let svg = match &args.plot {
         Some(_) => {
-            let chart = fit_chart(
-                &format!("{} fit ({})", args.joint, outcome.provenance),
+            let title = match &curve {
+                Some(c) => format!(
+                    "{} fit of Bezier key points ({} segments, resampled on {BEZIER_RESAMPLE_POINTS} points)",
+                    args.joint,
+                    c.segments()
+                ),
+                None => format!("{} fit ({})", args.joint, outcome.provenance),
+            };
+            let mut chart = fit_chart(
+                &title,
                 &format!("{} angle (deg)", args.joint),
                 &[(&args.joint, &outcome.fit, &outcome.samples_deg)],
             );
+            if let Some(c) = &curve {
+                let sign = if args.negate { -1.0 } else { 1.0 };
+                chart.series.extend(key_point_series(c, sign));
+            }
             Some(render_svg(&chart)?)
         }
         None => None,

@@ -250,6 +250,82 @@ mod tests {
         assert!(BezierCurve::new(vec![[0.0, 0.0], [0.4, 0.0], [0.3, 0.0], [1.0, 0.0]]).is_ok());
     }
 
+    /// Closed form at the ends of a cubic Bezier: B(0) = P0, B(1) = P3, B'(0) = 3 (P1 - P0),
+    /// B'(1) = 3 (P3 - P2), so dy/dx at a segment's ends is the slope of the control polygon's end legs.
+    /// Checked by one-sided differences of y_at on every segment of a three-segment curve.
+    #[test]
+    fn the_curve_passes_through_its_end_points_with_the_control_polygons_tangents() {
+        let p = vec![
+            [0.0, 10.0],
+            [0.1, 14.0],
+            [0.25, 20.0],
+            [0.3, 18.0],
+            [0.4, 15.0],
+            [0.55, -6.0],
+            [0.7, -8.0],
+            [0.8, -9.0],
+            [0.9, 8.0],
+            [1.0, 10.0],
+        ];
+        let curve = BezierCurve::new(p.clone()).unwrap();
+        let h = 1e-6;
+        for s in 0..3 {
+            let (p0, p1, p2, p3) = (p[3 * s], p[3 * s + 1], p[3 * s + 2], p[3 * s + 3]);
+            assert!(
+                (curve.y_at(p0[0]) - p0[1]).abs() < 1e-12,
+                "segment {s} start"
+            );
+            assert!(
+                (curve.y_at(p3[0] - 1e-13) - p3[1]).abs() < 1e-9,
+                "segment {s} end"
+            );
+            let start = (curve.y_at(p0[0] + h) - curve.y_at(p0[0])) / h;
+            let end = (curve.y_at(p3[0] - 1e-13) - curve.y_at(p3[0] - h)) / h;
+            let polygon_start = (p1[1] - p0[1]) / (p1[0] - p0[0]);
+            let polygon_end = (p3[1] - p2[1]) / (p3[0] - p2[0]);
+            let close = |a: f64, b: f64| (a - b).abs() < 1e-3 * b.abs().max(1.0);
+            assert!(close(start, polygon_start), "{s}: {start} {polygon_start}");
+            assert!(close(end, polygon_end), "{s}: {end} {polygon_end}");
+        }
+        // x = 1 is the stride's end, taken modulo 1: the start again (the curve closes).
+        assert_eq!(curve.y_at(1.0), 10.0);
+    }
+
+    /// Key points sampled off a known series f(t) = 10 + 20 cos(2 pi t) + 5 sin(4 pi t): 20 segments
+    /// with end points on f and inner control points along its tangents (cubic Hermite in Bezier form,
+    /// P1 = P0 + (h/3)(1, f'), P2 = P3 - (h/3)(1, f'); its error is at most h^4 max|f(4)| / 384,
+    /// 2.5e-3 deg for h = 0.05), resampled on 100 points and fitted: the series comes back within that.
+    #[test]
+    fn key_points_off_a_fourier_series_fit_back_to_it() {
+        let f = |t: f64| 10.0 + 20.0 * (TAU * t).cos() + 5.0 * (2.0 * TAU * t).sin();
+        let df = |t: f64| -20.0 * TAU * (TAU * t).sin() + 10.0 * TAU * (2.0 * TAU * t).cos();
+        let m = 20;
+        let h = 1.0 / m as f64;
+        let mut points = vec![[0.0, f(0.0)]];
+        for i in 0..m {
+            let (a, b) = (i as f64 * h, (i + 1) as f64 * h);
+            points.push([a + h / 3.0, f(a) + h / 3.0 * df(a)]);
+            points.push([b - h / 3.0, f(b) - h / 3.0 * df(b)]);
+            points.push([b, f(b)]);
+        }
+        points[3 * m][0] = 1.0;
+        let curve = BezierCurve::new(points).unwrap();
+        let fit = fit_bezier(&curve, BEZIER_RESAMPLE_POINTS, &HarmonicSelection::up_to(3)).unwrap();
+        let bound = h.powi(4) * (20.0 * TAU.powi(4) + 5.0 * (2.0 * TAU).powi(4)) / 384.0;
+        assert!((fit.series.mean - 10.0).abs() < bound);
+        let t = &fit.series.terms;
+        assert!(
+            (t[0].cos - 20.0).abs() < bound && t[0].sin.abs() < bound,
+            "{t:?}"
+        );
+        assert!(
+            t[1].cos.abs() < bound && (t[1].sin - 5.0).abs() < bound,
+            "{t:?}"
+        );
+        assert!(t[2].cos.abs() < bound && t[2].sin.abs() < bound, "{t:?}");
+        assert!(fit.report.max_error < bound);
+    }
+
     #[test]
     fn parameter_solve_inverts_a_nonlinear_x() {
         let xs = [0.0, 0.0, 0.9, 1.0];

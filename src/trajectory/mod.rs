@@ -13,7 +13,7 @@ mod summary;
 mod text;
 
 pub use request::{run_fit, FitOutcome, FitRequest};
-pub use summary::{fit_chart, fit_csv, hip_chart, FitSummary, TermJson};
+pub use summary::{fit_chart, fit_csv, hip_chart, key_point_series, FitSummary, TermJson};
 pub use text::fit_text;
 
 use crate::design::{Design, FitMethod, OppositeLeg};
@@ -150,7 +150,7 @@ pub fn joint_trajectories(
         Some(table) => (
             table.column("key_points")?,
             PeriodConvention::Exact,
-            format!("Bezier key points ({BEZIER_RESAMPLE_POINTS} samples)"),
+            format!("Bezier key points resampled on {BEZIER_RESAMPLE_POINTS} points"),
         ),
         None => (
             design.gait.table.column(&hip.column)?,

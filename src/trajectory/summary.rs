@@ -134,6 +134,35 @@ pub fn fit_chart(title: &str, y_label: &str, fits: &[(&str, &Fit, &[f64])]) -> C
     }
 }
 
+/// The series of a key-point curve for a fit chart (x in % of the stride, y in degrees, times `sign`, the
+/// fit's sign: -1 when the fit was of the negated curve): the control polygon (dashed), the points the
+/// curve passes through (every third control point, points) and the Bezier curve itself (line, 400 points).
+pub fn key_point_series(curve: &crate::gait::BezierCurve, sign: f64) -> Vec<Series> {
+    let pct = |p: &[f64; 2]| (100.0 * p[0], sign * p[1]);
+    let polygon: Vec<(f64, f64)> = curve.points().iter().map(pct).collect();
+    let on_curve: Vec<(f64, f64)> = curve.points().iter().step_by(3).map(pct).collect();
+    let line: Vec<(f64, f64)> = (0..=400)
+        .map(|i| {
+            let x = i as f64 / 400.0;
+            // x = 1 is the end point itself (y_at takes x modulo 1, the start).
+            let y = if i == 400 {
+                curve.points()[curve.points().len() - 1][1]
+            } else {
+                curve.y_at(x)
+            };
+            (100.0 * x, sign * y)
+        })
+        .collect();
+    vec![
+        Series::dashed("control polygon", polygon),
+        Series::points("key points (on the curve)", on_curve),
+        Series::line(
+            format!("Bezier curve ({} segments)", curve.segments()),
+            line,
+        ),
+    ]
+}
+
 /// Chart of both legs' hip flexion angle theta4 (degrees, flexion positive) against stride, with the
 /// data each was fitted to.
 pub fn hip_chart(title: &str, traj: &super::HipTrajectories) -> Chart {

@@ -11,6 +11,7 @@ mod fit_command;
 mod gait_sampling;
 mod golden;
 mod interchange_formats;
+mod key_points;
 mod optimize_command;
 mod options_refused;
 mod report_html;
