@@ -164,8 +164,9 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
         &design,
         &Scope {
             legs: Leg::BOTH.to_vec(),
-            // The bore comes from the cam shaft's strength check unless --bore gives it.
-            strength: args.bore.is_none(),
+            // The bore comes from the cam shaft's strength check unless --bore gives it; the .sto
+            // file needs the loads.
+            strength: args.bore.is_none() || args.format.contains(&FileFormat::Sto),
         },
     )?;
     let traj = &analysis.trajectories;
@@ -196,15 +197,18 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
         Err(e) => return Err(e.into()),
     };
     if args.format.contains(&FileFormat::Sto) {
+        let Some(loads) = analysis.loads.loads() else {
+            let why = analysis
+                .loads
+                .walking_check()
+                .and_then(|c| c.note)
+                .unwrap_or_else(|| "no loads".into());
+            printer.error(&format!("{} NOT MADE: {why}", opensim::MOMENT_FILE));
+            return Ok(Outcome::CheckFailed);
+        };
         export.files.push((
             opensim::MOMENT_FILE.to_string(),
-            opensim::device_hip_moment_sto(
-                &design,
-                &stage.settings,
-                traj.data_leg,
-                &analysis.loads,
-            )
-            .into_bytes(),
+            opensim::device_hip_moment_sto(&design, &stage.settings, loads).into_bytes(),
         ));
     }
     // Refuse before writing anything, so a refused export leaves the folder as it was. A symbolic link

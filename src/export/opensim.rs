@@ -24,7 +24,7 @@ use super::ExportError;
 use crate::cam::{stride_fractions, CamSettings, CamStage};
 use crate::design::Design;
 use crate::gait::storage::Storage;
-use crate::loads::LoadHistory;
+use crate::loads::LegLoads;
 use crate::study::{design_crank_branch, CamGuide, CamProfile, ForwardProblem};
 use crate::tolerance;
 use crate::trajectory::{joint_trajectories, HipTrajectories, Leg};
@@ -142,34 +142,34 @@ pub fn device_motion_mot(
     Ok(storage.text())
 }
 
-/// `device_hip_moment.sto`: the load history's hip moment over the stride, N*m.
-pub fn device_hip_moment_sto(
-    design: &Design,
-    settings: &CamSettings,
-    data_leg: Leg,
-    loads: &LoadHistory,
-) -> String {
+/// `device_hip_moment.sto`: each leg's hip moment over the stride from the analysis' loads (the walking
+/// dynamics of the design's PGO, or its load-case override), N*m, one column per leg.
+pub fn device_hip_moment_sto(design: &Design, settings: &CamSettings, loads: &LegLoads) -> String {
     let ts = storage_stride_fractions(settings);
-    let moment: Vec<f64> = ts
-        .iter()
-        .map(|&t| loads.hip_moment.moment_at_n_m(t))
-        .collect();
-    let envelope = if loads.hip_moment.is_envelope() {
-        " (an envelope: the peak at every phase, signs unknown)"
-    } else {
-        ""
-    };
+    let mut labels = vec!["time".to_string()];
+    let mut columns = Vec::new();
+    let mut sources = Vec::new();
+    for leg in [Leg::Right, Leg::Left] {
+        let h = loads.of(leg);
+        labels.push(format!("hip_flexion_{}_moment", side(leg)));
+        columns.push(ts.iter().map(|&t| h.hip_moment.moment_at_n_m(t)).collect());
+        let envelope = if h.hip_moment.is_envelope() {
+            " (an envelope: the peak at every phase, signs unknown)"
+        } else {
+            ""
+        };
+        sources.push(format!("{} leg from {}{envelope}", leg.name(), h.source));
+    }
     Storage {
         name: format!(
-            "gaitcam device hip moment, design {} ({}), from {}{envelope}",
-            design.name, design.content_hash, loads.source
+            "gaitcam device hip moment, design {} ({}), {}",
+            design.name,
+            design.content_hash,
+            sources.join("; ")
         ),
         in_degrees: Some(true),
-        labels: vec![
-            "time".to_string(),
-            format!("hip_flexion_{}_moment", side(data_leg)),
-        ],
-        rows: rows(&ts, design.gait.stride_period_s, &[moment]),
+        labels,
+        rows: rows(&ts, design.gait.stride_period_s, &columns),
     }
     .text()
 }

@@ -143,9 +143,15 @@ fn interchange_files_open_in_readers_written_to_their_formats() {
     // The cam closes: the hip at the end of the stride is the hip at its start.
     assert!((mot.rows[100][1] - mot.rows[0][1]).abs() < 1e-5);
     let sto = read_storage(&std::fs::read_to_string(out.join("device_hip_moment.sto")).unwrap());
-    assert_eq!(sto.labels, ["time", "hip_flexion_l_moment"]);
-    // The reference design's load case is the study's peak hip moment, 77.5 N*m at every phase.
-    assert!(sto.rows.iter().all(|r| r[1] == 77.5));
+    assert_eq!(
+        sto.labels,
+        ["time", "hip_flexion_r_moment", "hip_flexion_l_moment"]
+    );
+    // The reference design's loads are the walk of its foot-release PGO: the right hip's moment peaks
+    // at 466.3 N*m over the simulated samples, a little less at the file's 101 rows.
+    let right_peak = sto.rows.iter().map(|r| r[1].abs()).fold(0.0, f64::max);
+    assert!(right_peak > 400.0 && right_peak <= 466.4, "{right_peak}");
+    assert!(sto.rows.iter().all(|r| r[1] != r[2]));
     assert!(sto.header.contains_key("nRows"));
 }
 
