@@ -4,6 +4,7 @@
 use super::problems::Problems;
 use super::reader::Section;
 use crate::dynamics::body::{HEEL_BEHIND_ANKLE_M, METATARSALS_AHEAD_OF_ANKLE_M, TABLE_STATURE_M};
+use crate::dynamics::current_pgo::FourBarHip;
 use crate::dynamics::settings::{
     ContactPoint, DynamicsSettings, FrictionLaw, Integrator, Orthosis, Sole, Variant,
 };
@@ -194,6 +195,7 @@ fn pgo_spec(
             "a stride fraction in [0, 1)",
             p,
         );
+        o.four_bar_hip = four_bar_hip_spec(&s, p);
         s.finish(p);
     }
     if let Some(swing) = swing_fraction.filter(|w| w.is_finite()) {
@@ -208,6 +210,50 @@ fn pgo_spec(
         }
     }
     o
+}
+
+/// The current PGO's four-bar keys in `[pgo]`: all or none.
+pub const FOUR_BAR_KEYS: [&str; 5] = [
+    "four-bar-ground",
+    "four-bar-crank",
+    "four-bar-coupler",
+    "four-bar-rocker",
+    "four-bar-zero",
+];
+
+/// Reads the current PGO's hip four-bar from `[pgo]`: none of its keys, `None` (synthesized for the hip
+/// fit); any of them, all five. A linkage that is not a crank-rocker is reported at the link to change.
+fn four_bar_hip_spec(s: &Section, p: &mut Problems) -> Option<FourBarHip> {
+    if FOUR_BAR_KEYS.iter().all(|k| s.raw_value(k).is_none()) {
+        return None;
+    }
+    let len = |key: &str, p: &mut Problems| s.positive(key, Length, None, p);
+    let hip = FourBarHip {
+        ground_m: len(FOUR_BAR_KEYS[0], p),
+        crank_m: len(FOUR_BAR_KEYS[1], p),
+        coupler_m: len(FOUR_BAR_KEYS[2], p),
+        rocker_m: len(FOUR_BAR_KEYS[3], p),
+        rocker_zero_rad: s.quantity(FOUR_BAR_KEYS[4], Angle, None, p),
+    };
+    let lengths = [hip.ground_m, hip.crank_m, hip.coupler_m, hip.rocker_m];
+    if lengths.iter().all(|v| v.is_finite() && *v > 0.0) {
+        if let Some(problem) = hip.crank_rocker_problem() {
+            p.push(
+                s.path_of(&format!("four-bar-{}", problem.link)),
+                problem.message,
+            );
+        }
+    }
+    in_range(
+        s,
+        FOUR_BAR_KEYS[4],
+        hip.rocker_zero_rad,
+        -std::f64::consts::PI,
+        std::f64::consts::PI,
+        "from -180 deg to 180 deg",
+        p,
+    );
+    Some(hip)
 }
 
 /// One value per point: a single quantity for all, or a list of one per point.

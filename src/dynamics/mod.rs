@@ -14,6 +14,7 @@
 pub mod body;
 pub mod charts;
 pub mod contact;
+pub mod current_pgo;
 pub mod figures;
 pub mod integrate;
 pub mod inverse;
@@ -44,6 +45,12 @@ pub enum DynamicsError {
     /// The body table or its scaling.
     #[error("{0}")]
     Body(#[from] body::BodyError),
+    /// The current PGO's four-bar does not assemble (validation admits crank-rockers only).
+    #[error("current PGO four-bar: {0}")]
+    FourBar(#[from] crate::kinematics::AssemblyFailure),
+    /// No four-bar could be synthesized for the design's hip (give `[pgo]`'s four-bar).
+    #[error("current PGO four-bar for this hip fit (give pgo.four-bar-ground, -crank, -coupler, -rocker and -zero): {0}")]
+    Synthesis(#[from] current_pgo::SynthesisError),
 }
 
 /// The study's window from rest.
@@ -144,6 +151,28 @@ pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
         }
     };
     let ankle_of = |t| if variant.orthosis() { still() } else { rad(t) };
+    if variant == settings::Variant::CurrentPgo {
+        // One leg at a time: both legs run the data leg's drive, half of a two-stride cycle apart.
+        let hip_fit = rad(&hip.given);
+        let (four_bar, _) = current_pgo::resolve_four_bar(s.orthosis.four_bar_hip, &hip_fit)?;
+        let pgo = current_pgo::current_pgo_legs(&four_bar, &hip_fit, &rad(&knee.given))?;
+        let inclination = s
+            .sole
+            .inclination_rad
+            .unwrap_or_else(|| flat_foot_inclination(&pgo.drive, gait.stride_period_s));
+        return Ok(WalkingModel {
+            body,
+            leg_names: hip.data_order().map(|l| l.name()),
+            legs: pgo.legs,
+            leg_phase: [0.0, 0.5],
+            sole: s.sole.clone(),
+            inclination_rad: inclination,
+            friction: s.friction,
+            stride_s: 2.0 * gait.stride_period_s,
+            variant,
+            orthosis,
+        });
+    }
     let legs = [
         LegSeries {
             hip: rad(&hip.given),
@@ -267,7 +296,32 @@ pub fn simulate(design: &Design) -> Result<Outcome, DynamicsError> {
                 .to_string(),
         );
     }
-    if let OppositeLeg::SampleShift { shift_samples } = design.gait.opposite_leg {
+    if settings.variant == settings::Variant::CurrentPgo {
+        let hip = joint_trajectories(design, &design.gait.hip)?.given;
+        let (h, synthesized) = current_pgo::resolve_four_bar(
+            settings.orthosis.four_bar_hip,
+            &hip.fit.series.scaled(hip.sign.to_radians()),
+        )?;
+        sim.notes.push(format!(
+            "the current PGO moves one leg at a time: its cycle (the \"stride\" of these figures) lasts two gait strides, {:.3} s; each leg's drive turns one revolution in its half while the other leg is held at its heel-strike pose",
+            sim.model.stride_s
+        ));
+        sim.notes.push(format!(
+            "four-bar hip: ground {:.2} mm, crank {:.2} mm, coupler {:.2} mm, rocker {:.2} mm, zero at {:.2} deg, swing {:.2} deg, flexion over {:.1} % of a crank turn{}",
+            1e3 * h.ground_m,
+            1e3 * h.crank_m,
+            1e3 * h.coupler_m,
+            1e3 * h.rocker_m,
+            h.rocker_zero_rad.to_degrees(),
+            h.swing_rad().to_degrees(),
+            100.0 * h.flexion_share(),
+            if synthesized {
+                " (synthesized for this design's hip range: assumed, the brief gives no dimensions)"
+            } else {
+                " (from the design)"
+            }
+        ));
+    } else if let OppositeLeg::SampleShift { shift_samples } = design.gait.opposite_leg {
         if (model_phase_of(design, shift_samples) - 0.5).abs() > 1e-9 {
             sim.notes.push(format!(
                 "the opposite leg is the data shifted by {shift_samples} samples, {:.2} % of a stride off half a stride: the legs land unlike each other",

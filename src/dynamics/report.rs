@@ -335,6 +335,7 @@ pub fn text(design: &str, sim: &Simulation) -> String {
         "walking dynamics, {design}: {}, {} strides of {:.3} s (first discarded), {} friction, {} integration ({} steps{})",
         match sim.model.variant {
             super::settings::Variant::Normal => "normal walking".to_string(),
+            super::settings::Variant::CurrentPgo => "the current PGO (four-bar hip, knee cam, one leg at a time; orthosis masses, plate stack and four-bar from the design; assumed unless given)".to_string(),
             v => format!("the {} PGO (orthosis masses, plate stack and release from the design; masses assumed unless given)", v.name()),
         },
         sim.settings.strides,

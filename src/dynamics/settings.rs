@@ -152,15 +152,19 @@ pub enum Variant {
     KneeRelease,
     /// Hip and knee cams, ankle fixed on the footplate, foot release.
     FootKneeRelease,
+    /// The older prototype: hip by a crank-rocker four-bar, knee by the knee cam, ankle fixed on the
+    /// footplate, no release, one leg moved at a time (`dynamics::current_pgo`).
+    CurrentPgo,
 }
 
 impl Variant {
     /// Every variant, normal walking first.
-    pub const ALL: [Variant; 4] = [
+    pub const ALL: [Variant; 5] = [
         Variant::Normal,
         Variant::FootRelease,
         Variant::KneeRelease,
         Variant::FootKneeRelease,
+        Variant::CurrentPgo,
     ];
 
     /// The variant's name as written on the command line.
@@ -170,6 +174,7 @@ impl Variant {
             Variant::FootRelease => "foot-release",
             Variant::KneeRelease => "knee-release",
             Variant::FootKneeRelease => "foot-knee-release",
+            Variant::CurrentPgo => "current-pgo",
         }
     }
 
@@ -182,7 +187,7 @@ impl Variant {
     pub fn knee_driven(self) -> bool {
         matches!(
             self,
-            Variant::Normal | Variant::KneeRelease | Variant::FootKneeRelease
+            Variant::Normal | Variant::KneeRelease | Variant::FootKneeRelease | Variant::CurrentPgo
         )
     }
 
@@ -214,6 +219,10 @@ pub struct Orthosis {
     pub release_start_fraction: f64,
     /// How long the release (retract and extend) lasts, stride fraction (brief: 36 %).
     pub release_fraction: f64,
+    /// The current PGO's hip four-bar; `None` (the default, assumed: the brief gives no dimensions): the
+    /// synthesis for the design's hip fit (`current_pgo::synthesize`); not serialised when absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub four_bar_hip: Option<crate::dynamics::current_pgo::FourBarHip>,
 }
 
 impl Default for Orthosis {
@@ -227,6 +236,7 @@ impl Default for Orthosis {
             stroke_m: 0.03,
             release_start_fraction: 0.45,
             release_fraction: 0.36,
+            four_bar_hip: None,
         }
     }
 }

@@ -109,11 +109,17 @@ pub fn release_text(
     t
 }
 
-/// A scaled value with `decimals` decimals, or "-" when it is not finite.
+/// A scaled value with `decimals` decimals, or "-" when it is not finite; a value that rounds to zero
+/// prints without a sign (the current PGO's step of -0.00001 m is "0", not "-0").
 fn opt(v: f64, scale: f64, decimals: usize) -> String {
-    if v.is_finite() {
-        format!("{:.*}", decimals, scale * v)
+    if !v.is_finite() {
+        return "-".into();
+    }
+    let text = format!("{:.*}", decimals, scale * v);
+    let unsigned = text.trim_start_matches('-');
+    if unsigned.bytes().all(|b| b == b'0' || b == b'.') {
+        unsigned.to_string()
     } else {
-        "-".into()
+        text
     }
 }

@@ -17,7 +17,9 @@ use std::f64::consts::TAU;
 use serde::Serialize;
 
 use super::StudyError;
-use crate::kinematics::{wrap_angle_rad, AssemblyFailure, FourBar, FourBarPose, GrashofClass};
+use crate::kinematics::{
+    golden_section_min, wrap_angle_rad, AssemblyFailure, FourBar, FourBarPose, GrashofClass,
+};
 use crate::tolerance;
 use crate::trajectory::LegTrajectory;
 
@@ -306,22 +308,12 @@ pub fn fit_phase(drive: &FourBarDrive, target: &FourBarTarget) -> Result<FourBar
         return Err(first_stop.expect("every phase failed"));
     };
     // Golden-section search on [center - step, center + step].
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut a, mut b) = (center - step, center + step);
-    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
-    let (mut f1, mut f2) = (cost(x1), cost(x2));
-    while b - a > tolerance::CRANK_ANGLE_RAD {
-        if f1 <= f2 {
-            (b, x2, f2) = (x2, x1, f1);
-            x1 = b - g * (b - a);
-            f1 = cost(x1);
-        } else {
-            (a, x1, f1) = (x1, x2, f2);
-            x2 = a + g * (b - a);
-            f2 = cost(x2);
-        }
-    }
-    let mut phase = 0.5 * (a + b);
+    let mut phase = golden_section_min(
+        &cost,
+        center - step,
+        center + step,
+        tolerance::CRANK_ANGLE_RAD,
+    );
     if cost(phase) > cost(center) {
         phase = center;
     }

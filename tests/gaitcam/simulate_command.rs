@@ -272,7 +272,8 @@ fn variants_are_walked_side_by_side_and_only_foot_release_has_a_standing_posture
             "normal",
             "foot-release",
             "knee-release",
-            "foot-knee-release"
+            "foot-knee-release",
+            "current-pgo"
         ]
     );
     let standing = |n: &str| {
@@ -302,6 +303,99 @@ fn variants_are_walked_side_by_side_and_only_foot_release_has_a_standing_posture
     assert!(std::fs::read_to_string(&chart)
         .unwrap()
         .contains("power ratio"));
+}
+
+/// Brief section 1: the older prototype moved one leg at a time, "which gave short steps, no clearance
+/// after toe-off and a large energy cost". The engine walks it and finds all three.
+#[test]
+fn current_pgo_walks_one_leg_at_a_time_with_short_steps_no_clearance_and_a_large_cost() {
+    let r = gaitcam(&["study", "variants", "--format", "json"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let row = |n: &str| {
+        v["variants"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["variant"] == n)
+            .unwrap()
+            .clone()
+    };
+    let (pgo, fr) = (row("current-pgo"), row("foot-release"));
+    assert!(pgo["diverged"].is_null(), "{pgo}");
+    let f = |r: &serde_json::Value, k: &str| r[k].as_f64().unwrap();
+    // At each switch-over both legs stand in the same (heel-strike) pose: no step between the feet.
+    assert!(f(&pgo, "step_length_m").abs() < 0.01, "{pgo}");
+    assert!(f(&pgo, "min_swing_clearance_m") < 0.0 && f(&fr, "min_swing_clearance_m") > 0.0);
+    assert!(f(&pgo, "scuffs") > 0.0);
+    assert!(f(&pgo, "power_ratio_w_per_m") > f(&fr, "power_ratio_w_per_m"));
+    assert!(
+        f(&pgo, "mechanical_cost_of_transport_j_per_kg_m")
+            > f(&fr, "mechanical_cost_of_transport_j_per_kg_m")
+    );
+    let s = gaitcam(&["simulate", "--variant", "current-pgo", "--format", "json"]);
+    assert_eq!(s.code, 0, "{}", s.stderr);
+    let j: serde_json::Value = serde_json::from_str(&s.stdout).unwrap();
+    assert_eq!(j["variant"], "current-pgo");
+    // One cycle is two gait strides of the built-in design (1.1 s each).
+    assert!((j["stride_period_s"].as_f64().unwrap() - 2.2).abs() < 1e-12);
+    let notes = j["notes"].to_string();
+    assert!(
+        notes.contains("one leg at a time")
+            && notes.contains("four-bar hip")
+            && notes.contains("synthesized"),
+        "{notes}"
+    );
+}
+
+/// `simulate --variant current-pgo` with the four-bar's links (mm) and zero set.
+fn current_pgo_with_links(links: [&str; 4]) -> Run {
+    let keys = ["ground", "crank", "coupler", "rocker"];
+    let sets: Vec<String> = keys
+        .iter()
+        .zip(links)
+        .map(|(k, v)| format!("pgo.four-bar-{k}={v} mm"))
+        .chain(["pgo.four-bar-zero=90 deg".to_string()])
+        .collect();
+    let mut args = vec!["simulate", "--variant", "current-pgo"];
+    for s in &sets {
+        args.extend(["--set", s.as_str()]);
+    }
+    gaitcam(&args)
+}
+
+#[test]
+fn a_four_bar_whose_crank_cannot_turn_is_refused_naming_the_link() {
+    for (links, field, why) in [
+        // Non-Grashof: 100 + 80 > 60 + 70, the longest link named.
+        (
+            ["100", "80", "60", "70"],
+            "pgo.four-bar-ground",
+            "not Grashof",
+        ),
+        // Grashof, but the shortest link is the rocker, not the crank.
+        (
+            ["100", "40", "90", "25"],
+            "pgo.four-bar-crank",
+            "rocker is the shortest",
+        ),
+    ] {
+        let r = current_pgo_with_links(links);
+        assert_eq!(r.code, 2, "{}", r.stderr);
+        assert!(
+            r.stderr.contains(field) && r.stderr.contains(why),
+            "{}",
+            r.stderr
+        );
+    }
+    // Given in part: the missing keys are named.
+    let r = gaitcam(&["simulate", "--set", "pgo.four-bar-crank=20 mm"]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("pgo.four-bar-ground") && r.stderr.contains("pgo.four-bar-zero"),
+        "{}",
+        r.stderr
+    );
 }
 
 #[test]
