@@ -190,7 +190,7 @@ fn pgo_spec(
     if let Some(s) = root.section("pgo", false, p) {
         let pgo_variants: Vec<(&str, Variant)> = Variant::ALL
             .iter()
-            .filter(|v| v.orthosis())
+            .filter(|v| v.hip_cam())
             .map(|v| (v.name(), *v))
             .collect();
         if let Some(v) = s.choice("variant", &pgo_variants, Some(variant), p) {

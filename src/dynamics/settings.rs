@@ -195,6 +195,15 @@ impl Variant {
     pub fn releases(self) -> bool {
         matches!(self, Variant::FootRelease | Variant::FootKneeRelease)
     }
+
+    /// True when the hip is driven by the hip cam (the study's variants; the current PGO's hip is driven
+    /// by a four-bar): the variants whose walk can load a hip-cam design.
+    pub fn hip_cam(self) -> bool {
+        matches!(
+            self,
+            Variant::FootRelease | Variant::KneeRelease | Variant::FootKneeRelease
+        )
+    }
 }
 
 /// The orthosis: added masses (at the segments' centres of mass: an assumption), the footplate stack and

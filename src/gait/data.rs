@@ -84,7 +84,7 @@ impl GaitTable {
                 values.push(value);
             }
         }
-        if data.first().map_or(true, Vec::is_empty) {
+        if data.first().is_none_or(Vec::is_empty) {
             return Err(GaitError::EmptyData {
                 what: "a header but no data rows".to_string(),
             });

@@ -72,7 +72,7 @@ pub fn fit_minimax(
         colptr.push(rowval.len());
     }
     rowval.extend(0..rows);
-    nzval.extend(std::iter::repeat(-1.0).take(rows));
+    nzval.extend(std::iter::repeat_n(-1.0, rows));
     colptr.push(rowval.len());
     let a = CscMatrix::new(rows, unknowns, colptr, rowval, nzval);
     let p = CscMatrix::zeros((unknowns, unknowns));

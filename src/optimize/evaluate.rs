@@ -246,9 +246,15 @@ pub fn evaluate(
             if c.abs() >= margin {
                 continue;
             }
-            let Ok(lj) = link.loop_jet(jet) else {
+            // The loop's derivatives with respect to theta4, once: composed with the hip's jet for the
+            // follower's motion, and as the kinematic coefficients of the linkage's inertia.
+            let Ok(wrt_theta4) = link.derivatives_wrt_theta4(jet[0]) else {
                 worst = worst.max(0.0);
                 continue;
+            };
+            let lj = crate::kinematics::LoopJet {
+                r2_m: crate::kinematics::compose_jet(wrt_theta4.r2_m, jet),
+                theta3_rad: crate::kinematics::compose_jet(wrt_theta4.theta3_rad, jet),
             };
             let r2 = lj.r2_m;
             let r2_phi = [r2[1] / TAU, r2[2] / (TAU * TAU)];
@@ -286,14 +292,13 @@ pub fn evaluate(
             // Follower normal force under the leg's hip moment and the linkage's own inertia (which
             // follows the candidate's link lengths): the strength module's per-sample statics.
             let period = s.stride_period_s;
-            let inertia = link
-                .inertia_moment_n_m(
-                    &s.link_bars,
-                    jet[0],
-                    jet[1] / period,
-                    jet[2] / (period * period),
-                )
-                .unwrap_or(0.0);
+            let inertia = link.inertia_moment_from(
+                &s.link_bars,
+                jet[0],
+                &wrt_theta4,
+                jet[1] / period,
+                jet[2] / (period * period),
+            );
             let force = crate::strength::load_path::normal_force_magnitude_n(
                 limits.drive_moment_n_m(traj.leg.name(), t, inertia),
                 link.r4_m,

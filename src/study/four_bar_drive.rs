@@ -297,7 +297,7 @@ pub fn fit_phase(drive: &FourBarDrive, target: &FourBarTarget) -> Result<FourBar
     for i in 0..PHASE_SCAN_STEPS {
         let phase = step * i as f64;
         match offset_and_cost(&at(phase), target) {
-            Ok((_, c)) if best.map_or(true, |(_, b)| c < b) => best = Some((phase, c)),
+            Ok((_, c)) if best.is_none_or(|(_, b)| c < b) => best = Some((phase, c)),
             Ok(_) => {}
             Err(stop) => {
                 first_stop.get_or_insert(stop);

@@ -472,9 +472,11 @@ fn a_pgo_variant_needs_the_data_it_walks_with() {
         "{}",
         r.stdout
     );
-    // Normal walking is no PGO.
-    rejects(
-        &format!("{without}\n[pgo]\nvariant = \"normal\"\n"),
-        &["pgo.variant"],
-    );
+    // Normal walking is no PGO, and the current PGO drives its hip by a four-bar, not by a hip cam.
+    for v in ["normal", "current-pgo"] {
+        rejects(
+            &format!("{without}\n[pgo]\nvariant = \"{v}\"\n"),
+            &["pgo.variant"],
+        );
+    }
 }

@@ -59,6 +59,17 @@ impl SliderCrank {
         theta4_rad: f64,
     ) -> Result<(f64, f64), AssemblyFailure> {
         let k = self.derivatives_wrt_theta4(theta4_rad)?;
+        Ok(self.generalized_inertia_from(bars, theta4_rad, &k))
+    }
+
+    /// [`Self::generalized_inertia`] from the loop's derivatives with respect to theta4 at theta4
+    /// (`derivatives_wrt_theta4`), for a caller that has them already.
+    pub fn generalized_inertia_from(
+        &self,
+        bars: &LinkBars,
+        theta4_rad: f64,
+        k: &super::LoopJet,
+    ) -> (f64, f64) {
         let [_, r2_1, r2_2, _] = k.r2_m;
         let [_, t3_1, t3_2, _] = k.theta3_rad;
         let (s2, c2) = self.theta2_rad.sin_cos();
@@ -74,7 +85,7 @@ impl SliderCrank {
         let j = m_f * r2_1 * r2_1 + m3 * (g1[0] * g1[0] + g1[1] * g1[1]) + i_g * t3_1 * t3_1 + i_h;
         let dj =
             2.0 * (m_f * r2_1 * r2_2 + m3 * (g1[0] * g2[0] + g1[1] * g2[1]) + i_g * t3_1 * t3_2);
-        Ok((j, dj))
+        (j, dj)
     }
 
     /// The moment at the hip that accelerates the linkage (module doc), N*m, for the crank angle
@@ -87,8 +98,21 @@ impl SliderCrank {
         rate_rad_s: f64,
         acceleration_rad_s2: f64,
     ) -> Result<f64, AssemblyFailure> {
-        let (j, dj) = self.generalized_inertia(bars, theta4_rad)?;
-        Ok(j * acceleration_rad_s2 + 0.5 * dj * rate_rad_s * rate_rad_s)
+        let k = self.derivatives_wrt_theta4(theta4_rad)?;
+        Ok(self.inertia_moment_from(bars, theta4_rad, &k, rate_rad_s, acceleration_rad_s2))
+    }
+
+    /// [`Self::inertia_moment_n_m`] from the loop's derivatives with respect to theta4 at theta4.
+    pub fn inertia_moment_from(
+        &self,
+        bars: &LinkBars,
+        theta4_rad: f64,
+        k: &super::LoopJet,
+        rate_rad_s: f64,
+        acceleration_rad_s2: f64,
+    ) -> f64 {
+        let (j, dj) = self.generalized_inertia_from(bars, theta4_rad, k);
+        j * acceleration_rad_s2 + 0.5 * dj * rate_rad_s * rate_rad_s
     }
 }
 
