@@ -70,3 +70,35 @@ fn the_report_of_the_builtin_design_lists_every_failed_check_first() {
     assert!(!html.contains("<script"));
     assert!(!html.contains("href=\"http"));
 }
+
+/// The dynamics section says where the checks' loads came from, leg by leg, and what the design's load
+/// case says beside them; the checks of the loads themselves are in the check table.
+#[test]
+fn the_report_names_the_source_of_the_loads() {
+    let source = crate::design::DesignSource::builtin();
+    let design = crate::design::load_design(&source, &[]).unwrap();
+    let analysis = Analysis::full(&design).unwrap();
+    let walk = crate::dynamics::Outcome::Walked(Box::new(analysis.loads.walk().unwrap().clone()));
+    let html = report_html(&ReportInput {
+        design: &design,
+        source_name: "built-in",
+        analysis: &analysis,
+        dynamics: Some(&walk),
+        optimizer: None,
+        drawings_error: None,
+        files: &[],
+        stage_summaries: &[],
+    })
+    .unwrap();
+    let loads = &html[html.find("Loads the checks read").expect("a loads list")..];
+    for leg in ["left", "right"] {
+        assert!(
+            loads.contains(&format!(
+                "loads, {leg} leg: the walking dynamics of the foot-release PGO"
+            )),
+            "{leg}"
+        );
+    }
+    assert!(loads.contains("stated against simulated"));
+    assert!(html.contains("<code>foot_release.test_force</code>"));
+}

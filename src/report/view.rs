@@ -41,6 +41,9 @@ pub struct ReportView {
     pub hip_chart: Option<Chart>,
     /// The walking dynamics, when the run has them.
     pub dynamics: Option<DynamicsView>,
+    /// Where the checks' loads came from, per leg, and what the design's load case says beside them
+    /// (`analysis::loads::load_summary`, the console's lines).
+    pub loads: Vec<String>,
     /// Per leg: the cam figures and charts.
     pub cams: Vec<Panel>,
     /// Every check: kinematic and strength, both legs.
@@ -231,7 +234,17 @@ impl ReportView {
                 );
             }
         }
+        if let Some(c) = a.loads.walking_check() {
+            checks.push(CheckLine::new("both", "strength", &c));
+        }
         if let Some(drive) = &a.drive {
+            checks.extend(
+                drive
+                    .loads
+                    .checks
+                    .iter()
+                    .map(|c| CheckLine::new("both", "strength", c)),
+            );
             for (leg, r) in &drive.legs {
                 checks.extend(r.checks.iter().map(|c| CheckLine::new(leg, "strength", c)));
                 not_evaluated.extend(
@@ -260,6 +273,7 @@ impl ReportView {
             fits: fit_figures(input),
             hip_chart: chart(input.files, "hip_trajectory.svg"),
             dynamics,
+            loads: crate::analysis::loads::load_summary(input.analysis),
             cams: cam_views(input),
             checks,
             not_evaluated,
