@@ -169,7 +169,7 @@ pub fn joint_trajectories(
         samples_deg: period.period(&data).to_vec(),
         fit: given_fit,
         provenance: format!(
-            "{}fit of {negated}{source} ({period} convention)",
+            "{} fit of {negated}{source} ({period} convention)",
             method_name(hip.method),
         ),
         sign: if hip.negate { -1.0 } else { 1.0 },
