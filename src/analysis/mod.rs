@@ -252,19 +252,14 @@ mod tests {
             .iter()
             .any(|p| id.starts_with(p))
         };
-        let key = |r: &CheckRow| (r.0.clone(), r.2.id.clone());
-        let a: std::collections::BTreeMap<_, _> = simulated
-            .check_rows()
-            .unwrap()
-            .into_iter()
-            .map(|r| (key(&r), r.2))
-            .collect();
-        let b: std::collections::BTreeMap<_, _> = stated
-            .check_rows()
-            .unwrap()
-            .into_iter()
-            .map(|r| (key(&r), r.2))
-            .collect();
+        let by_key = |a: &Analysis| -> std::collections::BTreeMap<(String, String), Check> {
+            a.check_rows()
+                .unwrap()
+                .into_iter()
+                .map(|(leg, _, c)| ((leg, c.id.clone()), c))
+                .collect()
+        };
+        let (a, b) = (by_key(&simulated), by_key(&stated));
         let mut changed = 0;
         for k in a.keys().chain(b.keys()) {
             let same = match (a.get(k), b.get(k)) {

@@ -173,11 +173,6 @@ impl LegLoads {
     pub fn iter(&self) -> impl Iterator<Item = (&'static str, &LoadHistory)> {
         self.0.iter().map(|(k, v)| (*k, v))
     }
-
-    /// True when the figures are the design file's load case.
-    pub fn from_load_case(&self) -> bool {
-        self.0.values().all(|h| h.source.is_load_case())
-    }
 }
 
 /// One sample of a hip-moment curve.
@@ -411,6 +406,34 @@ mod tests {
         assert!((load.moment_at_n_m(1.0) - 30.0).abs() < 1e-12);
         assert_eq!(load.peak_n_m(), 50.0);
         assert!(!load.is_envelope());
+    }
+
+    /// M'(t) = M(t - phase) at every t, across the end of the stride; a curve closed at 0 and 1 keeps
+    /// one sample there; an envelope is unchanged.
+    #[test]
+    fn a_shifted_curve_is_the_curve_later() {
+        let load = HipMoment::Curve {
+            samples: [(0.0, 4.0), (0.3, -2.0), (0.7, 6.0), (1.0, 4.0)]
+                .map(|(t, m)| MomentSample {
+                    stride_fraction: t,
+                    hip_moment_n_m: m,
+                })
+                .to_vec(),
+        };
+        let phase = 0.45;
+        let later = load.shifted(phase);
+        later.validate().unwrap();
+        let HipMoment::Curve { samples } = &later else {
+            panic!("a curve");
+        };
+        assert_eq!(samples.len(), 3);
+        for i in 0..200 {
+            let t = i as f64 / 200.0;
+            let expected = load.moment_at_n_m(t - phase);
+            assert!((later.moment_at_n_m(t) - expected).abs() < 1e-12, "t = {t}");
+        }
+        let envelope = HipMoment::Envelope { peak_n_m: 77.5 };
+        assert_eq!(envelope.shifted(phase), envelope);
     }
 
     #[test]

@@ -52,18 +52,8 @@ impl LinkBars {
 
 impl SliderCrank {
     /// The generalized inertia J(theta4) of the linkage about theta4 and dJ/dtheta4 (module doc),
-    /// kg*m^2 and kg*m^2/rad.
-    pub fn generalized_inertia(
-        &self,
-        bars: &LinkBars,
-        theta4_rad: f64,
-    ) -> Result<(f64, f64), AssemblyFailure> {
-        let k = self.derivatives_wrt_theta4(theta4_rad)?;
-        Ok(self.generalized_inertia_from(bars, theta4_rad, &k))
-    }
-
-    /// [`Self::generalized_inertia`] from the loop's derivatives with respect to theta4 at theta4
-    /// (`derivatives_wrt_theta4`), for a caller that has them already.
+    /// kg*m^2 and kg*m^2/rad, from the loop's derivatives with respect to theta4 at theta4
+    /// (`derivatives_wrt_theta4`).
     pub fn generalized_inertia_from(
         &self,
         bars: &LinkBars,
@@ -102,7 +92,8 @@ impl SliderCrank {
         Ok(self.inertia_moment_from(bars, theta4_rad, &k, rate_rad_s, acceleration_rad_s2))
     }
 
-    /// [`Self::inertia_moment_n_m`] from the loop's derivatives with respect to theta4 at theta4.
+    /// [`Self::inertia_moment_n_m`] from the loop's derivatives with respect to theta4 at theta4, for a
+    /// caller that has them already (the optimizer's rows).
     pub fn inertia_moment_from(
         &self,
         bars: &LinkBars,
@@ -182,7 +173,8 @@ mod tests {
                 let a3 = (pp.2 - 2.0 * p0.2 + pm.2) / (h * h);
                 power += i_g * w3 * a3 + i_h * rate * acc;
                 // The two terms of M theta4_dot can nearly cancel: scale by their sizes.
-                let (j, dj) = sc.generalized_inertia(&BARS, th).unwrap();
+                let k = sc.derivatives_wrt_theta4(th).unwrap();
+                let (j, dj) = sc.generalized_inertia_from(&BARS, th, &k);
                 let scale = (j * acc * rate).abs() + (0.5 * dj * rate.powi(3)).abs();
                 assert!(
                     (m * rate - power).abs() <= 1e-5 * scale,
