@@ -55,7 +55,7 @@ fn no_progress() -> Arc<dyn Fn(Progress) + Send + Sync> {
 }
 
 /// The SQP method alone from the starting design (lifted to its epigraph point, as `optimize` does).
-fn sqp_from_start(problem: &CamProblem<'_>, xi0: &[f64]) -> SqpResult {
+fn sqp_from_start(problem: &CamProblem, xi0: &[f64]) -> SqpResult {
     let ev = problem
         .evaluate_design(xi0)
         .expect("the starting design assembles");

@@ -116,6 +116,11 @@ pub const PREDICTED_DECREASE_NEGLIGIBLE: f64 = 1e-14;
 /// accuracy of the step and multipliers; these QPs are small and well scaled).
 pub const QP_TOLERANCE: f64 = 1e-11;
 
+/// The SQP subproblem's dual active-set solve gives a variable the problem is linear in (a zero row of
+/// the Hessian model) the curvature |grad_j| / (this * box width_j): strictly convex, with the
+/// unconstrained step at most this many box widths (optimize::sqp::subproblem).
+pub const QP_LINEAR_REACH: f64 = 1e3;
+
 /// The SQP subproblem starts its working set with the rows within this of their limit (g_i >= -this,
 /// scaled constraint units); rows the step violates join it (optimize::sqp::subproblem).
 pub const QP_WORKING_SET_MARGIN: f64 = 0.05;

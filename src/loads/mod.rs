@@ -184,6 +184,21 @@ pub struct MomentSample {
     pub hip_moment_n_m: f64,
 }
 
+/// A hip load at one stride fraction ([`HipMoment::at`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum HipMomentAt {
+    /// An envelope's |M| = `peak_n_m` (sign unknown), N*m.
+    Envelope {
+        /// Peak hip moment, N*m.
+        peak_n_m: f64,
+    },
+    /// A curve's M(t), N*m.
+    Moment {
+        /// The moment, N*m.
+        moment_n_m: f64,
+    },
+}
+
 /// The hip load: a peak applied at every phase, or a curve over the stride.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "kebab-case")]
@@ -259,6 +274,18 @@ impl HipMoment {
                 });
                 Self::Curve { samples: moved }
             }
+        }
+    }
+
+    /// The load at stride fraction t: the envelope's peak, or the curve's value there.
+    pub fn at(&self, t: f64) -> HipMomentAt {
+        match self {
+            Self::Envelope { peak_n_m } => HipMomentAt::Envelope {
+                peak_n_m: *peak_n_m,
+            },
+            Self::Curve { .. } => HipMomentAt::Moment {
+                moment_n_m: self.moment_at_n_m(t),
+            },
         }
     }
 

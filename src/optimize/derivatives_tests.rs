@@ -24,7 +24,7 @@ fn five_variable_design(more: &[&str]) -> (crate::design::Design, OptimizeSpec, 
 }
 
 /// Random points of the box near the start where the linkage assembles, lifted to the epigraph.
-fn feasible_points(p: &CamProblem<'_>, xi0: &[f64], count: usize, seed: u64) -> Vec<Vec<f64>> {
+fn feasible_points(p: &CamProblem, xi0: &[f64], count: usize, seed: u64) -> Vec<Vec<f64>> {
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
     let mut out = Vec::new();
     while out.len() < count {

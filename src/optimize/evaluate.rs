@@ -25,12 +25,12 @@
 //! kappa / (1 + kappa rho_f) both within 1 / (k rho_f) in magnitude, with no cusp, exactly when
 //! |kappa| <= 1 / ((k + 1) rho_f).
 
+use super::samples::Samples;
 use super::Term;
-use crate::cam::geometry::{pitch_jet, pressure_angle_rad};
+use crate::cam::geometry::{pitch_jet_at, pressure_angle_rad};
 use crate::cam::CamSettings;
 use crate::kinematics::{transmission_angle_rad, Real, SliderCrank};
 use crate::loads::{HipMoment, LegLoads};
-use crate::trajectory::LegTrajectory;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::f64::consts::TAU;
@@ -145,16 +145,6 @@ pub struct ContactLimit {
 }
 
 impl LoadLimits {
-    /// The moment the cam must deliver on leg `leg` at stride fraction `t` with the linkage's inertia
-    /// moment `inertia_n_m` (`strength::load_path::drive_moment_n_m`), N*m; a leg without a load
-    /// carries the inertia alone.
-    pub fn drive_moment_n_m<T: Real>(&self, leg: &str, t: f64, inertia_n_m: T) -> T {
-        match self.hip_moment.get(leg) {
-            Some(m) => crate::strength::load_path::drive_moment_n_m(m, t, inertia_n_m),
-            None => inertia_n_m,
-        }
-    }
-
     /// Every leg's hip moment from the loads `loads`.
     pub fn with_loads(mut self, loads: &LegLoads) -> Self {
         self.hip_moment = loads
@@ -242,12 +232,11 @@ impl Candidate<f64> {
 /// Evaluates a candidate over both legs' samples.
 pub fn evaluate(
     s: &CamSettings,
-    legs: &[&LegTrajectory],
-    ts: &[f64],
+    samples: &Samples,
     limits: &LoadLimits,
     terms: &[Term],
 ) -> Result<Evaluation, NoAssembly> {
-    evaluate_candidate(s, &Candidate::of(s), legs, ts, limits, terms)
+    evaluate_candidate(s, &Candidate::of(s), samples, limits, terms)
 }
 
 /// Evaluates the candidate `p` (the settings `s` give everything else) over both legs' samples, in the
@@ -255,8 +244,7 @@ pub fn evaluate(
 pub fn evaluate_candidate<T: Real>(
     s: &CamSettings,
     p: &Candidate<T>,
-    legs: &[&LegTrajectory],
-    ts: &[f64],
+    samples: &Samples,
     limits: &LoadLimits,
     terms: &[Term],
 ) -> Result<Evaluation<T>, NoAssembly> {
@@ -264,18 +252,29 @@ pub fn evaluate_candidate<T: Real>(
     let rho_f = s.roller_radius_m;
     let k1 = s.limits.flank_curvature_ratio_min + 1.0;
     let margin = 1.0 - crate::tolerance::ASSEMBLY_MARGIN;
-    let cap = ts.len() * legs.len();
+    let guide = link.theta2_rad.value().sin_cos();
+    let cap = samples.len();
+    // Rows per sample: assembly, 2 pressure angle, 2 flank curvature, 2 transmission, then the least r2,
+    // the follower force and the contact rows where their limits are known.
+    let contact_rows = limits
+        .contact
+        .map_or(0, |c| 2 * (1 + usize::from(c.simulated_force_n.is_some())));
+    let rows = 7
+        + usize::from(limits.r2_min_m.is_some())
+        + usize::from(limits.follower_force_allow_n.is_some())
+        + contact_rows;
     let mut ev = Evaluation {
-        g: Vec::with_capacity(cap * 10),
-        groups: Vec::with_capacity(cap * 10),
-        at: Vec::with_capacity(cap * 10),
+        g: Vec::with_capacity(cap * rows),
+        groups: Vec::with_capacity(cap * rows),
+        at: Vec::with_capacity(cap * rows),
         terms: vec![Vec::with_capacity(cap); terms.len()],
     };
     let mut worst = f64::NEG_INFINITY;
-    for traj in legs {
-        for &t in ts {
+    for leg in &samples.legs {
+        for sample in &leg.points {
+            let t = sample.t;
             // theta4 = hip flexion + crank offset (`CamSettings::theta4_jet`) with its derivatives in t.
-            let hip = traj.theta4(t);
+            let hip = sample.hip_rad;
             let jet = [
                 p.crank_offset_rad + hip[0],
                 T::constant(hip[1]),
@@ -299,10 +298,10 @@ pub fn evaluate_candidate<T: Real>(
             };
             let r2 = lj.r2_m;
             let r2_phi = [r2[1] / TAU, r2[2] / (TAU * TAU)];
-            let pj = pitch_jet(
-                TAU * t,
+            let pj = pitch_jet_at(
+                sample.rotation,
                 [r2[0], r2_phi[0], r2_phi[1]],
-                link.theta2_rad.value(),
+                guide,
                 link.guide_offset_m,
             );
             let kappa = pj.curvature_per_m();
@@ -341,7 +340,7 @@ pub fn evaluate_candidate<T: Real>(
                 jet[2] / (period * period),
             );
             let force = crate::strength::load_path::normal_force_magnitude_n(
-                limits.drive_moment_n_m(traj.leg.name(), t, inertia),
+                sample.drive_moment_n_m(inertia),
                 link.r4_m,
                 link.theta2_rad,
                 lj.theta3_rad[0],
@@ -425,7 +424,7 @@ mod tests {
             let limits = LoadLimits::default().with_loads(&loads);
             for leg in Leg::BOTH {
                 let ev =
-                    evaluate(&s, &[traj.leg(leg)], &ts, &limits, &[Term::FollowerForce]).unwrap();
+                    evaluate(&s, &Samples::new(&[traj.leg(leg)], &ts, &limits), &limits, &[Term::FollowerForce]).unwrap();
                 let statics = drive.leg(leg).unwrap().hip_drive.normal_force_peak_n.value;
                 assert!(
                     (ev.peak(0) - statics).abs() <= 1e-9 * statics,
@@ -467,7 +466,8 @@ mod tests {
                     ..LoadLimits::default()
                 }
                 .with_loads(&loads);
-                let ev = evaluate(&s, &[traj.leg(leg)], &ts, &limits, &[Term::CamSize]).unwrap();
+                let samples = Samples::new(&[traj.leg(leg)], &ts, &limits);
+                let ev = evaluate(&s, &samples, &limits, &[Term::CamSize]).unwrap();
                 let worst =
                     ev.g.iter()
                         .zip(&ev.groups)

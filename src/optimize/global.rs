@@ -22,12 +22,12 @@ pub const PENALTY: f64 = 100.0;
 /// Cost of a linkage that does not assemble, per unit of its distance from assembling (plus one).
 pub const ASSEMBLY_COST: f64 = 1e4;
 
-struct PenaltyCost<'a, 'b> {
-    problem: &'a CamProblem<'b>,
+struct PenaltyCost<'a> {
+    problem: &'a CamProblem,
 }
 
 /// The penalty cost of a normalised design point.
-pub fn penalty_cost(problem: &CamProblem<'_>, xi: &[f64]) -> f64 {
+pub fn penalty_cost(problem: &CamProblem, xi: &[f64]) -> f64 {
     match problem.evaluate_design(xi) {
         Err(na) => ASSEMBLY_COST * (1.0 + na.amount),
         Ok(ev) => {
@@ -41,7 +41,7 @@ pub fn penalty_cost(problem: &CamProblem<'_>, xi: &[f64]) -> f64 {
     }
 }
 
-impl CostFunction for PenaltyCost<'_, '_> {
+impl CostFunction for PenaltyCost<'_> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, xi: &Self::Param) -> Result<f64, Error> {
@@ -88,7 +88,7 @@ pub struct GlobalPhase {
 /// each, the least penalty cost of the runs' end points so far (the scaled objective at a feasible
 /// point), and its evaluations are theirs, counted as if they ran before the chosen one.
 pub fn from_multistart(
-    problem: &CamProblem<'_>,
+    problem: &CamProblem,
     xi0: &[f64],
     runs: Vec<StartRun>,
     tol: f64,
@@ -179,7 +179,7 @@ impl Observe<PopulationState<Particle<Vec<f64>, f64>, f64>> for ProgressObserver
 
 /// The best point the swarm found, its cost and the history of the best cost.
 pub fn particle_swarm(
-    problem: &CamProblem<'_>,
+    problem: &CamProblem,
     seed: u64,
     particles: usize,
     iterations: u64,

@@ -19,6 +19,7 @@ pub mod problem;
 pub mod recheck;
 pub mod report;
 pub mod roller;
+pub mod samples;
 pub mod sqp;
 pub mod text;
 pub mod variables;
@@ -169,24 +170,23 @@ impl OptimizeSpec {
 
 /// The problem of a design and the starting point's normalised coordinates (clamped to the bounds), as
 /// `optimize` builds it (public for the benchmark).
-pub fn build_problem<'a>(
+pub fn build_problem(
     design: &Design,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
-    traj: &'a crate::trajectory::HipTrajectories,
-) -> (CamProblem<'a>, Vec<f64>) {
+    traj: &crate::trajectory::HipTrajectories,
+) -> (CamProblem, Vec<f64>) {
     let base = CamSettings::from_design(design);
     // t = 1 repeats t = 0 in a closed sampling: one constraint row per distinct phase.
     let ts: Vec<f64> = stride_fractions(&base)
         .into_iter()
         .filter(|&t| t < 1.0)
         .collect();
-    let legs = vec![traj.leg(Leg::Right), traj.leg(Leg::Left)];
+    let legs = [traj.leg(Leg::Right), traj.leg(Leg::Left)];
     let mut problem = CamProblem {
         base: base.clone(),
         vars: spec.variables.clone(),
-        legs,
-        ts,
+        samples: samples::Samples::new(&legs, &ts, limits),
         limits: limits.clone(),
         terms: spec.terms.clone(),
         scales: spec.terms.iter().map(|(t, _)| nominal_scale(*t)).collect(),

@@ -53,7 +53,7 @@ pub fn halton_starts(count: usize, n: usize, seed: u64) -> Vec<Vec<f64>> {
 /// each constraint group, a large cost for a linkage that does not close), evaluated in parallel; ties
 /// keep the sequence's order. A start deep in the infeasible region costs the local method many large
 /// subproblems and rarely reaches the optimum: screening spends one evaluation a point to skip those.
-pub fn screened_starts(problem: &CamProblem<'_>, starts: usize, seed: u64) -> Vec<Vec<f64>> {
+pub fn screened_starts(problem: &CamProblem, starts: usize, seed: u64) -> Vec<Vec<f64>> {
     let points = halton_starts(starts * SCREENED_PER_START, problem.vars.len(), seed);
     let costs: Vec<f64> = points
         .par_iter()
@@ -85,7 +85,7 @@ pub struct StartRun {
 /// The local SQP method from `xi` (normalised design variables), through phase one when the linkage
 /// does not assemble there.
 pub fn run_from(
-    problem: &CamProblem<'_>,
+    problem: &CamProblem,
     start: usize,
     xi: &[f64],
     settings: &SqpSettings,
@@ -115,7 +115,7 @@ pub fn run_from(
 
 /// The runs from the starting design `xi0` and from `starts` Halton points (seed `seed`), in start order.
 pub fn multistart(
-    problem: &CamProblem<'_>,
+    problem: &CamProblem,
     xi0: &[f64],
     seed: u64,
     starts: usize,

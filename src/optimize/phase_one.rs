@@ -18,12 +18,12 @@ use crate::tolerance::{ASSEMBLY_MARGIN, PHASE_ONE_DEPTH};
 use std::sync::atomic::Ordering;
 
 /// The phase-one problem of a cam problem.
-pub struct AssemblyProblem<'p, 'a> {
+pub struct AssemblyProblem<'p> {
     /// The cam problem whose assembly rows it minimises.
-    pub problem: &'p CamProblem<'a>,
+    pub problem: &'p CamProblem,
 }
 
-impl AssemblyProblem<'_, '_> {
+impl AssemblyProblem<'_> {
     /// The assembly rows (c_i / r3)^2 - (1 - m)^2 of the normalised design point `xi`.
     pub fn rows(&self, xi: &[f64]) -> Vec<f64> {
         let p = self.problem;
@@ -31,10 +31,10 @@ impl AssemblyProblem<'_, '_> {
         let s = p.settings(xi);
         let c = Candidate::of(&s);
         let margin = 1.0 - ASSEMBLY_MARGIN;
-        let mut rows = Vec::with_capacity(p.legs.len() * p.ts.len());
-        for traj in &p.legs {
-            for &t in &p.ts {
-                let theta4 = c.crank_offset_rad + traj.theta4(t)[0];
+        let mut rows = Vec::with_capacity(p.samples.len());
+        for leg in &p.samples.legs {
+            for sample in &leg.points {
+                let theta4 = c.crank_offset_rad + sample.hip_rad[0];
                 let q = c.linkage.pin_offset_m(theta4) / c.linkage.r3_m;
                 rows.push(q * q - margin * margin);
             }
@@ -43,7 +43,7 @@ impl AssemblyProblem<'_, '_> {
     }
 }
 
-impl SmoothProblem for AssemblyProblem<'_, '_> {
+impl SmoothProblem for AssemblyProblem<'_> {
     fn dimension(&self) -> usize {
         self.problem.vars.len() + 1
     }
@@ -73,7 +73,7 @@ impl SmoothProblem for AssemblyProblem<'_, '_> {
 
 /// Phase one from `xi`: the point it reached (normalised design variables) and its SQP run.
 pub fn assemble(
-    problem: &CamProblem<'_>,
+    problem: &CamProblem,
     xi: &[f64],
     settings: &SqpSettings,
 ) -> (Vec<f64>, SqpResult) {

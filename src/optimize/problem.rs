@@ -18,21 +18,19 @@ use super::Term;
 use crate::cam::CamSettings;
 use crate::kinematics::real::{gradient, seeded};
 use crate::kinematics::Real;
-use crate::trajectory::LegTrajectory;
+use super::samples::Samples;
 use nalgebra::{DMatrix, DVector};
 use num_dual::DualSVec64;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The optimization problem of one design.
-pub struct CamProblem<'a> {
+pub struct CamProblem {
     /// Settings of the starting design.
     pub base: CamSettings,
     /// The bounded variables.
     pub vars: Vec<Bounded>,
-    /// Both legs.
-    pub legs: Vec<&'a LegTrajectory>,
-    /// Stride fractions evaluated.
-    pub ts: Vec<f64>,
+    /// Both legs' samples (stride fractions, hip jets, loads).
+    pub samples: Samples,
     /// Load and strength limits.
     pub limits: LoadLimits,
     /// Objective terms and weights.
@@ -43,7 +41,7 @@ pub struct CamProblem<'a> {
     pub evaluations: std::sync::Arc<AtomicUsize>,
 }
 
-impl CamProblem<'_> {
+impl CamProblem {
     /// The settings of a normalised point.
     pub fn settings(&self, xi: &[f64]) -> CamSettings {
         apply(&self.base, &self.vars, &xi[..self.vars.len()])
@@ -55,8 +53,7 @@ impl CamProblem<'_> {
         let terms: Vec<Term> = self.terms.iter().map(|(t, _)| *t).collect();
         evaluate(
             &self.settings(xi),
-            &self.legs,
-            &self.ts,
+            &self.samples,
             &self.limits,
             &terms,
         )
@@ -84,7 +81,7 @@ impl CamProblem<'_> {
 /// The most design variables the exact derivatives are compiled for (every `Variable`).
 const MAX_VARIABLES: usize = 5;
 
-impl CamProblem<'_> {
+impl CamProblem {
     /// The values and exact first derivatives at x for N design variables (module doc): the rows in
     /// dual numbers whose derivative parts are d/dxi_k (each variable seeded with its slope
     /// upper - lower), the epigraph rows v / scale_j - zeta_j with -1 in zeta_j's column.
@@ -104,7 +101,7 @@ impl CamProblem<'_> {
                 .set_in(&mut cand, seeded(v, k, b.upper - b.lower));
         }
         let terms: Vec<Term> = self.terms.iter().map(|(t, _)| *t).collect();
-        let ev = evaluate_candidate(&settings, &cand, &self.legs, &self.ts, &self.limits, &terms)
+        let ev = evaluate_candidate(&settings, &cand, &self.samples, &self.limits, &terms)
             .ok()?;
         let dim = self.dimension();
         let rows = ev.g.len() + ev.terms.iter().map(Vec::len).sum::<usize>();
@@ -142,7 +139,7 @@ impl CamProblem<'_> {
     }
 }
 
-impl SmoothProblem for CamProblem<'_> {
+impl SmoothProblem for CamProblem {
     fn dimension(&self) -> usize {
         self.vars.len() + self.terms.len()
     }

@@ -147,7 +147,7 @@ pub struct OptimizeOutcome {
     pub spec: OptimizeSpec,
 }
 
-pub(super) fn candidate(problem: &CamProblem<'_>, xi: &[f64]) -> CandidateReport {
+pub(super) fn candidate(problem: &CamProblem, xi: &[f64]) -> CandidateReport {
     let s = problem.settings(xi);
     let variables = problem
         .vars
@@ -224,7 +224,7 @@ pub(super) fn candidate(problem: &CamProblem<'_>, xi: &[f64]) -> CandidateReport
 /// Assembles the outcome from the phases.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn build(
-    problem: &CamProblem<'_>,
+    problem: &CamProblem,
     _design: &Design,
     spec: &OptimizeSpec,
     xi0: &[f64],
@@ -323,9 +323,11 @@ pub(super) fn build(
         first_pose: {
             let s = problem.settings(&xi_opt);
             problem
+                .samples
                 .legs
                 .first()
-                .and_then(|l| s.linkage.closed_form(s.theta4_jet(l, 0.0)[0]).ok())
+                .and_then(|l| l.points.iter().find(|p| p.t == 0.0))
+                .and_then(|p| s.linkage.closed_form(p.hip_rad[0] + s.crank_offset_rad).ok())
                 .map(|p| (p.r2_m, p.theta3_rad))
         },
         spec: spec.clone(),

@@ -39,7 +39,7 @@
 use serde::Serialize;
 
 use super::error::StrengthError;
-use crate::loads::HipMoment;
+use crate::loads::{HipMoment, HipMomentAt};
 use crate::tolerance;
 
 /// The mechanism state at one phase, from the cam synthesis (see the module doc for the conventions).
@@ -248,9 +248,15 @@ pub fn validate_states(states: &[DriveState]) -> Result<(), StrengthError> {
 /// The moment the cam must deliver at the hip at stride fraction `t`: the leg's load plus the linkage's
 /// inertia moment `inertia_n_m`. An envelope (signs unknown) bounds it by peak + |inertia|.
 pub fn drive_moment_n_m<T: crate::kinematics::Real>(load: &HipMoment, t: f64, inertia_n_m: T) -> T {
+    drive_moment_at_n_m(load.at(t), inertia_n_m)
+}
+
+/// `drive_moment_n_m` from the load at the stride fraction, read already (the optimizer reads each
+/// sample's load once for every candidate).
+pub fn drive_moment_at_n_m<T: crate::kinematics::Real>(load: HipMomentAt, inertia_n_m: T) -> T {
     match load {
-        HipMoment::Envelope { peak_n_m } => inertia_n_m.abs() + *peak_n_m,
-        HipMoment::Curve { .. } => inertia_n_m + load.moment_at_n_m(t),
+        HipMomentAt::Envelope { peak_n_m } => inertia_n_m.abs() + peak_n_m,
+        HipMomentAt::Moment { moment_n_m } => inertia_n_m + moment_n_m,
     }
 }
 

@@ -1,9 +1,7 @@
 //! The KKT measures of the SQP method: constraint violation, stationarity of the Lagrangian projected on
 //! the bounds, complementarity, and the convergence test built from them.
 
-use nalgebra::DVector;
-
-use super::linearization::Linearization;
+use super::linearization::{lagrangian_gradient, Linearization};
 use super::{SmoothProblem, Sqp, SqpSettings};
 
 /// Total violation sum max(0, g_i).
@@ -33,8 +31,7 @@ pub(super) fn stationarity(
     lo: &[f64],
     hi: &[f64],
 ) -> f64 {
-    let lam = DVector::from_column_slice(lambda);
-    let r = &lin.grad + lin.jac.transpose() * lam;
+    let r = lagrangian_gradient(lin, lambda);
     let mut worst = 0.0f64;
     for j in 0..x.len() {
         let at_lo = x[j] <= lo[j] + crate::tolerance::BOUND_ACTIVE;

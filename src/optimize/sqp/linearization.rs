@@ -122,9 +122,18 @@ pub(super) fn lagrangian_hessian<P: SmoothProblem>(
     Some((b, evals))
 }
 
-/// The gradient of the Lagrangian f + lambda' g at a linearisation.
+/// The gradient of the Lagrangian f + lambda' g at a linearisation: grad f + sum lambda_i J_i over the
+/// rows with a multiplier (the few active ones of thousands).
 pub(super) fn lagrangian_gradient(lin: &Linearization, lambda: &[f64]) -> DVector<f64> {
-    &lin.grad + lin.jac.transpose() * DVector::from_column_slice(lambda)
+    let mut r = lin.grad.clone();
+    for (i, &l) in lambda.iter().enumerate() {
+        if l != 0.0 {
+            for (j, rj) in r.iter_mut().enumerate() {
+                *rj += l * lin.jac[(i, j)];
+            }
+        }
+    }
+    r
 }
 
 /// Powell's damped BFGS update of the Hessian model `b` of the Lagrangian (Nocedal & Wright,

@@ -26,6 +26,8 @@
 //! point with a second-order correction, acceptance and the trust radius (`trust_region`). The
 //! constants of the trust region and of the penalty are `SqpSettings` fields (`settings`).
 
+mod dual_qp;
+mod elastic_qp;
 mod kkt;
 mod linearization;
 mod settings;
@@ -219,6 +221,8 @@ struct Sqp<'a, P> {
     nu: f64,
     /// Multiplier estimates of the constraints.
     lambda: Vec<f64>,
+    /// The last subproblem's active set, where the next one's starts.
+    active_hint: Vec<usize>,
     /// Problem evaluations so far.
     evaluations: usize,
     /// One record per iteration.
@@ -257,6 +261,7 @@ impl<'a, P: SmoothProblem> Sqp<'a, P> {
             radius: settings.initial_radius,
             nu: settings.initial_penalty,
             lambda,
+            active_hint: Vec::new(),
             evaluations,
             history: Vec::new(),
         }

@@ -1,17 +1,23 @@
-//! The SQP method's quadratic subproblem, solved with clarabel, and the penalty weight nu that prices its
-//! elastic slacks:
+//! The SQP method's quadratic subproblem and the penalty weight nu that prices its elastic slacks:
 //!
 //! ```text
 //! minimise  grad f' d + 1/2 d' B d + nu sum s_i
 //! subject to g + J d <= s,  s >= 0,  |d|_inf <= Delta,  lo <= x + d <= hi
 //! ```
+//!
+//! It is first solved without slacks (s = 0) by Goldfarb and Idnani's dual active-set method
+//! (`dual_qp`), dense in the few variables, over every row: the method only visits the rows its
+//! iterates violate, first those active in the previous subproblem. When that QP is feasible and its
+//! multipliers are at most nu, its solution satisfies the elastic QP's KKT conditions (s = 0,
+//! 0 <= lambda_i <= nu), so it is the elastic QP's solution. Otherwise (the linearised constraints have
+//! no common point within the trust region, or a multiplier exceeds nu so that paying for slack is
+//! cheaper) the elastic QP is solved with clarabel (`elastic_qp`).
 
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus};
 use nalgebra::{DMatrix, DVector};
 
+use super::dual_qp::{solve_dual_qp, Constraints};
+use super::elastic_qp::elastic_subproblem;
 use super::kkt::max_violation;
-use super::linearization::Linearization;
 use super::{SmoothProblem, Sqp};
 
 /// A solution of the subproblem.
@@ -22,176 +28,122 @@ pub(super) struct QpStep {
     pub(super) lambda: Vec<f64>,
     /// Largest elastic slack s_i.
     pub(super) slack: f64,
+    /// The dual method's active set (rows, then bounds), in the order it was built; empty from the
+    /// elastic QP.
+    pub(super) active: Vec<usize>,
 }
 
-/// Rows the step violates that join the working set per round, the most violated first.
-const QP_ROWS_ADDED: usize = 8;
+/// The subproblem's data: the objective gradient, the constraint values g and Jacobian J, the Hessian
+/// model B and the penalty nu.
+pub(super) struct QpModel<'a> {
+    /// grad f.
+    pub(super) grad: &'a DVector<f64>,
+    /// g.
+    pub(super) g: &'a [f64],
+    /// J, one row per constraint.
+    pub(super) jac: &'a DMatrix<f64>,
+    /// B.
+    pub(super) b: &'a DMatrix<f64>,
+    /// nu.
+    pub(super) nu: f64,
+}
 
-/// Solves the elastic QP subproblem at the linearisation `lin` with Hessian model `b`, penalty `nu` and
-/// trust radius `radius` about `x` within the bounds `lo`, `hi`.
-///
-/// Rows that cannot become active within the trust region are left out: |J_i d| <= |J_i|_1 radius.
-/// Of the others, the subproblem is solved on a working set: first the rows within
-/// `tolerance::QP_WORKING_SET_MARGIN` of their limit, then again with the left-out rows that the step
-/// violates most (g_i + J_i d > `tolerance::QP_TOLERANCE`; `QP_ROWS_ADDED` a round) added, until the
-/// step violates none. The
-/// subproblem is convex, so its solution on a working set that the step satisfies outside the set is
-/// the solution with every row (a left-out row's slack is zero there and its multiplier zero): the
-/// same step, from QPs of tens of rows instead of thousands.
+/// The step's bounds: l_j <= d_j <= u_j from the trust radius and the variable bounds.
+pub(super) struct StepBox {
+    pub(super) lower: Vec<f64>,
+    pub(super) upper: Vec<f64>,
+}
+
+impl StepBox {
+    /// The box of trust radius `radius` about `x` within the bounds `lo`, `hi`.
+    pub(super) fn new(radius: f64, x: &[f64], lo: &[f64], hi: &[f64]) -> Self {
+        StepBox {
+            lower: (0..x.len())
+                .map(|j| -radius.min(x[j] - lo[j]).max(0.0))
+                .collect(),
+            upper: (0..x.len())
+                .map(|j| radius.min(hi[j] - x[j]).max(0.0))
+                .collect(),
+        }
+    }
+}
+
+/// Solves the elastic QP subproblem of `model` within the trust radius `radius` about `x` (bounds
+/// `lo`, `hi`): first the QP without slacks (`plain_subproblem`, its active set started from `hint`);
+/// when its solution is not the elastic one, the elastic QP (`elastic_qp`) on the rows that can become
+/// active within the trust region (|J_i d| <= |J_i|_1 radius leaves the others out).
 pub(super) fn subproblem(
-    lin: &Linearization,
-    b: &DMatrix<f64>,
-    nu: f64,
+    model: &QpModel,
     radius: f64,
-    x: &[f64],
-    lo: &[f64],
-    hi: &[f64],
+    (x, lo, hi): (&[f64], &[f64], &[f64]),
+    hint: &[usize],
 ) -> Option<QpStep> {
-    let candidates: Vec<usize> = (0..lin.g.len())
-        .filter(|&i| lin.g[i] + lin.jac.row(i).iter().map(|v| v.abs()).sum::<f64>() * radius >= 0.0)
-        .collect();
-    let mut in_set = vec![false; lin.g.len()];
-    let mut working: Vec<usize> = Vec::new();
-    for &i in &candidates {
-        if lin.g[i] >= -crate::tolerance::QP_WORKING_SET_MARGIN {
-            in_set[i] = true;
-            working.push(i);
-        }
-    }
-    loop {
-        let step = subproblem_on(lin, b, nu, radius, x, lo, hi, &working)?;
-        let mut violated: Vec<(f64, usize)> = candidates
-            .iter()
-            .filter(|&&i| !in_set[i])
-            .map(|&i| (lin.g[i] + (lin.jac.row(i) * &step.d)[0], i))
-            .filter(|(v, _)| *v > crate::tolerance::QP_TOLERANCE)
+    let box_ = StepBox::new(radius, x, lo, hi);
+    plain_subproblem(model, &box_, hint).or_else(|| {
+        let candidates: Vec<usize> = (0..model.g.len())
+            .filter(|&i| {
+                model.g[i] + model.jac.row(i).iter().map(|v| v.abs()).sum::<f64>() * radius >= 0.0
+            })
             .collect();
-        if violated.is_empty() {
-            return Some(step);
-        }
-        // The most violated rows first: neighbouring samples of one rule are violated together, and
-        // the worst of them usually holds the others once it is in the set.
-        violated.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-        for &(_, i) in violated.iter().take(QP_ROWS_ADDED) {
-            in_set[i] = true;
-            working.push(i);
-        }
-        working.sort_unstable();
-    }
+        elastic_subproblem(model, &box_, &candidates)
+    })
 }
 
-/// The elastic subproblem on the rows `kept` (module doc).
-#[allow(clippy::too_many_arguments)]
-fn subproblem_on(
-    lin: &Linearization,
-    b: &DMatrix<f64>,
-    nu: f64,
-    radius: f64,
-    x: &[f64],
-    lo: &[f64],
-    hi: &[f64],
-    kept: &[usize],
-) -> Option<QpStep> {
-    let n = x.len();
-    let m = kept.len();
-    let nv = n + m;
-    // P: B in the upper-left block (upper triangle only).
-    let mut p_trip = Triplets::default();
-    for c in 0..n {
-        for r in 0..=c {
-            if b[(r, c)] != 0.0 {
-                p_trip.push(r, c, b[(r, c)]);
-            }
-        }
-    }
-    let mut q = vec![0.0; nv];
-    q[..n].copy_from_slice(lin.grad.as_slice());
-    q[n..].iter_mut().for_each(|v| *v = nu);
-    // Rows: J d - s <= -g (m); -s <= 0 (m); d <= u (n); -d <= l (n).
-    let mut a_trip = Triplets::default();
-    let mut rhs = Vec::with_capacity(2 * m + 2 * n);
-    for (i, &row) in kept.iter().enumerate() {
-        for j in 0..n {
-            let v = lin.jac[(row, j)];
-            if v != 0.0 {
-                a_trip.push(i, j, v);
-            }
-        }
-        a_trip.push(i, n + i, -1.0);
-        rhs.push(-lin.g[row]);
-    }
-    for i in 0..m {
-        a_trip.push(m + i, n + i, -1.0);
-        rhs.push(0.0);
-    }
+/// The subproblem without slacks by the dual active-set method: rows J d <= -g (every row: one
+/// outside the trust region never binds, and the method only visits the violated ones, `hint`'s
+/// first) and the step box. B's zero rows (variables the problem is linear in) get the curvature
+/// |grad_j| / (`tolerance::QP_LINEAR_REACH` width_j), so that the QP is strictly convex and the
+/// unconstrained step in them stays within a few orders of the box: the constraints or the box then
+/// pin those variables, and the curvature changes the model by at most 1 / (2 QP_LINEAR_REACH) of the
+/// gradient's term. `None` when the rows have no common point, or when a multiplier exceeds nu.
+fn plain_subproblem(model: &QpModel, box_: &StepBox, hint: &[usize]) -> Option<QpStep> {
+    let (lin, b) = (model, model.b);
+    let n = lin.grad.len();
+    let mut g = b.clone();
+    let scale = (0..n).map(|j| b[(j, j)].abs()).fold(1.0f64, f64::max);
     for j in 0..n {
-        a_trip.push(2 * m + 2 * j, j, 1.0);
-        rhs.push(radius.min(hi[j] - x[j]).max(0.0));
-        a_trip.push(2 * m + 2 * j + 1, j, -1.0);
-        rhs.push(radius.min(x[j] - lo[j]).max(0.0));
+        if (0..n).all(|c| b[(j, c)] == 0.0) {
+            let width = (box_.upper[j] - box_.lower[j]).max(crate::tolerance::STEP_NEGLIGIBLE);
+            let grad = lin.grad[j].abs().max(f64::EPSILON * scale);
+            g[(j, j)] = grad / (crate::tolerance::QP_LINEAR_REACH * width);
+        }
     }
-    let rows = rhs.len();
-    let pm = p_trip.into_csc(nv, nv);
-    let am = a_trip.into_csc(rows, nv);
-    let cones = [NonnegativeConeT(rows)];
-    let tol = crate::tolerance::QP_TOLERANCE;
-    let settings = DefaultSettings {
-        verbose: false,
-        tol_gap_abs: tol,
-        tol_gap_rel: tol,
-        tol_feas: tol,
-        tol_ktratio: tol,
-        ..DefaultSettings::default()
+    let c: Vec<f64> = lin.g.iter().map(|v| -v).collect();
+    let cons = Constraints {
+        a: lin.jac,
+        c: &c,
+        lower: &box_.lower,
+        upper: &box_.upper,
     };
-    let mut solver = DefaultSolver::new(&pm, &q, &am, &rhs, &cones, settings).ok()?;
-    solver.solve();
-    match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {}
-        _ => return None,
+    let s = solve_dual_qp(&g, lin.grad, &cons, crate::tolerance::QP_TOLERANCE, hint).ok()?;
+    if s.multipliers.iter().any(|&l| l > model.nu) {
+        return None;
     }
-    let d = DVector::from_column_slice(&solver.solution.x[..n]);
-    let mut lambda = vec![0.0; lin.g.len()];
-    for (i, &row) in kept.iter().enumerate() {
-        lambda[row] = solver.solution.z[i];
-    }
-    let slack = solver.solution.x[n..].iter().fold(0.0f64, |a, v| a.max(*v));
-    Some(QpStep { d, lambda, slack })
-}
-
-/// The (row, column, value) entries of a sparse matrix, each position at most once.
-#[derive(Default)]
-struct Triplets {
-    rows: Vec<usize>,
-    cols: Vec<usize>,
-    values: Vec<f64>,
-}
-
-impl Triplets {
-    /// Adds the entry `value` at (`row`, `col`).
-    fn push(&mut self, row: usize, col: usize, value: f64) {
-        self.rows.push(row);
-        self.cols.push(col);
-        self.values.push(value);
-    }
-
-    /// The `rows` x `cols` compressed-column matrix (clarabel's constructor sorts the entries by column,
-    /// then row).
-    fn into_csc(self, rows: usize, cols: usize) -> CscMatrix<f64> {
-        CscMatrix::new_from_triplets(rows, cols, self.rows, self.cols, self.values)
-    }
+    Some(QpStep {
+        d: s.x,
+        lambda: s.multipliers,
+        slack: 0.0,
+        active: s.active,
+    })
 }
 
 impl<P: SmoothProblem> Sqp<'_, P> {
-    /// The subproblem at `lin` with the current Hessian model, penalty, trust radius and point.
-    pub(super) fn subproblem_at(&self, lin: &Linearization) -> Option<QpStep> {
+    /// The subproblem at the current point with constraint values `g` (the linearisation's, or shifted
+    /// for the second-order correction), the current Hessian model, penalty and trust radius, its
+    /// active set started from the last subproblem's.
+    pub(super) fn subproblem_at(&self, g: &[f64]) -> Option<QpStep> {
+        let model = QpModel {
+            grad: &self.lin.grad,
+            g,
+            jac: &self.lin.jac,
+            b: &self.b,
+            nu: self.nu,
+        };
         subproblem(
-            lin,
-            &self.b,
-            self.nu,
+            &model,
             self.radius,
-            &self.x,
-            &self.lo,
-            &self.hi,
+            (&self.x, &self.lo, &self.hi),
+            &self.active_hint,
         )
     }
 
@@ -199,7 +151,7 @@ impl<P: SmoothProblem> Sqp<'_, P> {
     /// `max_penalty`) while the current point is feasible and the solution still uses slack.
     pub(super) fn qp_step(&mut self) -> Option<QpStep> {
         let settings = self.settings;
-        let mut step = self.subproblem_at(&self.lin)?;
+        let mut step = self.subproblem_at(&self.lin.g)?;
         // The elastic slacks may only absorb linearisations that cannot be satisfied: when the point is
         // feasible and the subproblem still pays for slack, the penalty is too small.
         while step.slack > crate::tolerance::KKT_FEASIBILITY
@@ -207,10 +159,13 @@ impl<P: SmoothProblem> Sqp<'_, P> {
             && self.nu < settings.max_penalty
         {
             self.nu *= settings.penalty_increase;
-            match self.subproblem_at(&self.lin) {
+            match self.subproblem_at(&self.lin.g) {
                 Some(s) => step = s,
                 None => break,
             }
+        }
+        if !step.active.is_empty() {
+            self.active_hint.clone_from(&step.active);
         }
         Some(step)
     }

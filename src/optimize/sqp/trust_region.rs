@@ -28,9 +28,8 @@ impl<P: SmoothProblem> Sqp<'_, P> {
     /// phi at the current point and the predicted decrease of its model along `d`.
     pub(super) fn merit_model(&self, d: &DVector<f64>) -> MeritModel {
         let lin = &self.lin;
-        let lin_g: Vec<f64> = (0..lin.g.len())
-            .map(|i| lin.g[i] + (lin.jac.row(i) * d)[0])
-            .collect();
+        let jd = &lin.jac * d;
+        let lin_g: Vec<f64> = lin.g.iter().zip(jd.iter()).map(|(g, v)| g + v).collect();
         let model =
             lin.grad.dot(d) + 0.5 * (d.transpose() * &self.b * d)[0] + self.nu * violation(&lin_g);
         let penalty = self.nu * violation(&lin.g);
@@ -95,10 +94,8 @@ impl<P: SmoothProblem> Sqp<'_, P> {
         g_trial: &[f64],
         merit: &MeritModel,
     ) -> Option<(Vec<f64>, f64)> {
-        let mut shifted = self.lin.clone();
-        for (i, s) in shifted.g.iter_mut().enumerate() {
-            *s = g_trial[i] - (self.lin.jac.row(i) * d)[0];
-        }
+        let jd = &self.lin.jac * d;
+        let shifted: Vec<f64> = g_trial.iter().zip(jd.iter()).map(|(g, v)| g - v).collect();
         let step = self.subproblem_at(&shifted)?;
         let xs = self.clamped_step(&step.d);
         let (fs, gs) = self.evaluate_trial(&xs)?;
