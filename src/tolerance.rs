@@ -123,7 +123,7 @@ pub const QP_LINEAR_REACH: f64 = 1e3;
 
 /// The SQP subproblem starts its working set with the rows within this of their limit (g_i >= -this,
 /// scaled constraint units); rows the step violates join it (optimize::sqp::subproblem).
-pub const QP_WORKING_SET_MARGIN: f64 = 0.05;
+pub const QP_WORKING_SET_MARGIN: f64 = 0.005;
 
 /// The optimizer keeps |c| / r3 below 1 - this: a linkage closer to the assembly limit has a near-infinite
 /// pressure angle and is useless anyway.

@@ -589,6 +589,10 @@ pub enum GlobalMethod {
     /// argmin's particle swarm on an exact-penalty cost, then the SQP method from its best point
     /// (`optimize::global`).
     Swarm,
+    /// Not a design-file word: the local method from a neighbouring problem's optimum and the starting
+    /// design (`optimize::continuation`), as the Pareto front's inner points and the roller choice's
+    /// later rollers run.
+    Neighbours,
 }
 
 impl GlobalMethod {
@@ -597,6 +601,7 @@ impl GlobalMethod {
         match self {
             GlobalMethod::Multistart => "multistart",
             GlobalMethod::Swarm => "swarm",
+            GlobalMethod::Neighbours => "neighbours",
         }
     }
 }

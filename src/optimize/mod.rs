@@ -8,6 +8,7 @@
 //! its feasibility and optimality residuals. The problem (`problem`, `evaluate`) uses the closed form of
 //! the vector loop at the design's samples; the optimized design is then re-checked by the full synthesis.
 
+pub mod continuation;
 pub mod drive_parts;
 pub mod evaluate;
 pub mod global;
@@ -217,6 +218,25 @@ pub fn evaluate_start(
     Ok(report::candidate(&problem, &xi0))
 }
 
+/// A specification the optimizer can run: at least one variable and one objective term.
+pub(crate) fn check_spec(spec: &OptimizeSpec) -> Result<(), OptimizeError> {
+    if spec.variables.is_empty() || spec.terms.is_empty() {
+        return Err(OptimizeError::Spec(
+            "needs at least one variable and one objective term".into(),
+        ));
+    }
+    Ok(())
+}
+
+/// The SQP method's settings, validated.
+pub(crate) fn sqp_settings() -> Result<sqp::SqpSettings, OptimizeError> {
+    let settings = sqp::SqpSettings::default();
+    settings
+        .validate()
+        .map_err(|e| OptimizeError::Spec(format!("SQP settings: {e}")))?;
+    Ok(settings)
+}
+
 /// Runs the optimizer on a design (`traj`: the design's trajectories, from its analysis).
 pub fn optimize(
     design: &Design,
@@ -225,16 +245,9 @@ pub fn optimize(
     limits: &LoadLimits,
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
 ) -> Result<OptimizeOutcome, OptimizeError> {
-    if spec.variables.is_empty() || spec.terms.is_empty() {
-        return Err(OptimizeError::Spec(
-            "needs at least one variable and one objective term".into(),
-        ));
-    }
+    check_spec(spec)?;
     let (problem, xi0) = build_problem(design, spec, limits, traj);
-    let settings = sqp::SqpSettings::default();
-    settings
-        .validate()
-        .map_err(|e| OptimizeError::Spec(format!("SQP settings: {e}")))?;
+    let settings = sqp_settings()?;
     let tol = settings.feasibility_tol * 1e3;
     if spec.global == GlobalMethod::Multistart {
         let runs = multistart::multistart(

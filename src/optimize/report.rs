@@ -375,6 +375,7 @@ pub fn history_charts(o: &OptimizeOutcome, design: &str) -> Vec<crate::plot::Cha
                 match o.spec.global {
                     super::GlobalMethod::Multistart => "multi-start SQP",
                     super::GlobalMethod::Swarm => "particle swarm",
+                    super::GlobalMethod::Neighbours => "SQP from a neighbouring optimum",
                 },
                 o.seed
             ),
@@ -384,7 +385,9 @@ pub fn history_charts(o: &OptimizeOutcome, design: &str) -> Vec<crate::plot::Cha
                 Series::line("best cost so far", rows("global", |h| h.objective)),
                 Series::points(
                     match o.spec.global {
-                        super::GlobalMethod::Multistart => "after each other start",
+                        super::GlobalMethod::Multistart | super::GlobalMethod::Neighbours => {
+                            "after each other start"
+                        }
                         super::GlobalMethod::Swarm => "after each swarm iteration",
                     },
                     rows("global", |h| h.objective),

@@ -9,7 +9,12 @@
 //! contact force on a flat track (F_flat, module `evaluate`). A larger roller only tightens the flank
 //! curvature and least-radius constraints and only enlarges the cam, while the follower force and the
 //! pressure angle do not depend on it, so a dominated roller cannot give a better optimum.
+//!
+//! The first undominated candidate is optimized with the design's global phase; the others, whose
+//! problems differ from it only in the roller's radius and contact limit, by the local method from its
+//! optimum and from the starting design (`continuation`), in parallel.
 
+use super::continuation::{optimize_from, optimum_point};
 use super::limits::limits_from_checks;
 use super::{
     nominal_scale, optimize, CandidateReport, LoadLimits, OptimizeError, OptimizeOutcome,
@@ -243,23 +248,28 @@ fn optimize_links(
         .collect();
     let done = std::sync::atomic::AtomicUsize::new(0);
     let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
-    let results: Vec<Result<CandidateRun, OptimizeError>> = runs
-        .par_iter()
-        .map(|&i| {
-            let d = with_follower(design, adequate[i].0);
-            // The candidate roller's own cams and strength checks (another design than the start).
-            let candidate = Analysis::full(&d)?;
-            let (limits, notes) = limits_from_checks(&d, &candidate);
-            let o = optimize(&d, &start.trajectories, spec, &limits, quiet.clone())?;
-            let notes = (limits, notes);
-            let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            progress(Progress::Roller {
-                done: k,
-                of: runs.len(),
-            });
-            Ok((i, d, notes, o))
-        })
-        .collect();
+    // One roller's optimization: the global phase for the first, the local method from the first's
+    // optimum (and the starting design) for the others, whose problems differ only in the roller.
+    let run = |i: usize, from: Option<&[Vec<f64>]>| -> Result<CandidateRun, OptimizeError> {
+        let d = with_follower(design, adequate[i].0);
+        // The candidate roller's own cams and strength checks (another design than the start).
+        let candidate = Analysis::full(&d)?;
+        let (limits, notes) = limits_from_checks(&d, &candidate);
+        let o = match from {
+            None => optimize(&d, &start.trajectories, spec, &limits, quiet.clone())?,
+            Some(starts) => optimize_from(&d, &start.trajectories, spec, &limits, starts, true)?,
+        };
+        let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        progress(Progress::Roller {
+            done: k,
+            of: runs.len(),
+        });
+        Ok((i, d, (limits, notes), o))
+    };
+    let first = run(runs[0], None)?;
+    let from = vec![optimum_point(spec, &first.3)];
+    let mut results: Vec<Result<CandidateRun, OptimizeError>> = vec![Ok(first)];
+    results.par_extend(runs[1..].par_iter().map(|&i| run(i, Some(&from))));
     let mut best: Option<CandidateRun> = None;
     let mut evaluations = 0;
     for r in results {
