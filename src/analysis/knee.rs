@@ -4,6 +4,7 @@
 use crate::cam::{run_cam_stage, CamReport, CamSettings, CamStage, Infeasible};
 use crate::design::{CamDrive, Design};
 use crate::gait::GaitError;
+use crate::loads::LegLoads;
 use crate::trajectory::{knee_trajectories, JointTrajectories, Leg};
 
 /// A design's knee cams: the knee trajectories, the knee cam's settings and its cam stage (or why the
@@ -18,6 +19,9 @@ pub struct KneeCams {
     pub drive: CamDrive,
     /// The knee cams of the scope's legs, or why they cannot be made.
     pub cams: Result<CamStage, Infeasible>,
+    /// The knee moments the knee cams' strength checks read (`LoadStage::knee_loads`); `None` when the
+    /// scope runs no strength checks or there are no loads.
+    pub loads: Option<LegLoads>,
 }
 
 impl KneeCams {
@@ -33,6 +37,7 @@ impl KneeCams {
             settings,
             drive: spec.drive,
             cams,
+            loads: None,
         }))
     }
 

@@ -4,7 +4,7 @@
 //! loads and checked for consistency, but no check reads it.
 
 use crate::check::Check;
-use crate::design::{Design, LoadCase};
+use crate::design::{Design, Joint, LoadCase};
 use crate::dynamics::integrate::Divergence;
 use crate::dynamics::{simulate, DynamicsError, Outcome, Simulation};
 use crate::loads::{LegLoads, LoadHistory};
@@ -59,6 +59,24 @@ impl LoadStage {
                 duration_s: d.dynamics.strides as f64 * d.gait.stride_period_s,
             },
         })
+    }
+
+    /// The knee moments of both legs for a design's knee cams: the walk's knee joint moments, or, when
+    /// the load case overrides the walk, its `knee-moment-peak` at every phase (validation requires one
+    /// with a `[knee-cam]`). `None` where there are no loads.
+    pub fn knee_loads(&self, design: &Design) -> Option<LegLoads> {
+        match self {
+            LoadStage::Stated(_) => {
+                let h = design.load_override()?.knee_load_history()?;
+                Some(LegLoads::from_pairs([("right", h.clone()), ("left", h)]))
+            }
+            LoadStage::Simulated { walk, .. } => {
+                let [a, b] = crate::dynamics::loads::joint_load_histories(walk, Joint::Knee);
+                let names = walk.model.leg_names;
+                Some(LegLoads::from_pairs([(names[0], a), (names[1], b)]))
+            }
+            _ => None,
+        }
     }
 
     /// The loads, when there are any.
@@ -220,6 +238,18 @@ pub fn release_test_force_check(design: &Design, loads: &LoadStage) -> Option<Ch
     )
 }
 
+/// "loads, <label>: <source>: peak <joint> moment M N*m[, peak <joint> power P W]".
+fn moment_line(label: &str, h: &LoadHistory) -> String {
+    let joint = h.source.joint();
+    format!(
+        "loads, {label}: {}: peak {joint} moment {:.1} N*m{}",
+        h.source,
+        h.hip_moment.peak_n_m(),
+        h.hip_power_peak_w
+            .map_or(String::new(), |p| format!(", peak {joint} power {p:.1} W")),
+    )
+}
+
 /// One line per leg naming where its loads came from and their peaks, then the load case's notes; for a
 /// PGO that does not walk, why (for `gaitcam run`'s summary and `gaitcam check`).
 pub fn load_summary(analysis: &super::Analysis) -> Vec<String> {
@@ -236,17 +266,19 @@ pub fn load_summary(analysis: &super::Analysis) -> Vec<String> {
         LoadStage::Stated(l) | LoadStage::Simulated { loads: l, .. } => {
             for (leg, h) in l.iter() {
                 lines.push(format!(
-                    "loads, {leg} leg: {}: peak hip moment {:.1} N*m{}, peak ground force {:.0} N{}",
-                    h.source,
-                    h.hip_moment.peak_n_m(),
-                    h.hip_power_peak_w
-                        .map_or(String::new(), |p| format!(", peak hip power {p:.1} W")),
+                    "{}, peak ground force {:.0} N{}",
+                    moment_line(&format!("{leg} leg"), h),
                     h.ground_force_peak_n,
                     h.follower_force_peak_n.map_or(String::new(), |f| format!(
                         ", stated follower force {f:.0} N"
                     )),
                 ));
             }
+        }
+    }
+    if let Some(l) = analysis.knee.as_ref().and_then(|k| k.loads.as_ref()) {
+        for (leg, h) in l.iter() {
+            lines.push(moment_line(&format!("{leg} knee"), h));
         }
     }
     lines.extend(analysis.load_notes.iter().map(|n| format!("loads: {n}")));

@@ -12,7 +12,9 @@
 //! Design --hip_trajectories--> HipTrajectories
 //! HipTrajectories + CamSettings --run_cam_stage--> CamStage | Infeasible (an outcome, not an error)
 //! Design --LoadStage::of--> the PGO's walk and its LegLoads (or the load-case override, or "does not walk")
-//! Design + CamStage + LegLoads --run_drive_checks--> DriveStage (per leg: Strength report)
+//! LoadStage --knee_loads--> the knee moments of a design's knee cams (KneeCams.loads)
+//! Design + CamStage + LegLoads [+ KneeDrive] --run_drive_checks--> DriveStage (per leg: Strength report;
+//!                                             per knee cam: its report, the shaft carrying both torques)
 //! ```
 
 pub mod knee;
@@ -24,7 +26,7 @@ pub use loads::LoadStage;
 use crate::cam::{run_cam_stage, CamSettings, CamStage, Infeasible};
 use crate::check::Check;
 use crate::design::Design;
-use crate::drive::{run_drive_checks, DriveStage};
+use crate::drive::{run_drive_checks, DriveStage, KneeDrive};
 use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
 
 /// How much of the chain to run: which legs' cams, and whether to run the strength checks after them.
@@ -99,12 +101,22 @@ impl Analysis {
         let trajectories = hip_trajectories(design)?;
         let cam_settings = CamSettings::from_design(design);
         let cams = run_cam_stage(&cam_settings, &trajectories, &scope.legs);
-        let knee = KneeCams::of(design, &scope.legs)?;
+        let mut knee = KneeCams::of(design, &scope.legs)?;
         let loads = if scope.strength {
             LoadStage::of(design, &trajectories)?
         } else {
             LoadStage::NotRun
         };
+        if let Some(k) = &mut knee {
+            k.loads = loads.knee_loads(design);
+        }
+        // The knee cams' drive checks, when they could be made and have loads.
+        let knee_drive = knee.as_ref().and_then(|k| {
+            Some(KneeDrive {
+                cams: k.cams.as_ref().ok()?,
+                loads: k.loads.as_ref()?,
+            })
+        });
         let (mut load_checks, load_notes) = match (&design.load_case, scope.strength) {
             (Some(lc), true) => loads::load_case_checks(
                 lc,
@@ -117,7 +129,7 @@ impl Analysis {
         load_checks.extend(loads::release_test_force_check(design, &loads));
         let drive = match (&cams, loads.loads()) {
             (Ok(stage), Some(leg_loads)) => Some(
-                run_drive_checks(design, stage, leg_loads)?
+                run_drive_checks(design, stage, leg_loads, knee_drive)?
                     .with_load_checks(load_checks, load_notes.clone()),
             ),
             _ => None,
@@ -153,8 +165,8 @@ impl Analysis {
             && self.loads.walking_check().is_none()
     }
 
-    /// Every check, kinematic (the hip cams', then the knee cams' as "<leg> knee") then strength, leg by
-    /// leg; `Err` with the reason when the cams cannot be made.
+    /// Every check, kinematic (the hip cams', then the knee cams' as "<leg> knee") then strength (the hip
+    /// cams' by leg, then the knee cams' as "<leg> knee"); `Err` with the reason when the cams cannot be made.
     pub fn check_rows(&self) -> Result<Vec<CheckRow>, String> {
         let stage = self.cams.as_ref().map_err(|e| e.to_string())?;
         let mut rows = Vec::new();
@@ -182,6 +194,11 @@ impl Analysis {
             for (leg, r) in &drive.legs {
                 for c in &r.checks {
                     rows.push((leg.to_string(), "strength", c.clone()));
+                }
+            }
+            for (leg, r) in &drive.knee {
+                for c in &r.checks {
+                    rows.push((format!("{leg} knee"), "strength", c.clone()));
                 }
             }
         }

@@ -51,7 +51,11 @@ pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outc
         Format::Json => printer.result(&serde_json::to_string_pretty(stage)?),
         Format::Text => printer.result(&drive_text(stage, kinematics_pass)),
     }
-    let not_evaluated = stage.legs.values().any(|r| !r.not_evaluated.is_empty());
+    let not_evaluated = stage
+        .legs
+        .values()
+        .chain(stage.knee.values())
+        .any(|r| !r.not_evaluated.is_empty());
     Ok(
         if !(stage.all_pass && kinematics_pass) || (args.strict && not_evaluated) {
             Outcome::CheckFailed

@@ -401,6 +401,11 @@ pub struct LoadCase {
     pub follower_force_peak_n: f64,
     /// Peak vertical ground force on one foot.
     pub ground_force_peak_n: f64,
+    /// Peak knee moment (`knee-moment-peak`), applied at every phase of a knee cam as an envelope, N*m:
+    /// the design's own figure (the study states no knee moment). Left out of the resolved design's JSON
+    /// (and its hash) when the file has none, so hip-only designs are unchanged.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub knee_moment_peak_n_m: Option<f64>,
 }
 
 impl LoadCase {
@@ -429,6 +434,24 @@ impl LoadCase {
             hip_power_peak_w: self.hip_power_peak_w,
             ground_force_peak_n: self.ground_force_peak_n,
         }
+    }
+}
+
+impl LoadCase {
+    /// The load case's knee moment as the load history a knee cam's strength checks read: its
+    /// `knee-moment-peak` at every phase (an envelope), when it states one. No follower force or power:
+    /// the study's figures are the hip's.
+    pub fn knee_load_history(&self) -> Option<crate::loads::LoadHistory> {
+        use crate::loads::{HipMoment, LoadHistory, LoadSource};
+        Some(LoadHistory {
+            source: LoadSource::LoadCaseKneeEnvelope,
+            hip_moment: HipMoment::Envelope {
+                peak_n_m: self.knee_moment_peak_n_m?,
+            },
+            follower_force_peak_n: None,
+            hip_power_peak_w: None,
+            ground_force_peak_n: self.ground_force_peak_n,
+        })
     }
 }
 

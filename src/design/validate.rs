@@ -52,6 +52,7 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
     let knee_cam = super::cam_fields::knee_cam_spec(&root, &limits, &mut p);
     let solver = solver_spec(&root, &mut p);
     let load_case = load_case_spec(&root, &source.base_dir, &mut p);
+    knee_load_needed(knee_cam.as_ref(), load_case.as_ref(), &mut p);
     let foot_release = foot_release_spec(&root, &drive, &mut p);
     let optimize = optimize_spec(&root, &hip_cam, &mut p);
     let tolerances = super::tolerances::tolerances_spec(&root, &mut p);
@@ -525,6 +526,23 @@ fn solver_spec(root: &Section, p: &mut Problems) -> SolverSpec {
     spec
 }
 
+/// A knee cam's strength checks read a knee moment: a load case that overrides the simulated loads must
+/// state one (`knee-moment-peak`), and one stated without a `[knee-cam]` has nothing to load.
+fn knee_load_needed(knee: Option<&KneeCamSpec>, lc: Option<&LoadCase>, p: &mut Problems) {
+    let Some(lc) = lc else { return };
+    match (knee.is_some(), lc.knee_moment_peak_n_m.is_some()) {
+        (true, false) if lc.use_ == LoadCaseUse::Override => p.push(
+            "load-case.knee-moment-peak",
+            "missing: the design has a [knee-cam] and its load case overrides the simulated loads (use = \"override\"), so the knee cam's strength checks need a peak knee moment, e.g. knee-moment-peak = \"40 N*m\"",
+        ),
+        (false, true) => p.push(
+            "load-case.knee-moment-peak",
+            "the design has no [knee-cam] for it to load",
+        ),
+        _ => {}
+    }
+}
+
 fn load_case_spec(
     root: &Section,
     base_dir: &std::path::Path,
@@ -554,6 +572,9 @@ fn load_case_spec(
         follower_force_peak_n: l.positive("follower-force-peak", Force, None, p),
         ground_force_peak_n: l.positive("ground-force-peak", Force, None, p),
         hip_moment_samples: Vec::new(),
+        knee_moment_peak_n_m: l
+            .has("knee-moment-peak")
+            .then(|| l.positive("knee-moment-peak", Torque, None, p)),
     };
     if let Some(rel) = &lc.hip_moment_curve {
         let path = base_dir.join(rel);

@@ -4,17 +4,20 @@
 //! Data flow: `Design` + `cam::CamStage` -> [`drive_states`] + [`strength_input`] ->
 //! `strength::check_strength` -> [`DriveStage`] (one `StrengthReport` per leg).
 
+#[cfg(test)]
+mod knee_tests;
 pub mod parts;
 mod text;
 
 pub use text::drive_text;
 
 use crate::cam::{CamLeg, CamSettings, CamStage};
-use crate::design::Design;
+use crate::design::{Design, Joint};
 use crate::loads::{LegLoads, LoadHistory};
+use crate::strength::load_path::hip_drive_loads;
 use crate::strength::{
-    check_strength, DriveState, FollowerSpec, FootReleaseInput, HipLinkage, StrengthError,
-    StrengthInput, StrengthReport,
+    check_strength, DriveState, FollowerSpec, FootReleaseInput, HipLinkage, OtherCams, SharedShaft,
+    StrengthError, StrengthInput, StrengthReport,
 };
 use crate::trajectory::Leg;
 use serde::Serialize;
@@ -58,10 +61,16 @@ pub fn drive_states(cam: &CamLeg, settings: &CamSettings) -> Vec<DriveState> {
     out
 }
 
-/// The strength module's input for a design under `loads` (with the linkage of `settings`, so that an
-/// optimizer's candidate is checked with its own crank length and guide offset).
+/// The strength module's input for a design's cam of `settings.joint` under `loads` (with the linkage of
+/// `settings`, so that an optimizer's candidate is checked with its own crank length and guide offset).
+///
+/// A knee cam rides on the hip cam's shaft: it has the hip cam's cam and roller materials, follower safety
+/// factor and shaft, its roller is the catalog's entry of its own diameter (width from the catalog), and
+/// its drive (motor, reducer, gearmotor) is checked with the hip cam's, which carries both cams' torque.
+/// The foot release is the hip cam's input only, so that its checks appear once per leg.
 pub fn strength_input(d: &Design, settings: &CamSettings, loads: LoadHistory) -> StrengthInput {
     let c = &d.hip_cam;
+    let hip = settings.joint == Joint::Hip;
     StrengthInput {
         stride_period_s: d.gait.stride_period_s,
         hip_linkage: HipLinkage {
@@ -71,19 +80,23 @@ pub fn strength_input(d: &Design, settings: &CamSettings, loads: LoadHistory) ->
         loads,
         cam_material: c.cam_material.clone(),
         follower: FollowerSpec {
-            designation: c.follower.clone(),
+            designation: c.follower.clone().filter(|_| hip),
             roller_diameter_m: 2.0 * settings.roller_radius_m,
-            roller_width_m: c.roller_width_m,
+            roller_width_m: c.roller_width_m.filter(|_| hip),
             roller_material: c.roller_material.clone(),
             safety_factor: c.follower_safety_factor,
             required_life_h: None,
         },
         catalog: d.catalog.clone(),
         shaft: c.shaft.clone(),
-        hip_reducer: c.reducer.clone(),
-        hip_motor: c.motor.clone(),
-        hip_gearmotor: c.gearmotor.clone(),
-        foot_release: foot_release_input(d),
+        hip_reducer: c.reducer.clone().filter(|_| hip),
+        hip_motor: c.motor.clone().filter(|_| hip),
+        hip_gearmotor: c.gearmotor.clone().filter(|_| hip),
+        foot_release: foot_release_input(d).filter(|_| hip),
+        shared_shaft: SharedShaft {
+            other_cams: None,
+            checks_drive: hip,
+        },
     }
 }
 
@@ -111,6 +124,10 @@ pub struct DriveStage {
     pub all_pass: bool,
     /// Per leg.
     pub legs: BTreeMap<&'static str, StrengthReport>,
+    /// Per leg, the knee cam's checks (a design with a `[knee-cam]`): its follower, contact and shaft
+    /// under the knee moment, its drive carried by the hip cam's (left out of the JSON otherwise).
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub knee: BTreeMap<&'static str, StrengthReport>,
     /// The worm gears (the right leg's report; the foot release does not depend on the leg).
     pub worm_gears: BTreeMap<String, crate::strength::WormGearReport>,
     /// For every drive part that fails its checks (or that the design does not name), the smallest
@@ -125,6 +142,9 @@ pub struct DriveStage {
 pub struct LoadReport {
     /// Per leg: the source of its loads, in words.
     pub sources: BTreeMap<&'static str, String>,
+    /// Per leg: the source of its knee cam's loads, in words (left out of the JSON without knee cams).
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub knee_sources: BTreeMap<&'static str, String>,
     /// Checks of the loads themselves (a load case's power against its moment), counted in `all_pass`.
     pub checks: Vec<crate::check::Check>,
     /// What the design's load case says beside the loads the checks read.
@@ -138,32 +158,71 @@ impl DriveStage {
     }
 }
 
-/// The cam's bore: the design's shaft diameter when it names one, otherwise the larger of the legs'
+/// The cam's bore: the design's shaft diameter when it names one, otherwise the largest of the legs'
 /// shaft diameters as the strength checks selected them (the smallest preferred size that passes,
-/// `strength::shaft_sizes`; the least diameter when no preferred size does).
+/// `strength::shaft_sizes`; the least diameter when no preferred size does), the knee cams' included:
+/// they ride on the same shaft.
 pub fn bore_diameter_m(d: &Design, stage: &DriveStage) -> f64 {
     d.hip_cam.shaft.diameter_m.unwrap_or_else(|| {
         stage
             .legs
             .values()
+            .chain(stage.knee.values())
             .map(|r| r.shaft.diameter_used_m)
             .fold(0.0, f64::max)
     })
 }
 
-/// Runs the strength checks on every synthesized leg, each under its own loads.
+/// A design's knee cams and their loads, for the drive checks (`[knee-cam]`).
+#[derive(Debug, Clone, Copy)]
+pub struct KneeDrive<'a> {
+    /// The knee cams.
+    pub cams: &'a CamStage,
+    /// The knee moments, per leg.
+    pub loads: &'a LegLoads,
+}
+
+/// Runs the strength checks on every synthesized leg, each under its own loads; with knee cams, each
+/// knee cam's too, under its knee moment, and each leg's shaft and drive under the sum of its hip and
+/// knee cams' torques (`strength::shared_shaft`).
 pub fn run_drive_checks(
     d: &Design,
     cams: &CamStage,
     loads: &LegLoads,
+    knee: Option<KneeDrive>,
 ) -> Result<DriveStage, StrengthError> {
     let mut legs = BTreeMap::new();
+    let mut knees = BTreeMap::new();
     let mut sources = BTreeMap::new();
+    let mut knee_sources = BTreeMap::new();
     for cam in &cams.legs {
         let history = loads.of(cam.leg);
         sources.insert(cam.leg.name(), history.source.to_string());
-        let input = strength_input(d, &cams.settings, history.clone());
+        let mut input = strength_input(d, &cams.settings, history.clone());
         let states = drive_states(cam, &cams.settings);
+        let knee_cam = knee.and_then(|k| {
+            let c = k.cams.legs.iter().find(|c| c.leg == cam.leg)?;
+            Some((k, c))
+        });
+        if let Some((k, knee_cam)) = knee_cam {
+            let knee_history = k.loads.of(cam.leg);
+            knee_sources.insert(cam.leg.name(), knee_history.source.to_string());
+            let mut knee_input = strength_input(d, &k.cams.settings, knee_history.clone());
+            let knee_states = drive_states(knee_cam, &k.cams.settings);
+            let on_shaft = |input: &StrengthInput, states: &[DriveState], name: String| {
+                hip_drive_loads(states, &input.hip_linkage, &input.loads.hip_moment)
+                    .map(|p| OtherCams::from_phases(name, &p, input.loads.hip_moment.is_envelope()))
+            };
+            let leg = cam.leg.name();
+            input.shared_shaft.other_cams = Some(on_shaft(
+                &knee_input,
+                &knee_states,
+                format!("the {leg} knee cam"),
+            )?);
+            knee_input.shared_shaft.other_cams =
+                Some(on_shaft(&input, &states, format!("the {leg} hip cam"))?);
+            knees.insert(leg, check_strength(&knee_input, &knee_states)?);
+        }
         legs.insert(cam.leg.name(), check_strength(&input, &states)?);
     }
     let worm_gears = legs
@@ -176,12 +235,14 @@ pub fn run_drive_checks(
     catalog_hip_motor(d, &parts, &mut legs);
     Ok(DriveStage {
         design: d.name.clone(),
-        all_pass: legs.values().all(|r| r.all_pass),
+        all_pass: legs.values().chain(knees.values()).all(|r| r.all_pass),
         legs,
+        knee: knees,
         worm_gears,
         parts,
         loads: LoadReport {
             sources,
+            knee_sources,
             ..LoadReport::default()
         },
     })

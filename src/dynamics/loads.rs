@@ -11,10 +11,22 @@
 //! settle the walk from its start; the last one is the steady state the drive is sized for.
 
 use super::Simulation;
+use crate::design::Joint;
 use crate::loads::{HipMoment, LoadHistory, LoadSource, MomentSample};
 
-/// The loads of both legs, in the order of the model's `leg_names`, from the last simulated stride.
+/// The hip's loads of both legs, in the order of the model's `leg_names`, from the last simulated stride.
 pub fn load_histories(sim: &Simulation) -> [LoadHistory; 2] {
+    joint_load_histories(sim, Joint::Hip)
+}
+
+/// One joint's loads of both legs (the hip's for the hip cam, the knee's for a knee cam), in the order of
+/// the model's `leg_names`, from the last simulated stride: the engine's moment of that joint, conjugate to
+/// its flexion (`inverse`), so that M dtheta4/dt is the engine's joint power.
+pub fn joint_load_histories(sim: &Simulation, joint: Joint) -> [LoadHistory; 2] {
+    let j = match joint {
+        Joint::Hip => 0,
+        Joint::Knee => 1,
+    };
     let stride = sim.model.stride_s;
     let from = (sim.settings.strides.max(1) - 1) as f64 * stride;
     let to = from + stride;
@@ -32,7 +44,7 @@ pub fn load_histories(sim: &Simulation) -> [LoadHistory; 2] {
             .iter()
             .map(|(f, s)| MomentSample {
                 stride_fraction: *f,
-                hip_moment_n_m: s.legs[l].moments_n_m[0],
+                hip_moment_n_m: s.legs[l].moments_n_m[j],
             })
             .collect();
         let peak = |g: &dyn Fn(&super::inverse::Sample) -> f64| {
@@ -42,12 +54,13 @@ pub fn load_histories(sim: &Simulation) -> [LoadHistory; 2] {
             source: LoadSource::Simulated {
                 variant: sim.model.variant.name(),
                 leg: sim.model.leg_names[l],
+                joint: joint.name(),
                 from_s: from,
                 to_s: to,
             },
             hip_moment: HipMoment::Curve { samples },
             follower_force_peak_n: None,
-            hip_power_peak_w: Some(peak(&|s| s.legs[l].powers_w[0])).filter(|p| *p > 0.0),
+            hip_power_peak_w: Some(peak(&|s| s.legs[l].powers_w[j])).filter(|p| *p > 0.0),
             ground_force_peak_n: peak(&|s| s.legs[l].ground_force_n.y),
         }
     })

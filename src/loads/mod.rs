@@ -75,6 +75,9 @@ fn finite(field: &str, value: f64) -> Result<(), LoadError> {
 pub enum LoadSource {
     /// The design file's `[load-case]`: a peak hip moment applied at every phase.
     LoadCaseEnvelope,
+    /// The design file's `[load-case]`: its peak knee moment (`knee-moment-peak`, the design's own
+    /// figure: the study states none) applied at every phase of a knee cam.
+    LoadCaseKneeEnvelope,
     /// The design file's `[load-case]` with a hip-moment curve read from this file.
     LoadCaseCurve {
         /// The CSV file, as the design names it.
@@ -86,6 +89,9 @@ pub enum LoadSource {
         variant: &'static str,
         /// The leg ("right" or "left").
         leg: &'static str,
+        /// The joint whose moment it is ("hip" or "knee"); left out of the JSON for the hip.
+        #[serde(skip_serializing_if = "is_hip")]
+        joint: &'static str,
         /// Start of the simulated stride the samples come from, s.
         from_s: f64,
         /// End of that stride, s.
@@ -93,7 +99,20 @@ pub enum LoadSource {
     },
 }
 
+fn is_hip(joint: &&'static str) -> bool {
+    *joint == "hip"
+}
+
 impl LoadSource {
+    /// The joint whose moment the history holds: "hip", or "knee" for a knee cam's.
+    pub fn joint(&self) -> &'static str {
+        match self {
+            LoadSource::Simulated { joint, .. } => joint,
+            LoadSource::LoadCaseKneeEnvelope => "knee",
+            _ => "hip",
+        }
+    }
+
     /// True when the figures are the design file's load case.
     pub fn is_load_case(&self) -> bool {
         !matches!(self, LoadSource::Simulated { .. })
@@ -106,17 +125,21 @@ impl std::fmt::Display for LoadSource {
             LoadSource::LoadCaseEnvelope => {
                 f.write_str("the design's load case (peak hip moment at every phase)")
             }
+            LoadSource::LoadCaseKneeEnvelope => f.write_str(
+                "the design's load case (its knee-moment-peak at every phase, an assumed figure: the study states no knee moment)",
+            ),
             LoadSource::LoadCaseCurve { file } => {
                 write!(f, "the design's load case (hip-moment curve {file})")
             }
             LoadSource::Simulated {
                 variant,
                 leg,
+                joint,
                 from_s,
                 to_s,
             } => write!(
                 f,
-                "the walking dynamics of the {variant} PGO ({leg} hip joint moment, stride from {from_s:.3} s to {to_s:.3} s)"
+                "the walking dynamics of the {variant} PGO ({leg} {joint} joint moment, stride from {from_s:.3} s to {to_s:.3} s)"
             ),
         }
     }
@@ -127,7 +150,9 @@ impl std::fmt::Display for LoadSource {
 pub struct LoadHistory {
     /// Where the figures came from.
     pub source: LoadSource,
-    /// The hip moment over the stride (a peak at every phase, or a curve).
+    /// The moment at the cam's joint over the stride (a peak at every phase, or a curve): the hip's for
+    /// the hip cam; a knee cam's history holds the knee moment here (conjugate to knee flexion, the sense
+    /// of its theta4), and its `source` names the joint.
     pub hip_moment: HipMoment,
     /// Peak cam-follower contact force of a simulation of the whole mechanism, in N, when the source
     /// gives one (the study's 7245 N): checked beside the force the load path derives from the hip moment.

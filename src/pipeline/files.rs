@@ -161,7 +161,7 @@ fn joint_cam_files(
     Ok(())
 }
 
-/// `strength.json` and a summary line per leg.
+/// `strength.json` and a summary line per leg (then per knee cam, as "<leg> knee").
 pub(super) fn drive_files(
     stage: &DriveStage,
     out: &mut Vec<OutputFile>,
@@ -171,7 +171,9 @@ pub(super) fn drive_files(
         name: "strength.json".into(),
         bytes: json("strength.json", stage)?,
     });
-    for (leg, r) in &stage.legs {
+    let hips = stage.legs.iter().map(|(leg, r)| (format!("{leg} leg"), r));
+    let knees = stage.knee.iter().map(|(leg, r)| (format!("{leg} knee"), r));
+    for (leg, r) in hips.chain(knees) {
         let failed: Vec<String> = r
             .checks
             .iter()
@@ -179,7 +181,7 @@ pub(super) fn drive_files(
             .map(|c| format!("{} ({:+.0} %)", c.id, 100.0 * c.margin))
             .collect();
         summaries.push(format!(
-            "strength, {leg} leg: {} checks, {} not evaluated; {}",
+            "strength, {leg}: {} checks, {} not evaluated; {}",
             r.checks.len(),
             r.not_evaluated.len(),
             if failed.is_empty() {

@@ -50,8 +50,13 @@ pub struct HipDriveReport {
     pub cam_power_peak_w: Peak,
     /// Motor demand through the hip reducer, if one is given.
     pub motor: Option<MotorDemand>,
-    /// What the cam shaft asks of a gearmotor on it: peak and RMS torque, speed, powers.
+    /// What the cam shaft asks of a gearmotor on it: peak and RMS torque, speed, powers (the shaft's:
+    /// with the other cams' torque when cams share it).
     pub demand: HipDemand,
+    /// The shaft's torque beside this cam's, when other cams share its shaft (left out of the JSON
+    /// otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shared_shaft: Option<super::shared_shaft::SharedShaftReport>,
     /// The loads at every phase.
     pub phases: Vec<PhaseLoads>,
     /// The motor side at every phase (empty without a hip reducer).
@@ -70,21 +75,27 @@ pub(super) fn peak_by(phases: &[PhaseLoads], value: impl Fn(&PhaseLoads) -> f64)
 }
 
 fn load_basis(loads: &LoadHistory) -> String {
+    let joint = loads.source.joint();
     let how = match &loads.hip_moment {
         HipMoment::Envelope { peak_n_m } => format!(
-            "hip moment envelope: |M| = {peak_n_m} N*m applied at every phase (no hip-moment curve given); \
+            "{joint} moment envelope: |M| = {peak_n_m} N*m applied at every phase (no {joint}-moment curve given); \
              forces, torques and powers are upper bounds, both groove flanks are checked at every phase"
         ),
-        HipMoment::Curve { samples } => format!("hip-moment curve of {} samples, linear between samples", samples.len()),
+        HipMoment::Curve { samples } => format!("{joint}-moment curve of {} samples, linear between samples", samples.len()),
     };
     format!("loads from {}; {how}", loads.source)
 }
 
 /// The hip drive's load path over the cycle and its checks (motor through the hip reducer, the reducer's
 /// worm set, a gearmotor on the cam shaft), with the worm set's report when there is a hip reducer.
+///
+/// `phases` are this cam's loads, `shaft_phases` the shaft's (this cam's torque plus the other cams' on
+/// it, `shared_shaft`): the drive behind the shaft reads the shaft's, and is checked only where the
+/// input says this cam's checks include it.
 pub fn check_hip_drive(
     input: &StrengthInput,
     phases: &[PhaseLoads],
+    shaft_phases: &[PhaseLoads],
     weights: &[f64],
 ) -> (HipDriveReport, CheckList, BTreeMap<String, WormGearReport>) {
     let mut list = CheckList::default();
@@ -92,18 +103,21 @@ pub fn check_hip_drive(
     let envelope = input.loads.hip_moment.is_envelope();
     let basis = load_basis(&input.loads);
     let cam_torque = peak_by(phases, |p| p.cam_torque_n_m);
+    let shaft_torque = peak_by(shaft_phases, |p| p.cam_torque_n_m);
     let mut motor_phases = Vec::new();
     let mut motor = None;
+    let checks_drive = input.shared_shaft.checks_drive;
     match &input.hip_reducer {
+        _ if !checks_drive => {}
         Some(worm) => {
-            motor_phases = phases
+            motor_phases = shaft_phases
                 .iter()
                 .map(|p| {
                     let power = if envelope { p.cam_power_w.abs() } else { p.cam_power_w };
                     motor::through_reducer(worm, power, p.cam_speed_rad_s)
                 })
                 .collect::<Vec<MotorPoint>>();
-            let at = |k: usize| Location::stride(phases[k].stride_fraction, phases[k].time_s);
+            let at = |k: usize| Location::stride(shaft_phases[k].stride_fraction, shaft_phases[k].time_s);
             let argmax = |f: &dyn Fn(&MotorPoint) -> f64| {
                 (0..motor_phases.len()).max_by(|&a, &b| f(&motor_phases[a]).total_cmp(&f(&motor_phases[b]))).unwrap_or(0)
             };
@@ -129,10 +143,10 @@ pub fn check_hip_drive(
                 "hip",
                 worm,
                 &WormDemand {
-                    holding_torque_n_m: cam_torque.value,
-                    holding_location: cam_torque.location,
+                    holding_torque_n_m: shaft_torque.value,
+                    holding_location: shaft_torque.location,
                     holding_basis: "peak cam shaft torque over the cycle".into(),
-                    running_torque_n_m: cam_torque.value,
+                    running_torque_n_m: shaft_torque.value,
                     worm_speed_peak_rad_s: demand.speed_peak_rad_s,
                     self_locking_required: false,
                     overload_safety_factor: 1.0,
@@ -152,8 +166,8 @@ pub fn check_hip_drive(
             "no hip motor given: motor torque and power not computed (the cam shaft torque and power are reported)",
         ),
     }
-    let demand = hip_motor::hip_demand(phases, weights, &basis);
-    if let Some(g) = &input.hip_gearmotor {
+    let demand = hip_motor::hip_demand(shaft_phases, weights, &basis);
+    if let (Some(g), true) = (&input.hip_gearmotor, checks_drive) {
         list.append(hip_motor::check_gearmotor(
             g,
             &demand,
@@ -173,6 +187,11 @@ pub fn check_hip_drive(
         cam_power_peak_w: peak_by(phases, |p| p.cam_power_w),
         motor,
         demand,
+        shared_shaft: super::shared_shaft::shared_shaft_report(
+            phases,
+            shaft_phases,
+            &input.shared_shaft,
+        ),
         phases: phases.to_vec(),
         motor_phases,
     };

@@ -15,6 +15,7 @@
 //!   -> shaft        bent by the follower's design force max(|N|, simulated); least diameter (von Mises,
 //!                   DE-Goodman), the preferred size selected (shaft_sizes), r2 lower bound for the optimizer
 //!   -> motor/worm   motor torque, speed, power through the hip reducer; self-locking, overload, AGMA
+//!   (shaft torsion and drive: this cam's torque plus the other cams' on its shaft, `shared_shaft`)
 //! foot release: crank-slider wheel torque under the test ground force, release motion, worm, step motor
 //! ```
 //!
@@ -49,6 +50,7 @@ pub mod operating;
 pub mod report;
 pub mod shaft;
 pub mod shaft_sizes;
+pub mod shared_shaft;
 pub mod step_motor;
 pub mod worm;
 pub mod worm_catalog;
@@ -68,6 +70,7 @@ pub use material::Material;
 pub use motor::{Motor, MotorKind};
 pub use report::{StrengthReport, WormGearReport};
 pub use shaft::{ShaftSpec, ShaftSupports};
+pub use shared_shaft::{OtherCams, SharedShaft};
 pub use step_motor::{PullOutPoint, StepMotor};
 pub use worm::{WheelMaterial, WormGeometry};
 
@@ -100,6 +103,9 @@ pub struct StrengthInput {
     pub hip_gearmotor: Option<motor_catalog::Gearmotor>,
     /// The foot-release drive, if the design has one.
     pub foot_release: Option<FootReleaseInput>,
+    /// The other cams on the cam's shaft (the knee cam on the hip cam's) and whether this cam's checks
+    /// include the shaft's drive (module `shared_shaft`). Default: alone on its shaft, with its drive.
+    pub shared_shaft: SharedShaft,
 }
 
 impl StrengthInput {
@@ -145,7 +151,10 @@ pub fn check_strength(
     let mut list = CheckList::default();
     let mut worm_gears = BTreeMap::new();
 
-    let (hip_drive, checks, gears) = hip_drive::check_hip_drive(input, &phases, &weights);
+    // The shaft's torque: this cam's and the other cams' on it (the drive and the shaft's torsion).
+    let shaft_phases = shared_shaft::shaft_phases(&phases, &input.shared_shaft, envelope);
+    let (hip_drive, checks, gears) =
+        hip_drive::check_hip_drive(input, &phases, &shaft_phases, &weights);
     list.append(checks);
     worm_gears.extend(gears);
     // One follower force for the follower, its contact and the shaft it bends (issue 14, item 7).
@@ -169,7 +178,7 @@ pub fn check_strength(
         },
     );
     list.append(contact_checks);
-    let (shaft, checks) = shaft::check_shaft(input, &phases, envelope, &force);
+    let (shaft, checks) = shaft::check_shaft(input, &phases, &shaft_phases, envelope, &force);
     list.append(checks);
     let foot_release = input.foot_release.as_ref().map(|f| {
         let (report, checks, gears) =

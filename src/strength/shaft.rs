@@ -2,7 +2,8 @@
 //! centre and the roller centre (the lower bound on r2 for the optimizer).
 //!
 //! The follower's normal force N bends the shaft (the guide's side force goes into the guide, not the
-//! shaft); the drive torque T twists it. The bending force is the follower's design force
+//! shaft); the drive torque T twists it (the shaft's: this cam's plus any other cam's on the same shaft, at
+//! every phase, `shared_shaft`). The bending force is the follower's design force
 //! (`follower::DesignForce`), the one force the follower and contact checks read: at every phase
 //! F_k = max(|N_k|, F_sim), with F_sim the load case's simulated follower force when the loads give one
 //! (an envelope of the simulated force, as `contact.simulated_force` takes it), so its peak is the
@@ -324,6 +325,7 @@ pub fn analyse_shaft(
 pub fn check_shaft(
     input: &StrengthInput,
     phases: &[PhaseLoads],
+    shaft_phases: &[PhaseLoads],
     envelope: bool,
     force: &DesignForce,
 ) -> (ShaftReport, CheckList) {
@@ -333,7 +335,8 @@ pub fn check_shaft(
         .iter()
         .map(|p| p.normal_force_n.abs().max(simulated))
         .collect();
-    let torques: Vec<f64> = phases
+    // Twisted by the shaft's torque: this cam's and the other cams' on it (`shared_shaft`).
+    let torques: Vec<f64> = shaft_phases
         .iter()
         .map(|p| {
             if envelope {

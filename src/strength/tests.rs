@@ -194,6 +194,7 @@ pub(crate) fn reference_input() -> StrengthInput {
         hip_reducer: None,
         hip_motor: None,
         hip_gearmotor: None,
+        shared_shaft: SharedShaft::default(),
         foot_release: Some(FootReleaseInput {
             geometry: FootReleaseGeometry::from_stroke(0.030, 0.100).unwrap(),
             test_ground_force_n: 2200.0,

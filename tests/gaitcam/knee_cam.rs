@@ -175,4 +175,103 @@ fn run_writes_the_knee_cam_files() {
         serde_json::from_str(&std::fs::read_to_string(out.join("cam.json")).unwrap()).unwrap();
     assert_eq!(cam["knee_cam"]["joint"], "knee");
     assert!(r.stdout.contains("knee cam, left leg:"), "{}", r.stdout);
+    // The knee cams' strength checks are in strength.json and the summary.
+    let strength: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("strength.json")).unwrap()).unwrap();
+    assert!(strength["knee"]["left"]["checks"]
+        .as_array()
+        .is_some_and(|c| !c.is_empty()));
+    assert!(r.stdout.contains("strength, left knee:"), "{}", r.stdout);
+}
+
+/// `gaitcam check` on a knee design checks both cams of both legs: the JSON's `knee` table holds each
+/// knee cam's follower, contact and shaft checks under the walk's knee moment (its load source names the
+/// knee), the hip's drive reports the shared shaft's torque, the text has a block per knee cam, and the
+/// knee design's failing follower diameter exits 1; the hip-only reference design has no `knee` table.
+#[test]
+fn check_runs_the_knee_cams_strength_checks() {
+    let r = gaitcam(&["check", KNEE_RELEASE, "--format", "json"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    for leg in ["right", "left"] {
+        let knee = &v["knee"][leg];
+        let ids: Vec<&str> = knee["checks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["id"].as_str().unwrap())
+            .collect();
+        for id in [
+            "follower.selection",
+            "contact.inner_flank",
+            "contact.outer_flank",
+            "shaft.diameter",
+        ] {
+            assert!(ids.contains(&id), "{id} in {ids:?}");
+        }
+        assert!(ids.iter().all(|id| !id.starts_with("motor.")), "{ids:?}");
+        let basis = knee["hip_drive"]["load_basis"].as_str().unwrap();
+        assert!(
+            basis.contains(&format!("{leg} knee joint moment")),
+            "{basis}"
+        );
+        assert!(v["loads"]["knee_sources"][leg].is_string());
+        let shared = &v["legs"][leg]["hip_drive"]["shared_shaft"];
+        assert_eq!(shared["drive_checked_here"], true);
+        assert!(
+            shared["shaft_torque_peak_n_m"]["value"].as_f64().unwrap()
+                > v["legs"][leg]["hip_drive"]["cam_torque_peak_n_m"]["value"]
+                    .as_f64()
+                    .unwrap()
+        );
+    }
+    let t = gaitcam(&["check", KNEE_RELEASE]);
+    assert_eq!(t.code, 1);
+    for block in [
+        "right knee: strength and drive checks",
+        "left knee: strength and drive checks",
+    ] {
+        assert!(t.stdout.contains(block), "{block}");
+    }
+    assert!(t.stdout.contains("knee drive: coupler force"));
+    assert!(t.stdout.contains("shared shaft: with the left knee cam"));
+    let h = gaitcam(&["check", "designs/reference_exact.toml", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&h.stdout).unwrap();
+    assert!(v.get("knee").is_none());
+    assert!(v["legs"]["right"]["hip_drive"]
+        .get("shared_shaft")
+        .is_none());
+}
+
+/// A load case that overrides the walk on a knee design without a knee moment is bad input naming the
+/// field (exit 2); with `knee-moment-peak` the knee cams are checked under it, said to be assumed.
+#[test]
+fn an_overriding_load_case_needs_the_knee_moment() {
+    let r = gaitcam(&[
+        "check",
+        FOOT_KNEE_RELEASE,
+        "--set",
+        "load-case.use=override",
+    ]);
+    assert_eq!(r.code, 2);
+    assert!(
+        r.stderr.contains("load-case.knee-moment-peak"),
+        "{}",
+        r.stderr
+    );
+    let r = gaitcam(&[
+        "check",
+        FOOT_KNEE_RELEASE,
+        "--set",
+        "load-case.use=override",
+        "--set",
+        "load-case.knee-moment-peak=40 N*m",
+        "--format",
+        "json",
+    ]);
+    assert!(r.code == 0 || r.code == 1, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let source = v["loads"]["knee_sources"]["right"].as_str().unwrap();
+    assert!(source.contains("assumed"), "{source}");
+    assert_eq!(v["knee"]["right"]["hip_drive"]["hip_moment_peak_n_m"], 40.0);
 }
