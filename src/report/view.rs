@@ -46,6 +46,8 @@ pub struct ReportView {
     pub loads: Vec<String>,
     /// Per leg: the cam figures and charts.
     pub cams: Vec<Panel>,
+    /// Per leg: the knee cam's figures and charts (a design with a `[knee-cam]`; empty otherwise).
+    pub knee_cams: Vec<Panel>,
     /// Every check: kinematic and strength, both legs.
     pub checks: Vec<CheckLine>,
     /// Checks that could not be evaluated: (leg, id, reason).
@@ -264,6 +266,22 @@ impl ReportView {
                 );
             }
         }
+        // The knee cams' kinematic checks, as "<leg> knee" (cam.json's knee_cam).
+        if let Some(Ok(stage)) = a.knee.as_ref().map(|k| &k.cams) {
+            for leg in &stage.legs {
+                let label = format!("{} knee", leg.leg.name());
+                checks.extend(
+                    leg.checks
+                        .iter()
+                        .map(|c| CheckLine::new(&label, "kinematic", c)),
+                );
+            }
+        }
+        if let Some(Err(e)) = a.knee.as_ref().map(|k| &k.cams) {
+            not_made.push(format!(
+                "knee cam synthesis infeasible: {e}; knee cams NOT MADE"
+            ));
+        }
         if let Some(c) = a.loads.walking_check() {
             checks.push(CheckLine::new("both", "strength", &c));
         }
@@ -275,12 +293,15 @@ impl ReportView {
                     .iter()
                     .map(|c| CheckLine::new("both", "strength", c)),
             );
-            for (leg, r) in &drive.legs {
-                checks.extend(r.checks.iter().map(|c| CheckLine::new(leg, "strength", c)));
+            // The hip cams' by leg, then the knee cams' as "<leg> knee" (strength.json's knee).
+            let hips = drive.legs.iter().map(|(leg, r)| (leg.to_string(), r));
+            let knees = drive.knee.iter().map(|(leg, r)| (format!("{leg} knee"), r));
+            for (leg, r) in hips.chain(knees) {
+                checks.extend(r.checks.iter().map(|c| CheckLine::new(&leg, "strength", c)));
                 not_evaluated.extend(
                     r.not_evaluated
                         .iter()
-                        .map(|n| [leg.to_string(), n.id.clone(), n.reason.clone()]),
+                        .map(|n| [leg.clone(), n.id.clone(), n.reason.clone()]),
                 );
             }
         }
@@ -304,7 +325,16 @@ impl ReportView {
             hip_chart: chart(input.files, "hip_trajectory.svg"),
             dynamics,
             loads: crate::analysis::loads::load_summary(input.analysis),
-            cams: cam_views(input),
+            cams: input
+                .analysis
+                .cams
+                .as_ref()
+                .map(|stage| cam_views(input, stage, "cam.json"))
+                .unwrap_or_default(),
+            knee_cams: match input.analysis.knee.as_ref().map(|k| &k.cams) {
+                Some(Ok(stage)) => cam_views(input, stage, "cam.json, knee_cam"),
+                _ => Vec::new(),
+            },
             checks,
             not_evaluated,
             optimizer: input.optimizer.map(|(o, r)| optimizer_view(o, r)),
@@ -401,10 +431,10 @@ fn dynamics_view(outcome: &Outcome, files: &[OutputFile]) -> DynamicsView {
     }
 }
 
-fn cam_views(input: &ReportInput) -> Vec<Panel> {
-    let Ok(stage) = &input.analysis.cams else {
-        return Vec::new();
-    };
+/// One joint's cam panels, leg by leg, from the report its `cam.json` entry serialises (`json`: where, in
+/// words), with the charts the run wrote under the joint's file prefix.
+fn cam_views(input: &ReportInput, stage: &crate::cam::CamStage, json: &str) -> Vec<Panel> {
+    let joint = stage.settings.joint;
     let report = stage.report(&input.design.name);
     report
         .legs
@@ -448,11 +478,20 @@ fn cam_views(input: &ReportInput) -> Vec<Panel> {
                 "svaj",
             ]
             .iter()
-            .filter_map(|c| chart(input.files, &format!("cam_{c}_{leg}.svg")))
+            .filter_map(|c| {
+                chart(
+                    input.files,
+                    &format!("{}cam_{c}_{leg}.svg", joint.file_prefix()),
+                )
+            })
             .collect();
+            let label = match joint {
+                crate::design::Joint::Hip => "leg",
+                crate::design::Joint::Knee => "knee",
+            };
             Panel {
                 figures: Figures {
-                    title: format!("{leg} leg (cam.json)"),
+                    title: format!("{leg} {label} ({json})"),
                     rows,
                 },
                 charts,

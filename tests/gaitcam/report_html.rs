@@ -313,3 +313,75 @@ fn the_report_shows_the_pareto_front_and_the_step_length_study_as_their_json_fil
         );
     }
 }
+
+/// On a knee design the report shows the knee cams after the hip cams (data-flow order: cams, then the
+/// checks), each leg's knee figures as cam.json's `knee_cam` says, and every knee check of cam.json and
+/// strength.json as a row "<leg> knee" with the JSON's margin.
+#[test]
+fn the_report_shows_the_knee_cams_and_their_checks_as_their_json_files_say() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let r = gaitcam(&[
+        "run",
+        "designs/knee_release.toml",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(r.code == 0 || r.code == 1, "{}", r.stderr);
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let read = |f: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(out.join(f)).unwrap()).unwrap()
+    };
+    let at = |id: &str| {
+        html.find(&format!("id=\"{id}\""))
+            .unwrap_or_else(|| panic!("no {id} section"))
+    };
+    let (hip, knee, checks) = (at("cam"), at("knee-cam"), at("checks"));
+    assert!(hip < knee && knee < checks);
+    let knee_section = &html[knee..checks];
+    let cam = read("cam.json");
+    for leg in cam["knee_cam"]["legs"].as_array().unwrap() {
+        let name = leg["leg"].as_str().unwrap();
+        assert!(knee_section.contains(&format!("{name} knee (cam.json, knee_cam)")));
+        let outer = leg["cam_outer_radius_m"].as_f64().unwrap() * 1e3;
+        assert!(
+            knee_section.contains(&format!("{outer:.3} mm")),
+            "{name}: outer radius {outer:.3} mm"
+        );
+        assert!(knee_section.contains(&format!("knee_cam_profile_{name}.svg")));
+    }
+    let table = &html[checks..];
+    let row_of = |leg: &str, kind: &str, id: &str| -> &str {
+        let head = format!("<td>{leg} knee</td><td>{kind}</td><td><code>{id}</code>");
+        let start = table
+            .find(&head)
+            .unwrap_or_else(|| panic!("no row {leg} knee {kind} {id}"));
+        &table[start..start + table[start..].find("</tr>").unwrap()]
+    };
+    // A count check at its limit of 0 has no margin (null in the JSON, NaN in the table).
+    let margin = |c: &serde_json::Value| {
+        format!(
+            "<td class=\"num\">{:+.1} %</td>",
+            100.0 * c["margin"].as_f64().unwrap_or(f64::NAN)
+        )
+    };
+    let mut rows = 0;
+    for leg in cam["knee_cam"]["legs"].as_array().unwrap() {
+        let name = leg["leg"].as_str().unwrap();
+        for c in leg["checks"].as_array().unwrap() {
+            let row = row_of(name, "kinematic", c["id"].as_str().unwrap());
+            assert!(row.contains(&margin(c)), "{row}");
+            rows += 1;
+        }
+    }
+    let strength = read("strength.json");
+    for (name, report) in strength["knee"].as_object().unwrap() {
+        for c in report["checks"].as_array().unwrap() {
+            let row = row_of(name, "strength", c["id"].as_str().unwrap());
+            assert!(row.contains(&margin(c)), "{row}");
+            rows += 1;
+        }
+    }
+    assert!(rows >= 20, "{rows}");
+}
