@@ -170,6 +170,26 @@ pub fn load_case_checks(
     (checks, notes)
 }
 
+/// The note of a load case kept to compare (`use = "compare"`) that states a knee moment: its
+/// `knee-moment-peak` against the walk's peak knee moment (no check reads it).
+pub fn knee_compare_note(
+    design: &Design,
+    loads: &LoadStage,
+    knee_loads: Option<&LegLoads>,
+) -> Option<String> {
+    let lc = design.load_case.as_ref()?;
+    let stated = lc.knee_moment_peak_n_m?;
+    let simulated = knee_loads?;
+    loads.walk()?;
+    let peak = simulated
+        .iter()
+        .map(|(_, h)| h.hip_moment.peak_n_m())
+        .fold(0.0, f64::max);
+    Some(format!(
+        "stated against simulated: peak knee moment {stated:.1} vs {peak:.1} N*m"
+    ))
+}
+
 /// Samples of the stride at which the power a load case can deliver is evaluated.
 const POWER_SAMPLES: usize = 2000;
 

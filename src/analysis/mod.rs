@@ -126,6 +126,12 @@ impl Analysis {
             ),
             _ => (Vec::new(), Vec::new()),
         };
+        let mut load_notes = load_notes;
+        load_notes.extend(loads::knee_compare_note(
+            design,
+            &loads,
+            knee.as_ref().and_then(|k| k.loads.as_ref()),
+        ));
         load_checks.extend(loads::release_test_force_check(design, &loads));
         let drive = match (&cams, loads.loads()) {
             (Ok(stage), Some(leg_loads)) => Some(

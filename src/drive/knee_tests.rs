@@ -242,3 +242,32 @@ fn an_overriding_load_case_states_the_knee_moment() {
     .unwrap_err();
     assert!(e.to_string().contains("load-case.knee-moment-peak"), "{e}");
 }
+
+/// A load case kept to compare states its knee moment beside the walk's: a note, no check reads it.
+#[test]
+fn a_compared_knee_moment_is_noted_against_the_walks() {
+    let d = design(FOOT_KNEE_RELEASE, &["load-case.knee-moment-peak=40 N*m"]).unwrap();
+    let a = Analysis::full(&d).unwrap();
+    let peak = a
+        .knee
+        .as_ref()
+        .and_then(|k| k.loads.as_ref())
+        .unwrap()
+        .iter()
+        .map(|(_, h)| h.hip_moment.peak_n_m())
+        .fold(0.0, f64::max);
+    assert!(peak > 40.0);
+    let note = format!("stated against simulated: peak knee moment 40.0 vs {peak:.1} N*m");
+    assert!(a.load_notes.contains(&note), "{:?}", a.load_notes);
+    let stage = a.drive.as_ref().unwrap();
+    assert!(stage.loads.notes.contains(&note));
+    assert!(stage
+        .knee
+        .values()
+        .all(|r| r.hip_drive.hip_moment_peak_n_m <= peak));
+    assert!(stage
+        .loads
+        .knee_sources
+        .values()
+        .all(|s| s.contains("walking dynamics")));
+}
