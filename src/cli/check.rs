@@ -46,7 +46,18 @@ pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outc
             }
         },
     };
-    let kinematics_pass = cams.all_pass();
+    // The knee cams' kinematic checks count too; knee cams that cannot be made leave the hip's shaft and
+    // drive without their torque, so the run says so and fails.
+    let knee_infeasible = match analysis.knee.as_ref().map(|k| &k.cams) {
+        Some(Err(e)) => {
+            printer.error(&format!(
+                "knee cam: infeasible design: {e}; its strength checks, and its torque on the hip cam's shaft, were not run"
+            ));
+            true
+        }
+        _ => false,
+    };
+    let kinematics_pass = cams.all_pass() && analysis.knee.as_ref().is_none_or(|k| k.all_pass());
     match args.format {
         Format::Json => printer.result(&serde_json::to_string_pretty(stage)?),
         Format::Text => printer.result(&drive_text(stage, kinematics_pass)),
@@ -57,7 +68,8 @@ pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outc
         .chain(stage.knee.values())
         .any(|r| !r.not_evaluated.is_empty());
     Ok(
-        if !(stage.all_pass && kinematics_pass) || (args.strict && not_evaluated) {
+        if !(stage.all_pass && kinematics_pass) || knee_infeasible || (args.strict && not_evaluated)
+        {
             Outcome::CheckFailed
         } else {
             Outcome::Ok

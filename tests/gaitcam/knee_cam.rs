@@ -275,3 +275,24 @@ fn an_overriding_load_case_needs_the_knee_moment() {
     assert!(source.contains("assumed"), "{source}");
     assert_eq!(v["knee"]["right"]["hip_drive"]["hip_moment_peak_n_m"], 40.0);
 }
+
+/// `gaitcam check` counts the knee cams' kinematic checks, and knee cams that cannot be made (a coupler
+/// too short to close the loop) are an outcome it names, exit 1, not a silent hip-only check.
+#[test]
+fn check_names_knee_cams_that_fail_or_cannot_be_made() {
+    let r = gaitcam(&["check", KNEE_RELEASE, "--set", "knee-cam.r3=0.5 in"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("knee cam: infeasible design"),
+        "{}",
+        r.stderr
+    );
+    let r = gaitcam(&[
+        "check",
+        KNEE_RELEASE,
+        "--set",
+        "knee-cam.roller-diameter=3 in",
+    ]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(r.stdout.contains("kinematic checks FAIL"), "{}", r.stdout);
+}
