@@ -132,6 +132,9 @@ fn with_own_roller(
     })
 }
 
+/// What the optimizer does with a design's knee cams (`[knee-cam]`): a note of its result.
+pub const KNEE_CAMS_KEPT: &str = "the design's knee cams are kept as they are: the optimizer varies the hip cam only (a knee cam's own optimization is not implemented), and its constraints read the hip cam's loads alone, not the knee cam's torque on the shared shaft; the re-check of the optimized design runs every check, the knee cams' and the shared shaft's included";
+
 /// Optimizes a design: the link lengths alone, or (with `spec.choose_roller`) for every adequate,
 /// undominated catalog roller, keeping the best feasible one (else the least infeasible one); then the
 /// drive parts among the variables (module `drive_parts`).
@@ -144,6 +147,9 @@ pub fn optimize_design(
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
 ) -> Result<Optimized, OptimizeError> {
     let mut o = optimize_links(design, start, spec, progress)?;
+    if design.knee_cam.is_some() {
+        o.notes.push(KNEE_CAMS_KEPT.to_string());
+    }
     if !spec.drive_parts.is_empty() {
         let (parts, notes) =
             super::drive_parts::choose_drive_parts(&o.design, start, &spec.drive_parts)?;

@@ -182,6 +182,16 @@ fn run_writes_the_knee_cam_files() {
         .as_array()
         .is_some_and(|c| !c.is_empty()));
     assert!(r.stdout.contains("strength, left knee:"), "{}", r.stdout);
+    // The optimizer says it kept the knee cams.
+    let opt: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("optimize.json")).unwrap()).unwrap();
+    let notes = opt["notes"].as_array().unwrap();
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.as_str().unwrap().contains("knee cams are kept")),
+        "{notes:?}"
+    );
 }
 
 /// `gaitcam check` on a knee design checks both cams of both legs: the JSON's `knee` table holds each
