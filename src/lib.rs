@@ -18,7 +18,7 @@
 //! drive                            strength and drive checks of a design's cams, drive parts
 //! analysis                         one design analysed once: trajectories, loads, cams, checks
 //! study                            a given cam with changed links: forward, step length, four-bar
-//! optimize                         link lengths: particle swarm (argmin) + SQP (clarabel)
+//! optimize                         link lengths: multi-start or swarm (argmin) + SQP (dual QP, clarabel)
 //! export                           manufacturing drawings: DXF, SVG, CSV of the cams
 //! report                           the run's engineering report: report.html (minijinja, inline SVG)
 //! pipeline                         the main job: every stage on one design, then all files written

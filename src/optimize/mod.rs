@@ -1,11 +1,13 @@
 //! Link-length optimizer: the smallest cam (or the least follower force, or the smallest pressure
 //! angle, or a weighted sum) that meets every kinematic and strength constraint.
 //!
-//! Method (docs/optimize.md): a seeded global phase with argmin's particle swarm on an exact-penalty cost
-//! (`global`), then a trust-region SQP method whose quadratic subproblems clarabel solves (`sqp`), started
-//! from the swarm's best point (and from the starting design when that run does not end at a feasible
-//! KKT point at least as good as the starting design), converging to a KKT point; the result reports
-//! its feasibility and optimality residuals. The problem (`problem`, `evaluate`) uses the closed form of
+//! Method (docs/optimize.md): a seeded global phase, by default the multi-start of the local method from
+//! the starting design and screened Halton points in parallel (`multistart`), or argmin's particle swarm
+//! on an exact-penalty cost followed by the local method (`global`); the local method is a trust-region
+//! SQP method with exact first derivatives, damped BFGS and a dual active-set QP subproblem (`sqp`),
+//! converging to a KKT point; the result reports its feasibility and optimality residuals. Neighbouring
+//! problems (a Pareto front's points, the later rollers of a roller choice) start from a neighbour's
+//! optimum instead (`continuation`). The problem (`problem`, `evaluate`) uses the closed form of
 //! the vector loop at the design's samples; the optimized design is then re-checked by the full synthesis.
 
 pub mod continuation;

@@ -5,7 +5,8 @@
 //! minimise f(x)  subject to  g_i(x) <= 0,  lo <= x <= hi
 //! ```
 //!
-//! Each iteration solves the quadratic subproblem with clarabel:
+//! Each iteration solves the quadratic subproblem (by Goldfarb and Idnani's dual active-set method, or
+//! clarabel for the elastic case: `subproblem`):
 //!
 //! ```text
 //! minimise  grad f' d + 1/2 d' B d + nu sum s_i
@@ -14,9 +15,10 @@
 //!
 //! (elastic slacks s keep it feasible when the linearised constraints are not), accepts the step when the
 //! exact penalty phi(x) = f + nu sum max(0, g_i) decreases by more than a tenth of the predicted decrease
-//! (`SqpSettings::accept_ratio`), adapts the trust radius Delta, and takes B as the Hessian of the
-//! Lagrangian by finite differences (convexified), with the subproblem's multipliers. Gradients are
-//! central finite differences, evaluated in parallel. The result carries the KKT residuals: stationarity
+//! (`SqpSettings::accept_ratio`), adapts the trust radius Delta, and takes B from the damped BFGS
+//! update of the Lagrangian's Hessian (or by finite differences, convexified), with the subproblem's
+//! multipliers. Gradients are the problem's exact ones where it has them, else central finite
+//! differences, evaluated in parallel. The result carries the KKT residuals: stationarity
 //! |grad f + J' lambda| (projected on the bounds), feasibility max(0, g) and complementarity
 //! max |lambda_i g_i|.
 //!
