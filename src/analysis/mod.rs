@@ -99,14 +99,26 @@ impl Analysis {
     /// Analyses `design` as far as `scope` says.
     pub fn of(design: &Design, scope: &Scope) -> Result<Self, AnalysisError> {
         let trajectories = hip_trajectories(design)?;
-        let cam_settings = CamSettings::from_design(design);
-        let cams = run_cam_stage(&cam_settings, &trajectories, &scope.legs);
-        let mut knee = KneeCams::of(design, &scope.legs)?;
         let loads = if scope.strength {
             LoadStage::of(design, &trajectories)?
         } else {
             LoadStage::NotRun
         };
+        Self::with_loads(design, scope, trajectories, loads)
+    }
+
+    /// Analyses `design` as far as `scope` says with its trajectories and loads given: those of another
+    /// design whose gait and walk are the same (the optimizer's roller candidates: the walking model
+    /// reads no cam, roller or follower field).
+    pub fn with_loads(
+        design: &Design,
+        scope: &Scope,
+        trajectories: HipTrajectories,
+        loads: LoadStage,
+    ) -> Result<Self, AnalysisError> {
+        let cam_settings = CamSettings::from_design(design);
+        let cams = run_cam_stage(&cam_settings, &trajectories, &scope.legs);
+        let mut knee = KneeCams::of(design, &scope.legs)?;
         if let Some(k) = &mut knee {
             k.loads = loads.knee_loads(design);
         }

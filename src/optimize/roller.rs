@@ -258,8 +258,17 @@ fn optimize_links(
     // optimum (and the starting design) for the others, whose problems differ only in the roller.
     let run = |i: usize, from: Option<&[Vec<f64>]>| -> Result<CandidateRun, OptimizeError> {
         let d = with_follower(design, adequate[i].0);
-        // The candidate roller's own cams and strength checks (another design than the start).
-        let candidate = Analysis::full(&d)?;
+        // The candidate roller's own cams and strength checks (another design than the start), for the
+        // limits, which read its follower, contact and shaft: under the starting design's walk (no
+        // roller changes it), and without the foot-release drive (no roller changes that either).
+        let mut for_limits = d.clone();
+        for_limits.foot_release = None;
+        let candidate = Analysis::with_loads(
+            &for_limits,
+            &crate::analysis::Scope::full(),
+            start.trajectories.clone(),
+            start.loads.clone(),
+        )?;
         let (limits, notes) = limits_from_checks(&d, &candidate);
         let o = match from {
             None => optimize(&d, &start.trajectories, spec, &limits, quiet.clone())?,

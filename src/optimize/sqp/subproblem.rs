@@ -79,7 +79,9 @@ pub(super) fn subproblem(
     hint: &[usize],
 ) -> Option<QpStep> {
     let box_ = StepBox::new(radius, x, lo, hi);
-    plain_subproblem(model, &box_, hint).or_else(|| {
+    plain_subproblem(model, &box_, hint)
+        .or_else(|| relaxed_subproblem(model, &box_, hint))
+        .or_else(|| {
         let candidates: Vec<usize> = (0..model.g.len())
             .filter(|&i| {
                 model.g[i] + model.jac.row(i).iter().map(|v| v.abs()).sum::<f64>() * radius >= 0.0
@@ -91,31 +93,17 @@ pub(super) fn subproblem(
 
 /// The subproblem without slacks by the dual active-set method: rows J d <= -g (every row: one
 /// outside the trust region never binds, and the method only visits the violated ones, `hint`'s
-/// first) and the step box. B's zero rows (variables the problem is linear in) get the curvature
-/// |grad_j| / (`tolerance::QP_LINEAR_REACH` width_j), so that the QP is strictly convex and the
-/// unconstrained step in them stays within a few orders of the box: the constraints or the box then
-/// pin those variables, and the curvature changes the model by at most 1 / (2 QP_LINEAR_REACH) of the
-/// gradient's term. `None` when the rows have no common point, or when a multiplier exceeds nu.
+/// first) and the step box (`strictly_convex_qp`). `None` when the rows have no common point, or when
+/// a multiplier exceeds nu.
 fn plain_subproblem(model: &QpModel, box_: &StepBox, hint: &[usize]) -> Option<QpStep> {
-    let (lin, b) = (model, model.b);
-    let n = lin.grad.len();
-    let mut g = b.clone();
-    let scale = (0..n).map(|j| b[(j, j)].abs()).fold(1.0f64, f64::max);
-    for j in 0..n {
-        if (0..n).all(|c| b[(j, c)] == 0.0) {
-            let width = (box_.upper[j] - box_.lower[j]).max(crate::tolerance::STEP_NEGLIGIBLE);
-            let grad = lin.grad[j].abs().max(f64::EPSILON * scale);
-            g[(j, j)] = grad / (crate::tolerance::QP_LINEAR_REACH * width);
-        }
-    }
-    let c: Vec<f64> = lin.g.iter().map(|v| -v).collect();
-    let cons = Constraints {
-        a: lin.jac,
-        c: &c,
-        lower: &box_.lower,
-        upper: &box_.upper,
-    };
-    let s = solve_dual_qp(&g, lin.grad, &cons, crate::tolerance::QP_TOLERANCE, hint).ok()?;
+    let s = strictly_convex_qp(
+        model.grad,
+        model.g,
+        model.jac,
+        model.b,
+        (&box_.lower, &box_.upper),
+        hint,
+    )?;
     if s.multipliers.iter().any(|&l| l > model.nu) {
         return None;
     }
@@ -125,6 +113,81 @@ fn plain_subproblem(model: &QpModel, box_: &StepBox, hint: &[usize]) -> Option<Q
         slack: 0.0,
         active: s.active,
     })
+}
+
+/// When the linearised rows have no common point within the trust region: the elastic QP with each
+/// slack held proportional to its row's violation at the current point, s_i = delta max(0, g_i), one
+/// variable delta in [0, 1] priced at nu sum max(0, g_i) (so that delta = 1 costs what the exact
+/// penalty charges for the violation now). The rows become g_i (1 - delta) + J_i d <= 0 for the
+/// violated and g_i + J_i d <= 0 for the others, feasible at d = 0, delta = 1: one more variable for the
+/// dual method instead of one slack per row (SLSQP's relaxation of an inconsistent linearisation,
+/// Kraft 1988, in the l1 merit's price). `None` when nothing is violated or the method fails.
+fn relaxed_subproblem(model: &QpModel, box_: &StepBox, hint: &[usize]) -> Option<QpStep> {
+    let n = model.grad.len();
+    let violation: f64 = model.g.iter().map(|v| v.max(0.0)).sum();
+    if violation <= 0.0 || !violation.is_finite() {
+        return None;
+    }
+    let m = model.g.len();
+    let mut jac = DMatrix::zeros(m, n + 1);
+    jac.view_mut((0, 0), (m, n)).copy_from(model.jac);
+    for (i, &g) in model.g.iter().enumerate() {
+        if g > 0.0 {
+            jac[(i, n)] = -g;
+        }
+    }
+    let mut grad = DVector::zeros(n + 1);
+    grad.rows_mut(0, n).copy_from(model.grad);
+    grad[n] = model.nu * violation;
+    let mut b = DMatrix::zeros(n + 1, n + 1);
+    b.view_mut((0, 0), (n, n)).copy_from(model.b);
+    let mut lower = box_.lower.clone();
+    lower.push(0.0);
+    let mut upper = box_.upper.clone();
+    upper.push(1.0);
+    let s = strictly_convex_qp(&grad, model.g, &jac, &b, (&lower, &upper), hint)?;
+    let delta = s.x[n];
+    let worst = model.g.iter().fold(0.0f64, |a, &v| a.max(v));
+    Some(QpStep {
+        d: s.x.rows(0, n).into_owned(),
+        lambda: s.multipliers,
+        slack: delta * worst,
+        active: s.active,
+    })
+}
+
+/// min grad' d + 1/2 d' B d subject to g + J d <= 0 and lower <= d <= upper, by the dual active-set
+/// method. B's zero rows (variables the problem is linear in) get the curvature
+/// |grad_j| / (`tolerance::QP_LINEAR_REACH` width_j), so that the QP is strictly convex and the
+/// unconstrained step in them stays within a few orders of the box: the constraints or the box then
+/// pin those variables, and the curvature changes the model by at most 1 / (2 QP_LINEAR_REACH) of the
+/// gradient's term.
+fn strictly_convex_qp(
+    grad: &DVector<f64>,
+    g: &[f64],
+    jac: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    (lower, upper): (&[f64], &[f64]),
+    hint: &[usize],
+) -> Option<super::dual_qp::DualQpSolution> {
+    let n = grad.len();
+    let mut h = b.clone();
+    let scale = (0..n).map(|j| b[(j, j)].abs()).fold(1.0f64, f64::max);
+    for j in 0..n {
+        if (0..n).all(|c| b[(j, c)] == 0.0) {
+            let width = (upper[j] - lower[j]).max(crate::tolerance::STEP_NEGLIGIBLE);
+            let gj = grad[j].abs().max(f64::EPSILON * scale);
+            h[(j, j)] = gj / (crate::tolerance::QP_LINEAR_REACH * width);
+        }
+    }
+    let c: Vec<f64> = g.iter().map(|v| -v).collect();
+    let cons = Constraints {
+        a: jac,
+        c: &c,
+        lower,
+        upper,
+    };
+    solve_dual_qp(&h, grad, &cons, crate::tolerance::QP_TOLERANCE, hint).ok()
 }
 
 impl<P: SmoothProblem> Sqp<'_, P> {
