@@ -210,3 +210,29 @@ fn both_hessian_models_agree_on_rosenbrock() {
         assert!((a.x[j] - b.x[j]).abs() < 1e-6, "{:?} vs {:?}", a.x, b.x);
     }
 }
+
+/// An inconsistent linearisation within the trust region: rows x >= 1 and y >= 1 at the origin
+/// (g = (1, 1), J = -I), trust radius 0.1, objective gradient (1, 0), B = I. No step satisfies them,
+/// so the subproblem relaxes them by one variable delta (s_i = delta g_i, priced at nu sum g_i = 2 nu):
+/// by hand the step is (0.1, 0.1), the trust region's corner, with delta = 0.9 (both rows then hold
+/// with equality), and the largest slack is 0.9.
+#[test]
+fn an_inconsistent_linearisation_is_relaxed_by_hand() {
+    use nalgebra::{DMatrix, DVector};
+    let grad = DVector::from_column_slice(&[1.0, 0.0]);
+    let jac = -DMatrix::<f64>::identity(2, 2);
+    let b = DMatrix::<f64>::identity(2, 2);
+    let g = [1.0, 1.0];
+    let model = subproblem::QpModel {
+        grad: &grad,
+        g: &g,
+        jac: &jac,
+        b: &b,
+        nu: 10.0,
+    };
+    let lo = [-5.0, -5.0];
+    let hi = [5.0, 5.0];
+    let step = subproblem::subproblem(&model, 0.1, (&[0.0, 0.0], &lo, &hi), &[]).unwrap();
+    assert!((step.d[0] - 0.1).abs() < 1e-12 && (step.d[1] - 0.1).abs() < 1e-12, "{:?}", step.d);
+    assert!((step.slack - 0.9).abs() < 1e-12, "{}", step.slack);
+}
