@@ -9,8 +9,7 @@
 use super::global::from_multistart;
 use super::multistart::run_from;
 use super::{
-    build_problem, report, GlobalMethod, LoadLimits, OptimizeError, OptimizeOutcome,
-    OptimizeSpec,
+    build_problem, report, GlobalMethod, LoadLimits, OptimizeError, OptimizeOutcome, OptimizeSpec,
 };
 use crate::design::Design;
 use std::sync::atomic::Ordering;

@@ -423,8 +423,13 @@ mod tests {
             let (_, s, traj, drive, loads, ts) = offset_reference(more);
             let limits = LoadLimits::default().with_loads(&loads);
             for leg in Leg::BOTH {
-                let ev =
-                    evaluate(&s, &Samples::new(&[traj.leg(leg)], &ts, &limits), &limits, &[Term::FollowerForce]).unwrap();
+                let ev = evaluate(
+                    &s,
+                    &Samples::new(&[traj.leg(leg)], &ts, &limits),
+                    &limits,
+                    &[Term::FollowerForce],
+                )
+                .unwrap();
                 let statics = drive.leg(leg).unwrap().hip_drive.normal_force_peak_n.value;
                 assert!(
                     (ev.peak(0) - statics).abs() <= 1e-9 * statics,

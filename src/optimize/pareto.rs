@@ -169,7 +169,10 @@ mod tests {
         };
         for p in &front[1..3] {
             assert!(p.feasible);
-            assert!(p.follower_force_n <= p.force_limit_n * (1.0 + 1e-6), "{p:?}");
+            assert!(
+                p.follower_force_n <= p.force_limit_n * (1.0 + 1e-6),
+                "{p:?}"
+            );
             let lim = LoadLimits {
                 follower_force_allow_n: Some(
                     limits
@@ -187,7 +190,10 @@ mod tests {
             );
         }
         for w in front.windows(2) {
-            assert!(w[1].cam_size_m >= w[0].cam_size_m * (1.0 - 1e-9), "{front:?}");
+            assert!(
+                w[1].cam_size_m >= w[0].cam_size_m * (1.0 - 1e-9),
+                "{front:?}"
+            );
         }
     }
 }

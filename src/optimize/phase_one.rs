@@ -72,11 +72,7 @@ impl SmoothProblem for AssemblyProblem<'_> {
 }
 
 /// Phase one from `xi`: the point it reached (normalised design variables) and its SQP run.
-pub fn assemble(
-    problem: &CamProblem,
-    xi: &[f64],
-    settings: &SqpSettings,
-) -> (Vec<f64>, SqpResult) {
+pub fn assemble(problem: &CamProblem, xi: &[f64], settings: &SqpSettings) -> (Vec<f64>, SqpResult) {
     let phase = AssemblyProblem { problem };
     let n = xi.len();
     let worst = phase.rows(xi).into_iter().fold(f64::NEG_INFINITY, f64::max);

@@ -12,13 +12,13 @@
 use super::evaluate::{
     evaluate, evaluate_candidate, Candidate, Evaluation, LoadLimits, NoAssembly,
 };
+use super::samples::Samples;
 use super::sqp::{FirstOrder, SmoothProblem};
 use super::variables::{apply, Bounded, VariableAccess};
 use super::Term;
 use crate::cam::CamSettings;
 use crate::kinematics::real::{gradient, seeded};
 use crate::kinematics::Real;
-use super::samples::Samples;
 use nalgebra::{DMatrix, DVector};
 use num_dual::DualSVec64;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -51,12 +51,7 @@ impl CamProblem {
     pub fn evaluate_design(&self, xi: &[f64]) -> Result<Evaluation, NoAssembly> {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
         let terms: Vec<Term> = self.terms.iter().map(|(t, _)| *t).collect();
-        evaluate(
-            &self.settings(xi),
-            &self.samples,
-            &self.limits,
-            &terms,
-        )
+        evaluate(&self.settings(xi), &self.samples, &self.limits, &terms)
     }
 
     /// Weighted scaled objective of an evaluation (the peaks, as the epigraph variables will be).
@@ -101,8 +96,7 @@ impl CamProblem {
                 .set_in(&mut cand, seeded(v, k, b.upper - b.lower));
         }
         let terms: Vec<Term> = self.terms.iter().map(|(t, _)| *t).collect();
-        let ev = evaluate_candidate(&settings, &cand, &self.samples, &self.limits, &terms)
-            .ok()?;
+        let ev = evaluate_candidate(&settings, &cand, &self.samples, &self.limits, &terms).ok()?;
         let dim = self.dimension();
         let rows = ev.g.len() + ev.terms.iter().map(Vec::len).sum::<usize>();
         let mut g = Vec::with_capacity(rows);

@@ -327,7 +327,11 @@ pub(super) fn build(
                 .legs
                 .first()
                 .and_then(|l| l.points.iter().find(|p| p.t == 0.0))
-                .and_then(|p| s.linkage.closed_form(p.hip_rad[0] + s.crank_offset_rad).ok())
+                .and_then(|p| {
+                    s.linkage
+                        .closed_form(p.hip_rad[0] + s.crank_offset_rad)
+                        .ok()
+                })
                 .map(|p| (p.r2_m, p.theta3_rad))
         },
         spec: spec.clone(),

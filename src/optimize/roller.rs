@@ -351,6 +351,55 @@ mod tests {
     use super::*;
     use crate::design::{load_design, DesignSource};
 
+    /// The shortcuts of the roller choice change nothing: every undominated candidate's limits, from the
+    /// analysis under the starting design's walk without the foot release, equal those of its own full
+    /// analysis (the walk simulated again for it); and the later candidates' optima, by the local method
+    /// from the first's optimum, are no worse (1e-8) than a full optimization of each.
+    #[test]
+    fn later_rollers_match_their_full_optimization() {
+        let d = load_design(&DesignSource::builtin(), &[]).unwrap();
+        let spec = OptimizeSpec::from_design(&d);
+        let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
+        let start = Analysis::full(&d).unwrap();
+        let o = optimize_design(&d, &start, &spec, quiet.clone()).unwrap();
+        let undominated: Vec<&RollerTrial> = o
+            .rollers
+            .iter()
+            .filter(|t| t.dominated_by.is_none())
+            .collect();
+        assert!(undominated.len() >= 2);
+        for t in &undominated[1..] {
+            let dd = with_follower(&d, d.catalog.entry_named(&t.designation).unwrap());
+            let (full_limits, _) = limits_from_checks(&dd, &Analysis::full(&dd).unwrap());
+            let mut lean = dd.clone();
+            lean.foot_release = None;
+            let lean_analysis = Analysis::with_loads(
+                &lean,
+                &crate::analysis::Scope::full(),
+                start.trajectories.clone(),
+                start.loads.clone(),
+            )
+            .unwrap();
+            let (lean_limits, _) = limits_from_checks(&dd, &lean_analysis);
+            assert_eq!(
+                serde_json::to_string(&full_limits).unwrap(),
+                serde_json::to_string(&lean_limits).unwrap(),
+                "{}",
+                t.designation
+            );
+            let full =
+                optimize(&dd, &start.trajectories, &spec, &full_limits, quiet.clone()).unwrap();
+            if violation(&full) <= 0.0 {
+                let (mine, theirs) = (t.comparison.unwrap(), comparison(&spec, &full));
+                assert!(
+                    mine <= theirs * (1.0 + 1e-8),
+                    "{}: {mine} against {theirs}",
+                    t.designation
+                );
+            }
+        }
+    }
+
     /// On the reference design (roller among its variables): the chosen roller has the least objective of
     /// the feasible candidates, and a dominated roller, optimized anyway, is no better than the roller that
     /// dominates it (the argument for skipping it).

@@ -373,8 +373,16 @@ mod tests {
         }
         for j in 0..lo.len() {
             assert!(s.x[j] >= lo[j] - eps && s.x[j] <= hi[j] + eps, "bound {j}");
-            let gap = if mu[j] > 0.0 { hi[j] - s.x[j] } else { s.x[j] - lo[j] };
-            assert!((mu[j] * gap).abs() < eps, "bound {j}: mu {} gap {gap}", mu[j]);
+            let gap = if mu[j] > 0.0 {
+                hi[j] - s.x[j]
+            } else {
+                s.x[j] - lo[j]
+            };
+            assert!(
+                (mu[j] * gap).abs() < eps,
+                "bound {j}: mu {} gap {gap}",
+                mu[j]
+            );
         }
     }
 

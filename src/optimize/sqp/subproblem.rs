@@ -82,13 +82,14 @@ pub(super) fn subproblem(
     plain_subproblem(model, &box_, hint)
         .or_else(|| relaxed_subproblem(model, &box_, hint))
         .or_else(|| {
-        let candidates: Vec<usize> = (0..model.g.len())
-            .filter(|&i| {
-                model.g[i] + model.jac.row(i).iter().map(|v| v.abs()).sum::<f64>() * radius >= 0.0
-            })
-            .collect();
-        elastic_subproblem(model, &box_, &candidates)
-    })
+            let candidates: Vec<usize> = (0..model.g.len())
+                .filter(|&i| {
+                    model.g[i] + model.jac.row(i).iter().map(|v| v.abs()).sum::<f64>() * radius
+                        >= 0.0
+                })
+                .collect();
+            elastic_subproblem(model, &box_, &candidates)
+        })
 }
 
 /// The subproblem without slacks by the dual active-set method: rows J d <= -g (every row: one

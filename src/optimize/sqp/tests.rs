@@ -233,6 +233,10 @@ fn an_inconsistent_linearisation_is_relaxed_by_hand() {
     let lo = [-5.0, -5.0];
     let hi = [5.0, 5.0];
     let step = subproblem::subproblem(&model, 0.1, (&[0.0, 0.0], &lo, &hi), &[]).unwrap();
-    assert!((step.d[0] - 0.1).abs() < 1e-12 && (step.d[1] - 0.1).abs() < 1e-12, "{:?}", step.d);
+    assert!(
+        (step.d[0] - 0.1).abs() < 1e-12 && (step.d[1] - 0.1).abs() < 1e-12,
+        "{:?}",
+        step.d
+    );
     assert!((step.slack - 0.9).abs() < 1e-12, "{}", step.slack);
 }
