@@ -10,9 +10,9 @@
 //! curvature and least-radius constraints and only enlarges the cam, while the follower force and the
 //! pressure angle do not depend on it, so a dominated roller cannot give a better optimum.
 //!
-//! The first undominated candidate is optimized with the design's global phase; the others, whose
-//! problems differ from it only in the roller's radius and contact limit, by the local method from its
-//! optimum and from the starting design (`continuation`), in parallel.
+//! The first undominated candidate is optimized with the design's global phase (which includes the
+//! starting design among its starts); the others, whose problems differ from it only in the roller's
+//! radius and contact limit, by the local method from its optimum (`continuation`), in parallel.
 
 use super::continuation::{optimize_from, optimum_point};
 use super::limits::limits_from_checks;
@@ -255,7 +255,7 @@ fn optimize_links(
     let done = std::sync::atomic::AtomicUsize::new(0);
     let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
     // One roller's optimization: the global phase for the first, the local method from the first's
-    // optimum (and the starting design) for the others, whose problems differ only in the roller.
+    // optimum for the others, whose problems differ only in the roller.
     let run = |i: usize, from: Option<&[Vec<f64>]>| -> Result<CandidateRun, OptimizeError> {
         let d = with_follower(design, adequate[i].0);
         // The candidate roller's own cams and strength checks (another design than the start), for the
@@ -272,7 +272,7 @@ fn optimize_links(
         let (limits, notes) = limits_from_checks(&d, &candidate);
         let o = match from {
             None => optimize(&d, &start.trajectories, spec, &limits, quiet.clone())?,
-            Some(starts) => optimize_from(&d, &start.trajectories, spec, &limits, starts, true)?,
+            Some(starts) => optimize_from(&d, &start.trajectories, spec, &limits, starts, false)?,
         };
         let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
         progress(Progress::Roller {
