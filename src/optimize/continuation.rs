@@ -3,16 +3,14 @@
 //! (the points of a Pareto front, one force limit after the other; the rollers of a roller choice
 //! after the first). Each start runs the SQP method (through phase one where the linkage does not
 //! assemble), the starting design too when asked, so that the optimum is never worse than the design
-//! as given; the best feasible run wins as in the multi-start (`global::from_multistart`), whose report it shares
+//! as given; the best feasible run wins as in the multi-start (`outcome_of_runs`), whose report it shares
 //! with the method named [`GlobalMethod::Neighbours`].
 
-use super::global::from_multistart;
 use super::multistart::run_from;
 use super::{
-    build_problem, report, GlobalMethod, LoadLimits, OptimizeError, OptimizeOutcome, OptimizeSpec,
+    build_problem, GlobalMethod, LoadLimits, OptimizeError, OptimizeOutcome, OptimizeSpec,
 };
 use crate::design::Design;
-use std::sync::atomic::Ordering;
 
 /// The normalised variables of an outcome's optimum (the start its neighbours take).
 pub fn optimum_point(spec: &OptimizeSpec, o: &OptimizeOutcome) -> Vec<f64> {
@@ -45,21 +43,9 @@ pub fn optimize_from(
         .enumerate()
         .map(|(k, xi)| run_from(&problem, k, xi, &settings))
         .collect();
-    let (mut global, chosen) = from_multistart(&problem, &xi0, runs, tol);
-    global.method = GlobalMethod::Neighbours;
-    let global_evaluations = global.evaluations;
-    let evaluations = problem.evaluations.load(Ordering::Relaxed);
-    let mut spec = spec.clone();
-    spec.global = GlobalMethod::Neighbours;
-    report::build(
-        &problem,
-        design,
-        &spec,
-        &xi0,
-        &global,
-        global_evaluations,
-        chosen.into_iter().collect(),
-        evaluations,
-        tol,
-    )
+    let spec = OptimizeSpec {
+        global: GlobalMethod::Neighbours,
+        ..spec.clone()
+    };
+    super::outcome_of_runs(&problem, design, &spec, &xi0, runs, tol, &|_| {})
 }

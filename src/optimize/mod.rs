@@ -239,6 +239,38 @@ pub(crate) fn sqp_settings() -> Result<sqp::SqpSettings, OptimizeError> {
     Ok(settings)
 }
 
+/// The outcome of local runs from several starts (the multi-start's, or a continuation's): the best
+/// feasible run is the optimum and the others are the global phase (`global::from_multistart`), reported
+/// with `spec`'s global method; `progress` hears which start was chosen.
+pub(crate) fn outcome_of_runs(
+    problem: &CamProblem,
+    design: &Design,
+    spec: &OptimizeSpec,
+    xi0: &[f64],
+    runs: Vec<multistart::StartRun>,
+    tol: f64,
+    progress: &(dyn Fn(Progress) + Send + Sync),
+) -> Result<OptimizeOutcome, OptimizeError> {
+    let (mut global, chosen) = global::from_multistart(problem, xi0, runs, tol);
+    global.method = spec.global;
+    if let Some((k, _, _)) = &chosen {
+        progress(Progress::Local { start: *k });
+    }
+    let global_evaluations = global.evaluations;
+    let evaluations = problem.evaluations.load(Ordering::Relaxed);
+    report::build(
+        problem,
+        design,
+        spec,
+        xi0,
+        &global,
+        global_evaluations,
+        chosen.into_iter().collect(),
+        evaluations,
+        tol,
+    )
+}
+
 /// Runs the optimizer on a design (`traj`: the design's trajectories, from its analysis).
 pub fn optimize(
     design: &Design,
@@ -260,23 +292,7 @@ pub fn optimize(
             &settings,
             progress.clone(),
         );
-        let (global, chosen) = global::from_multistart(&problem, &xi0, runs, tol);
-        if let Some((k, _, _)) = &chosen {
-            progress(Progress::Local { start: *k });
-        }
-        let global_evaluations = global.evaluations;
-        let evaluations = problem.evaluations.load(Ordering::Relaxed);
-        return report::build(
-            &problem,
-            design,
-            spec,
-            &xi0,
-            &global,
-            global_evaluations,
-            chosen.into_iter().collect(),
-            evaluations,
-            tol,
-        );
+        return outcome_of_runs(&problem, design, spec, &xi0, runs, tol, &*progress);
     }
 
     let swarm = global::particle_swarm(

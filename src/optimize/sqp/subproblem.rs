@@ -9,9 +9,10 @@
 //! (`dual_qp`), dense in the few variables, over every row: the method only visits the rows its
 //! iterates violate, first those active in the previous subproblem. When that QP is feasible and its
 //! multipliers are at most nu, its solution satisfies the elastic QP's KKT conditions (s = 0,
-//! 0 <= lambda_i <= nu), so it is the elastic QP's solution. Otherwise (the linearised constraints have
-//! no common point within the trust region, or a multiplier exceeds nu so that paying for slack is
-//! cheaper) the elastic QP is solved with clarabel (`elastic_qp`).
+//! 0 <= lambda_i <= nu), so it is the elastic QP's solution. Otherwise, where some rows are violated at
+//! x, the same method solves the elastic QP with the slacks held proportional to those violations (one
+//! variable, `relaxed_subproblem`); failing that (a multiplier above nu at a feasible point), the
+//! elastic QP is solved with clarabel (`elastic_qp`).
 
 use nalgebra::{DMatrix, DVector};
 
@@ -70,8 +71,9 @@ impl StepBox {
 
 /// Solves the elastic QP subproblem of `model` within the trust radius `radius` about `x` (bounds
 /// `lo`, `hi`): first the QP without slacks (`plain_subproblem`, its active set started from `hint`);
-/// when its solution is not the elastic one, the elastic QP (`elastic_qp`) on the rows that can become
-/// active within the trust region (|J_i d| <= |J_i|_1 radius leaves the others out).
+/// when its solution is not the elastic one, the relaxed QP (`relaxed_subproblem`); failing that, the
+/// elastic QP (`elastic_qp`) on the rows that can become active within the trust region
+/// (|J_i d| <= |J_i|_1 radius leaves the others out).
 pub(super) fn subproblem(
     model: &QpModel,
     radius: f64,
