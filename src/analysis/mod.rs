@@ -36,6 +36,9 @@ pub struct Scope {
     pub legs: Vec<Leg>,
     /// Run the strength and drive checks on the cams (when they can be made).
     pub strength: bool,
+    /// With the strength checks, run the load case's own checks too (its stated power against its
+    /// moment on the trajectory): no change of the cams alters them.
+    pub load_case: bool,
 }
 
 impl Scope {
@@ -44,6 +47,17 @@ impl Scope {
         Scope {
             legs: Leg::BOTH.to_vec(),
             strength: true,
+            load_case: true,
+        }
+    }
+
+    /// Both legs and their strength and drive checks, without the load case's own checks: the
+    /// analysis of a design that differs from an analysed one only in its cams (the optimizer's limits
+    /// for a candidate roller).
+    pub fn cams_and_strength() -> Self {
+        Scope {
+            load_case: false,
+            ..Self::full()
         }
     }
 
@@ -52,6 +66,7 @@ impl Scope {
         Scope {
             legs: legs.to_vec(),
             strength: false,
+            load_case: false,
         }
     }
 }
@@ -129,15 +144,16 @@ impl Analysis {
                 loads: k.loads.as_ref()?,
             })
         });
-        let (mut load_checks, load_notes) = match (&design.load_case, scope.strength) {
-            (Some(lc), true) => loads::load_case_checks(
-                lc,
-                &trajectories,
-                design.gait.stride_period_s,
-                loads.walk().and(loads.loads()),
-            ),
-            _ => (Vec::new(), Vec::new()),
-        };
+        let (mut load_checks, load_notes) =
+            match (&design.load_case, scope.strength && scope.load_case) {
+                (Some(lc), true) => loads::load_case_checks(
+                    lc,
+                    &trajectories,
+                    design.gait.stride_period_s,
+                    loads.walk().and(loads.loads()),
+                ),
+                _ => (Vec::new(), Vec::new()),
+            };
         let mut load_notes = load_notes;
         load_notes.extend(loads::knee_compare_note(
             design,

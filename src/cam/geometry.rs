@@ -19,6 +19,7 @@
 
 use nalgebra::Vector2;
 
+use crate::kinematics::real::norm;
 use crate::kinematics::Real;
 
 /// Rotation by 90 degrees: J (x, y) = (-y, x).
@@ -59,11 +60,17 @@ pub fn pitch_jet_at<T: Real>(
     (sin_theta2, cos_theta2): (f64, f64),
     e: T,
 ) -> PitchJet<T> {
-    let u = Vector2::new(T::constant(cos_theta2), T::constant(sin_theta2));
-    let n = perp(u);
-    let q = u * r2[0] + n * e;
-    let dq = u * (r2[1] - e) + n * r2[0];
-    let ddq = u * (r2[2] - r2[0]) + n * (r2[1] * 2.0 - e);
+    // a u + b n with u = (cos theta2, sin theta2), n = J u = (-sin theta2, cos theta2): the guide's
+    // directions are data, so only a and b carry derivatives.
+    let on_guide = |a: T, b: T| {
+        Vector2::new(
+            a * cos_theta2 - b * sin_theta2,
+            a * sin_theta2 + b * cos_theta2,
+        )
+    };
+    let q = on_guide(r2[0], e);
+    let dq = on_guide(r2[1] - e, r2[0]);
+    let ddq = on_guide(r2[2] - r2[0], r2[1] * 2.0 - e);
     let rotate =
         |v: Vector2<T>| Vector2::new(v[0] * cos_s - v[1] * sin_s, v[0] * sin_s + v[1] * cos_s);
     PitchJet {
@@ -77,12 +84,12 @@ impl<T: Real> PitchJet<T> {
     /// Signed curvature (P' x P'') / |P'|^3, 1/m; positive where convex.
     pub fn curvature_per_m(&self) -> T {
         let cross = self.dp[0] * self.ddp[1] - self.dp[1] * self.ddp[0];
-        cross / self.dp.norm().powi(3)
+        cross / norm(&self.dp).powi(3)
     }
 
     /// Unit tangent in the direction of growing phi.
     pub fn tangent(&self) -> Vector2<T> {
-        self.dp / self.dp.norm()
+        self.dp / norm(&self.dp)
     }
 
     /// Unit normal towards the cam centre side (the left of the tangent).
@@ -102,7 +109,7 @@ impl<T: Real> PitchJet<T> {
 
     /// `curvature_per_m`, `inner_flank` and `outer_flank` together, with |P'| computed once.
     pub fn curvature_and_flanks(&self, roller_radius_m: f64) -> (T, Vector2<T>, Vector2<T>) {
-        let speed = self.dp.norm();
+        let speed = norm(&self.dp);
         let cross = self.dp[0] * self.ddp[1] - self.dp[1] * self.ddp[0];
         let normal = perp(self.dp / speed) * T::constant(roller_radius_m);
         (cross / speed.powi(3), self.p + normal, self.p - normal)

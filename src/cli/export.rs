@@ -168,6 +168,7 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
             // The bore comes from the cam shaft's strength check unless --bore gives it; the .sto
             // file needs the loads.
             strength: args.bore.is_none() || args.format.contains(&FileFormat::Sto),
+            load_case: true,
         },
     )?;
     let traj = &analysis.trajectories;

@@ -82,8 +82,8 @@ fn exact_jacobian_matches_central_differences() {
     }
 }
 
-/// The dual-number evaluation's values are the f64 evaluation's to round-off (one code path; num-dual
-/// divides by multiplying with the reciprocal, which may differ from a division in the last bit).
+/// The dual-number evaluation's values are the f64 evaluation's exactly (one code path, and every dual
+/// operation computes its value by the f64 operation).
 #[test]
 fn exact_values_are_the_f64_values() {
     let (d, spec, a) = five_variable_design(&["hip-cam.guide-offset=2 mm"]);
@@ -95,7 +95,7 @@ fn exact_values_are_the_f64_values() {
         assert_eq!(fo.f.to_bits(), f.to_bits());
         assert_eq!(fo.g.len(), g.len());
         for (a, b) in fo.g.iter().zip(&g) {
-            assert!((a - b).abs() <= 1e-14 * (1.0 + b.abs()), "{a} vs {b}");
+            assert_eq!(a, b);
         }
     }
 }

@@ -107,6 +107,11 @@ impl Group {
         }
     }
 
+    /// The group's place in [`Group::ALL`].
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
     /// Every group, in report order.
     pub const ALL: [Group; 9] = [
         Group::Assembly,
@@ -252,7 +257,8 @@ pub fn evaluate_candidate<T: Real>(
     let rho_f = s.roller_radius_m;
     let k1 = s.limits.flank_curvature_ratio_min + 1.0;
     let margin = 1.0 - crate::tolerance::ASSEMBLY_MARGIN;
-    let guide = link.theta2_rad.value().sin_cos();
+    let guide = link.theta2_rad.sin_cos();
+    let hip_on_guide = link.hip_on_guide_m();
     let cap = samples.len();
     // Rows per sample: assembly, 2 pressure angle, 2 flank curvature, 2 transmission, then the least r2,
     // the follower force and the contact rows where their limits are known.
@@ -273,28 +279,28 @@ pub fn evaluate_candidate<T: Real>(
     for leg in &samples.legs {
         for sample in &leg.points {
             let t = sample.t;
-            // theta4 = hip flexion + crank offset (`CamSettings::theta4_jet`) with its derivatives in t.
+            // theta4 = hip flexion + crank offset (`CamSettings::theta4_jet`) with its derivatives in t
+            // (data: no derivatives in the design variables).
             let hip = sample.hip_rad;
-            let jet = [
-                p.crank_offset_rad + hip[0],
-                T::constant(hip[1]),
-                T::constant(hip[2]),
-                T::constant(hip[3]),
-            ];
-            let c = link.pin_offset_m(jet[0]) / link.r3_m;
+            let theta4 = p.crank_offset_rad + hip[0];
+            // The pin offset c = H_n + r4 sin(theta4 - theta2) - e (`SliderCrank::pin_offset_m`) from
+            // the sine the loop's derivatives read too.
+            let sin_cos_d = (theta4 - link.theta2_rad).sin_cos();
+            let c = (hip_on_guide.0 + link.r4_m * sin_cos_d.0 - link.guide_offset_m) / link.r3_m;
             worst = worst.max(c.value().abs() - margin);
             if c.value().abs() >= margin {
                 continue;
             }
             // The loop's derivatives with respect to theta4, once: composed with the hip's jet for the
             // follower's motion, and as the kinematic coefficients of the linkage's inertia.
-            let Ok(wrt_theta4) = link.derivatives_wrt_theta4(jet[0]) else {
+            let Ok(wrt_theta4) = link.derivatives_wrt_theta4_at(theta4, sin_cos_d, hip_on_guide)
+            else {
                 worst = worst.max(0.0);
                 continue;
             };
             let lj = crate::kinematics::LoopJet {
-                r2_m: crate::kinematics::compose_jet(wrt_theta4.r2_m, jet),
-                theta3_rad: crate::kinematics::compose_jet(wrt_theta4.theta3_rad, jet),
+                r2_m: crate::kinematics::compose_jet(wrt_theta4.r2_m, hip),
+                theta3_rad: crate::kinematics::compose_jet(wrt_theta4.theta3_rad, hip),
             };
             let r2 = lj.r2_m;
             let r2_phi = [r2[1] / TAU, r2[2] / (TAU * TAU)];
@@ -304,9 +310,9 @@ pub fn evaluate_candidate<T: Real>(
                 guide,
                 link.guide_offset_m,
             );
-            let kappa = pj.curvature_per_m();
+            let (kappa, _, outer_flank) = pj.curvature_and_flanks(rho_f);
             let alpha = pressure_angle_rad(r2[0], r2_phi[0], link.guide_offset_m);
-            let mu = transmission_angle_rad(lj.theta3_rad[0], jet[0]);
+            let mu = transmission_angle_rad(lj.theta3_rad[0], theta4);
             let mut push = |g: T, grp: Group| {
                 ev.g.push(g);
                 ev.groups.push(grp);
@@ -330,22 +336,32 @@ pub fn evaluate_candidate<T: Real>(
                 push(-(r2[0] / r2_min) + 1.0, Group::LeastRadius);
             }
             // Follower normal force under the leg's hip moment and the linkage's own inertia (which
-            // follows the candidate's link lengths): the strength module's per-sample statics.
+            // follows the candidate's link lengths): the strength module's per-sample statics, with the
+            // angles' sines and cosines from the closed form instead of trigonometry (docs/optimize.md,
+            // "Exact derivatives"): d = theta4 - theta2 and psi = theta3 - theta2 with sin psi = c / r3,
+            // cos psi = s sqrt(1 - (c / r3)^2), so theta4 = d + theta2 and theta3 - theta4 = psi - d.
+            let (sin_d, cos_d) = sin_cos_d;
+            let (sin2, cos2) = guide;
+            let sin_cos_theta4 = (sin_d * cos2 + cos_d * sin2, cos_d * cos2 - sin_d * sin2);
+            let cos_psi = (-(c * c) + 1.0).sqrt() * link.branch.sign();
+            let sin_34 = c * cos_d - cos_psi * sin_d;
+            let slope = r2_phi[0] - link.guide_offset_m;
+            let cos_alpha = r2[0] / (r2[0] * r2[0] + slope * slope).sqrt();
             let period = s.stride_period_s;
-            let inertia = link.inertia_moment_from(
+            let inertia = link.inertia_moment_at(
                 &s.link_bars,
-                jet[0],
+                sin_cos_theta4,
+                guide,
                 &wrt_theta4,
-                jet[1] / period,
-                jet[2] / (period * period),
+                T::constant(hip[1] / period),
+                T::constant(hip[2] / (period * period)),
             );
-            let force = crate::strength::load_path::normal_force_magnitude_n(
+            let force = crate::strength::load_path::normal_force_magnitude_from_n(
                 sample.drive_moment_n_m(inertia),
                 link.r4_m,
-                link.theta2_rad,
-                lj.theta3_rad[0],
-                jet[0],
-                alpha,
+                cos_psi,
+                sin_34,
+                cos_alpha,
             );
             if let Some(allow) = limits.follower_force_allow_n {
                 push(force / allow - 1.0, Group::FollowerForce);
@@ -362,7 +378,7 @@ pub fn evaluate_candidate<T: Real>(
                     }
                 }
             }
-            let outer = pj.outer_flank(rho_f).norm() + s.rim_width_m;
+            let outer = crate::kinematics::real::norm(&outer_flank) + s.rim_width_m;
             for (j, term) in terms.iter().enumerate() {
                 ev.terms[j].push(match term {
                     Term::CamSize => outer,
@@ -505,6 +521,7 @@ mod tests {
                 assert!(id.starts_with(g.id()), "{g:?}: {id} vs {}", g.id());
             }
             assert_eq!(serde_json::to_value(g).unwrap(), g.id());
+            assert_eq!(Group::ALL[g.index()], g);
         }
     }
 }

@@ -6,6 +6,7 @@
 //! cost(xi) = objective(xi) + PENALTY * sum over constraint groups of max(0, max_i g_i(xi)),
 //! and for a linkage that does not assemble, ASSEMBLY_COST * (1 + how far it is from assembling).
 
+use super::evaluate::Group;
 use super::multistart::StartRun;
 use super::problem::CamProblem;
 use super::sqp::SqpResult;
@@ -31,12 +32,13 @@ pub fn penalty_cost(problem: &CamProblem, xi: &[f64]) -> f64 {
     match problem.evaluate_design(xi) {
         Err(na) => ASSEMBLY_COST * (1.0 + na.amount),
         Ok(ev) => {
-            let mut worst = std::collections::BTreeMap::new();
+            // Each group's worst violation (0 when satisfied), summed in the groups' order.
+            let mut worst = [0.0f64; Group::ALL.len()];
             for (g, grp) in ev.g.iter().zip(&ev.groups) {
-                let w = worst.entry(*grp).or_insert(0.0f64);
+                let w = &mut worst[grp.index()];
                 *w = w.max(*g);
             }
-            problem.objective(&ev) + PENALTY * worst.values().map(|v| v.max(0.0)).sum::<f64>()
+            problem.objective(&ev) + PENALTY * worst.iter().sum::<f64>()
         }
     }
 }

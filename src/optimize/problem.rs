@@ -17,10 +17,9 @@ use super::sqp::{FirstOrder, SmoothProblem};
 use super::variables::{apply, Bounded, VariableAccess};
 use super::Term;
 use crate::cam::CamSettings;
-use crate::kinematics::real::{gradient, seeded};
+use crate::kinematics::real::{gradient, seeded, Dual};
 use crate::kinematics::Real;
 use nalgebra::{DMatrix, DVector};
-use num_dual::DualSVec64;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The optimization problem of one design.
@@ -86,7 +85,7 @@ impl CamProblem {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
         let settings = self.settings(x);
         let base = Candidate::of(&settings);
-        let mut cand: Candidate<DualSVec64<N>> = Candidate {
+        let mut cand: Candidate<Dual<N>> = Candidate {
             linkage: base.linkage.lift(),
             crank_offset_rad: Real::constant(base.crank_offset_rad),
         };
@@ -101,7 +100,7 @@ impl CamProblem {
         let rows = ev.g.len() + ev.terms.iter().map(Vec::len).sum::<usize>();
         let mut g = Vec::with_capacity(rows);
         let mut jac = DMatrix::zeros(rows, dim);
-        let mut put = |v: &DualSVec64<N>, scale: f64, zeta: Option<(usize, f64)>| {
+        let mut put = |v: &Dual<N>, scale: f64, zeta: Option<(usize, f64)>| {
             let i = g.len();
             let d = gradient(v);
             for k in 0..n {

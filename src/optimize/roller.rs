@@ -85,6 +85,8 @@ pub fn with_follower(design: &Design, entry: &FollowerEntry) -> Design {
 
 /// One candidate's optimization: its index among the trials, its design, its limits and their notes,
 /// the outcome.
+/// A candidate roller before its optimization: its index, its design and its limits with their notes.
+type Prepared = (usize, Design, (LoadLimits, Vec<String>));
 type CandidateRun = (usize, Design, (LoadLimits, Vec<String>), OptimizeOutcome);
 
 /// The weighted objective of a design point with every term over its typical size (not over the
@@ -254,37 +256,49 @@ fn optimize_links(
         .collect();
     let done = std::sync::atomic::AtomicUsize::new(0);
     let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
+    // Each roller's design and limits, in parallel. The candidate roller's own cams and strength checks
+    // (another design than the start) give the limits, which read its follower, contact and shaft:
+    // under the starting design's walk (no roller changes it), without the foot-release drive (no
+    // roller changes that either) and without the load case's own checks (nor those).
+    let prepared: Vec<Result<Prepared, OptimizeError>> = runs
+        .par_iter()
+        .map(|&i| {
+            let d = with_follower(design, adequate[i].0);
+            let mut for_limits = d.clone();
+            for_limits.foot_release = None;
+            let candidate = Analysis::with_loads(
+                &for_limits,
+                &crate::analysis::Scope::cams_and_strength(),
+                start.trajectories.clone(),
+                start.loads.clone(),
+            )?;
+            let limits = limits_from_checks(&d, &candidate);
+            Ok((i, d, limits))
+        })
+        .collect();
+    let mut prepared = prepared.into_iter();
     // One roller's optimization: the global phase for the first, the local method from the first's
     // optimum for the others, whose problems differ only in the roller.
-    let run = |i: usize, from: Option<&[Vec<f64>]>| -> Result<CandidateRun, OptimizeError> {
-        let d = with_follower(design, adequate[i].0);
-        // The candidate roller's own cams and strength checks (another design than the start), for the
-        // limits, which read its follower, contact and shaft: under the starting design's walk (no
-        // roller changes it), and without the foot-release drive (no roller changes that either).
-        let mut for_limits = d.clone();
-        for_limits.foot_release = None;
-        let candidate = Analysis::with_loads(
-            &for_limits,
-            &crate::analysis::Scope::full(),
-            start.trajectories.clone(),
-            start.loads.clone(),
-        )?;
-        let (limits, notes) = limits_from_checks(&d, &candidate);
+    let run = |(i, d, limits): Prepared,
+               from: Option<&[Vec<f64>]>|
+     -> Result<CandidateRun, OptimizeError> {
         let o = match from {
-            None => optimize(&d, &start.trajectories, spec, &limits, quiet.clone())?,
-            Some(starts) => optimize_from(&d, &start.trajectories, spec, &limits, starts, false)?,
+            None => optimize(&d, &start.trajectories, spec, &limits.0, quiet.clone())?,
+            Some(starts) => optimize_from(&d, &start.trajectories, spec, &limits.0, starts, false)?,
         };
         let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
         progress(Progress::Roller {
             done: k,
             of: runs.len(),
         });
-        Ok((i, d, (limits, notes), o))
+        Ok((i, d, limits, o))
     };
-    let first = run(runs[0], None)?;
+    let first_prepared = prepared.next().expect("at least one undominated roller")?;
+    let first = run(first_prepared, None)?;
     let from = vec![optimum_point(spec, &first.3)];
+    let later: Vec<_> = prepared.collect::<Result<_, _>>()?;
     let mut results: Vec<Result<CandidateRun, OptimizeError>> = vec![Ok(first)];
-    results.par_extend(runs[1..].par_iter().map(|&i| run(i, Some(&from))));
+    results.par_extend(later.into_par_iter().map(|p| run(p, Some(&from))));
     let mut best: Option<CandidateRun> = None;
     let mut evaluations = 0;
     for r in results {
@@ -375,7 +389,7 @@ mod tests {
             lean.foot_release = None;
             let lean_analysis = Analysis::with_loads(
                 &lean,
-                &crate::analysis::Scope::full(),
+                &crate::analysis::Scope::cams_and_strength(),
                 start.trajectories.clone(),
                 start.loads.clone(),
             )

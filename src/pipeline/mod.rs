@@ -269,9 +269,8 @@ mod tests {
     use crate::design::{load_design, DesignSource};
 
     /// One `gaitcam run` synthesizes the starting design's cams once (both legs), and the optimized
-    /// design's once for its re-check: four legs, and two more for the optimizer's first roller
-    /// candidate (another design, whose global phase runs on this thread; the other candidates are
-    /// analysed on rayon's threads): six on this thread. Before the one analysis, the optimizer's
+    /// design's once for its re-check: four legs on this thread (the optimizer's candidate rollers,
+    /// other designs, are analysed on rayon's threads). Before the one analysis, the optimizer's
     /// limits, its roller selection, its drive parts and the re-check each synthesized the starting cams
     /// again.
     #[test]
@@ -282,6 +281,6 @@ mod tests {
         let before = crate::cam::legs_synthesized_on_this_thread();
         let report = run(&design, &source, &[], &dir.path().join("out"), &mut |_| {}).unwrap();
         assert!(report.complete);
-        assert_eq!(crate::cam::legs_synthesized_on_this_thread() - before, 6);
+        assert_eq!(crate::cam::legs_synthesized_on_this_thread() - before, 4);
     }
 }

@@ -128,8 +128,28 @@ pub fn normal_force_magnitude_n<T: crate::kinematics::Real>(
     theta4_rad: T,
     pressure_angle_rad: T,
 ) -> T {
-    moment_n_m.abs() * (theta3_rad - theta2_rad).cos().abs()
-        / (crank_length_m * (theta3_rad - theta4_rad).sin().abs() * pressure_angle_rad.cos())
+    normal_force_magnitude_from_n(
+        moment_n_m,
+        crank_length_m,
+        (theta3_rad - theta2_rad).cos(),
+        (theta3_rad - theta4_rad).sin(),
+        pressure_angle_rad.cos(),
+    )
+}
+
+/// [`normal_force_magnitude_n`] from the cosine of theta3 - theta2, the sine of theta3 - theta4 and the
+/// cosine of the pressure angle: |N| = |M| |cos(theta3 - theta2)| / (r4 |sin(theta3 - theta4)| cos alpha),
+/// for a caller that has them from the loop's closed form without the angles (the optimizer's rows:
+/// r3 sin(theta3 - theta2) = c, r3 cos(theta3 - theta2) = s g, cos alpha = r2 / |(r2, r2' - e)|).
+pub fn normal_force_magnitude_from_n<T: crate::kinematics::Real>(
+    moment_n_m: T,
+    crank_length_m: T,
+    cos_theta3_less_theta2: T,
+    sin_theta3_less_theta4: T,
+    cos_pressure_angle: T,
+) -> T {
+    moment_n_m.abs() * cos_theta3_less_theta2.abs()
+        / (crank_length_m * sin_theta3_less_theta4.abs() * cos_pressure_angle)
 }
 
 /// The loads at one phase for the hip moment `moment_n_m` (module doc, steps 1 to 3).

@@ -2,6 +2,7 @@
 //! with respect to theta4, and the loop jets: the same derivatives in any parameter by the chain rule.
 
 use serde::Serialize;
+use std::ops::Mul;
 
 use super::{Branch, LoopPose, SliderCrank};
 use crate::kinematics::error::AssemblyFailure;
@@ -45,7 +46,9 @@ pub struct BranchPose<T = f64> {
 ///
 /// `f` = [f, df/dx, d2f/dx2, d3f/dx3] at x(t), `x` = [x, x', x'', x'''] (derivatives in t):
 /// y' = f' x', y'' = f'' x'^2 + f' x'', y''' = f''' x'^3 + 3 f'' x' x'' + f' x'''.
-pub fn compose_jet<T: Real>(f: Jet<T>, x: Jet<T>) -> Jet<T> {
+/// The inner jet's scalar `X` may be `f64` where only f depends on the design variables (the
+/// optimizer's hip jet: its time derivatives are data), which spares the dual products of constants.
+pub fn compose_jet<T: Real + Mul<X, Output = T>, X: Copy>(f: Jet<T>, x: [X; 4]) -> Jet<T> {
     [
         f[0],
         f[1] * x[1],
@@ -104,7 +107,20 @@ impl<T: Real> SliderCrank<T> {
     /// At |c| = r3 (g = 0, coupler perpendicular to the guide) the derivatives are unbounded:
     /// `AssemblyFailure::CouplerNormalToGuide`.
     pub fn derivatives_wrt_theta4(&self, theta4_rad: T) -> Result<LoopJet<T>, AssemblyFailure> {
-        let pose = self.branch_pose(theta4_rad, (theta4_rad - self.theta2_rad).sin_cos())?;
+        let sin_cos_d = (theta4_rad - self.theta2_rad).sin_cos();
+        self.derivatives_wrt_theta4_at(theta4_rad, sin_cos_d, self.hip_on_guide_m())
+    }
+
+    /// `derivatives_wrt_theta4` from (sin d, cos d), d = theta4 - theta2, and H in the guide's frame
+    /// (`hip_on_guide_m`), for a caller that has them already (the optimizer's rows: the pin offset's
+    /// test of assembly reads the same sine, and H is one per candidate).
+    pub fn derivatives_wrt_theta4_at(
+        &self,
+        theta4_rad: T,
+        sin_cos_d: (T, T),
+        hip_on_guide_m: (T, T),
+    ) -> Result<LoopJet<T>, AssemblyFailure> {
+        let pose = self.branch_pose_with(theta4_rad, sin_cos_d, hip_on_guide_m)?;
         let (r2, [c1, c2, c3]) = self.r2_wrt_theta4(&pose)?;
         let c = pose.c_m;
         let sg = pose.g_m * self.branch.sign();
@@ -114,7 +130,7 @@ impl<T: Real> SliderCrank<T> {
         Ok(LoopJet {
             r2_m: r2,
             theta3_rad: [
-                wrap_angle_rad(self.theta2_rad + c.atan2(sg)),
+                wrap_angle_rad(c.atan2(sg) + self.theta2_rad),
                 psi1,
                 psi2,
                 psi3,
@@ -133,7 +149,7 @@ impl<T: Real> SliderCrank<T> {
     }
 
     /// H in the guide's frame: (r1 sin(theta1 - theta2), r1 cos(theta1 - theta2)), in metres.
-    pub(super) fn hip_on_guide_m(&self) -> (T, T) {
+    pub fn hip_on_guide_m(&self) -> (T, T) {
         let (s, c) = (self.theta1_rad - self.theta2_rad).sin_cos();
         (self.r1_m * s, self.r1_m * c)
     }

@@ -61,10 +61,20 @@ impl<T: Real> SliderCrank<T> {
         theta4_rad: T,
         k: &super::LoopJet<T>,
     ) -> (T, T) {
+        self.generalized_inertia_at(bars, theta4_rad.sin_cos(), self.theta2_rad.sin_cos(), k)
+    }
+
+    /// [`Self::generalized_inertia_from`] from (sin theta4, cos theta4) and (sin theta2, cos theta2),
+    /// for a caller that has them already.
+    pub fn generalized_inertia_at(
+        &self,
+        bars: &LinkBars,
+        (s4, c4): (T, T),
+        (s2, c2): (f64, f64),
+        k: &super::LoopJet<T>,
+    ) -> (T, T) {
         let [_, r2_1, r2_2, _] = k.r2_m;
         let [_, t3_1, t3_2, _] = k.theta3_rad;
-        let (s2, c2) = self.theta2_rad.sin_cos();
-        let (s4, c4) = theta4_rad.sin_cos();
         let r4 = self.r4_m;
         // G' and G'' (A' = r2' u, B' = r4 (-sin, cos); A'' = r2'' u, B'' = -r4 (cos, sin)).
         let g1 = [(r2_1 * c2 - r4 * s4) * 0.5, (r2_1 * s2 + r4 * c4) * 0.5];
@@ -103,7 +113,29 @@ impl<T: Real> SliderCrank<T> {
         rate_rad_s: T,
         acceleration_rad_s2: T,
     ) -> T {
-        let (j, dj) = self.generalized_inertia_from(bars, theta4_rad, k);
+        self.inertia_moment_at(
+            bars,
+            theta4_rad.sin_cos(),
+            self.theta2_rad.sin_cos(),
+            k,
+            rate_rad_s,
+            acceleration_rad_s2,
+        )
+    }
+
+    /// [`Self::inertia_moment_from`] from (sin theta4, cos theta4) and (sin theta2, cos theta2), for a
+    /// caller that has them already (the optimizer's rows, from the sines of theta4 - theta2 and
+    /// theta2).
+    pub fn inertia_moment_at(
+        &self,
+        bars: &LinkBars,
+        sin_cos_theta4: (T, T),
+        sin_cos_theta2: (f64, f64),
+        k: &super::LoopJet<T>,
+        rate_rad_s: T,
+        acceleration_rad_s2: T,
+    ) -> T {
+        let (j, dj) = self.generalized_inertia_at(bars, sin_cos_theta4, sin_cos_theta2, k);
         j * acceleration_rad_s2 + dj * 0.5 * rate_rad_s * rate_rad_s
     }
 }

@@ -153,10 +153,10 @@ pub struct SliderCrank<T = f64> {
     pub r3_m: T,
     /// Crank length |HB|, in metres.
     pub r4_m: T,
-    /// Direction of H from O, in radians.
-    pub theta1_rad: T,
-    /// Direction u of the guide, in radians (r2 is measured along u).
-    pub theta2_rad: T,
+    /// Direction of H from O, in radians (never a design variable: `f64` in every scalar).
+    pub theta1_rad: f64,
+    /// Direction u of the guide, in radians (r2 is measured along u; `f64` in every scalar).
+    pub theta2_rad: f64,
     /// Signed offset e of the guide from O along n = (-sin theta2, cos theta2), in metres. Default 0.
     #[serde(default)]
     pub guide_offset_m: T,
@@ -200,8 +200,8 @@ impl SliderCrank {
             r1_m: T::constant(self.r1_m),
             r3_m: T::constant(self.r3_m),
             r4_m: T::constant(self.r4_m),
-            theta1_rad: T::constant(self.theta1_rad),
-            theta2_rad: T::constant(self.theta2_rad),
+            theta1_rad: self.theta1_rad,
+            theta2_rad: self.theta2_rad,
             guide_offset_m: T::constant(self.guide_offset_m),
             branch: self.branch,
         }
@@ -246,7 +246,7 @@ impl<T: Real> SliderCrank<T> {
     /// r1 sin(theta1 - theta2) + r4 sin(theta4 - theta2) - e.
     pub fn pin_offset_m(&self, theta4_rad: T) -> T {
         self.r1_m * (self.theta1_rad - self.theta2_rad).sin()
-            + self.r4_m * (theta4_rad - self.theta2_rad).sin()
+            + self.r4_m * Real::sin(theta4_rad - self.theta2_rad)
             - self.guide_offset_m
     }
 }
