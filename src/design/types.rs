@@ -550,6 +550,19 @@ impl DesignVariable {
     pub fn is_length(self) -> bool {
         !matches!(self, DesignVariable::CrankOffset)
     }
+
+    /// The bounds of `[optimize.bounds]` when the file gives none, about the variable's value in the cam
+    /// being optimized, SI: a link length 0.6 to 1.6 times its value, the guide offset +-25 mm, the crank
+    /// offset +-30 deg. The same rule for the hip cam's and the knee cam's variables.
+    pub fn default_bounds(self, current: f64) -> (f64, f64) {
+        match self {
+            DesignVariable::GuideOffset => (current - 0.025, current + 0.025),
+            DesignVariable::CrankOffset => {
+                (current - 30f64.to_radians(), current + 30f64.to_radians())
+            }
+            _ => (0.6 * current, 1.6 * current),
+        }
+    }
 }
 
 /// An objective term of the optimizer: the peak over the cycle of a quantity.
@@ -600,6 +613,10 @@ pub struct VariableBounds {
     pub lower: f64,
     /// Upper bound, SI.
     pub upper: f64,
+    /// The file gives the bounds (`[optimize.bounds]`, absolute values for the hip cam's variable);
+    /// false for the default rule ([`DesignVariable::default_bounds`]). Not part of the resolved design.
+    #[serde(skip)]
+    pub given: bool,
 }
 
 /// How the optimizer's global phase searches the box (`[optimize] global`).

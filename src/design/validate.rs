@@ -720,14 +720,7 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
             DesignVariable::GuideOffset => cam.linkage.guide_offset_m,
             DesignVariable::CrankOffset => cam.linkage.crank_offset_rad,
         };
-        // Defaults: lengths 0.6x .. 1.6x the design value, offsets +-25 mm, crank offset +-30 deg.
-        let default = match var {
-            DesignVariable::GuideOffset => (current - 0.025, current + 0.025),
-            DesignVariable::CrankOffset => {
-                (current - 30f64.to_radians(), current + 30f64.to_radians())
-            }
-            _ => (0.6 * current, 1.6 * current),
-        };
+        let default = var.default_bounds(current);
         let dim = if var.is_length() { Length } else { Angle };
         let (lower, upper) = match &b {
             Some(b) if b.has(var.key()) => b.quantity_pair(var.key(), dim, p).unwrap_or(default),
@@ -737,6 +730,7 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
                     variable: var,
                     lower: default.0,
                     upper: default.1,
+                    given: false,
                 });
                 continue;
             }
@@ -757,6 +751,7 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
             variable: var,
             lower,
             upper,
+            given: true,
         });
     }
     if let Some(b) = b {
