@@ -117,7 +117,7 @@ fn report(design: &Design, traj: &HipTrajectories, spec: &OptimizeSpec, limits: 
         spec.global
     );
 
-    let (p, xi0) = build_problem(design, spec, limits, traj);
+    let (p, xi0) = build_problem(design, spec, limits, traj).expect("the hip cam's problem");
     let r = sqp_from_start(&p, &xi0);
     let s = p.settings(&r.x);
     let objective = p.evaluate_design(&r.x).expect("assembles").peak(0);
@@ -156,7 +156,7 @@ fn bench_optimize(c: &mut Criterion) {
     group.bench_function("reference_seed7", |b| {
         b.iter(|| optimize(black_box(&design), traj, &spec, &limits, no_progress()).expect("runs"))
     });
-    let (p, xi0) = build_problem(&design, &spec, &limits, traj);
+    let (p, xi0) = build_problem(&design, &spec, &limits, traj).expect("the hip cam's problem");
     group.bench_function("sqp_from_start", |b| {
         b.iter(|| sqp_from_start(black_box(&p), &xi0))
     });

@@ -6,7 +6,7 @@ use crate::design::{load_design, DesignSource};
 use crate::kinematics::{wrap_angle_rad, ForwardGuess};
 use crate::trajectory::{hip_trajectories, knee_trajectories};
 
-fn knee_design(overrides: &[&str]) -> Result<Design, crate::design::DesignError> {
+pub(crate) fn knee_design(overrides: &[&str]) -> Result<Design, crate::design::DesignError> {
     let src = DesignSource {
         name: "knee_release.toml".into(),
         base_dir: ".".into(),
@@ -26,19 +26,30 @@ fn knee_cam_reproduces_the_knee_fit_through_the_forward_solve() {
     let s = CamSettings::knee(&d).unwrap();
     assert_eq!(s.joint, Joint::Knee);
     let traj = knee_trajectories(&d).unwrap();
-    let stage = run_cam_stage(&s, &traj, &Leg::BOTH).unwrap();
-    assert!(stage.all_pass(), "the shipped knee cam passes its checks");
-    let offset = d
-        .knee_cam
-        .as_ref()
-        .unwrap()
-        .geometry
-        .linkage
-        .crank_offset_rad;
+    let worst = forward_solve_error_rad(&s, &traj, true);
+    assert!(worst < 1e-9, "worst {worst:e} rad");
+}
+
+/// The largest error, over every sample of both legs, of theta4 from the forward solve of the knee cam
+/// of `s` (synthesized on `traj`, the knee trajectories) against the fitted knee series plus the crank
+/// offset of `s`, rad; the closed form of the forward solve is checked at each sample to 1e-9 rad too.
+/// `passes`: the cams must pass every kinematic check.
+pub(crate) fn forward_solve_error_rad(
+    s: &CamSettings,
+    traj: &crate::trajectory::JointTrajectories,
+    passes: bool,
+) -> f64 {
+    let stage = run_cam_stage(s, traj, &Leg::BOTH).unwrap();
+    assert!(
+        !passes || stage.all_pass(),
+        "the knee cams pass their checks"
+    );
+    let mut worst = 0.0f64;
     for cam in &stage.legs {
         assert_eq!(cam.joint, Joint::Knee);
         let leg = traj.leg(cam.leg);
-        let knee_rad = |t: f64| leg.sign * leg.fit.series.value(t).to_radians() + offset;
+        let knee_rad =
+            |t: f64| leg.sign * leg.fit.series.value(t).to_radians() + s.crank_offset_rad;
         let first = &cam.points[0];
         let pose = s.linkage.closed_form(first.theta4_rad).unwrap();
         let branch = s.linkage.crank_branch(&pose);
@@ -51,15 +62,14 @@ fn knee_cam_reproduces_the_knee_fit_through_the_forward_solve() {
             .linkage
             .forward_cycle(&r2, guess, branch, &s.newton)
             .unwrap();
-        let mut worst = 0.0f64;
         for (f, p) in forward.iter().zip(&cam.points) {
             let e = wrap_angle_rad(f.theta4_rad - knee_rad(p.stride_fraction)).abs();
             worst = worst.max(e);
             let closed = s.linkage.forward_closed_form(p.r2_m, branch).unwrap();
             assert!(wrap_angle_rad(closed.theta4_rad - knee_rad(p.stride_fraction)).abs() < 1e-9);
         }
-        assert!(worst < 1e-9, "{} leg: worst {worst:e} rad", cam.leg);
     }
+    worst
 }
 
 /// The knee cam's source is the knee column, not the hip's: at heel strike Winter's knee is flexed

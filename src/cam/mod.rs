@@ -88,6 +88,15 @@ impl CamSettings {
         ))
     }
 
+    /// The settings of the design's cam of `joint`: the hip cam's, or the knee cam's when the design has
+    /// a `[knee-cam]` section (`None` without one).
+    pub fn of_design(d: &Design, joint: Joint) -> Option<Self> {
+        match joint {
+            Joint::Hip => Some(Self::from_design(d)),
+            Joint::Knee => Self::knee(d),
+        }
+    }
+
     /// The settings of one joint's cam from its section's fields, its limits and its drive phase; the
     /// stride period and Newton settings are the design's.
     pub fn of_joint(
@@ -225,6 +234,6 @@ pub fn synthesize_cam(settings: &CamSettings, traj: &LegTrajectory) -> Result<Ca
 }
 
 #[cfg(test)]
-mod knee_tests;
+pub(crate) mod knee_tests;
 #[cfg(test)]
 mod tests;

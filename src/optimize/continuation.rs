@@ -26,14 +26,14 @@ pub fn optimum_point(spec: &OptimizeSpec, o: &OptimizeOutcome) -> Vec<f64> {
 /// `from_design`, one after the other.
 pub fn optimize_from(
     design: &Design,
-    traj: &crate::trajectory::HipTrajectories,
+    traj: &crate::trajectory::JointTrajectories,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
     starts: &[Vec<f64>],
     from_design: bool,
 ) -> Result<OptimizeOutcome, OptimizeError> {
     super::check_spec(spec)?;
-    let (problem, xi0) = build_problem(design, spec, limits, traj);
+    let (problem, xi0) = build_problem(design, spec, limits, traj)?;
     let settings = super::sqp_settings()?;
     let tol = settings.feasibility_tol * 1e3;
     let own = from_design.then_some(&xi0);

@@ -52,7 +52,7 @@ fn exact_jacobian_matches_central_differences() {
     for more in [&[][..], &["load-case.use=override"][..]] {
         let (d, spec, a) = five_variable_design(more);
         let (limits, _) = limits_from_checks(&d, &a);
-        let (p, xi0) = build_problem(&d, &spec, &limits, &a.trajectories);
+        let (p, xi0) = build_problem(&d, &spec, &limits, &a.trajectories).unwrap();
         assert!(p.has_derivatives());
         let h = 1e-6;
         let mut worst = 0.0f64;
@@ -88,7 +88,7 @@ fn exact_jacobian_matches_central_differences() {
 fn exact_values_are_the_f64_values() {
     let (d, spec, a) = five_variable_design(&["hip-cam.guide-offset=2 mm"]);
     let (limits, _) = limits_from_checks(&d, &a);
-    let (p, xi0) = build_problem(&d, &spec, &limits, &a.trajectories);
+    let (p, xi0) = build_problem(&d, &spec, &limits, &a.trajectories).unwrap();
     for x in feasible_points(&p, &xi0, 4, 3) {
         let fo = p.first_order(&x).unwrap();
         let (f, g) = p.evaluate(&x).unwrap();

@@ -5,52 +5,69 @@
 //! load case's simulated force), and each leg's hip moment over the stride from the analysis' loads (the
 //! walking dynamics of the design's PGO, or the load case that overrides them). All are held fixed during
 //! the search; the optimized design is checked again in full afterwards.
+//!
+//! For the knee cam (`--joint knee`) the same limits come from the knee cams' own strength checks (rows
+//! "<leg> knee" of `gaitcam check`: their shaft, follower and contact under the knee moment), and the
+//! moment the cam delivers is each leg's knee moment (the walk's, or the load case's
+//! `knee-moment-peak`), carried in [`LoadLimits::hip_moment`] as the moment at the cam's joint.
 
+use super::joint;
 use super::{ContactLimit, LoadLimits};
 use crate::analysis::Analysis;
-use crate::design::Design;
+use crate::design::{Design, Joint};
 use crate::strength::FollowerSelection;
 
 /// How the notes naming the source of each leg's loads begin (`optimize_text` prints them).
 pub const LOAD_NOTE: &str = "loads, ";
 
-/// The follower selection of the starting design's strength checks (`None` when its cams cannot be
-/// synthesized).
-pub fn starting_selection(start: &Analysis) -> Option<FollowerSelection> {
-    start
-        .drive
-        .as_ref()?
-        .legs
+/// The follower selection of the starting design's strength checks of the cams of `joint` (`None` when
+/// its cams cannot be synthesized).
+pub fn starting_selection(start: &Analysis, joint: Joint) -> Option<FollowerSelection> {
+    joint::strength_reports(start.drive.as_ref()?, joint)
         .values()
         .map(|r| r.follower.selection.clone())
         .max_by(|a, b| a.required_capacity_n.total_cmp(&b.required_capacity_n))
 }
 
-/// The limits of `design`, from its analysis `start`, with notes saying where each came from or why it
-/// is missing.
+/// The limits of the hip cam of `design`, from its analysis `start` ([`limits_of`] the hip).
 pub fn limits_from_checks(design: &Design, start: &Analysis) -> (LoadLimits, Vec<String>) {
+    limits_of(design, start, Joint::Hip)
+}
+
+/// The limits of the cam of `joint` of `design`, from its analysis `start`, with notes saying where
+/// each came from or why it is missing.
+pub fn limits_of(design: &Design, start: &Analysis, joint: Joint) -> (LoadLimits, Vec<String>) {
     let mut limits = LoadLimits::default();
     let mut notes = Vec::new();
-    let simulated_force_n = start.loads.loads().and_then(|l| {
+    let loads = joint::loads(start, joint);
+    let simulated_force_n = loads.and_then(|l| {
         l.iter()
             .filter_map(|(_, h)| h.follower_force_peak_n)
             .reduce(f64::max)
     });
-    if let Some(loads) = start.loads.loads() {
+    if let Some(loads) = loads {
         limits = limits.with_loads(loads);
         for (leg, h) in loads.iter() {
             notes.push(format!(
-                "{LOAD_NOTE}{leg} leg: hip moment from {} (peak {:.1} N*m), plus the linkage's inertia",
+                "{LOAD_NOTE}{leg} leg: {} moment from {} (peak {:.1} N*m), plus the linkage's inertia",
+                joint.name(),
                 h.source,
                 h.hip_moment.peak_n_m(),
             ));
         }
     }
-    match &start.drive {
-        None => notes.push("the starting design cannot be synthesized: no strength limits (least r2, follower force) applied".into()),
-        Some(drive) => {
-            let r2 = drive
-                .legs
+    let reports = start
+        .drive
+        .as_ref()
+        .map(|d| joint::strength_reports(d, joint))
+        .filter(|r| !r.is_empty());
+    match reports {
+        None => notes.push(format!(
+            "the starting design{} cannot be synthesized: no strength limits (least r2, follower force) applied",
+            if joint == Joint::Hip { "" } else { "'s knee cams" }
+        )),
+        Some(reports) => {
+            let r2 = reports
                 .values()
                 .map(|r| r.r2_lower_bound_m())
                 .fold(f64::NEG_INFINITY, f64::max);
@@ -61,8 +78,12 @@ pub fn limits_from_checks(design: &Design, start: &Analysis) -> (LoadLimits, Vec
                     1e3 * r2
                 ));
             }
-            let r = drive.legs.values().next().expect("two legs");
+            let Some(r) = reports.values().next() else {
+                return (limits, notes);
+            };
             let contact = &r.contact;
+            // Materials and the follower safety factor are `[hip-cam]`'s for either cam (the knee cam's
+            // strength checks read them there: `drive::strength_input`).
             let c = &design.hip_cam;
             // The allowable from the materials (the strength module's rule), the roller's width as the
             // follower check chose it (the design's, else its catalog entry's).
@@ -94,9 +115,8 @@ pub fn limits_from_checks(design: &Design, start: &Analysis) -> (LoadLimits, Vec
             // The roller in use, rated from the catalog and the cam's hardness (the strength module's
             // rule, as the follower check rates it).
             let sf = c.follower_safety_factor;
-            let in_use = design
-                .catalog
-                .entry_in_use(c.follower.as_deref(), c.roller_diameter_m);
+            let (designation, diameter_m) = joint::roller(design, joint);
+            let in_use = design.catalog.entry_in_use(designation, diameter_m);
             match in_use {
                 Some(e) => {
                     let capacity = crate::strength::follower::rate_entry(

@@ -14,6 +14,7 @@ pub mod continuation;
 pub mod drive_parts;
 pub mod evaluate;
 pub mod global;
+pub mod joint;
 pub mod limits;
 pub mod multistart;
 pub mod pareto;
@@ -30,14 +31,16 @@ pub mod write;
 
 #[cfg(test)]
 mod derivatives_tests;
+#[cfg(test)]
+mod knee_tests;
 
 pub use evaluate::{ContactLimit, Group, LoadLimits};
-pub use limits::limits_from_checks;
+pub use limits::{limits_from_checks, limits_of};
 pub use report::{CandidateReport, OptimizeOutcome, Status};
 pub use variables::{Bounded, Variable, VariableAccess};
 
-use crate::cam::{stride_fractions, CamSettings};
-use crate::design::Design;
+use crate::cam::stride_fractions;
+use crate::design::{Design, Joint};
 use crate::trajectory::Leg;
 use problem::CamProblem;
 use serde::Serialize;
@@ -50,6 +53,8 @@ pub use crate::design::ObjectiveTerm as Term;
 /// What to optimize and how.
 #[derive(Debug, Clone, Serialize)]
 pub struct OptimizeSpec {
+    /// The joint whose cam is optimized (module `joint`); the other cam is held as the design has it.
+    pub joint: Joint,
     /// The variables and their bounds.
     pub variables: Vec<Bounded>,
     /// Choose the roller follower from the catalog too (module `roller`).
@@ -140,6 +145,7 @@ impl OptimizeSpec {
     pub fn from_design(d: &Design) -> Self {
         let o = &d.optimize;
         OptimizeSpec {
+            joint: Joint::Hip,
             variables: o
                 .variables
                 .iter()
@@ -169,17 +175,49 @@ impl OptimizeSpec {
             iterations: o.iterations,
         }
     }
+
+    /// The specification of a design's `[optimize]` section for the cam of `joint`. For the hip cam it is
+    /// [`OptimizeSpec::from_design`]. For the knee cam the same variables, objective and method, each
+    /// variable bounded by the default rule about the knee cam's own value
+    /// (`DesignVariable::default_bounds`: a link length 0.6 to 1.6 times it, the guide offset +-25 mm,
+    /// the crank offset +-30 deg); bounds the file gives (`[optimize.bounds]`) are the hip cam's
+    /// absolute values and bound the hip cam alone ([`OptimizeSpec::hip_bounds_given`]). `Err` when the
+    /// design has no cam of `joint`.
+    pub fn for_joint(d: &Design, joint: Joint) -> Result<Self, OptimizeError> {
+        let mut spec = Self::from_design(d);
+        spec.joint = joint;
+        if joint == Joint::Hip {
+            return Ok(spec);
+        }
+        let base = joint::cam_settings(d, joint)?;
+        for b in &mut spec.variables {
+            (b.lower, b.upper) = b.variable.default_bounds(b.variable.get(&base));
+        }
+        Ok(spec)
+    }
+
+    /// The variables whose bounds the design file gives (`[optimize.bounds]`): the hip cam's, which a
+    /// knee optimization does not apply.
+    pub fn hip_bounds_given(d: &Design) -> Vec<Variable> {
+        d.optimize
+            .variables
+            .iter()
+            .filter(|v| v.given)
+            .map(|v| v.variable)
+            .collect()
+    }
 }
 
-/// The problem of a design and the starting point's normalised coordinates (clamped to the bounds), as
-/// `optimize` builds it (public for the benchmark).
+/// The problem of the design's cam of `spec.joint` and the starting point's normalised coordinates
+/// (clamped to the bounds), as `optimize` builds it (public for the benchmark); `traj`: that joint's
+/// trajectories (`joint::trajectories`). `Err` when the design has no cam of that joint.
 pub fn build_problem(
     design: &Design,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
-    traj: &crate::trajectory::HipTrajectories,
-) -> (CamProblem, Vec<f64>) {
-    let base = CamSettings::from_design(design);
+    traj: &crate::trajectory::JointTrajectories,
+) -> Result<(CamProblem, Vec<f64>), OptimizeError> {
+    let base = joint::cam_settings(design, spec.joint)?;
     // t = 1 repeats t = 0 in a closed sampling: one constraint row per distinct phase.
     let ts: Vec<f64> = stride_fractions(&base)
         .into_iter()
@@ -205,18 +243,18 @@ pub fn build_problem(
             .map(|j| ev.peak(j).abs().max(f64::MIN_POSITIVE))
             .collect();
     }
-    (problem, xi0)
+    Ok((problem, xi0))
 }
 
 /// The report of a design as it stands (its variables, objective terms and constraint groups) under
-/// `limits`, without optimizing (`traj`: the design's trajectories, from its analysis).
+/// `limits`, without optimizing (`traj`: the trajectories of `spec.joint`, from its analysis).
 pub fn evaluate_start(
     design: &Design,
-    traj: &crate::trajectory::HipTrajectories,
+    traj: &crate::trajectory::JointTrajectories,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
 ) -> Result<CandidateReport, OptimizeError> {
-    let (problem, xi0) = build_problem(design, spec, limits, traj);
+    let (problem, xi0) = build_problem(design, spec, limits, traj)?;
     Ok(report::candidate(&problem, &xi0))
 }
 
@@ -271,16 +309,17 @@ pub(crate) fn outcome_of_runs(
     )
 }
 
-/// Runs the optimizer on a design (`traj`: the design's trajectories, from its analysis).
+/// Runs the optimizer on the design's cam of `spec.joint` (`traj`: that joint's trajectories, from the
+/// design's analysis: `joint::trajectories`).
 pub fn optimize(
     design: &Design,
-    traj: &crate::trajectory::HipTrajectories,
+    traj: &crate::trajectory::JointTrajectories,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
 ) -> Result<OptimizeOutcome, OptimizeError> {
     check_spec(spec)?;
-    let (problem, xi0) = build_problem(design, spec, limits, traj);
+    let (problem, xi0) = build_problem(design, spec, limits, traj)?;
     let settings = sqp_settings()?;
     let tol = settings.feasibility_tol * 1e3;
     if spec.global == GlobalMethod::Multistart {

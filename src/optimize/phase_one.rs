@@ -98,7 +98,7 @@ mod tests {
         let a = Analysis::full(&d).unwrap();
         let (limits, _) = limits_from_checks(&d, &a);
         let spec = OptimizeSpec::from_design(&d);
-        let (p, _) = build_problem(&d, &spec, &limits, &a.trajectories);
+        let (p, _) = build_problem(&d, &spec, &limits, &a.trajectories).unwrap();
         // r1, r3, r4 at (1, 0, 1) of their bounds.
         let bad = vec![1.0, 0.0, 1.0];
         assert!(

@@ -14,7 +14,7 @@ use serde::Serialize;
 /// A variable's value.
 #[derive(Debug, Clone, Serialize)]
 pub struct VariableValue {
-    /// Design-file key under [hip-cam].
+    /// Design-file key under the optimized cam's section (`[hip-cam]` or `[knee-cam]`).
     pub name: &'static str,
     /// Value, SI.
     pub value_si: f64,

@@ -13,15 +13,20 @@
 //! The first undominated candidate is optimized with the design's global phase (which includes the
 //! starting design among its starts); the others, whose problems differ from it only in the roller's
 //! radius and contact limit, by the local method from its optimum (`continuation`), in parallel.
+//!
+//! The roller is that of the cam being optimized (`OptimizeSpec::joint`): for the knee cam, which names
+//! no follower and whose checks rate the catalog's first entry of its diameter, the candidates are those
+//! entries (`joint::can_carry`) and the written design gives `[knee-cam] roller-diameter`.
 
 use super::continuation::{optimize_from, optimum_point};
-use super::limits::limits_from_checks;
+use super::joint;
+use super::limits::limits_of;
 use super::{
     nominal_scale, optimize, CandidateReport, LoadLimits, OptimizeError, OptimizeOutcome,
     OptimizeSpec, Progress, Status,
 };
 use crate::analysis::Analysis;
-use crate::design::Design;
+use crate::design::{Design, Joint};
 use crate::strength::FollowerEntry;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -74,15 +79,6 @@ pub struct Optimized {
     pub limits: LoadLimits,
 }
 
-/// The design with another catalog follower: its designation and diameter, the catalog's width.
-pub fn with_follower(design: &Design, entry: &FollowerEntry) -> Design {
-    let mut d = design.clone();
-    d.hip_cam.follower = Some(entry.designation.clone());
-    d.hip_cam.roller_diameter_m = entry.roller_diameter_m;
-    d.hip_cam.roller_width_m = None;
-    d
-}
-
 /// One candidate's optimization: its index among the trials, its design, its limits and their notes,
 /// the outcome.
 type CandidateRun = (usize, Design, (LoadLimits, Vec<String>), OptimizeOutcome);
@@ -122,38 +118,59 @@ fn with_own_roller(
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
     note: Option<String>,
 ) -> Result<Optimized, OptimizeError> {
-    let (limits, mut notes) = limits_from_checks(design, start);
+    let (limits, mut notes) = limits_of(design, start, spec.joint);
     notes.extend(note);
-    let outcome = optimize(design, &start.trajectories, spec, &limits, progress)?;
+    let traj = joint::trajectories(start, spec.joint)?;
+    let outcome = optimize(design, traj, spec, &limits, progress)?;
     Ok(Optimized {
         evaluations: outcome.evaluations,
         outcome,
         design: design.clone(),
         notes,
         rollers: Vec::new(),
-        start_roller_diameter_m: design.hip_cam.roller_diameter_m,
+        start_roller_diameter_m: joint::roller(design, spec.joint).1,
         parts: Vec::new(),
         limits,
     })
 }
 
-/// What the optimizer does with a design's knee cams (`[knee-cam]`): a note of its result.
-pub const KNEE_CAMS_KEPT: &str = "the design's knee cams are kept as they are: the optimizer varies the hip cam only (a knee cam's own optimization is not implemented), and its constraints read the hip cam's loads alone, not the knee cam's torque on the shared shaft; the re-check of the optimized design runs every check, the knee cams' and the shared shaft's included";
+/// What the optimizer does with a design's knee cams (`[knee-cam]`) when it optimizes the hip cam: a
+/// note of its result.
+pub const KNEE_CAMS_KEPT: &str = "the design's knee cams are kept as they are: the optimizer varies the hip cam only (--joint knee optimizes the knee cam instead), and its constraints read the hip cam's loads alone, not the knee cam's torque on the shared shaft; the re-check of the optimized design runs every check, the knee cams' and the shared shaft's included";
 
-/// Optimizes a design: the link lengths alone, or (with `spec.choose_roller`) for every adequate,
-/// undominated catalog roller, keeping the best feasible one (else the least infeasible one); then the
-/// drive parts among the variables (module `drive_parts`).
+/// What the optimizer does with a design's hip cams when it optimizes the knee cam: a note of its
+/// result.
+pub const HIP_CAMS_KEPT: &str = "the knee cam is optimized (--joint knee) and the design's hip cams are kept as they are: the constraints read the knee cam's own limits and strength checks under the knee moment, not the hip cam's torque on the shared shaft; the re-check of the optimized design runs every check, the hip cams' and the shared shaft's included";
+
+/// Optimizes the design's cam of `spec.joint`: the link lengths alone, or (with `spec.choose_roller`)
+/// for every adequate, undominated catalog roller, keeping the best feasible one (else the least
+/// infeasible one); then the drive parts among the variables (module `drive_parts`). The other cam is
+/// held as the design has it.
 ///
 /// `start` is the analysis of `design` (its cams and strength checks, computed once by the caller).
+/// `Err` when the design has no cam of `spec.joint`.
 pub fn optimize_design(
     design: &Design,
     start: &Analysis,
     spec: &OptimizeSpec,
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
 ) -> Result<Optimized, OptimizeError> {
+    joint::cam_settings(design, spec.joint)?;
     let mut o = optimize_links(design, start, spec, progress)?;
-    if design.knee_cam.is_some() {
-        o.notes.push(KNEE_CAMS_KEPT.to_string());
+    match spec.joint {
+        Joint::Hip if design.knee_cam.is_some() => o.notes.push(KNEE_CAMS_KEPT.to_string()),
+        Joint::Hip => {}
+        Joint::Knee => {
+            o.notes.push(HIP_CAMS_KEPT.to_string());
+            let given = OptimizeSpec::hip_bounds_given(design);
+            if !given.is_empty() {
+                let keys: Vec<&str> = given.iter().map(|v| v.key()).collect();
+                o.notes.push(format!(
+                    "[optimize.bounds] of {} are the hip cam's and not applied: the knee cam's variables are bounded about its own values (lengths 0.6 to 1.6 times, guide offset +-25 mm, crank offset +-30 deg)",
+                    keys.join(", ")
+                ));
+            }
+        }
     }
     if !spec.drive_parts.is_empty() {
         let (parts, notes) =
@@ -175,8 +192,12 @@ fn optimize_links(
     }
     // The starting design's selection (load case and load-path peak); when it cannot be synthesized,
     // the load case's simulated force alone, or (without one) the design's own roller.
-    let fallback = design.load_override().map(|l| l.follower_force_peak_n);
-    let Some(selection) = super::limits::starting_selection(start).or_else(|| {
+    // (The load case's follower force is the hip cam's: none for the knee cam.)
+    let fallback = design
+        .load_override()
+        .map(|l| l.follower_force_peak_n)
+        .filter(|_| spec.joint == Joint::Hip);
+    let Some(selection) = super::limits::starting_selection(start, spec.joint).or_else(|| {
         fallback.map(|f| {
             crate::strength::follower::select_follower(
                 &design.catalog,
@@ -199,6 +220,7 @@ fn optimize_links(
             let e = catalog.entry_named(&c.designation)?;
             Some((e, c.capacity_n, e.roller_width_m * e.roller_diameter_m))
         })
+        .filter(|(e, _, _)| joint::can_carry(catalog, spec.joint, e))
         .collect();
     if adequate.is_empty() {
         // Nothing to choose: the link lengths alone, with the design's roller; the re-check then names
@@ -257,7 +279,7 @@ fn optimize_links(
     // One roller's optimization: the global phase for the first, the local method from the first's
     // optimum for the others, whose problems differ only in the roller.
     let run = |i: usize, from: Option<&[Vec<f64>]>| -> Result<CandidateRun, OptimizeError> {
-        let d = with_follower(design, adequate[i].0);
+        let d = joint::with_follower(design, spec.joint, adequate[i].0);
         // The candidate roller's own cams and strength checks (another design than the start), for the
         // limits, which read its follower, contact and shaft: under the starting design's walk (no
         // roller changes it), and without the foot-release drive (no roller changes that either).
@@ -269,10 +291,11 @@ fn optimize_links(
             start.trajectories.clone(),
             start.loads.clone(),
         )?;
-        let (limits, notes) = limits_from_checks(&d, &candidate);
+        let (limits, notes) = limits_of(&d, &candidate, spec.joint);
+        let traj = joint::trajectories(start, spec.joint)?;
         let o = match from {
-            None => optimize(&d, &start.trajectories, spec, &limits, quiet.clone())?,
-            Some(starts) => optimize_from(&d, &start.trajectories, spec, &limits, starts, false)?,
+            None => optimize(&d, traj, spec, &limits, quiet.clone())?,
+            Some(starts) => optimize_from(&d, traj, spec, &limits, starts, false)?,
         };
         let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
         progress(Progress::Roller {
@@ -319,8 +342,9 @@ fn optimize_links(
         best.expect("at least one undominated candidate");
     trials[i].chosen = true;
     // Compare with the design as given, with its own roller and the limits that roller has.
-    let (own_limits, _) = limits_from_checks(design, start);
-    outcome.start = super::evaluate_start(design, &start.trajectories, spec, &own_limits)?;
+    let (own_limits, _) = limits_of(design, start, spec.joint);
+    let traj = joint::trajectories(start, spec.joint)?;
+    outcome.start = super::evaluate_start(design, traj, spec, &own_limits)?;
     let start_value = weighted(spec, &outcome.start);
     outcome.optimum.objective_scaled = comparison(spec, &outcome) / start_value;
     outcome.objective_change = outcome.optimum.objective_scaled - 1.0;
@@ -340,7 +364,7 @@ fn optimize_links(
         notes,
         rollers: trials,
         evaluations,
-        start_roller_diameter_m: design.hip_cam.roller_diameter_m,
+        start_roller_diameter_m: joint::roller(design, spec.joint).1,
         parts: Vec::new(),
         limits,
     })
@@ -350,6 +374,7 @@ fn optimize_links(
 mod tests {
     use super::*;
     use crate::design::{load_design, DesignSource};
+    use crate::optimize::limits_from_checks;
 
     /// The shortcuts of the roller choice change nothing: every undominated candidate's limits, from the
     /// analysis under the starting design's walk without the foot release, equal those of its own full
@@ -369,7 +394,11 @@ mod tests {
             .collect();
         assert!(undominated.len() >= 2);
         for t in &undominated[1..] {
-            let dd = with_follower(&d, d.catalog.entry_named(&t.designation).unwrap());
+            let dd = joint::with_follower(
+                &d,
+                Joint::Hip,
+                d.catalog.entry_named(&t.designation).unwrap(),
+            );
             let (full_limits, _) = limits_from_checks(&dd, &Analysis::full(&dd).unwrap());
             let mut lean = dd.clone();
             lean.foot_release = None;
@@ -437,7 +466,7 @@ mod tests {
                 .unwrap();
             assert!(by.roller_diameter_m <= t.roller_diameter_m && by.capacity_n >= t.capacity_n);
             let entry = d.catalog.entry_named(&t.designation).unwrap();
-            let dd = with_follower(&d, entry);
+            let dd = joint::with_follower(&d, Joint::Hip, entry);
             let (limits, _) = limits_from_checks(&dd, &Analysis::full(&dd).unwrap());
             let run = optimize(&dd, &start.trajectories, &spec, &limits, quiet.clone()).unwrap();
             let mine = comparison(&spec, &run);

@@ -6,10 +6,13 @@ use super::roller::{Optimized, RollerTrial};
 use super::{OptimizeOutcome, Status, Term};
 
 /// The optimizer's JSON report (`optimize.json` of `gaitcam run`; with the drive parts,
-/// `gaitcam optimize --format json`): notes, candidate rollers, evaluations, outcome and full re-check.
+/// `gaitcam optimize --format json`): the joint whose cam was optimized (`"hip"` or `"knee"`), notes,
+/// candidate rollers, evaluations, outcome and full re-check.
 pub fn optimize_json(optimized: &Optimized, full: &Recheck, with_parts: bool) -> serde_json::Value {
+    let joint = optimized.outcome.spec.joint;
     if with_parts {
         serde_json::json!({
+            "joint": joint,
             "notes": optimized.notes,
             "rollers": optimized.rollers,
             "parts": optimized.parts,
@@ -19,6 +22,7 @@ pub fn optimize_json(optimized: &Optimized, full: &Recheck, with_parts: bool) ->
         })
     } else {
         serde_json::json!({
+            "joint": joint,
             "notes": optimized.notes,
             "rollers": optimized.rollers,
             "evaluations_all_rollers": optimized.evaluations,
@@ -45,8 +49,14 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
             }
         })
         .collect();
+    // Which cam, where the design has two (a hip-only design's report reads as it always did).
+    let cam = match (o.spec.joint, optimized.design.knee_cam.is_some()) {
+        (crate::design::Joint::Knee, _) => " the knee cam (the hip cam held)",
+        (crate::design::Joint::Hip, true) => " the hip cam (the knee cam held)",
+        (crate::design::Joint::Hip, false) => "",
+    };
     t.push_str(&format!(
-        "optimize: minimise {} over {} (seed {}, {}, {} in the global phase)\n",
+        "optimize{cam}: minimise {} over {} (seed {}, {}, {} in the global phase)\n",
         terms.join(" + "),
         o.spec
             .variables

@@ -1,7 +1,10 @@
 //! The optimized design as a design file: the original text with its comments and units kept, the
 //! command line's `--set` overrides applied, and the optimized variables written in the unit the file
-//! used for them (toml_edit preserves everything else).
+//! used for them (toml_edit preserves everything else). The variables, the chosen roller and Newton's
+//! first guess go to the section of the optimized cam (`[hip-cam]`, or `[knee-cam]` for `--joint
+//! knee`); the other cam's section is left as it was.
 
+use super::joint;
 use super::roller::RollerTrial;
 use super::variables::VariableAccess;
 use super::OptimizeOutcome;
@@ -64,8 +67,9 @@ fn set(
 }
 
 /// The text of the optimized design file; `roller` is the follower chosen from the catalog, if the
-/// roller was a variable (written as `follower` and `roller-diameter`; a `roller-width` of the old roller
-/// is removed, the catalog's applies).
+/// roller was a variable (for the hip cam written as `follower` and `roller-diameter`, a `roller-width`
+/// of the old roller removed so that the catalog's applies; for the knee cam, which names no follower,
+/// as `roller-diameter`, the catalog's first entry of that diameter).
 pub fn optimized_design_text(
     source: &str,
     overrides: &[Override],
@@ -86,11 +90,12 @@ pub fn optimized_design_text(
             .unwrap_or_else(|| toml_edit::value(o.value.clone()));
         set(&mut doc, &o.path, item)?;
     }
+    let cam = joint::section(outcome.spec.joint);
     for b in &outcome.spec.variables {
         let v = b.variable;
-        let key = format!("hip-cam.{}", v.key());
+        let key = format!("{cam}.{}", v.key());
         let old = doc
-            .get("hip-cam")
+            .get(cam)
             .and_then(|t| t.get(v.key()))
             .and_then(|i| i.as_str())
             .map(str::to_string);
@@ -117,7 +122,7 @@ pub fn optimized_design_text(
         let mut item = toml_edit::value(text);
         // Keep the line's comment.
         if let Some(old_item) = doc
-            .get("hip-cam")
+            .get(cam)
             .and_then(|t| t.get(v.key()))
             .and_then(|i| i.as_value())
         {
@@ -136,14 +141,16 @@ pub fn optimized_design_text(
         if let Some(v) = item.as_value_mut() {
             v.decor_mut().set_suffix(comment);
         }
-        set(&mut doc, "hip-cam.roller-diameter", item)?;
-        set(
-            &mut doc,
-            "hip-cam.follower",
-            toml_edit::value(r.designation.clone()),
-        )?;
-        if let Some(t) = doc.get_mut("hip-cam").and_then(|t| t.as_table_mut()) {
-            t.remove("roller-width");
+        set(&mut doc, &format!("{cam}.roller-diameter"), item)?;
+        if outcome.spec.joint == crate::design::Joint::Hip {
+            set(
+                &mut doc,
+                "hip-cam.follower",
+                toml_edit::value(r.designation.clone()),
+            )?;
+            if let Some(t) = doc.get_mut("hip-cam").and_then(|t| t.as_table_mut()) {
+                t.remove("roller-width");
+            }
         }
     }
     write_parts(&mut doc, parts)?;
@@ -155,27 +162,32 @@ pub fn optimized_design_text(
     {
         set(
             &mut doc,
-            "hip-cam.first-guess-r2",
+            &format!("{cam}.first-guess-r2"),
             toml_edit::value(r2_text),
         )?;
         set(
             &mut doc,
-            "hip-cam.first-guess-theta3",
+            &format!("{cam}.first-guess-theta3"),
             toml_edit::value(format!("{:.0} deg", theta3.to_degrees())),
         )?;
     }
     set(&mut doc, "name", toml_edit::value(name))?;
-    let chosen: Vec<&str> = outcome
+    // The knee cam's variables by their section (`knee-cam.r1`); the hip cam's as they always were.
+    let of_cam = |key: &str| match outcome.spec.joint {
+        crate::design::Joint::Hip => key.to_string(),
+        crate::design::Joint::Knee => format!("{cam}.{key}"),
+    };
+    let chosen: Vec<String> = outcome
         .spec
         .variables
         .iter()
-        .map(|b| b.variable.key())
-        .chain(roller.map(|_| "roller"))
+        .map(|b| of_cam(b.variable.key()))
+        .chain(roller.map(|_| of_cam("roller")))
         .chain(
             parts
                 .iter()
                 .filter(|p| p.smallest_adequate.is_some())
-                .map(|p| p.role.key()),
+                .map(|p| p.role.key().to_string()),
         )
         .collect();
     let description = doc
