@@ -1,23 +1,44 @@
-//! `gaitcam optimize DESIGN`: choose the link lengths.
+//! `gaitcam optimize DESIGN [--joint hip|knee]`: choose the link lengths of the hip cam or the knee cam.
 
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
-use clap::Args;
-use gaitcam::design::{DesignSource, Override};
+use clap::{Args, ValueEnum};
+use gaitcam::design::{DesignSource, Joint, Override};
 use gaitcam::optimize::recheck::write_and_recheck;
 use gaitcam::optimize::roller::optimize_design;
 use gaitcam::optimize::text::{optimize_json, optimize_text, pareto_text};
 use gaitcam::optimize::write::relocate_paths;
-use gaitcam::optimize::{limits_from_checks, OptimizeSpec, Progress, Status};
+use gaitcam::optimize::{joint, limits_of, OptimizeSpec, Progress, Status};
 use gaitcam::output::write_atomic;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::Arc;
 
+/// The joint whose cam is optimized.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum JointArg {
+    /// The hip cam (`[hip-cam]`).
+    Hip,
+    /// The knee cam (`[knee-cam]`, the knee-release variants).
+    Knee,
+}
+
+impl From<JointArg> for Joint {
+    fn from(j: JointArg) -> Self {
+        match j {
+            JointArg::Hip => Joint::Hip,
+            JointArg::Knee => Joint::Knee,
+        }
+    }
+}
+
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
     /// The design file (TOML); without it, the built-in reference design.
     design: Option<PathBuf>,
+    /// The cam to optimize: hip ([hip-cam]) or knee ([knee-cam]); the other cam is held as it is.
+    #[arg(long, value_enum, default_value = "hip")]
+    joint: JointArg,
     /// Objective: cam-size, follower-force or pressure-angle (overrides the design's [optimize]).
     #[arg(long)]
     objective: Option<String>,
@@ -80,10 +101,17 @@ pub fn run(
         ));
     }
     let design = load(args.design.as_deref(), &set)?;
+    let joint: Joint = args.joint.into();
+    if joint == Joint::Knee && design.knee_cam.is_none() {
+        return Err(Failure::message(format!(
+            "--joint knee: design \"{}\" has no [knee-cam] section, so there is no knee cam to optimize (the knee-release variants have one, e.g. designs/knee_release.toml)",
+            design.name
+        )));
+    }
     // The starting design analysed once: its cams and strength checks give the optimizer's limits, its
     // roller selection, its drive parts and the re-check's comparison.
     let start = gaitcam::analysis::Analysis::full(&design)?;
-    let spec = OptimizeSpec::from_design(&design);
+    let spec = OptimizeSpec::for_joint(&design, joint)?;
     if let Some(n) = args.pareto {
         // Each point of the front is a whole optimization: 1e9 was accepted before.
         if !(2..=MAX_PARETO_POINTS).contains(&n) {
@@ -111,13 +139,16 @@ pub fn run(
         } else {
             start.clone()
         };
-        let (limits, notes) = limits_from_checks(&front_design, &front_start);
+        let (limits, notes) = limits_of(&front_design, &front_start, joint);
         for n in &notes {
             printer.note(&format!("note: {n}"));
         }
+        if joint == Joint::Knee {
+            printer.note("note: the front of the knee cam (the hip cam held)");
+        }
         let front = gaitcam::optimize::pareto::pareto_front(
             &front_design,
-            &front_start.trajectories,
+            joint::trajectories(&front_start, joint)?,
             &spec,
             &limits,
             n,

@@ -14,6 +14,7 @@ mod interchange_formats;
 mod key_points;
 mod knee_cam;
 mod optimize_command;
+mod optimize_knee;
 mod options_refused;
 mod report_html;
 mod run_command;
