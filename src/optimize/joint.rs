@@ -68,7 +68,8 @@ pub fn strength_reports(
 
 /// The roller of the cam of `joint` as the design gives it: its catalog designation (`[hip-cam]
 /// follower`; a knee cam names none, its checks take the catalog's first entry of its diameter) and its
-/// diameter, m.
+/// diameter, m. A design without a `[knee-cam]` has no knee problem ([`cam_settings`] refuses it): its
+/// hip cam's roller is returned.
 pub fn roller(design: &Design, joint: Joint) -> (Option<&str>, f64) {
     match (joint, &design.knee_cam) {
         (Joint::Knee, Some(k)) => (None, k.geometry.roller_diameter_m),

@@ -44,16 +44,7 @@ fn the_knee_problem_reads_the_knee_cam_its_trajectories_and_its_checks() {
         "{notes:?}"
     );
     let drive = a.drive.as_ref().unwrap();
-    let r2 = drive
-        .knee
-        .values()
-        .map(|r| {
-            0.5 * r.shaft.diameter_used_m
-                + d.hip_cam.shaft.hub_wall_m
-                + 0.5 * k.roller_diameter_m
-                + d.hip_cam.shaft.clearance_m
-        })
-        .fold(0.0, f64::max);
+    let r2 = limits::least_r2_by_hand(&d, drive.knee.values(), k.roller_diameter_m);
     let least = limits.r2_min_m.unwrap();
     assert!((least - r2).abs() < 1e-15, "{least} vs {r2}");
     let knee_loads = a.knee.as_ref().unwrap().loads.as_ref().unwrap();
@@ -177,4 +168,39 @@ fn a_hip_only_design_has_no_knee_problem() {
     let e = roller::optimize_design(&d, &a, &spec, quiet()).unwrap_err();
     assert!(e.to_string().contains("[knee-cam]"), "{e}");
     assert!(joint::trajectories(&a, Joint::Knee).is_err());
+}
+
+/// Bounds the file gives (`[optimize.bounds]`) are the hip cam's absolute values: they bound the hip
+/// cam's r1, while the knee cam's r1 keeps the default rule about its own length, and the knee
+/// optimization's notes name the bounds it did not apply.
+#[test]
+fn given_bounds_bound_the_hip_cam_alone() {
+    let d = knee_design(&[r#"optimize.bounds.r1=["5 in", "9 in"]"#]).unwrap();
+    let inch = crate::units::INCH_M;
+    let r1 = |s: &OptimizeSpec| {
+        let b = s
+            .variables
+            .iter()
+            .find(|b| b.variable == Variable::R1)
+            .unwrap();
+        (b.lower, b.upper)
+    };
+    let hip = OptimizeSpec::for_joint(&d, Joint::Hip).unwrap();
+    let (lo, hi) = r1(&hip);
+    assert!((lo - 5.0 * inch).abs() < 1e-15 && (hi - 9.0 * inch).abs() < 1e-15);
+    let knee = OptimizeSpec::for_joint(&d, Joint::Knee).unwrap();
+    let k = d.knee_cam.as_ref().unwrap().geometry.linkage.r1_m;
+    assert_eq!(r1(&knee), (0.6 * k, 1.6 * k));
+    assert_eq!(OptimizeSpec::hip_bounds_given(&d), vec![Variable::R1]);
+    let a = Analysis::full(&d).unwrap();
+    let o = roller::optimize_design(&d, &a, &knee, quiet()).unwrap();
+    assert!(
+        o.notes
+            .iter()
+            .any(|n| n.starts_with("[optimize.bounds] of r1 are the hip cam's")),
+        "{:?}",
+        o.notes
+    );
+    let plain = knee_design(&[]).unwrap();
+    assert!(OptimizeSpec::hip_bounds_given(&plain).is_empty());
 }

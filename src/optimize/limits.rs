@@ -145,6 +145,24 @@ pub fn limits_of(design: &Design, start: &Analysis, joint: Joint) -> (LoadLimits
     (limits, notes)
 }
 
+/// The least r2 of cams whose strength reports are `reports`, by hand: the largest shaft radius (as the
+/// checks selected it) + hub wall + roller radius + clearance.
+#[cfg(test)]
+pub(crate) fn least_r2_by_hand<'a>(
+    d: &Design,
+    reports: impl Iterator<Item = &'a crate::strength::StrengthReport>,
+    roller_diameter_m: f64,
+) -> f64 {
+    reports
+        .map(|r| {
+            0.5 * r.shaft.diameter_used_m
+                + d.hip_cam.shaft.hub_wall_m
+                + 0.5 * roller_diameter_m
+                + d.hip_cam.shaft.clearance_m
+        })
+        .fold(0.0, f64::max)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -171,16 +189,7 @@ mod tests {
             }
             let (limits, _) = limits_from_checks(&d, &a);
             let r2 = limits.r2_min_m.unwrap();
-            let expected = drive
-                .legs
-                .values()
-                .map(|r| {
-                    0.5 * r.shaft.diameter_used_m
-                        + d.hip_cam.shaft.hub_wall_m
-                        + 0.5 * d.hip_cam.roller_diameter_m
-                        + d.hip_cam.shaft.clearance_m
-                })
-                .fold(0.0, f64::max);
+            let expected = least_r2_by_hand(&d, drive.legs.values(), d.hip_cam.roller_diameter_m);
             assert!((r2 - expected).abs() < 1e-15, "{r2} vs {expected}");
             if !overrides.is_empty() {
                 // The stated 7245 N bends the shaft: 28 mm selected, r2_min = 14 + 3 + 7.62 + 1 mm.

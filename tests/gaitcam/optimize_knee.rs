@@ -26,7 +26,8 @@ fn cam_json(design: &str) -> Value {
 /// was held, the exit code is 1 exactly when no feasible design was found or the re-check fails; the
 /// written file loads, its `[hip-cam]` section is the original's line for line, its `[knee-cam]` holds
 /// the optimum, `gaitcam cam` finds the hip cams of the original and the knee cams of the optimum, and
-/// `gaitcam check` runs on it with the knee cams' rows.
+/// `gaitcam check` runs on it with the knee cams' rows; the Pareto front of `--joint knee` starts at
+/// the knee optimum.
 #[test]
 fn knee_optimization_writes_the_knee_cam_alone() {
     let dir = tempfile::tempdir().unwrap();
@@ -103,6 +104,31 @@ fn knee_optimization_writes_the_knee_cam_alone() {
     let check = gaitcam(&["check", out_s]);
     assert!(check.code <= 1, "{}", check.stderr);
     assert!(check.stdout.contains("left knee"), "{}", check.stdout);
+
+    // The Pareto front of the knee cam: its smallest-cam end is the knee optimum.
+    let front = gaitcam(&[
+        "optimize",
+        KNEE_RELEASE,
+        "--joint",
+        "knee",
+        "--pareto",
+        "3",
+        "--format",
+        "json",
+        "--quiet",
+    ]);
+    assert!(front.code <= 1, "{}", front.stderr);
+    let points: Value = serde_json::from_str(&front.stdout).unwrap();
+    let (end, optimum) = (
+        points[0]["cam_size_m"].as_f64().unwrap(),
+        v["outcome"]["optimum"]["objective_terms"][0]["value_si"]
+            .as_f64()
+            .unwrap(),
+    );
+    assert!(
+        (end - optimum).abs() <= 1e-8 * optimum,
+        "{end} vs {optimum}"
+    );
 
     // The text says which cam was optimized.
     let text = gaitcam(&["optimize", KNEE_RELEASE, "--joint", "knee", "--quiet"]);
