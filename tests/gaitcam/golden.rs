@@ -123,7 +123,12 @@ fn strength_figures(design: &str) -> Value {
 /// The optimum of `gaitcam optimize --format json`: the result, the variables, objective terms and
 /// constraints at the start and at the optimum, the evaluation counts, the chosen roller and the re-check.
 fn optimum_figures(design: &str) -> Value {
-    let r = gaitcam(&["optimize", design, "--format", "json", "--quiet"]);
+    optimum_figures_of(&["optimize", design, "--format", "json", "--quiet"])
+}
+
+/// [`optimum_figures`] of the command `args` (e.g. with `--joint knee`).
+fn optimum_figures_of(args: &[&str]) -> Value {
+    let r = gaitcam(args);
     assert!(r.code <= 1, "{}", r.stderr);
     let v: Value = serde_json::from_str(&r.stdout).unwrap();
     let o = &v["outcome"];
@@ -222,5 +227,22 @@ fn golden_reference_exact_optimize() {
     compare_golden(
         optimum_figures("designs/reference_exact.toml"),
         "reference_exact_optimize.json",
+    );
+}
+
+/// The knee cam's optimum of the knee-release design (`--joint knee`, issue 17): pinned like the hip's.
+#[test]
+fn golden_knee_release_optimize_knee() {
+    compare_golden(
+        optimum_figures_of(&[
+            "optimize",
+            "designs/knee_release.toml",
+            "--joint",
+            "knee",
+            "--format",
+            "json",
+            "--quiet",
+        ]),
+        "knee_release_optimize_knee.json",
     );
 }
