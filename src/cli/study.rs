@@ -14,17 +14,17 @@ use crate::cli::printer::Printer;
 use clap::{Args, Subcommand, ValueEnum};
 use gaitcam::analysis::{Analysis, Scope};
 use gaitcam::cam::{stride_fractions, CamSettings, CamStage};
-use gaitcam::design::{Design, Override};
+use gaitcam::design::{Design, Joint, Override};
 use gaitcam::kinematics::{FourBar, FourBarBranch};
 use gaitcam::output::write_atomic;
 use gaitcam::study::{
     design_crank_branch, fit_phase, forward_csv, forward_text, four_bar_csv, four_bar_svg,
-    four_bar_text, serde_name, step_length_csv, step_length_study, step_length_svg,
+    four_bar_text, joint_named, serde_name, step_length_csv, step_length_study, step_length_svg,
     step_length_text, CamGuide, CamProfile, CrankDirection, ForwardProblem, ForwardReport,
-    FourBarDrive, FourBarTarget, StepLengthSettings, StudyVariable,
+    FourBarDrive, FourBarTarget, JointCams, StepLengthSettings, StudyVariable,
 };
 use gaitcam::tolerance;
-use gaitcam::trajectory::{hip_trajectories, Leg};
+use gaitcam::trajectory::{hip_trajectories, knee_trajectories, JointTrajectories, Leg};
 use gaitcam::units::{parse_si, Dimension};
 use std::path::{Path, PathBuf};
 
@@ -81,6 +81,9 @@ pub struct StepLengthArgs {
         default_value = "-5mm,-2mm,0mm,2mm,5mm"
     )]
     offsets: String,
+    /// The joint whose linkage is changed: hip, or knee (a design with a `[knee-cam]`).
+    #[arg(long, value_enum, default_value = "hip")]
+    joint: JointChoice,
     /// Toe-off as a fraction of the stride after heel strike (default: the design's gait.toe-off).
     #[arg(long)]
     toe_off: Option<f64>,
@@ -105,9 +108,48 @@ pub struct ForwardArgs {
     /// design's data leg (`gait.data-leg`).
     #[arg(long, value_enum)]
     leg: Option<LegChoice>,
+    /// The joint the cam drives: hip, or knee (the `[knee-cam]` linkage, the knee fit as design curve).
+    #[arg(long, value_enum, default_value = "hip")]
+    joint: JointChoice,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum JointChoice {
+    Hip,
+    Knee,
+}
+
+impl JointChoice {
+    fn joint(self) -> Joint {
+        match self {
+            Self::Hip => Joint::Hip,
+            Self::Knee => Joint::Knee,
+        }
+    }
+
+    /// The joint's cam settings of a design, or exit 2 naming `[knee-cam]` when the design has none.
+    fn settings(self, design: &Design) -> Result<CamSettings, Failure> {
+        match self {
+            Self::Hip => Ok(CamSettings::from_design(design)),
+            Self::Knee => CamSettings::knee(design).ok_or_else(|| {
+                Failure::message(format!(
+                    "--joint knee: the design {} has no [knee-cam] section",
+                    design.name
+                ))
+            }),
+        }
+    }
+
+    /// The joint's trajectories of a design.
+    fn trajectories(self, design: &Design) -> Result<JointTrajectories, Failure> {
+        Ok(match self {
+            Self::Hip => hip_trajectories(design)?,
+            Self::Knee => knee_trajectories(design)?,
+        })
+    }
 }
 
 #[derive(Debug, Args)]
@@ -221,20 +263,35 @@ fn run_step_length(
         variable: args.link,
         offsets_m,
         toe_off_fraction: args.toe_off.unwrap_or(design.gait.toe_off_fraction),
+        joint: args.joint.joint(),
     };
     settings.validate()?;
+    if args.joint == JointChoice::Knee {
+        args.joint.settings(&design)?;
+    }
     let analysis = Analysis::of(&design, &Scope::cams(&Leg::BOTH))?;
     let traj = &analysis.trajectories;
     let Some(stage) = synthesized_cams(&analysis, printer) else {
         return Ok(Outcome::CheckFailed);
     };
-    let [data_leg, other_leg] = traj.data_order();
-    let (Some(given), Some(opposite)) = (stage.leg(data_leg), stage.leg(other_leg)) else {
-        return Err(Failure::message(
-            "internal error: the cam stage did not synthesize both legs",
-        ));
+    let hip_settings = CamSettings::from_design(&design);
+    let missing = || Failure::message("internal error: the cam stage did not synthesize both legs");
+    let hip = JointCams::of(&hip_settings, traj, stage).ok_or_else(missing)?;
+    let knee = match &analysis.knee {
+        Some(k) => match &k.cams {
+            Ok(knee_stage) => {
+                Some(JointCams::of(&k.settings, &k.trajectories, knee_stage).ok_or_else(missing)?)
+            }
+            Err(infeasible) => {
+                printer.error(&format!(
+                    "the design's knee cams cannot be synthesized: {infeasible}"
+                ));
+                return Ok(Outcome::CheckFailed);
+            }
+        },
+        None => None,
     };
-    let study = step_length_study(&design, traj, given, opposite, &settings)?;
+    let study = step_length_study(&design, hip, knee, &settings)?;
     match args.format {
         Format::Json => printer.result(&serde_json::to_string_pretty(&study)?),
         Format::Csv => printer.result(&step_length_csv(&study)),
@@ -244,9 +301,15 @@ fn run_step_length(
         write_plot(path, &step_length_svg(&study)?, printer)?;
     }
     for v in &study.variants {
-        for f in &v.failures {
+        let knee_failures = v.knee.iter().flat_map(|k| &k.failures);
+        for (f, joint) in v
+            .failures
+            .iter()
+            .map(|f| (f, "leg"))
+            .chain(knee_failures.map(|f| (f, "knee")))
+        {
             printer.error(&format!(
-                "{} {:+.1} mm: {} leg: {}",
+                "{} {:+.1} mm: {} {joint}: {}",
                 study.variable,
                 1e3 * v.offset_m,
                 f.leg,
@@ -275,13 +338,14 @@ fn run_forward(
     let text = gaitcam::input::read_text(&args.cam).map_err(|e| {
         Failure::context(format!("--cam: cannot read \"{}\"", args.cam.display()), e)
     })?;
-    let base_link = base.hip_cam.linkage();
-    let profile = CamProfile::from_csv(&text, base_link.theta2_rad)
+    let joint = args.joint.joint();
+    let base_settings = args.joint.settings(&base)?;
+    let base_link = base_settings.linkage;
+    let profile = CamProfile::from_csv(&text, base_settings.zero_mark_cam_angle_rad())
         .map_err(|e| Failure::context(args.cam.display(), e))?;
-    let traj = hip_trajectories(&base)?;
+    let traj = args.joint.trajectories(&base)?;
     let leg = LegChoice::or_data_leg(args.leg, &base);
     let leg_traj = traj.leg(leg);
-    let base_settings = CamSettings::from_design(&base);
     let branch = match design_crank_branch(&base_link, base_settings.theta4_jet(leg_traj, 0.0)[0]) {
         Ok(b) => b,
         Err(e) => {
@@ -291,7 +355,7 @@ fn run_forward(
             return Ok(Outcome::CheckFailed);
         }
     };
-    let cam_settings = CamSettings::from_design(&changed);
+    let cam_settings = args.joint.settings(&changed)?;
     let problem = ForwardProblem::new(
         &profile,
         CamGuide::of(&base_link),
@@ -311,27 +375,31 @@ fn run_forward(
             return Ok(Outcome::CheckFailed);
         }
     };
-    let design_hip: Vec<f64> = ts.iter().map(|&t| leg_traj.theta4(t)[0]).collect();
-    let report = ForwardReport::new(&curve, &design_hip, cam_settings.crank_offset_rad);
+    let design_curve: Vec<f64> = ts.iter().map(|&t| leg_traj.theta4(t)[0]).collect();
+    let report = ForwardReport::new(&curve, &design_curve, cam_settings.crank_offset_rad);
     match args.format {
         Format::Json => {
-            let json = serde_json::json!({
+            let mut json = serde_json::json!({
                 "design": base.name,
                 "cam_file": args.cam.display().to_string(),
                 "leg": leg,
                 "samples_per_revolution": profile.len(),
                 "linkage": cam_settings.linkage,
                 "solved": true,
-                "report": report,
+                "report": joint_named(serde_json::to_value(&report)?, joint),
             });
+            if joint != Joint::Hip {
+                json["joint"] = serde_json::to_value(joint)?;
+            }
             printer.result(&serde_json::to_string_pretty(&json)?);
         }
-        Format::Csv => printer.result(&forward_csv(&report)),
+        Format::Csv => printer.result(&forward_csv(joint, &report)),
         Format::Text => printer.result(&forward_text(
             &args.cam.display().to_string(),
+            joint,
             leg,
             profile.len(),
-            &changed,
+            &cam_settings.linkage,
             &report,
         )),
     }

@@ -9,13 +9,16 @@
 use super::files::json;
 use super::OutputFile;
 use crate::analysis::Analysis;
+use crate::cam::CamSettings;
 use crate::design::Design;
 use crate::optimize::pareto::{pareto_chart, pareto_front, ParetoPoint};
 use crate::optimize::roller::Optimized;
 use crate::optimize::{OptimizeSpec, Status};
 use crate::plot::render_svg;
 use crate::study::StudyVariable;
-use crate::study::{step_length_study, step_length_svg, StepLengthSettings, StepLengthStudy};
+use crate::study::{
+    step_length_study, step_length_svg, JointCams, StepLengthSettings, StepLengthStudy,
+};
 use crate::units::display;
 
 /// Designs on a run's Pareto front, each a whole optimization (`gaitcam optimize --pareto N` draws
@@ -133,17 +136,26 @@ fn step_length_files(
         .cams
         .as_ref()
         .map_err(|e| format!("the design's cams cannot be made ({e})"))?;
-    let [data_leg, other_leg] = analysis.trajectories.data_order();
-    let (Some(given), Some(opposite)) = (stage.leg(data_leg), stage.leg(other_leg)) else {
-        return Err("the cam stage did not synthesize both legs".into());
+    let hip_settings = CamSettings::from_design(design);
+    let missing = || "the cam stage did not synthesize both legs".to_string();
+    let hip = JointCams::of(&hip_settings, &analysis.trajectories, stage).ok_or_else(missing)?;
+    let knee = match &analysis.knee {
+        Some(k) => {
+            let knee_stage = k
+                .cams
+                .as_ref()
+                .map_err(|e| format!("the design's knee cams cannot be made ({e})"))?;
+            Some(JointCams::of(&k.settings, &k.trajectories, knee_stage).ok_or_else(missing)?)
+        }
+        None => None,
     };
     let settings = StepLengthSettings {
         variable: RUN_STEP_LENGTH_VARIABLE,
         offsets_m: RUN_STEP_LENGTH_OFFSETS_M.to_vec(),
         toe_off_fraction: design.gait.toe_off_fraction,
+        joint: crate::design::Joint::Hip,
     };
-    let study = step_length_study(design, &analysis.trajectories, given, opposite, &settings)
-        .map_err(|e| e.to_string())?;
+    let study = step_length_study(design, hip, knee, &settings).map_err(|e| e.to_string())?;
     let svg = step_length_svg(&study).map_err(|e| e.to_string())?;
     let bytes = json(STEP_LENGTH_JSON, &study).map_err(|e| e.to_string())?;
     out.push(OutputFile {

@@ -1,20 +1,36 @@
-//! SVG plots of the studies (`crate::plot`): the step-length study's hip curves, raw and aligned, one
-//! series per offset; a four-bar drive against its target.
+//! SVG plots of the studies (`crate::plot`): the step-length study's hip (and knee) curves, raw and
+//! aligned, one series per offset; a four-bar drive against its target.
 
 use super::four_bar_drive::DriveComparison;
-use super::step_length::{LegResult, StepLengthStudy};
+use super::step_length::{LegResult, StepLengthStudy, StepLengthVariant};
 use crate::plot::{render_svg_stack, Chart, PlotError, Series};
 use crate::trajectory::Leg;
 
 /// The step-length study's curves: for each leg, the raw and the aligned hip angle over the stride, one
 /// series per solved offset and the design's curve dashed; four charts stacked in one SVG. A zero
-/// offset is the design itself: it is the dashed curve, not drawn a second time.
+/// offset is the design itself: it is the dashed curve, not drawn a second time. A design with a knee
+/// cam has four more charts, the knee's, drawn the same way.
 pub fn step_length_svg(study: &StepLengthStudy) -> Result<String, PlotError> {
+    let mut charts = joint_charts(study, "hip", |v, leg| v.leg(leg));
+    if study.knee.is_some() {
+        charts.extend(joint_charts(study, "knee", |v, leg| {
+            v.knee.as_ref().and_then(|k| k.leg(leg))
+        }));
+    }
+    render_svg_stack(&charts)
+}
+
+/// The four charts (each leg raw and aligned) of one joint's curves, `leg_of` picking them from a variant.
+fn joint_charts(
+    study: &StepLengthStudy,
+    joint: &str,
+    leg_of: impl Fn(&StepLengthVariant, Leg) -> Option<&LegResult>,
+) -> Vec<Chart> {
     let mut charts = Vec::new();
     for leg in Leg::BOTH {
         for aligned in [false, true] {
             let mut series = Vec::new();
-            if let Some(l) = study.variants.iter().find_map(|v| v.leg(leg)) {
+            if let Some(l) = study.variants.iter().find_map(|v| leg_of(v, leg)) {
                 let design = l
                     .curve
                     .iter()
@@ -23,7 +39,7 @@ pub fn step_length_svg(study: &StepLengthStudy) -> Result<String, PlotError> {
                 series.push(Series::dashed("design", design));
             }
             for v in study.variants.iter().filter(|v| v.offset_m != 0.0) {
-                if let Some(l) = v.leg(leg) {
+                if let Some(l) = leg_of(v, leg) {
                     series.push(Series::line(
                         format!("{} {:+.1} mm", study.variable, 1e3 * v.offset_m),
                         curve(l, aligned),
@@ -37,19 +53,19 @@ pub fn step_length_svg(study: &StepLengthStudy) -> Result<String, PlotError> {
             };
             charts.push(Chart {
                 title: format!(
-                    "{}: {} leg hip angle, {} changed, {how}",
+                    "{}: {} leg {joint} angle, {} changed, {how}",
                     study.design,
                     leg.name(),
                     study.variable
                 ),
                 x_label: "stride (%)".into(),
-                y_label: "hip angle (deg)".into(),
+                y_label: format!("{joint} angle (deg)"),
                 series,
                 equal_aspect: false,
             });
         }
     }
-    render_svg_stack(&charts)
+    charts
 }
 
 fn curve(l: &LegResult, aligned: bool) -> Vec<(f64, f64)> {

@@ -334,13 +334,15 @@ pub struct ForwardPoint {
     pub theta3_deg: f64,
     /// Crank angle theta4, in degrees.
     pub theta4_deg: f64,
-    /// Hip flexion angle theta4 - crank offset, in degrees.
+    /// Hip flexion angle theta4 - crank offset, in degrees (the knee's for a knee cam: JSON `knee_deg`
+    /// through `study::joint_named`).
     pub hip_deg: f64,
-    /// The design's hip flexion angle, in degrees.
+    /// The design's hip flexion angle, in degrees (the knee's for a knee cam).
     pub hip_design_deg: f64,
 }
 
-/// A forward-solved hip curve against the design's (the JSON contract of `gaitcam study forward`).
+/// A forward-solved hip curve against the design's (the JSON contract of `gaitcam study forward`). A
+/// knee cam's curve is the same report of knee angles, its JSON names saying `knee` (`study::joint_named`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ForwardReport {
     /// The crank branch solved on.

@@ -4,14 +4,16 @@
 //!   or a CSV table, with Fourier interpolation between the samples.
 //! - `forward`: the loop solved the other way, cam known: the hip curve theta4(t) a cam produces with a
 //!   possibly changed linkage (brief section 6).
-//! - `step_length`: the step-length study, one link length or pivot coordinate changed by a list of
-//!   offsets, both legs forward-solved, hip figures and kinematic step length.
+//! - `step_length`: the step-length study, one link length or pivot coordinate of the hip's or the
+//!   knee's linkage changed by a list of offsets, both legs forward-solved, hip (and knee) figures and
+//!   the kinematic step length, knee locked (and knee flexed, for a design with a knee cam).
 //! - `four_bar_drive`: the older prototype's four-bar hip drive against a design's target trajectory.
 //! - `charts`: SVG plots of both.
 //! - `tolerance`: the tolerance study, a seeded Monte Carlo, worst-case corners and sensitivities of
 //!   the as-built machine (manufacturing tolerances of links, pivots, cam, roller and guide).
 //!
-//! Depends on `kinematics`, `design`, `trajectory`, `cam` and `plot`; nothing depends on it but the CLI.
+//! Depends on `kinematics`, `design`, `trajectory`, `cam`, `plot` and `dynamics::body` (the thigh length
+//! of the knee-flexed step length); nothing depends on it but the CLI and the pipeline.
 
 pub mod cam_profile;
 pub mod charts;
@@ -31,7 +33,8 @@ pub use four_bar_drive::{
     fit_phase, CrankDirection, DriveComparison, DriveSample, DriveStop, FourBarDrive, FourBarTarget,
 };
 pub use step_length::{
-    kinematic_step_length_m, step_length_study, CurvePoint, DesignLeg, HipFigures, LegResult,
+    kinematic_step_length_m, knee_flexed_step_length_m, sole_point_x_m, step_length_study,
+    CurvePoint, DesignLeg, HipFigures, JointCams, KneeStepLength, KneeVariant, LegResult,
     StepLengthSettings, StepLengthStudy, StepLengthVariant, StudyVariable, VariantFailure,
     WINTER_TOE_OFF_FRACTION,
 };
@@ -88,4 +91,37 @@ pub enum StudyError {
     /// A target curve that cannot be compared with.
     #[error("four-bar target: {0}")]
     Target(String),
+    /// A knee study of a design without a knee cam.
+    #[error("--joint knee: the design has no [knee-cam] section")]
+    NoKneeCam,
+    /// The walking model's body (the thigh length of the knee-flexed step length) cannot be built.
+    #[error("knee-flexed step length: {0}")]
+    Body(crate::dynamics::body::BodyError),
+}
+
+/// A JSON value of one joint's figures with its names saying the joint: every object key with the word
+/// `hip` (`hip_min_deg`, `aligned_hip_at_toe_off_deg`) gets the joint's name instead (`knee_min_deg`).
+/// The hip's own values are returned unchanged, so hip outputs keep their names.
+pub fn joint_named(value: serde_json::Value, joint: crate::design::Joint) -> serde_json::Value {
+    use serde_json::Value;
+    if joint == crate::design::Joint::Hip {
+        return value;
+    }
+    let key = |k: String| {
+        k.split('_')
+            .map(|w| if w == "hip" { joint.name() } else { w })
+            .collect::<Vec<_>>()
+            .join("_")
+    };
+    match value {
+        Value::Object(map) => Value::Object(
+            map.into_iter()
+                .map(|(k, v)| (key(k), joint_named(v, joint)))
+                .collect(),
+        ),
+        Value::Array(items) => {
+            Value::Array(items.into_iter().map(|v| joint_named(v, joint)).collect())
+        }
+        other => other,
+    }
 }

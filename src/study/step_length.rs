@@ -21,6 +21,12 @@
 //! **Step length** at the data leg's heel strike with the knee locked (brief section 6):
 //! L (sin theta_lead - sin theta_trail), theta_lead the data leg's hip and theta_trail the other hip at t = 0,
 //! L the leg length from hip joint to sole; from the raw and from the aligned curves.
+//!
+//! **Knees** (a design with a `[knee-cam]`, docs/theory.md section 4.4). The knee cams are forward-solved
+//! on every variant by the same code as the hip cams (the knee linkage changed when
+//! `StepLengthSettings::joint` is the knee, kept otherwise), knee figures as the hip's, and the step length
+//! with the knees flexed is x_sole(lead) - x_sole(trail), x_sole = l_t sin(hip) + (L - l_t) sin(hip - knee),
+//! l_t the walking model's thigh (`dynamics::body`); with straight knees it is the knee-locked one.
 
 use std::fmt;
 use std::str::FromStr;
@@ -31,10 +37,11 @@ use serde::Serialize;
 use super::cam_profile::CamProfile;
 use super::forward::{design_crank_branch, CamGuide, ForwardCurve, ForwardProblem, ForwardStop};
 use super::StudyError;
-use crate::cam::{stride_fractions, CamLeg, CamSettings};
-use crate::design::Design;
-use crate::kinematics::{CrankBranch, SliderCrank};
-use crate::trajectory::{HipTrajectories, Leg, LegTrajectory};
+use crate::cam::{stride_fractions, CamLeg, CamSettings, CamStage};
+use crate::design::{Design, Joint};
+use crate::dynamics::body::{hanavan_body, Body};
+use crate::kinematics::{CrankBranch, NewtonSettings, SliderCrank};
+use crate::trajectory::{JointTrajectories, Leg, LegTrajectory};
 
 /// Toe-off of natural-cadence walking at 62 % of the stride (stance phase about 60 to 62 %, Winter,
 /// *The Biomechanics and Motor Control of Human Gait*, 1991). Default of `StepLengthSettings`.
@@ -176,6 +183,9 @@ pub struct StepLengthSettings {
     /// Toe-off as a fraction of the stride after the leg's heel strike, in (0, 1).
     /// Default `WINTER_TOE_OFF_FRACTION` (0.62).
     pub toe_off_fraction: f64,
+    /// The joint whose linkage the variable belongs to (the other joint's linkage is kept). Default hip;
+    /// the knee needs a design with a `[knee-cam]`.
+    pub joint: Joint,
 }
 
 impl StepLengthSettings {
@@ -185,6 +195,7 @@ impl StepLengthSettings {
             variable,
             offsets_m,
             toe_off_fraction: WINTER_TOE_OFF_FRACTION,
+            joint: Joint::Hip,
         }
     }
 
@@ -299,6 +310,9 @@ pub struct StepLengthVariant {
     pub step_length_aligned_m: Option<f64>,
     /// The legs solved, right first.
     pub legs: Vec<LegResult>,
+    /// The knees of a design with a `[knee-cam]` (absent for a hip-only design).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub knee: Option<KneeVariant>,
 }
 
 impl StepLengthVariant {
@@ -315,7 +329,7 @@ pub struct StepLengthStudy {
     pub design: String,
     /// The variable changed.
     pub variable: StudyVariable,
-    /// The variable in words.
+    /// The variable in words ("knee ..." when it is the knee linkage's).
     pub variable_description: String,
     /// The design's value of the variable, in metres.
     pub design_value_m: f64,
@@ -327,6 +341,10 @@ pub struct StepLengthStudy {
     pub design_legs: Vec<DesignLeg>,
     /// The design's kinematic step length, in metres.
     pub design_step_length_m: f64,
+    /// The knee of a design with a `[knee-cam]`: its lengths, the design's knee figures and the
+    /// knee-flexed step length (absent for a hip-only design).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub knee: Option<KneeStepLength>,
     /// The variants, in the order of the offsets.
     pub variants: Vec<StepLengthVariant>,
 }
@@ -338,9 +356,122 @@ impl StepLengthStudy {
     }
 }
 
+/// The knee of a step-length study (a design with a `[knee-cam]`). Figures of the knee curves are the
+/// hip's types holding knee flexion angles; their JSON names say `knee` (`study::joint_named`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct KneeStepLength {
+    /// The joint whose linkage the study changes.
+    pub changed_joint: Joint,
+    /// Hip joint to knee joint, in metres: the walking model's thigh (`dynamics::body`, the Hanavan table
+    /// scaled to `dynamics.body.stature`).
+    pub thigh_length_m: f64,
+    /// Knee joint to sole, in metres: the leg length less the thigh (the shank, the locked ankle and
+    /// whatever stands under it).
+    pub below_knee_length_m: f64,
+    /// The walking model's shank, knee to ankle, in metres (for comparison: not used by the formula).
+    pub body_shank_length_m: f64,
+    /// The walking model's ankle above the sole, in metres (for comparison: not used by the formula).
+    pub body_ankle_height_m: f64,
+    /// The design's knee figures, the data leg first.
+    #[serde(serialize_with = "knee_named")]
+    pub design_legs: Vec<DesignLeg>,
+    /// The design's step length at the data leg's heel strike with both knees at their design angles,
+    /// in metres.
+    pub design_step_length_knee_flexed_m: f64,
+}
+
+/// The knee of one variant.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct KneeVariant {
+    /// The knee linkage solved (changed when the study changes the knee's).
+    pub linkage: SliderCrank,
+    /// Both knees solved.
+    pub solved: bool,
+    /// Knees that could not be solved.
+    #[serde(serialize_with = "knee_named")]
+    pub failures: Vec<VariantFailure>,
+    /// Step length with the knees flexed, from the raw hip and knee curves, in metres (all solved).
+    pub step_length_knee_flexed_raw_m: Option<f64>,
+    /// Step length with the knees flexed, from the aligned hip and knee curves, in metres (all solved).
+    pub step_length_knee_flexed_aligned_m: Option<f64>,
+    /// The knees solved, in the order of the study's legs.
+    #[serde(serialize_with = "knee_named")]
+    pub legs: Vec<LegResult>,
+}
+
+impl KneeVariant {
+    /// The knee of one leg, if solved.
+    pub fn leg(&self, leg: Leg) -> Option<&LegResult> {
+        self.legs.iter().find(|l| l.leg == leg)
+    }
+}
+
+fn knee_named<T: Serialize, S: serde::Serializer>(v: &T, s: S) -> Result<S::Ok, S::Error> {
+    let value = serde_json::to_value(v).map_err(serde::ser::Error::custom)?;
+    super::joint_named(value, Joint::Knee).serialize(s)
+}
+
 /// Kinematic step length L (sin theta_lead - sin theta_trail), in metres (brief section 6).
 pub fn kinematic_step_length_m(leg_length_m: f64, lead_rad: f64, trail_rad: f64) -> f64 {
     leg_length_m * (lead_rad.sin() - trail_rad.sin())
+}
+
+/// Forward position of a leg's sole point under the ankle, from the hip joint, in metres (docs/theory.md
+/// section 5): x = l_t sin(hip) + (L - l_t) sin(hip - knee), the thigh at the hip angle and the shank
+/// with the locked ankle and what stands under it at hip - knee (segment angles of the walking model,
+/// zero pointing down, knee flexion positive).
+pub fn sole_point_x_m(leg_length_m: f64, thigh_length_m: f64, hip_rad: f64, knee_rad: f64) -> f64 {
+    thigh_length_m * hip_rad.sin() + (leg_length_m - thigh_length_m) * (hip_rad - knee_rad).sin()
+}
+
+/// Step length with flexed knees, x_sole(lead) - x_sole(trail) of [`sole_point_x_m`], in metres, written
+/// as the knee-locked step length plus what the knees change:
+///
+/// ```text
+/// L (sin h_l - sin h_t) + (L - l_t) [(sin(h_l - k_l) - sin h_l) - (sin(h_t - k_t) - sin h_t)]
+/// ```
+///
+/// so that with both knees at zero it is [`kinematic_step_length_m`] to the last bit. `lead` and `trail`
+/// are (hip, knee) flexion angles in radians.
+pub fn knee_flexed_step_length_m(
+    leg_length_m: f64,
+    thigh_length_m: f64,
+    lead: (f64, f64),
+    trail: (f64, f64),
+) -> f64 {
+    let bend = |(hip, knee): (f64, f64)| (hip - knee).sin() - hip.sin();
+    kinematic_step_length_m(leg_length_m, lead.0, trail.0)
+        + (leg_length_m - thigh_length_m) * (bend(lead) - bend(trail))
+}
+
+/// One joint's design cams as the study needs them.
+#[derive(Debug, Clone, Copy)]
+pub struct JointCams<'a> {
+    /// The joint's cam settings (its linkage, crank offset, samples and Newton settings).
+    pub settings: &'a CamSettings,
+    /// Both legs' trajectories of the joint.
+    pub trajectories: &'a JointTrajectories,
+    /// The data leg's synthesized cam (`trajectories.data_leg`).
+    pub given: &'a CamLeg,
+    /// The other leg's.
+    pub opposite: &'a CamLeg,
+}
+
+impl<'a> JointCams<'a> {
+    /// The cams of both legs from a cam stage, or `None` when the stage lacks a leg.
+    pub fn of(
+        settings: &'a CamSettings,
+        trajectories: &'a JointTrajectories,
+        stage: &'a CamStage,
+    ) -> Option<Self> {
+        let [data_leg, other_leg] = trajectories.data_order();
+        Some(JointCams {
+            settings,
+            trajectories,
+            given: stage.leg(data_leg)?,
+            opposite: stage.leg(other_leg)?,
+        })
+    }
 }
 
 /// One leg's fixed data in the study.
@@ -351,14 +482,14 @@ struct LegContext<'a> {
     branch: CrankBranch,
     heel_strike: f64,
     toe_off: f64,
-    /// Crank angle minus hip angle (`hip-cam.crank-offset`), in radians.
+    /// Crank angle minus joint angle (`<joint>-cam.crank-offset`), in radians.
     crank_offset_rad: f64,
-    /// The design's hip angle at the samples, in radians.
+    /// The design's joint angle at the samples, in radians.
     design_curve_rad: Vec<f64>,
 }
 
 impl LegContext<'_> {
-    /// The design's hip flexion angle at t, in radians.
+    /// The design's joint angle at t, in radians.
     fn design_rad(&self, t: f64) -> f64 {
         self.traj.theta4(t)[0]
     }
@@ -371,6 +502,16 @@ impl LegContext<'_> {
             self.design_rad(self.heel_strike),
             self.design_rad(self.toe_off),
         )
+    }
+
+    fn design_leg(&self) -> DesignLeg {
+        DesignLeg {
+            leg: self.leg,
+            heel_strike_fraction: self.heel_strike,
+            toe_off_fraction: self.toe_off,
+            crank_branch: self.branch,
+            figures: self.design_figures(),
+        }
     }
 }
 
@@ -391,76 +532,88 @@ fn figures(lo: f64, hi: f64, heel_strike_rad: f64, toe_off_rad: f64) -> HipFigur
     }
 }
 
-/// Runs the study: `given_cam` is the design's synthesized cam of the data leg (`traj.data_leg`),
-/// `opposite_cam` the other leg's.
-pub fn step_length_study(
-    design: &Design,
-    traj: &HipTrajectories,
-    given_cam: &CamLeg,
-    opposite_cam: &CamLeg,
-    settings: &StepLengthSettings,
-) -> Result<StepLengthStudy, StudyError> {
-    settings.validate()?;
-    let cam_settings = CamSettings::from_design(design);
-    let base = cam_settings.linkage;
-    let ts = stride_fractions(&cam_settings);
-    let mut contexts = Vec::new();
-    for (leg, cam) in traj.data_order().into_iter().zip([given_cam, opposite_cam]) {
-        if cam.leg != leg {
-            return Err(StudyError::WrongLeg {
-                expected: leg,
-                found: cam.leg,
+/// One joint in the study: its legs (the data leg first), base linkage, samples and Newton settings.
+struct JointContext<'a> {
+    legs: Vec<LegContext<'a>>,
+    data_leg: Leg,
+    base: SliderCrank,
+    ts: Vec<f64>,
+    newton: NewtonSettings,
+}
+
+impl<'a> JointContext<'a> {
+    fn new(cams: JointCams<'a>, toe_off_fraction: f64) -> Result<Self, StudyError> {
+        let s = cams.settings;
+        let traj = cams.trajectories;
+        let ts = stride_fractions(s);
+        let mut legs = Vec::new();
+        for (leg, cam) in traj
+            .data_order()
+            .into_iter()
+            .zip([cams.given, cams.opposite])
+        {
+            if cam.leg != leg {
+                return Err(StudyError::WrongLeg {
+                    expected: leg,
+                    found: cam.leg,
+                });
+            }
+            let leg_traj = traj.leg(leg);
+            let profile = CamProfile::from_cam_leg(cam).map_err(|e| StudyError::Profile(leg, e))?;
+            let branch = design_crank_branch(&s.linkage, s.theta4_jet(leg_traj, 0.0)[0])
+                .map_err(|e| StudyError::DesignPose(leg, e))?;
+            let heel_strike = leg_traj.heel_strike_fraction;
+            legs.push(LegContext {
+                leg,
+                traj: leg_traj,
+                profile,
+                branch,
+                heel_strike,
+                toe_off: (heel_strike + toe_off_fraction).rem_euclid(1.0),
+                crank_offset_rad: s.crank_offset_rad,
+                design_curve_rad: ts.iter().map(|&t| leg_traj.theta4(t)[0]).collect(),
             });
         }
-        let leg_traj = traj.leg(leg);
-        let profile = CamProfile::from_cam_leg(cam).map_err(|e| StudyError::Profile(leg, e))?;
-        let branch = design_crank_branch(&base, cam_settings.theta4_jet(leg_traj, 0.0)[0])
-            .map_err(|e| StudyError::DesignPose(leg, e))?;
-        let heel_strike = leg_traj.heel_strike_fraction;
-        contexts.push(LegContext {
-            leg,
-            traj: leg_traj,
-            profile,
-            branch,
-            heel_strike,
-            toe_off: (heel_strike + settings.toe_off_fraction).rem_euclid(1.0),
-            crank_offset_rad: cam_settings.crank_offset_rad,
-            design_curve_rad: ts.iter().map(|&t| leg_traj.theta4(t)[0]).collect(),
-        });
+        Ok(JointContext {
+            legs,
+            data_leg: traj.data_leg,
+            base: s.linkage,
+            ts,
+            newton: s.newton,
+        })
     }
-    let leg_length_m = design.body.leg_length_m;
-    let design_step_length_m = kinematic_step_length_m(
-        leg_length_m,
-        contexts[0].design_rad(0.0),
-        contexts[1].design_rad(0.0),
-    );
-    let mut variants = Vec::with_capacity(settings.offsets_m.len());
-    for &offset_m in &settings.offsets_m {
-        let linkage = settings.variable.apply(&base, offset_m);
-        linkage.validate().map_err(|source| StudyError::Variant {
-            variable: settings.variable,
-            offset_m,
-            source,
-        })?;
+
+    /// The design's (lead, trail) joint angles at the data leg's heel strike, in radians.
+    fn design_at_zero_rad(&self) -> (f64, f64) {
+        (self.legs[0].design_rad(0.0), self.legs[1].design_rad(0.0))
+    }
+
+    /// Both legs forward-solved on `linkage` (the cams made for the base linkage).
+    fn solve(
+        &self,
+        linkage: SliderCrank,
+        variable: StudyVariable,
+        offset_m: f64,
+    ) -> Result<JointSolve, StudyError> {
         let mut legs = Vec::new();
         let mut failures = Vec::new();
         let mut trail_at_zero = None;
-        for ctx in &contexts {
+        for ctx in &self.legs {
             let problem = ForwardProblem::new(
                 &ctx.profile,
-                CamGuide::of(&base),
+                CamGuide::of(&self.base),
                 linkage,
                 ctx.branch,
-                cam_settings.newton,
+                self.newton,
             )
             .map_err(|source| StudyError::Variant {
-                variable: settings.variable,
+                variable,
                 offset_m,
                 source,
             })?;
-            match solve_leg(ctx, &problem, &ts) {
+            match solve_leg(ctx, &problem, &self.ts) {
                 Ok((result, at_zero)) => {
-                    if ctx.leg != traj.data_leg {
+                    if ctx.leg != self.data_leg {
                         trail_at_zero = Some(at_zero);
                     }
                     legs.push(result);
@@ -473,54 +626,168 @@ pub fn step_length_study(
                 }),
             }
         }
-        let solved = failures.is_empty();
-        let (mut raw, mut aligned) = (None, None);
-        if let (true, Some((trail_raw, trail_aligned))) = (solved, trail_at_zero) {
-            let given = &legs[0];
-            let lead_raw = given.figures.hip_at_heel_strike_deg.to_radians();
-            let lead_aligned = contexts[0].design_rad(0.0);
-            raw = Some(kinematic_step_length_m(leg_length_m, lead_raw, trail_raw));
-            aligned = Some(kinematic_step_length_m(
-                leg_length_m,
-                lead_aligned,
-                trail_aligned,
-            ));
+        // (lead, trail) joint angles at t = 0, raw and aligned, when both legs solved. The lead's raw angle
+        // is its heel-strike figure, its aligned one the design's (aligned at its own heel strike).
+        let at_zero = match (failures.is_empty(), trail_at_zero) {
+            (true, Some((trail_raw, trail_aligned))) => Some((
+                (
+                    legs[0].figures.hip_at_heel_strike_deg.to_radians(),
+                    trail_raw,
+                ),
+                (self.legs[0].design_rad(0.0), trail_aligned),
+            )),
+            _ => None,
+        };
+        Ok(JointSolve {
+            legs,
+            failures,
+            at_zero,
+        })
+    }
+}
+
+/// Both legs of one joint in one variant.
+struct JointSolve {
+    legs: Vec<LegResult>,
+    failures: Vec<VariantFailure>,
+    /// ((lead, trail) raw, (lead, trail) aligned) at t = 0, in radians; `None` unless both legs solved.
+    at_zero: Option<((f64, f64), (f64, f64))>,
+}
+
+/// The walking model's body of a design (`dynamics::body`, the one source of segment lengths).
+fn design_body(design: &Design) -> Result<Body, StudyError> {
+    let s = &design.dynamics;
+    hanavan_body(s.body_mass_kg, s.stature_m).map_err(StudyError::Body)
+}
+
+/// Runs the study: `hip` holds the design's synthesized hip cams, `knee` the knee cams of a design with
+/// a `[knee-cam]` (needed when `settings.joint` is the knee).
+pub fn step_length_study(
+    design: &Design,
+    hip: JointCams,
+    knee: Option<JointCams>,
+    settings: &StepLengthSettings,
+) -> Result<StepLengthStudy, StudyError> {
+    settings.validate()?;
+    let hip_joint = JointContext::new(hip, settings.toe_off_fraction)?;
+    let knee_joint = knee
+        .map(|k| JointContext::new(k, settings.toe_off_fraction))
+        .transpose()?;
+    let changed = match (settings.joint, &knee_joint) {
+        (Joint::Hip, _) => &hip_joint,
+        (Joint::Knee, Some(k)) => k,
+        (Joint::Knee, None) => return Err(StudyError::NoKneeCam),
+    };
+    let leg_length_m = design.body.leg_length_m;
+    let (lead, trail) = hip_joint.design_at_zero_rad();
+    let design_step_length_m = kinematic_step_length_m(leg_length_m, lead, trail);
+    let knee_study = match &knee_joint {
+        Some(k) => {
+            let body = design_body(design)?;
+            let thigh_length_m = body.thigh.length_m;
+            let (knee_lead, knee_trail) = k.design_at_zero_rad();
+            Some(KneeStepLength {
+                changed_joint: settings.joint,
+                thigh_length_m,
+                below_knee_length_m: leg_length_m - thigh_length_m,
+                body_shank_length_m: body.shank.length_m,
+                body_ankle_height_m: body.ankle_height_m,
+                design_legs: k.legs.iter().map(LegContext::design_leg).collect(),
+                design_step_length_knee_flexed_m: knee_flexed_step_length_m(
+                    leg_length_m,
+                    thigh_length_m,
+                    (lead, knee_lead),
+                    (trail, knee_trail),
+                ),
+            })
         }
+        None => None,
+    };
+    let mut variants = Vec::with_capacity(settings.offsets_m.len());
+    for &offset_m in &settings.offsets_m {
+        let linkage_of = |joint: &JointContext| {
+            if std::ptr::eq(joint, changed) {
+                settings.variable.apply(&joint.base, offset_m)
+            } else {
+                joint.base
+            }
+        };
+        let changed_linkage = linkage_of(changed);
+        changed_linkage
+            .validate()
+            .map_err(|source| StudyError::Variant {
+                variable: settings.variable,
+                offset_m,
+                source,
+            })?;
+        let hips = hip_joint.solve(linkage_of(&hip_joint), settings.variable, offset_m)?;
+        let (raw, aligned) = match hips.at_zero {
+            Some(((lead_raw, trail_raw), (lead_aligned, trail_aligned))) => (
+                Some(kinematic_step_length_m(leg_length_m, lead_raw, trail_raw)),
+                Some(kinematic_step_length_m(
+                    leg_length_m,
+                    lead_aligned,
+                    trail_aligned,
+                )),
+            ),
+            None => (None, None),
+        };
+        let knee_variant = match (&knee_joint, &knee_study) {
+            (Some(k), Some(ks)) => {
+                let linkage = linkage_of(k);
+                let knees = k.solve(linkage, settings.variable, offset_m)?;
+                let flexed = |pick: fn(&((f64, f64), (f64, f64))) -> (f64, f64)| {
+                    let (h, n) = (pick(hips.at_zero.as_ref()?), pick(knees.at_zero.as_ref()?));
+                    Some(knee_flexed_step_length_m(
+                        leg_length_m,
+                        ks.thigh_length_m,
+                        (h.0, n.0),
+                        (h.1, n.1),
+                    ))
+                };
+                Some(KneeVariant {
+                    linkage,
+                    solved: knees.failures.is_empty(),
+                    step_length_knee_flexed_raw_m: flexed(|z| z.0),
+                    step_length_knee_flexed_aligned_m: flexed(|z| z.1),
+                    failures: knees.failures,
+                    legs: knees.legs,
+                })
+            }
+            _ => None,
+        };
         variants.push(StepLengthVariant {
             offset_m,
-            value_m: settings.variable.value_m(&linkage),
-            linkage,
-            solved,
-            failures,
+            value_m: settings.variable.value_m(&changed_linkage),
+            linkage: linkage_of(&hip_joint),
+            solved: hips.failures.is_empty() && knee_variant.as_ref().is_none_or(|k| k.solved),
+            failures: hips.failures,
             step_length_raw_m: raw,
             step_length_aligned_m: aligned,
-            legs,
+            legs: hips.legs,
+            knee: knee_variant,
         });
     }
+    let description = settings.variable.description();
     Ok(StepLengthStudy {
         design: design.name.clone(),
         variable: settings.variable,
-        variable_description: settings.variable.description().to_string(),
-        design_value_m: settings.variable.value_m(&base),
+        variable_description: match settings.joint {
+            Joint::Hip => description.to_string(),
+            Joint::Knee => format!("knee {description}"),
+        },
+        design_value_m: settings.variable.value_m(&changed.base),
         leg_length_m,
         toe_off_fraction: settings.toe_off_fraction,
-        design_legs: contexts
-            .iter()
-            .map(|c| DesignLeg {
-                leg: c.leg,
-                heel_strike_fraction: c.heel_strike,
-                toe_off_fraction: c.toe_off,
-                crank_branch: c.branch,
-                figures: c.design_figures(),
-            })
-            .collect(),
+        design_legs: hip_joint.legs.iter().map(LegContext::design_leg).collect(),
         design_step_length_m,
+        knee: knee_study,
         variants,
     })
 }
 
-/// One leg of a variant; also returns its hip angle at t = 0, raw and aligned, in radians. Hip angles are
-/// the crank angles theta4 less the crank offset.
+/// One leg of a variant; also returns its joint angle at t = 0, raw and aligned, in radians. Joint
+/// angles are the crank angles theta4 less the crank offset.
 fn solve_leg(
     ctx: &LegContext,
     problem: &ForwardProblem,
@@ -634,3 +901,7 @@ mod tests {
         assert!(matches!(s.validate(), Err(StudyError::NoOffsets)));
     }
 }
+
+#[cfg(test)]
+#[path = "step_length_knee_tests.rs"]
+mod knee_tests;

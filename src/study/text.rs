@@ -1,7 +1,10 @@
 //! The studies for people (text) and as tables (CSV).
 
-use super::{DriveComparison, ForwardReport, FourBarDrive, HipFigures, StepLengthStudy};
-use crate::design::Design;
+use super::{
+    DriveComparison, ForwardReport, FourBarDrive, HipFigures, KneeStepLength, StepLengthStudy,
+};
+use crate::design::Joint;
+use crate::kinematics::SliderCrank;
 use crate::trajectory::Leg;
 
 /// A step-length study for people: the design's figures, then one row per offset (or its failures).
@@ -97,7 +100,96 @@ pub fn step_length_text(s: &StepLengthStudy) -> String {
             }
         }
     }
+    if let Some(k) = &s.knee {
+        knee_step_length_text(&mut t, s, k);
+    }
     t
+}
+
+/// The knee part of a step-length study: each knee's range and angle at heel strike, and the step
+/// length with the knees flexed (docs/theory.md section 5).
+fn knee_step_length_text(t: &mut String, s: &StepLengthStudy, k: &KneeStepLength) {
+    t.push_str(&format!(
+        "knees ({} linkage {}): thigh {:.4} m (the walking model's body), knee to sole {:.4} m (leg length less thigh); knee-flexed step length x_sole(lead) - x_sole(trail) at the {} leg's heel strike\n",
+        k.changed_joint.name(),
+        if k.changed_joint == Joint::Knee { "changed" } else { "kept" },
+        k.thigh_length_m,
+        k.below_knee_length_m,
+        s.design_legs.first().map_or("data", |l| l.leg.name()),
+    ));
+    let d = &k.design_legs;
+    let (first, second) = match d.as_slice() {
+        [a, b, ..] => (a.leg, b.leg),
+        _ => return,
+    };
+    t.push_str(&format!(
+        "{:<12} {:>10} | {:^26} | {:^26} | {:^19}\n",
+        "",
+        "",
+        format!("{} knee (deg)", first.name()),
+        format!("{} knee (deg)", second.name()),
+        "knee-flexed step (m)"
+    ));
+    t.push_str(&format!(
+        "{:<12} {:>10} | {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9} {:>9}\n",
+        "offset",
+        format!("{} (mm)", s.variable),
+        "range",
+        "HS",
+        "TO",
+        "range",
+        "HS",
+        "TO",
+        "step raw",
+        "aligned"
+    ));
+    t.push_str(&format!(
+        "{:<12} {:>10.3} | {} | {} | {:>9.4} {:>9.4}\n",
+        "design",
+        1e3 * s.design_value_m,
+        figures_cells(&d[0].figures),
+        figures_cells(&d[1].figures),
+        k.design_step_length_knee_flexed_m,
+        k.design_step_length_knee_flexed_m
+    ));
+    for v in &s.variants {
+        let Some(kv) = &v.knee else { continue };
+        let label = format!("{:+.1} mm", 1e3 * v.offset_m);
+        match (
+            kv.leg(first),
+            kv.leg(second),
+            kv.step_length_knee_flexed_raw_m,
+            kv.step_length_knee_flexed_aligned_m,
+        ) {
+            (Some(a), Some(b), Some(raw), Some(al)) => t.push_str(&format!(
+                "{:<12} {:>10.3} | {} | {} | {:>9.4} {:>9.4}\n",
+                label,
+                1e3 * v.value_m,
+                figures_cells(&a.figures),
+                figures_cells(&b.figures),
+                raw,
+                al
+            )),
+            _ => {
+                for f in &kv.failures {
+                    t.push_str(&format!(
+                        "{:<12} {:>10.3} | {} knee: {}\n",
+                        label,
+                        1e3 * v.value_m,
+                        f.leg,
+                        f.reason
+                    ));
+                }
+                if kv.failures.is_empty() {
+                    t.push_str(&format!(
+                        "{:<12} {:>10.3} | the hips did not solve\n",
+                        label,
+                        1e3 * v.value_m
+                    ));
+                }
+            }
+        }
+    }
 }
 
 /// A leg's hip range and hip angles at heel strike and toe-off, as table cells.
@@ -108,16 +200,22 @@ fn figures_cells(f: &HipFigures) -> String {
     )
 }
 
-/// A step-length study's curves as CSV: one row per variant, leg and sample.
+/// A step-length study's curves as CSV: one row per variant, leg and sample. A design with a knee cam
+/// has three more columns, the knee's curves at the same sample (empty where the knee cam's samples are
+/// not the hip cam's).
 pub fn step_length_csv(s: &StepLengthStudy) -> String {
-    let mut t = String::from(
-        "offset_m,value_m,leg,stride_fraction,hip_deg,hip_aligned_deg,hip_design_deg\n",
-    );
+    let mut t =
+        String::from("offset_m,value_m,leg,stride_fraction,hip_deg,hip_aligned_deg,hip_design_deg");
+    if s.knee.is_some() {
+        t.push_str(",knee_deg,knee_aligned_deg,knee_design_deg");
+    }
+    t.push('\n');
     for v in &s.variants {
         for l in &v.legs {
-            for p in &l.curve {
+            let knee = v.knee.as_ref().map(|k| k.leg(l.leg));
+            for (i, p) in l.curve.iter().enumerate() {
                 t.push_str(&format!(
-                    "{},{},{},{},{},{},{}\n",
+                    "{},{},{},{},{},{},{}",
                     v.offset_m,
                     v.value_m,
                     l.leg,
@@ -126,23 +224,39 @@ pub fn step_length_csv(s: &StepLengthStudy) -> String {
                     p.hip_aligned_deg,
                     p.hip_design_deg
                 ));
+                if let Some(knee) = knee {
+                    match knee
+                        .and_then(|k| k.curve.get(i))
+                        .filter(|q| q.stride_fraction == p.stride_fraction)
+                    {
+                        Some(q) => t.push_str(&format!(
+                            ",{},{},{}",
+                            q.hip_deg, q.hip_aligned_deg, q.hip_design_deg
+                        )),
+                        None => t.push_str(",,,"),
+                    }
+                }
+                t.push('\n');
             }
         }
     }
     t
 }
 
-/// A forward solve for people: the cam, the linkage it drives (`linkage`: the changed design), the hip
-/// range and the largest difference from the design's hip curve.
+/// A forward solve for people: the cam, the joint it drives, the linkage it drives (the changed design's
+/// linkage of that joint), the joint's range and the largest difference from the design's curve.
 pub fn forward_text(
     cam_file: &str,
+    joint: Joint,
     leg: Leg,
     samples_per_revolution: usize,
-    linkage: &Design,
+    linkage: &SliderCrank,
     report: &ForwardReport,
 ) -> String {
+    let name = joint.name();
     format!(
-        "{leg} leg cam {} ({} samples per revolution) forward-solved with {} (crank branch {}):\n  hip {:.3} .. {:.3} deg, range {:.3} deg; largest difference from the design's hip curve {} at {:.1} % of the stride; Newton iterations max {}\n",
+        "{leg} leg {}cam {} ({} samples per revolution) forward-solved with {} (crank branch {}):\n  {name} {:.3} .. {:.3} deg, range {:.3} deg; largest difference from the design's {name} curve {} at {:.1} % of the stride; Newton iterations max {}\n",
+        if joint == Joint::Hip { "" } else { "knee " },
         cam_file,
         samples_per_revolution,
         linkage_text(linkage),
@@ -156,9 +270,8 @@ pub fn forward_text(
     )
 }
 
-/// A design's hip-cam linkage in words: link lengths, angles and guide offset.
-pub fn linkage_text(d: &Design) -> String {
-    let c = &d.hip_cam.linkage;
+/// A cam's linkage in words: link lengths, angles and guide offset.
+pub fn linkage_text(c: &SliderCrank) -> String {
     format!(
         "r1 {:.3} mm, r3 {:.3} mm, r4 {:.3} mm, theta1 {:.2} deg, theta2 {:.2} deg, e {:.3} mm",
         1e3 * c.r1_m,
@@ -214,10 +327,12 @@ pub fn serde_name(v: &impl serde::Serialize) -> String {
         .unwrap_or_default()
 }
 
-/// A forward solve's curve as CSV: one row per sample.
-pub fn forward_csv(report: &ForwardReport) -> String {
+/// A forward solve's curve as CSV: one row per sample; the joint's angle columns are named after it
+/// (`hip_deg`, `knee_deg`).
+pub fn forward_csv(joint: Joint, report: &ForwardReport) -> String {
+    let name = joint.name();
     csv_table(
-        "stride_fraction,cam_angle_from_mark_deg,r2_m,theta3_deg,theta4_deg,hip_deg,hip_design_deg",
+        &format!("stride_fraction,cam_angle_from_mark_deg,r2_m,theta3_deg,theta4_deg,{name}_deg,{name}_design_deg"),
         report.curve.iter().map(|p| {
             [
                 p.stride_fraction,
