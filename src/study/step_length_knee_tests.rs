@@ -44,6 +44,25 @@ fn sole_x_by_vectors(leg_m: f64, thigh_m: f64, hip: f64, knee: f64) -> f64 {
     thigh[0] + shank[0]
 }
 
+/// The knee-flexed raw step length of a variant by [`sole_x_by_vectors`] from the angles the study
+/// reports at t = 0: the leading leg's at its heel strike, the trailing leg's first sample.
+fn flexed_by_vectors(s: &StepLengthStudy, v: &StepLengthVariant) -> f64 {
+    let k = s.knee.as_ref().unwrap();
+    let kv = v.knee.as_ref().unwrap();
+    let x = |hip: f64, knee: f64| {
+        sole_x_by_vectors(
+            s.leg_length_m,
+            k.thigh_length_m,
+            hip.to_radians(),
+            knee.to_radians(),
+        )
+    };
+    x(
+        v.legs[0].figures.hip_at_heel_strike_deg,
+        kv.legs[0].figures.hip_at_heel_strike_deg,
+    ) - x(v.legs[1].curve[0].hip_deg, kv.legs[1].curve[0].hip_deg)
+}
+
 #[test]
 fn knee_flexed_step_length_is_the_sole_points_distance() {
     let (leg, thigh) = (0.93, 0.3835);
@@ -123,22 +142,11 @@ fn unchanged_knee_linkage_reproduces_the_knee_fit() {
             }
         }
         // The knee-flexed step length from the angles the study reports at t = 0.
-        let (lead, trail) = (&v.legs[0], &v.legs[1]);
-        let (klead, ktrail) = (&kv.legs[0], &kv.legs[1]);
-        let want = sole_x_by_vectors(
-            s.leg_length_m,
-            k.thigh_length_m,
-            lead.figures.hip_at_heel_strike_deg.to_radians(),
-            klead.figures.hip_at_heel_strike_deg.to_radians(),
-        ) - sole_x_by_vectors(
-            s.leg_length_m,
-            k.thigh_length_m,
-            trail.curve[0].hip_deg.to_radians(),
-            ktrail.curve[0].hip_deg.to_radians(),
-        );
+        let want = flexed_by_vectors(&s, v);
         let got = kv.step_length_knee_flexed_raw_m.unwrap();
         assert!((got - want).abs() < 1e-12, "{got} vs {want}");
         // Straight knees: the knee-locked step length of the same hips.
+        let (lead, trail) = (&v.legs[0], &v.legs[1]);
         let straight = knee_flexed_step_length_m(
             s.leg_length_m,
             k.thigh_length_m,
@@ -147,9 +155,9 @@ fn unchanged_knee_linkage_reproduces_the_knee_fit() {
         );
         assert!((straight - v.step_length_raw_m.unwrap()).abs() < 1e-12);
     }
-    // At the data leg's heel strike the trailing knee is flexed 14 deg (Winter's knee half a stride after
-    // heel strike, pre-swing) and the leading one 3 deg: the trailing sole lies farther back than a locked leg's, so the
-    // knee-flexed step is the longer.
+    // At the data leg's heel strike the trailing knee is flexed 14 deg (Winter's knee half a stride
+    // after heel strike, pre-swing) and the leading one 3 deg: the trailing sole lies farther back than
+    // a locked leg's, so the knee-flexed step is the longer.
     let (kl, kt) = (
         k.design_legs[0].figures.hip_at_heel_strike_deg,
         knee.leg(k.design_legs[1].leg).hip_deg(0.0),
@@ -222,19 +230,7 @@ fn changed_knee_crank_moves_the_knee_curve_and_the_step_length() {
             }
         }
         // The knee-flexed step length from the reported angles, by the vectors above.
-        let (lead, trail) = (&v.legs[0], &v.legs[1]);
-        let (klead, ktrail) = (&kv.legs[0], &kv.legs[1]);
-        let want = sole_x_by_vectors(
-            s.leg_length_m,
-            k.thigh_length_m,
-            lead.figures.hip_at_heel_strike_deg.to_radians(),
-            klead.figures.hip_at_heel_strike_deg.to_radians(),
-        ) - sole_x_by_vectors(
-            s.leg_length_m,
-            k.thigh_length_m,
-            trail.curve[0].hip_deg.to_radians(),
-            ktrail.curve[0].hip_deg.to_radians(),
-        );
+        let want = flexed_by_vectors(&s, v);
         assert!((flexed(v) - want).abs() < 1e-12);
     }
     assert!(

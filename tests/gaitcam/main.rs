@@ -13,6 +13,7 @@ mod golden;
 mod interchange_formats;
 mod key_points;
 mod knee_cam;
+mod knee_study;
 mod optimize_command;
 mod options_refused;
 mod report_html;
