@@ -629,13 +629,13 @@ impl<'a> JointContext<'a> {
         // (lead, trail) joint angles at t = 0, raw and aligned, when both legs solved. The lead's raw angle
         // is its heel-strike figure, its aligned one the design's (aligned at its own heel strike).
         let at_zero = match (failures.is_empty(), trail_at_zero) {
-            (true, Some((trail_raw, trail_aligned))) => Some((
-                (
+            (true, Some((trail_raw, trail_aligned))) => Some(AtZero {
+                raw: (
                     legs[0].figures.hip_at_heel_strike_deg.to_radians(),
                     trail_raw,
                 ),
-                (self.legs[0].design_rad(0.0), trail_aligned),
-            )),
+                aligned: (self.legs[0].design_rad(0.0), trail_aligned),
+            }),
             _ => None,
         };
         Ok(JointSolve {
@@ -650,8 +650,16 @@ impl<'a> JointContext<'a> {
 struct JointSolve {
     legs: Vec<LegResult>,
     failures: Vec<VariantFailure>,
-    /// ((lead, trail) raw, (lead, trail) aligned) at t = 0, in radians; `None` unless both legs solved.
-    at_zero: Option<((f64, f64), (f64, f64))>,
+    /// The joint angles at t = 0; `None` unless both legs solved.
+    at_zero: Option<AtZero>,
+}
+
+/// (lead, trail) joint angles of one joint at the data leg's heel strike (t = 0), in radians.
+struct AtZero {
+    /// From the raw curves.
+    raw: (f64, f64),
+    /// From the curves aligned at each leg's heel strike.
+    aligned: (f64, f64),
 }
 
 /// The walking model's body of a design (`dynamics::body`, the one source of segment lengths).
@@ -722,7 +730,10 @@ pub fn step_length_study(
             })?;
         let hips = hip_joint.solve(linkage_of(&hip_joint), settings.variable, offset_m)?;
         let (raw, aligned) = match hips.at_zero {
-            Some(((lead_raw, trail_raw), (lead_aligned, trail_aligned))) => (
+            Some(AtZero {
+                raw: (lead_raw, trail_raw),
+                aligned: (lead_aligned, trail_aligned),
+            }) => (
                 Some(kinematic_step_length_m(leg_length_m, lead_raw, trail_raw)),
                 Some(kinematic_step_length_m(
                     leg_length_m,
@@ -736,7 +747,7 @@ pub fn step_length_study(
             (Some(k), Some(ks)) => {
                 let linkage = linkage_of(k);
                 let knees = k.solve(linkage, settings.variable, offset_m)?;
-                let flexed = |pick: fn(&((f64, f64), (f64, f64))) -> (f64, f64)| {
+                let flexed = |pick: fn(&AtZero) -> (f64, f64)| {
                     let (h, n) = (pick(hips.at_zero.as_ref()?), pick(knees.at_zero.as_ref()?));
                     Some(knee_flexed_step_length_m(
                         leg_length_m,
@@ -748,8 +759,8 @@ pub fn step_length_study(
                 Some(KneeVariant {
                     linkage,
                     solved: knees.failures.is_empty(),
-                    step_length_knee_flexed_raw_m: flexed(|z| z.0),
-                    step_length_knee_flexed_aligned_m: flexed(|z| z.1),
+                    step_length_knee_flexed_raw_m: flexed(|z| z.raw),
+                    step_length_knee_flexed_aligned_m: flexed(|z| z.aligned),
                     failures: knees.failures,
                     legs: knees.legs,
                 })
