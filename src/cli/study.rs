@@ -71,7 +71,8 @@ impl LegChoice {
 pub struct StepLengthArgs {
     /// The design file (TOML); without it, the built-in reference design.
     design: Option<PathBuf>,
-    /// What to change: r1, r3, r4, hip-x, hip-y or guide-offset (e).
+    /// What to change: r1, r3, r4, hip-x, hip-y or guide-offset (e); with `--joint knee` the knee
+    /// linkage's (hip-x and hip-y then move the knee pivot).
     #[arg(long, visible_alias = "variable", default_value = "r4")]
     link: StudyVariable,
     /// Offsets from the design's value, lengths with units, comma-separated.

@@ -100,6 +100,17 @@ impl StudyVariable {
         }
     }
 
+    /// What it is in the linkage of `joint`: the hip's words, or for the knee's linkage "knee ..." with
+    /// its pivot named the knee pivot.
+    pub fn description_for(self, joint: Joint) -> String {
+        match (joint, self) {
+            (Joint::Hip, _) => self.description().to_string(),
+            (Joint::Knee, Self::HipX) => "knee pivot x".to_string(),
+            (Joint::Knee, Self::HipY) => "knee pivot y".to_string(),
+            (Joint::Knee, _) => format!("knee {}", self.description()),
+        }
+    }
+
     /// The variable's value in a linkage, in metres.
     pub fn value_m(self, l: &SliderCrank) -> f64 {
         match self {
@@ -779,14 +790,10 @@ pub fn step_length_study(
             knee: knee_variant,
         });
     }
-    let description = settings.variable.description();
     Ok(StepLengthStudy {
         design: design.name.clone(),
         variable: settings.variable,
-        variable_description: match settings.joint {
-            Joint::Hip => description.to_string(),
-            Joint::Knee => format!("knee {description}"),
-        },
+        variable_description: settings.variable.description_for(settings.joint),
         design_value_m: settings.variable.value_m(&changed.base),
         leg_length_m,
         toe_off_fraction: settings.toe_off_fraction,

@@ -188,6 +188,14 @@ fn changed_knee_crank_moves_the_knee_curve_and_the_step_length() {
     let k = s.knee.as_ref().unwrap();
     assert_eq!(k.changed_joint, Joint::Knee);
     assert_eq!(s.variable_description, "knee crank length");
+    assert_eq!(
+        StudyVariable::HipY.description_for(Joint::Knee),
+        "knee pivot y"
+    );
+    assert_eq!(
+        StudyVariable::R4.description_for(Joint::Hip),
+        StudyVariable::R4.description()
+    );
     let knee_settings = CamSettings::knee(&d).unwrap();
     assert_eq!(s.design_value_m, knee_settings.linkage.r4_m);
     let knee_cams =
