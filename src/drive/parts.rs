@@ -18,6 +18,7 @@ use crate::design::Design;
 use crate::strength::foot_release_drive::foot_release_checks;
 use crate::strength::hip_motor::HipDemand;
 use crate::strength::{FootReleaseInput, StrengthError, StrengthReport, WormGeometry};
+use rayon::prelude::*;
 use serde::Serialize;
 
 /// A drive part the catalogs can supply.
@@ -104,9 +105,11 @@ fn motor_trials(d: &Design, worm: &WormGeometry) -> Result<Vec<PartTrial>, Stren
     let Some(base) = foot_input(d) else {
         return Ok(Vec::new());
     };
+    // Each trial runs the whole foot-release check (its release motion a few million operations): in
+    // parallel, in catalog order.
     d.motor_catalog
         .step_motors
-        .iter()
+        .par_iter()
         .map(|m| {
             let mut f = base.clone();
             f.worm = worm.clone();
@@ -129,7 +132,7 @@ fn worm_trials(d: &Design) -> Result<Vec<PartTrial>, StrengthError> {
     };
     d.worm_catalog
         .sets
-        .iter()
+        .par_iter()
         .map(|e| {
             let mut f = base.clone();
             f.worm = e.set.clone();

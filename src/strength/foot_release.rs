@@ -157,16 +157,34 @@ impl FootReleaseGeometry {
         -self.dx_dtheta_m(theta_rad)
     }
 
-    /// The crank angle at retraction `rho_m`, by bisection on [theta_e, theta_r] where rho increases.
+    /// The crank angle at retraction `rho_m` on [theta_e, theta_r], where rho increases: Newton's
+    /// method on rho(theta) - rho_m with rho' = `drho_dtheta_m`, kept inside a bracket that every
+    /// evaluation narrows, and a bisection step wherever Newton's would leave it (at the dead centre
+    /// theta_e rho' is zero). It stops when a step is below `tolerance::CRANK_ANGLE_RAD`, or the
+    /// bracket narrower than that.
     fn angle_at_retraction(&self, rho_m: f64, theta_r: f64) -> f64 {
         let (mut lo, mut hi) = (self.extended_crank_angle_rad, theta_r);
+        // rho(theta) = x(theta_e) - x(theta) (`retraction_m`), with x(theta_e) once.
+        let extended_m = self.slider_position_m(self.extended_crank_angle_rad);
+        let mut theta = 0.5 * (lo + hi);
         while hi - lo > tolerance::CRANK_ANGLE_RAD {
-            let mid = 0.5 * (lo + hi);
-            if self.retraction_m(mid) < rho_m {
-                lo = mid;
+            let excess = extended_m - self.slider_position_m(theta) - rho_m;
+            if excess < 0.0 {
+                lo = theta;
             } else {
-                hi = mid;
+                hi = theta;
             }
+            let slope = self.drho_dtheta_m(theta);
+            let newton = theta - excess / slope;
+            let next = if slope > 0.0 && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+            if (next - theta).abs() <= tolerance::CRANK_ANGLE_RAD {
+                return next;
+            }
+            theta = next;
         }
         0.5 * (lo + hi)
     }
@@ -409,6 +427,30 @@ mod tests {
         }
         assert!((work / (2200.0 * 0.03) - 1.0).abs() < 1e-6, "{work}");
         assert_eq!(curve[0].wheel_torque_n_m, 0.0);
+    }
+
+    /// The crank angle at a retraction closes rho(theta) = rho to round-off, inside [theta_e, theta_r],
+    /// for offset and in-line crank-sliders, at the ends of the stroke and between.
+    #[test]
+    fn the_angle_at_a_retraction_closes_it() {
+        let mut off = inline(0.015, 0.05);
+        off.offset_m = 0.004;
+        // The extended dead centre: crank and rod in line, (a + b) sin theta_e = e.
+        off.extended_crank_angle_rad = (off.offset_m / 0.065).asin();
+        for g in [inline(0.015, 0.05), inline(0.02, 0.09), off] {
+            let theta_r = g.retracted_crank_angle_rad(720).unwrap();
+            assert!((g.retraction_m(theta_r) - g.stroke_m).abs() < 1e-13);
+            for k in 0..=50 {
+                let rho = g.stroke_m * k as f64 / 50.0;
+                let theta = g.angle_at_retraction(rho, theta_r);
+                assert!(theta >= g.extended_crank_angle_rad && theta <= theta_r);
+                assert!(
+                    (g.retraction_m(theta) - rho).abs() < 1e-13,
+                    "rho {rho}: {} at {theta}",
+                    g.retraction_m(theta)
+                );
+            }
+        }
     }
 
     /// Harmonic retraction of 30 mm in 0.198 s: peak plate speed pi 0.03 / (2 0.198) = 0.23800 m/s. With a
