@@ -446,6 +446,54 @@ mod tests {
     /// On the reference design (roller among its variables): the chosen roller has the least objective of
     /// the feasible candidates, and a dominated roller, optimized anyway, is no better than the roller that
     /// dominates it (the argument for skipping it).
+    /// The whole `gaitcam optimize` of the reference design, with the roller among the variables (issue
+    /// 16's target): the same roller and the same optimum from 30 seeds, the cam size to 1e-8 relative
+    /// and every link length to 1e-6 (the multi-start's own tolerance, `the_same_optimum_from_every_seed`).
+    #[test]
+    fn the_roller_choice_is_the_same_from_every_seed() {
+        let d = load_design(&DesignSource::builtin(), &[]).unwrap();
+        let start = Analysis::full(&d).unwrap();
+        let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
+        let mut first: Option<(String, Vec<f64>, f64)> = None;
+        for seed in 1..=30 {
+            let mut spec = OptimizeSpec::from_design(&d);
+            assert!(spec.choose_roller);
+            spec.seed = seed;
+            let o = optimize_design(&d, &start, &spec, quiet.clone()).unwrap();
+            let roller = o
+                .rollers
+                .iter()
+                .find(|t| t.chosen)
+                .unwrap()
+                .designation
+                .clone();
+            let vars: Vec<f64> = o
+                .outcome
+                .optimum
+                .variables
+                .iter()
+                .map(|v| v.value_si)
+                .collect();
+            let size = o.outcome.optimum.objective_terms[0].value_si;
+            match &first {
+                None => first = Some((roller, vars, size)),
+                Some((r0, v0, s0)) => {
+                    assert_eq!(&roller, r0, "seed {seed}");
+                    assert!(
+                        (size - s0).abs() <= 1e-8 * s0,
+                        "seed {seed}: {size} vs {s0}"
+                    );
+                    for (a, b) in vars.iter().zip(v0) {
+                        assert!(
+                            (a - b).abs() <= 1e-6 * b.abs(),
+                            "seed {seed}: {vars:?} vs {v0:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn chosen_roller_is_best_and_dominated_ones_are_no_better() {
         let d = load_design(&DesignSource::builtin(), &[]).unwrap();
