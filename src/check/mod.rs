@@ -103,6 +103,13 @@ pub struct Check {
 }
 
 impl Check {
+    /// The margin in per cent, where it is defined: `None` for a limit of zero (a relative margin of a
+    /// zero limit is not a number), which every table shows as "-".
+    pub fn margin_percent(&self) -> Option<f64> {
+        let m = 100.0 * self.margin;
+        m.is_finite().then_some(m)
+    }
+
     /// A demand `value` against a capacity `limit`: pass when value <= limit.
     pub fn at_most(id: impl Into<String>, value: f64, limit: f64, unit: &str) -> Self {
         Self::new(id.into(), value, limit, unit, Sense::AtMost)
@@ -240,6 +247,21 @@ mod tests {
         assert!((ok.safety_factor.unwrap() - 2.5).abs() < 1e-15);
         assert_eq!(Check::at_most("x", 0.0, 1.0, "N").safety_factor, None);
         assert!(Check::at_most("x", 1.0, 1.0, "N").pass);
+    }
+
+    #[test]
+    fn a_zero_limit_has_no_margin() {
+        // 3 N against a zero capacity fails, with no relative margin to show and no safety factor
+        // beyond 0; a zero demand against zero passes, likewise without a margin.
+        let c = Check::at_most("x", 3.0, 0.0, "N");
+        assert!(!c.pass && c.margin_percent().is_none());
+        let z = Check::at_most("x", 0.0, 0.0, "N");
+        assert!(z.pass && z.margin_percent().is_none());
+        assert_eq!(
+            Check::at_most("x", 112.0, 100.0, "N").margin_percent(),
+            Some(100.0 * (100.0 - 112.0) / 100.0)
+        );
+        assert!(!check_table_text(&[c]).contains("NaN") && !check_table_text(&[z]).contains("inf"));
     }
 
     #[test]

@@ -44,11 +44,9 @@ pub fn check_table_text(checks: &[Check]) -> String {
     );
     for c in checks {
         let shown = DisplayUnit::of(&c.unit);
-        let margin = if c.margin.is_finite() {
-            format!("{:.1}%", 100.0 * c.margin)
-        } else {
-            "-".into()
-        };
+        let margin = c
+            .margin_percent()
+            .map_or_else(|| "-".into(), |m| format!("{m:.1}%"));
         let sf = c
             .safety_factor
             .filter(|s| s.is_finite())

@@ -178,7 +178,10 @@ pub(super) fn drive_files(
             .checks
             .iter()
             .filter(|c| !c.pass)
-            .map(|c| format!("{} ({:+.0} %)", c.id, 100.0 * c.margin))
+            .map(|c| match c.margin_percent() {
+                Some(m) => format!("{} ({m:+.0} %)", c.id),
+                None => c.id.clone(),
+            })
             .collect();
         summaries.push(format!(
             "strength, {leg}: {} checks, {} not evaluated; {}",

@@ -154,7 +154,9 @@ impl CheckLine {
                 u.table_number(c.limit)
             ),
             unit: u.unit.to_string(),
-            margin: format!("{:+.1} %", 100.0 * c.margin),
+            margin: c
+                .margin_percent()
+                .map_or_else(|| "-".into(), |m| format!("{m:+.1} %")),
             pass: c.pass,
             method: c.method.clone(),
             assumed: !c.assumed.is_empty(),

@@ -359,12 +359,10 @@ fn the_report_shows_the_knee_cams_and_their_checks_as_their_json_files_say() {
             .unwrap_or_else(|| panic!("no row {leg} knee {kind} {id}"));
         &table[start..start + table[start..].find("</tr>").unwrap()]
     };
-    // A count check at its limit of 0 has no margin (null in the JSON, NaN in the table).
-    let margin = |c: &serde_json::Value| {
-        format!(
-            "<td class=\"num\">{:+.1} %</td>",
-            100.0 * c["margin"].as_f64().unwrap_or(f64::NAN)
-        )
+    // A count check at its limit of 0 has no margin (null in the JSON, "-" in the table).
+    let margin = |c: &serde_json::Value| match c["margin"].as_f64() {
+        Some(m) => format!("<td class=\"num\">{:+.1} %</td>", 100.0 * m),
+        None => "<td class=\"num\">-</td>".to_string(),
     };
     let mut rows = 0;
     for leg in cam["knee_cam"]["legs"].as_array().unwrap() {
