@@ -5,7 +5,9 @@
 use super::view::{chart, row, StudyView};
 use crate::optimize::pareto::ParetoPoint;
 use crate::output::OutputFile;
+use crate::study::step_length::LegResult;
 use crate::study::StepLengthStudy;
+use crate::trajectory::Leg;
 use crate::units::{display, DisplayUnit};
 
 /// The Pareto front's data, as the run writes it (and the report links it).
@@ -86,7 +88,27 @@ pub fn pareto_view(front: &Result<Vec<ParetoPoint>, String>, files: &[OutputFile
     }
 }
 
-/// The step-length study: one row per variant, hip figures of both legs and the step length.
+/// Each leg's range and angle at heel strike of one joint in a variant's row (`solved`: the leg's
+/// result, `None` where it could not be solved).
+fn joint_cells<'a>(
+    r: &mut Vec<String>,
+    legs: &[Leg],
+    solved: impl Fn(Leg) -> Option<&'a LegResult>,
+) {
+    for &l in legs {
+        match solved(l) {
+            Some(x) => {
+                r.push(number(x.figures.hip_range_deg, "deg"));
+                r.push(number(x.figures.hip_at_heel_strike_deg, "deg"));
+            }
+            None => r.extend(["-".to_string(), "-".to_string()]),
+        }
+    }
+}
+
+/// The step-length study: one row per variant, hip figures of both legs and the step length; for a
+/// design with a knee cam also both knees' figures and the knee-flexed step length (after the hip's
+/// columns, so a hip-only design's table is unchanged).
 pub fn step_length_view(
     study: &Result<StepLengthStudy, String>,
     files: &[OutputFile],
@@ -96,57 +118,87 @@ pub fn step_length_view(
         Err(e) => return not_made(e, STEP_LENGTH_JSON),
     };
     let legs: Vec<_> = s.design_legs.iter().map(|l| l.leg).collect();
+    // Each leg's range and angle at heel strike of one joint (`joint_cells`): its headings.
+    let joint_headings = |header: &mut Vec<String>, joint: &str| {
+        for l in &legs {
+            header.push(format!("{} {joint} range (deg)", l.name()));
+            header.push(format!("{} {joint} at heel strike (deg)", l.name()));
+        }
+    };
     let mut header = vec![heading("offset", "m"), heading(s.variable.name(), "m")];
-    for l in &legs {
-        header.push(format!("{} hip range (deg)", l.name()));
-        header.push(format!("{} hip at heel strike (deg)", l.name()));
-    }
+    joint_headings(&mut header, "hip");
     header.extend([
         heading("step length, raw", "m"),
         heading("step length, aligned", "m"),
         "solved".into(),
     ]);
+    if s.knee.is_some() {
+        joint_headings(&mut header, "knee");
+        header.extend([
+            heading("knee-flexed step length, raw", "m"),
+            heading("knee-flexed step length, aligned", "m"),
+            "knees solved".into(),
+        ]);
+    }
     let rows = s
         .variants
         .iter()
         .map(|v| {
             let mut r = vec![number(v.offset_m, "m"), number(v.value_m, "m")];
-            for &l in &legs {
-                match v.leg(l) {
-                    Some(x) => {
-                        r.push(number(x.figures.hip_range_deg, "deg"));
-                        r.push(number(x.figures.hip_at_heel_strike_deg, "deg"));
-                    }
-                    None => r.extend(["-".to_string(), "-".to_string()]),
-                }
-            }
+            joint_cells(&mut r, &legs, |l| v.leg(l));
             r.push(v.step_length_raw_m.map_or("-".into(), |x| number(x, "m")));
             r.push(
                 v.step_length_aligned_m
                     .map_or("-".into(), |x| number(x, "m")),
             );
             r.push(yes(v.solved));
+            if s.knee.is_some() {
+                let knee = v.knee.as_ref();
+                joint_cells(&mut r, &legs, |l| knee.and_then(|k| k.leg(l)));
+                let step = |x: Option<f64>| x.map_or("-".into(), |x| number(x, "m"));
+                r.push(step(knee.and_then(|k| k.step_length_knee_flexed_raw_m)));
+                r.push(step(knee.and_then(|k| k.step_length_knee_flexed_aligned_m)));
+                r.push(yes(knee.is_some_and(|k| k.solved)));
+            }
             r
         })
         .collect();
+    let mut figures = vec![
+        row(
+            "changed",
+            format!("{} ({})", s.variable, s.variable_description),
+        ),
+        row("design value", display(s.design_value_m, "m")),
+        row("leg length, hip to sole", display(s.leg_length_m, "m")),
+        row(
+            "toe-off",
+            format!(
+                "{:.1} % of the stride after heel strike",
+                100.0 * s.toe_off_fraction
+            ),
+        ),
+        row("design step length", display(s.design_step_length_m, "m")),
+    ];
+    if let Some(k) = &s.knee {
+        figures.extend([
+            row("linkage changed", k.changed_joint.name().to_string()),
+            row(
+                "thigh, hip to knee (the walking model's)",
+                display(k.thigh_length_m, "m"),
+            ),
+            row(
+                "knee to sole (leg length less thigh)",
+                display(k.below_knee_length_m, "m"),
+            ),
+            row(
+                "design step length, knees flexed",
+                display(k.design_step_length_knee_flexed_m, "m"),
+            ),
+        ]);
+    }
     StudyView {
         not_made: None,
-        figures: vec![
-            row(
-                "changed",
-                format!("{} ({})", s.variable, s.variable_description),
-            ),
-            row("design value", display(s.design_value_m, "m")),
-            row("leg length, hip to sole", display(s.leg_length_m, "m")),
-            row(
-                "toe-off",
-                format!(
-                    "{:.1} % of the stride after heel strike",
-                    100.0 * s.toe_off_fraction
-                ),
-            ),
-            row("design step length", display(s.design_step_length_m, "m")),
-        ],
+        figures,
         header,
         rows,
         chart: chart(files, STEP_LENGTH_SVG),

@@ -382,4 +382,35 @@ fn the_report_shows_the_knee_cams_and_their_checks_as_their_json_files_say() {
         }
     }
     assert!(rows >= 20, "{rows}");
+    // The step-length study shows both knees and the knee-flexed step length of every variant as
+    // step_length.json's `knee` says, with the thigh the formula reads.
+    let step = at("step-length");
+    let section = &html[step..at("drawings")];
+    let cell = |x: f64, decimals: usize| format!("<td class=\"num\">{x:.decimals$}</td>");
+    let study = read("step_length.json");
+    let knee = &study["knee"];
+    let thigh_mm = knee["thigh_length_m"].as_f64().unwrap() * 1e3;
+    assert!(
+        section.contains(&format!("{thigh_mm:.3} mm")),
+        "thigh {thigh_mm:.3} mm"
+    );
+    assert!(section.contains("knee-flexed step length, raw (mm)"));
+    let variants = study["variants"].as_array().unwrap();
+    assert_eq!(variants.len(), 5);
+    for v in variants {
+        let k = &v["knee"];
+        for field in [
+            "step_length_knee_flexed_raw_m",
+            "step_length_knee_flexed_aligned_m",
+        ] {
+            let mm = k[field].as_f64().unwrap() * 1e3;
+            assert!(section.contains(&cell(mm, 3)), "{field} {mm:.3} mm");
+        }
+        for leg in k["legs"].as_array().unwrap() {
+            for field in ["knee_range_deg", "knee_at_heel_strike_deg"] {
+                let deg = leg[field].as_f64().unwrap();
+                assert!(section.contains(&cell(deg, 2)), "{field} {deg:.2} deg");
+            }
+        }
+    }
 }
