@@ -143,7 +143,7 @@ pub fn multistart(
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
     /// The radical inverse by hand: 6 = 110 in base 2 mirrors to 0.011 = 3/8; 5 = 12 in base 3 to
@@ -201,21 +201,31 @@ mod tests {
                 "seed {seed}: {:?}",
                 o.result
             );
-            let vars: Vec<f64> = o.optimum.variables.iter().map(|v| v.value_si).collect();
-            let size = o.optimum.objective_terms[0].value_si;
-            match &first {
-                None => first = Some((vars, size)),
-                Some((v0, s0)) => {
+            assert_same_optimum(seed, &o, &mut first);
+        }
+    }
+
+    /// Holds the optimum `o` of seed `seed` to the first seed's (`first`, set by the first call): the
+    /// cam size to 1e-8 relative and every variable to 1e-6.
+    pub(crate) fn assert_same_optimum(
+        seed: u64,
+        o: &crate::optimize::OptimizeOutcome,
+        first: &mut Option<(Vec<f64>, f64)>,
+    ) {
+        let vars: Vec<f64> = o.optimum.variables.iter().map(|v| v.value_si).collect();
+        let size = o.optimum.objective_terms[0].value_si;
+        match first {
+            None => *first = Some((vars, size)),
+            Some((v0, s0)) => {
+                assert!(
+                    (size - *s0).abs() <= 1e-8 * *s0,
+                    "seed {seed}: {size} vs {s0}"
+                );
+                for (a, b) in vars.iter().zip(v0.iter()) {
                     assert!(
-                        (size - s0).abs() <= 1e-8 * s0,
-                        "seed {seed}: {size} vs {s0}"
+                        (a - b).abs() <= 1e-6 * b.abs(),
+                        "seed {seed}: {vars:?} vs {v0:?}"
                     );
-                    for (a, b) in vars.iter().zip(v0) {
-                        assert!(
-                            (a - b).abs() <= 1e-6 * b.abs(),
-                            "seed {seed}: {vars:?} vs {v0:?}"
-                        );
-                    }
                 }
             }
         }

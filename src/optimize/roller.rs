@@ -454,43 +454,16 @@ mod tests {
         let d = load_design(&DesignSource::builtin(), &[]).unwrap();
         let start = Analysis::full(&d).unwrap();
         let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
-        let mut first: Option<(String, Vec<f64>, f64)> = None;
+        let (mut first, mut first_roller) = (None, None);
         for seed in 1..=30 {
             let mut spec = OptimizeSpec::from_design(&d);
             assert!(spec.choose_roller);
             spec.seed = seed;
             let o = optimize_design(&d, &start, &spec, quiet.clone()).unwrap();
-            let roller = o
-                .rollers
-                .iter()
-                .find(|t| t.chosen)
-                .unwrap()
-                .designation
-                .clone();
-            let vars: Vec<f64> = o
-                .outcome
-                .optimum
-                .variables
-                .iter()
-                .map(|v| v.value_si)
-                .collect();
-            let size = o.outcome.optimum.objective_terms[0].value_si;
-            match &first {
-                None => first = Some((roller, vars, size)),
-                Some((r0, v0, s0)) => {
-                    assert_eq!(&roller, r0, "seed {seed}");
-                    assert!(
-                        (size - s0).abs() <= 1e-8 * s0,
-                        "seed {seed}: {size} vs {s0}"
-                    );
-                    for (a, b) in vars.iter().zip(v0) {
-                        assert!(
-                            (a - b).abs() <= 1e-6 * b.abs(),
-                            "seed {seed}: {vars:?} vs {v0:?}"
-                        );
-                    }
-                }
-            }
+            let roller = o.rollers.iter().find(|t| t.chosen).unwrap();
+            let r0 = first_roller.get_or_insert_with(|| roller.designation.clone());
+            assert_eq!(&roller.designation, r0, "seed {seed}");
+            crate::optimize::multistart::tests::assert_same_optimum(seed, &o.outcome, &mut first);
         }
     }
 
