@@ -84,10 +84,12 @@ pub fn mkfifo(path: &Path) {
     assert!(made.success(), "mkfifo {}", path.display());
 }
 
-/// A tool is missing: fail under CI, otherwise skip with a note.
-pub fn missing(what: &str) {
-    if std::env::var_os("CI").is_some() {
-        panic!("{what} is required under CI (see tests/interop/README.md)");
-    }
-    eprintln!("note: {what} not available, skipping this part of the interoperability test");
+/// A tool a test needs is missing: the test fails, saying what to install (never a silent "ok" that ran
+/// nothing). `.ci/run` installs every such tool; tests/interop/README.md lists them.
+#[track_caller]
+pub fn missing(what: &str) -> ! {
+    panic!(
+        "{what} is required by this test and was not found; install it (`bash .ci/run` does: see \
+         tests/interop/README.md) and run the tests again"
+    );
 }

@@ -140,7 +140,7 @@ fn dxf_files_pass_the_ezdxf_checker() {
         dirs.push(out);
     }
     if !python_ok {
-        return missing("python3 with ezdxf");
+        missing("python3 with ezdxf (`python3 -m pip install ezdxf`)");
     }
     let expect_path = dir.path().join("expect.json");
     std::fs::write(&expect_path, serde_json::to_string_pretty(&expect).unwrap()).unwrap();
@@ -231,7 +231,7 @@ fn svg_files_render_at_true_scale_with_the_cam_in_place() {
             "one user unit is one millimetre"
         );
         if !have_rsvg {
-            return missing("rsvg-convert (Debian package librsvg2-bin)");
+            missing("rsvg-convert (Debian package librsvg2-bin)");
         }
         // 10 px per mm.
         let dpi = 254.0;

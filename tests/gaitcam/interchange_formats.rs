@@ -166,11 +166,7 @@ fn chord_dxf_passes_ezdxf_against_the_points_csv() {
         .output()
         .is_ok_and(|o| o.status.success());
     if !python_ok {
-        if std::env::var_os("CI").is_some() {
-            panic!("python3 with ezdxf is required under CI (see tests/interop/README.md)");
-        }
-        eprintln!("note: python3 with ezdxf not available, skipping the chord DXF check");
-        return;
+        missing("python3 with ezdxf (`python3 -m pip install ezdxf`)");
     }
     let run = Command::new("python3")
         .arg(repo().join("tests/interop/check_chord_dxf.py"))

@@ -133,7 +133,7 @@ fn export_draws_both_joints_and_ezdxf_reads_the_knee_cams() {
         .output()
         .is_ok_and(|o| o.status.success());
     if !python_ok {
-        return missing("python3 with ezdxf");
+        missing("python3 with ezdxf (`python3 -m pip install ezdxf`)");
     }
     let knee: Vec<_> = ["right", "left"]
         .iter()

@@ -180,11 +180,7 @@ fn the_report_renders_in_headless_chromium_to_a_png_and_a_pdf() {
         .output()
         .is_ok_and(|o| o.status.success());
     if !have {
-        if std::env::var_os("CI").is_some() {
-            panic!("chromium (Debian package chromium) is required under CI");
-        }
-        eprintln!("note: chromium not available, skipping the browser test of report.html");
-        return;
+        missing("chromium (Debian package chromium)");
     }
     let page = shared_run().join("report.html");
     let work = tempfile::tempdir().unwrap();

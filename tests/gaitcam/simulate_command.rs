@@ -209,7 +209,7 @@ fn lugre_friction_and_the_radau_reference_run_from_the_design_file() {
 }
 
 /// The independent peer (`benches/dynamics_peer.py`: numpy/scipy, LSODA) agrees with `gaitcam simulate` to
-/// 1 % on every figure. Under CI a missing python3/numpy/scipy fails the test; elsewhere it is skipped.
+/// 1 % on every figure. A missing python3/numpy/scipy fails the test, saying what to install.
 #[test]
 fn python_peer_agrees_on_every_figure_to_one_percent() {
     let have = std::process::Command::new("python3")
@@ -218,12 +218,7 @@ fn python_peer_agrees_on_every_figure_to_one_percent() {
         .map(|o| o.status.success())
         .unwrap_or(false);
     if !have {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "CI needs python3 with numpy and scipy"
-        );
-        eprintln!("skipped: python3 with numpy and scipy not found");
-        return;
+        missing("python3 with numpy and scipy (`python3 -m pip install numpy scipy`)");
     }
     let r = gaitcam(&[
         "simulate",
