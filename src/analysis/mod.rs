@@ -25,7 +25,7 @@ pub use loads::LoadStage;
 
 use crate::cam::{run_cam_stage, CamSettings, CamStage, Infeasible};
 use crate::check::Check;
-use crate::design::Design;
+use crate::design::{Design, Joint};
 use crate::drive::{run_drive_checks, DriveStage, KneeDrive};
 use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
 
@@ -202,41 +202,73 @@ impl Analysis {
     /// Every check, kinematic (the hip cams', then the knee cams' as "<leg> knee") then strength (the hip
     /// cams' by leg, then the knee cams' as "<leg> knee"); `Err` with the reason when the cams cannot be made.
     pub fn check_rows(&self) -> Result<Vec<CheckRow>, String> {
-        let stage = self.cams.as_ref().map_err(|e| e.to_string())?;
-        let mut rows = Vec::new();
-        for leg in &stage.legs {
-            for c in &leg.checks {
-                rows.push((leg.leg.name().to_string(), "kinematic", c.clone()));
-            }
-        }
-        // The knee cams' kinematic checks, as "<leg> knee" (a design with a `[knee-cam]`).
+        self.cams.as_ref().map_err(|e| e.to_string())?;
         if let Some(knee) = &self.knee {
-            let stage = knee.cams.as_ref().map_err(|e| format!("knee cam: {e}"))?;
+            knee.cams.as_ref().map_err(|e| format!("knee cam: {e}"))?;
+        }
+        Ok(self
+            .owned_rows()
+            .into_iter()
+            .map(|(owner, kind, c)| (owner.label(), kind, c))
+            .collect())
+    }
+
+    /// The rows of [`Self::check_rows`], each with the cam it belongs to (or the design as a whole), in the
+    /// same order; the rows of a cam stage that cannot be made are absent instead of an error.
+    pub fn owned_rows(&self) -> Vec<(RowOwner, &'static str, Check)> {
+        let mut rows = Vec::new();
+        let stages = std::iter::once(self.cams.as_ref().ok())
+            .chain(self.knee.as_ref().map(|k| k.cams.as_ref().ok()))
+            .flatten();
+        for stage in stages {
             for leg in &stage.legs {
-                for c in &leg.checks {
-                    rows.push((format!("{} knee", leg.leg.name()), "kinematic", c.clone()));
-                }
+                let owner = RowOwner::Cam(leg.joint, leg.leg);
+                rows.extend(leg.checks.iter().map(|c| (owner, "kinematic", c.clone())));
             }
         }
         if let Some(c) = self.loads.walking_check() {
-            rows.push(("both".to_string(), "strength", c));
+            rows.push((RowOwner::Design, "strength", c));
         }
         if let Some(drive) = &self.drive {
-            for c in &drive.loads.checks {
-                rows.push(("both".to_string(), "strength", c.clone()));
-            }
-            for (leg, r) in &drive.legs {
-                for c in &r.checks {
-                    rows.push((leg.to_string(), "strength", c.clone()));
-                }
-            }
-            for (leg, r) in &drive.knee {
-                for c in &r.checks {
-                    rows.push((format!("{leg} knee"), "strength", c.clone()));
+            rows.extend(
+                drive
+                    .loads
+                    .checks
+                    .iter()
+                    .map(|c| (RowOwner::Design, "strength", c.clone())),
+            );
+            for (joint, reports) in [(Joint::Hip, &drive.legs), (Joint::Knee, &drive.knee)] {
+                for (leg, r) in reports {
+                    let owner = Leg::BOTH
+                        .into_iter()
+                        .find(|l| l.name() == *leg)
+                        .map_or(RowOwner::Design, |l| RowOwner::Cam(joint, l));
+                    rows.extend(r.checks.iter().map(|c| (owner, "strength", c.clone())));
                 }
             }
         }
-        Ok(rows)
+        rows
+    }
+}
+
+/// Whose a check row is: one cam's (a joint's cam on one leg: its kinematic checks and its strength
+/// report's) or the design's as a whole (its walk, its load case).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RowOwner {
+    /// The cam of this joint on this leg.
+    Cam(Joint, Leg),
+    /// The design as a whole.
+    Design,
+}
+
+impl RowOwner {
+    /// The row's leg column: "right", "right knee" (a knee cam's), "both" (the design's).
+    pub fn label(self) -> String {
+        match self {
+            RowOwner::Cam(Joint::Hip, leg) => leg.name().to_string(),
+            RowOwner::Cam(joint, leg) => format!("{} {}", leg.name(), joint.name()),
+            RowOwner::Design => "both".to_string(),
+        }
     }
 }
 

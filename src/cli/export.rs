@@ -3,19 +3,19 @@
 //! and on request the interchange formats (SolidWorks curves, CMM point lists, OpenSim motion and hip
 //! moment, a chord-polyline DXF).
 
-use super::{default_out_dir, load, Failure, Outcome};
+use super::{load, Failure, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
 use gaitcam::analysis::{Analysis, Scope};
-use gaitcam::design::Override;
+use gaitcam::design::{Design, Override};
+use gaitcam::export::marks::BORE_CHECK_ID;
 use gaitcam::export::{
-    export_cams, opensim, with_knee_cams, ContourForm, DrawingUnits, ExportError, ExportOptions,
-    Formats, KeyStandard,
+    export_cams, opensim, with_knee_cams, ContourForm, DrawingChecks, DrawingUnits, ExportError,
+    ExportOptions, Formats, KeyStandard,
 };
-use gaitcam::output::{check_target, write_atomic};
-use gaitcam::trajectory::Leg;
+use gaitcam::output::{check_folder_target, replace_folder, OutputFile, DRAWINGS_FOLDER_SUFFIX};
 use gaitcam::units::{parse_si, Dimension};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum FileFormat {
@@ -62,7 +62,7 @@ enum ContourArg {
 pub struct ExportArgs {
     /// The design file (TOML); without it, the built-in reference design.
     design: Option<PathBuf>,
-    /// Output folder (default: outputs/<design-name>/drawings/).
+    /// Output folder, written as one set (default: outputs/<design-name>-drawings/).
     #[arg(long)]
     out: Option<PathBuf>,
     /// Files to write, comma-separated.
@@ -93,7 +93,8 @@ pub struct ExportArgs {
     /// DXF contours as arcs and lines, or as polylines with bulges.
     #[arg(long, value_enum, default_value = "arcs")]
     contour: ContourArg,
-    /// Overwrite existing files.
+    /// Replace an earlier export in the output folder, whole (a folder holding files of your own is
+    /// refused even so). A drawing of a cam that fails a check is marked NOT FOR MANUFACTURE either way.
     #[arg(long)]
     force: bool,
 }
@@ -160,17 +161,18 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
     let out_dir = args
         .out
         .clone()
-        .unwrap_or_else(|| default_out_dir(&design).join("drawings"));
-    let analysis = Analysis::of(
-        &design,
-        &Scope {
-            legs: Leg::BOTH.to_vec(),
-            // The bore comes from the cam shaft's strength check unless --bore gives it; the .sto
-            // file needs the loads.
-            strength: args.bore.is_none() || args.format.contains(&FileFormat::Sto),
-            load_case: true,
-        },
-    )?;
+        .unwrap_or_else(|| drawings_out_dir(&design));
+    // Refuse before any work: a target that is not a folder, or an earlier export without --force.
+    check_folder_target(&out_dir)?;
+    if !args.force && holds_anything(&out_dir) {
+        return Err(Failure::message(format!(
+            "{}: exists; --force replaces it",
+            out_dir.display()
+        )));
+    }
+    // The strength checks always run: the cam shaft's least diameter checks the bore, and the cam
+    // part's checks (follower, contact, shaft) mark a drawing that fails them; the .sto needs the loads.
+    let analysis = Analysis::of(&design, &Scope::full())?;
     let traj = &analysis.trajectories;
     let stage = match &analysis.cams {
         Ok(s) => s,
@@ -180,18 +182,26 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
         }
     };
     let mut options = options;
-    if let Some(drive) = &analysis.drive {
-        options.bore_diameter_m = gaitcam::drive::bore_diameter_m(&design, drive);
-        printer.note(&format!(
-            "bore {:.2} mm (from the cam shaft's strength check)",
-            1e3 * options.bore_diameter_m
-        ));
+    match (&args.bore, &analysis.drive) {
+        (None, Some(drive)) => {
+            options.bore_diameter_m = gaitcam::drive::bore_diameter_m(&design, drive);
+            printer.note(&format!(
+                "bore {} (from the cam shaft's strength check)",
+                length(options.bore_diameter_m, options.units)
+            ));
+        }
+        (None, None) => printer.note(&format!(
+            "bore {} (the default: the strength checks were not evaluated)",
+            length(options.bore_diameter_m, options.units)
+        )),
+        (Some(_), _) => {}
     }
     if args.keyway.is_none() {
         options.keyway = KeyStandard::for_bore(options.bore_diameter_m);
     }
-    let drawn = export_cams(&design, traj, stage, &options)
-        .and_then(|hip| with_knee_cams(&design, analysis.knee.as_ref(), &options, hip));
+    let checks = DrawingChecks::of(&analysis);
+    let drawn = export_cams(&design, traj, stage, &checks, &options)
+        .and_then(|hip| with_knee_cams(&design, analysis.knee.as_ref(), &checks, &options, hip));
     let mut export = match drawn {
         Ok(e) => e,
         Err(e) if e.is_design_outcome() => {
@@ -215,24 +225,74 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
             opensim::device_hip_moment_sto(&design, &stage.settings, loads).into_bytes(),
         ));
     }
-    // Refuse before writing anything, so a refused export leaves the folder as it was. A symbolic link
-    // (even a dangling one), a device or a FIFO is refused with --force too.
-    for (name, _) in &export.files {
-        check_target(&out_dir.join(name), args.force)?;
-    }
+    // One set: written into a temporary folder beside the target and swapped in whole, so that a refused,
+    // failed or killed export leaves the earlier set as it was.
+    let files: Vec<OutputFile> = export
+        .files
+        .iter()
+        .map(|(name, bytes)| OutputFile {
+            name: name.clone(),
+            bytes: bytes.clone(),
+        })
+        .collect();
+    let about = format!(
+        "gaitcam export of design {}, hash {}",
+        design.name, design.content_hash
+    );
+    let written = replace_folder(&out_dir, &files, &about)?;
     let mut text = export.curves_text();
-    for (name, bytes) in &export.files {
-        let path = out_dir.join(name);
-        write_atomic(&path, bytes, args.force)?;
-        text.push_str(&format!("  {} ({} bytes)\n", path.display(), bytes.len()));
+    for (path, f) in written.iter().zip(&files) {
+        text.push_str(&format!("  {} ({} bytes)\n", path.display(), f.bytes.len()));
     }
     printer.result(&text);
+    let mut outcome = Outcome::Ok;
+    for leg in export.legs.iter().filter(|l| !l.verdict.passes()) {
+        outcome = Outcome::CheckFailed;
+        printer.error(&format!(
+            "{} drawn marked {}: {}",
+            leg.label(),
+            leg.verdict.heading(),
+            leg.verdict.lines(options.units).join("; ")
+        ));
+    }
+    if let Some(least) = export
+        .legs
+        .iter()
+        .flat_map(|l| &l.verdict.failed)
+        .filter(|c| c.id == BORE_CHECK_ID)
+        .map(|c| c.limit)
+        .reduce(f64::max)
+    {
+        printer.error(&format!(
+            "bore {} below the cam shaft's least diameter {} (gaitcam check: shaft.diameter)",
+            length(options.bore_diameter_m, options.units),
+            length(least, options.units)
+        ));
+    }
     if let Some(Err(infeasible)) = analysis.knee.as_ref().map(|k| &k.cams) {
         printer.error(&format!("knee cams NOT DRAWN: infeasible: {infeasible}"));
-        return Ok(Outcome::CheckFailed);
+        outcome = Outcome::CheckFailed;
     }
-    if !stage.all_pass() || analysis.knee.as_ref().is_some_and(|k| !k.all_pass()) {
-        printer.note("note: some kinematic checks of this cam fail (see `gaitcam cam`); the drawings show it as designed");
-    }
-    Ok(Outcome::Ok)
+    Ok(outcome)
+}
+
+/// The default output folder of a design's drawings: `outputs/<design-name>-drawings/`, beside the run
+/// folder (whose `drawings/` is the run's own).
+fn drawings_out_dir(design: &Design) -> PathBuf {
+    PathBuf::from("outputs").join(format!("{}{DRAWINGS_FOLDER_SUFFIX}", design.name))
+}
+
+/// True when `dir` is a folder with anything in it.
+fn holds_anything(dir: &Path) -> bool {
+    std::fs::read_dir(dir).is_ok_and(|mut entries| entries.next().is_some())
+}
+
+/// A length in the drawing's units: "31.55 mm", "1.2421 in".
+fn length(value_m: f64, units: DrawingUnits) -> String {
+    format!(
+        "{:.*} {}",
+        units.decimals(),
+        value_m * units.per_metre(),
+        units.name()
+    )
 }

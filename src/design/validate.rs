@@ -380,12 +380,13 @@ fn body_spec(root: &Section, p: &mut Problems) -> BodySpec {
     BodySpec { leg_length_m }
 }
 
-/// The design's name names its output folder (`outputs/<name>/`, with temporary folders beside it) and
-/// the optimized design file (`<name>_optimized.toml`): a file-name-safe word that stays inside the
+/// The design's name names its output folder (`outputs/<name>/`, with temporary folders beside it), the
+/// export's (`outputs/<name>-drawings/`) and the optimized design file (`<name>_optimized.toml`): a file-name-safe word that stays inside the
 /// outputs folder (not `.` or `..`, nor hidden: a leading `.` is kept for gaitcam's own temporary
 /// folders) and whose derived names fit the file system's 255-byte limit.
 fn check_name(name: &str, p: &mut Problems) {
-    let max_bytes = 255 - crate::output::FOLDER_NAME_EXTRA_BYTES;
+    let max_bytes =
+        255 - crate::output::FOLDER_NAME_EXTRA_BYTES - crate::output::DRAWINGS_FOLDER_SUFFIX.len();
     let message = if name.is_empty()
         || !name
             .chars()
@@ -396,7 +397,7 @@ fn check_name(name: &str, p: &mut Problems) {
         "must not start with \".\" (\".\" and \"..\" would leave the outputs folder; a hidden name is kept for gaitcam's temporary folders)".to_string()
     } else if name.len() > max_bytes {
         format!(
-            "must be at most {max_bytes} bytes, so that the names derived from it (its output folder and the folders beside it, {name_}_optimized.toml) fit the 255-byte file-name limit; got {} bytes",
+            "must be at most {max_bytes} bytes, so that the names derived from it (its output folders {name_} and {name_}-drawings with the folders beside them, {name_}_optimized.toml) fit the 255-byte file-name limit; got {} bytes",
             name.len(),
             name_ = "<name>"
         )

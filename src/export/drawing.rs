@@ -24,6 +24,9 @@ pub enum Layer {
     Annotation,
     /// Dimensions, drawn as lines, arrowheads and text.
     Dimension,
+    /// The "NOT FOR MANUFACTURE" note of a cam that fails a check (`export::marks`); only on a marked
+    /// drawing, which alone lists the layer.
+    Notes,
 }
 
 /// A layer's colour as an AutoCAD Color Index and as an SVG colour, and its line pattern.
@@ -49,8 +52,8 @@ pub enum LinePattern {
 }
 
 impl Layer {
-    /// Every layer, in drawing order.
-    pub const ALL: [Layer; 7] = [
+    /// Every layer, in drawing order (the notes last, on top).
+    pub const ALL: [Layer; 8] = [
         Layer::Outline,
         Layer::Groove,
         Layer::Bore,
@@ -58,7 +61,14 @@ impl Layer {
         Layer::Center,
         Layer::Annotation,
         Layer::Dimension,
+        Layer::Notes,
     ];
+
+    /// True for the layers every drawing lists, used or not; the notes layer is listed only where a
+    /// drawing has a note, so that a passing cam's drawing is as it always was.
+    pub fn always_listed(self) -> bool {
+        self != Layer::Notes
+    }
 
     /// The layer's name in the files.
     pub fn name(self) -> &'static str {
@@ -70,6 +80,7 @@ impl Layer {
             Layer::Center => "CENTER",
             Layer::Annotation => "ANNOTATION",
             Layer::Dimension => "DIMENSION",
+            Layer::Notes => "NOTES",
         }
     }
 
@@ -83,6 +94,9 @@ impl Layer {
             Layer::Center => "centre lines and centre mark",
             Layer::Annotation => "heel-strike mark, direction of rotation, title block",
             Layer::Dimension => "dimensions (lines, arrowheads, text)",
+            Layer::Notes => {
+                "NOT FOR MANUFACTURE note naming the failed checks (a failing cam only)"
+            }
         }
     }
 
@@ -96,6 +110,8 @@ impl Layer {
             // ACI 5 (dark blue) all but vanished on black.
             Layer::Annotation => (30, "#0000c0", LinePattern::Continuous),
             Layer::Dimension => (6, "#a000a0", LinePattern::Continuous),
+            // Red in both files: a warning, not geometry.
+            Layer::Notes => (1, "#d00000", LinePattern::Continuous),
         };
         LayerStyle {
             aci,

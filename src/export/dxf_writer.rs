@@ -71,6 +71,9 @@ pub fn dxf_bytes(
     d.add_line_type(line_type(DASHED.0, DASHED.1, &DASHED.2, k));
     d.add_line_type(line_type(CENTER.0, CENTER.1, &CENTER.2, k));
     for layer in Layer::ALL {
+        if !layer.always_listed() && drawing.on(layer).next().is_none() {
+            continue;
+        }
         let style = layer.style();
         d.add_layer(DxfLayer {
             name: layer.name().to_string(),

@@ -15,9 +15,12 @@
 //!   normals), `opensim` (the device's motion `.mot` and hip moment `.sto`), `chords` and `chord_dxf`
 //!   (flanks as chord polylines within a chord tolerance).
 //!
-//! Everything is a pure function of the design and the cam stage: identical input gives identical bytes
-//! (no dates, no random identifiers). Files are returned as bytes; the caller writes them
-//! ([`crate::output::write_atomic`]). Conventions and CAD/CAM import: `docs/export.md`.
+//! - `marks`: the "NOT FOR MANUFACTURE" note of a cam that fails a check, from the analysis' check rows.
+//!
+//! Everything is a pure function of the design, the cam stage and its check results: identical input
+//! gives identical bytes (no dates, no random identifiers). Files are returned as bytes; the caller
+//! writes them as one set ([`crate::output::replace_folder`]). Conventions and CAD/CAM import:
+//! `docs/export.md`.
 
 pub mod biarc;
 pub mod chord_dxf;
@@ -28,6 +31,7 @@ mod dxf_writer;
 #[cfg(test)]
 mod interchange_tests;
 pub mod keyway;
+pub mod marks;
 pub mod opensim;
 mod points_csv;
 pub mod profile;
@@ -40,6 +44,7 @@ mod text;
 
 pub use dxf_writer::{dxf_bytes, dxf_entity_counts};
 pub use keyway::{keyway_for_bore, KeyStandard, Keyway};
+pub use marks::{DrawingChecks, Verdict, NOT_FOR_MANUFACTURE};
 pub use points_csv::points_csv;
 pub use profile::{fit_curve, Curve, FittedCurve};
 pub use sheet::{cam_drawing, CamSheet};
@@ -274,10 +279,17 @@ pub enum ExportError {
         failure: FitFailure,
     },
     /// The keyed bore does not fit inside the groove's inner flank.
-    #[error("{leg} leg: the bore (diameter {bore_diameter_m:.6} m, keyway top {keyway_top_m:.6} m from the centre) leaves no wall inside the base circle (radius {base_circle_radius_m:.6} m)")]
+    #[error(
+        "{leg} leg: the bore (diameter {}, keyway top {} from the centre) leaves no wall inside the base circle (radius {})",
+        length_text(*.bore_diameter_m, *.units),
+        length_text(*.keyway_top_m, *.units),
+        length_text(*.base_circle_radius_m, *.units)
+    )]
     BoreTooLarge {
         /// The leg.
         leg: Leg,
+        /// The drawing's units, in which the message gives the lengths.
+        units: DrawingUnits,
         /// Bore diameter, m.
         bore_diameter_m: f64,
         /// Keyway top from the centre (or bore radius without keyway), m.
@@ -286,10 +298,15 @@ pub enum ExportError {
         base_circle_radius_m: f64,
     },
     /// The standard has no key for this bore.
-    #[error("no {standard:?} key for a bore of diameter {bore_diameter_m:.6} m; choose another standard or none")]
+    #[error(
+        "no {standard:?} key for a bore of diameter {}; choose another standard or none",
+        length_text(*.bore_diameter_m, *.units)
+    )]
     NoKey {
         /// The standard.
         standard: KeyStandard,
+        /// The drawing's units, in which the message gives the diameter.
+        units: DrawingUnits,
         /// Bore diameter, m.
         bore_diameter_m: f64,
     },
@@ -325,6 +342,16 @@ impl ExportError {
     }
 }
 
+/// A length in a drawing's units with its decimals: "60.00 mm", "2.3622 in".
+fn length_text(value_m: f64, units: DrawingUnits) -> String {
+    format!(
+        "{:.*} {}",
+        units.decimals(),
+        value_m * units.per_metre(),
+        units.name()
+    )
+}
+
 /// What was exported for one leg's cam.
 #[derive(Debug, Clone, Serialize)]
 pub struct LegExport {
@@ -338,6 +365,10 @@ pub struct LegExport {
     pub cam_outer_radius_m: f64,
     /// The keyway, if any.
     pub keyway: Option<Keyway>,
+    /// What the drawing says of the cam's checks: empty when it passes them all, else the failed checks
+    /// (and what was not evaluated) that its "NOT FOR MANUFACTURE" note names.
+    #[serde(skip_serializing_if = "Verdict::passes")]
+    pub verdict: Verdict,
 }
 
 /// How one curve was fitted.
@@ -377,11 +408,15 @@ pub fn joint_file_stem(joint: Joint, leg: Leg, units: DrawingUnits) -> String {
 }
 
 /// Draws every leg's cam of the cam stage (a hip or a knee cam stage: the files are named after its
-/// joint) and returns the files with the fit figures. The device motion (`.mot`) is the hip cams'.
+/// joint) and returns the files with the fit figures. The device motion (`.mot`) is the hip cams'. A cam
+/// that fails a check of `checks` (or its bore the cam shaft's least diameter), or whose checks are not
+/// all evaluated, is drawn with the "NOT FOR MANUFACTURE" note ([`marks`]) in every drawing (DXF, SVG,
+/// chord DXF).
 pub fn export_cams(
     design: &Design,
     traj: &HipTrajectories,
     stage: &CamStage,
+    checks: &DrawingChecks,
     options: &ExportOptions,
 ) -> Result<Export, ExportError> {
     options.validate()?;
@@ -390,7 +425,14 @@ pub fn export_cams(
         legs: Vec::new(),
     };
     for cam in &stage.legs {
-        let sheet = cam_drawing(design, &stage.settings, traj.leg(cam.leg), cam, options)?;
+        let (sheet, verdict) = marked_cam_drawing(
+            design,
+            &stage.settings,
+            traj.leg(cam.leg),
+            cam,
+            checks,
+            options,
+        )?;
         let stem = joint_file_stem(cam.joint, cam.leg, options.units);
         if options.formats.dxf {
             out.files.push((
@@ -424,7 +466,7 @@ pub fn export_cams(
             options,
             &mut out,
         )?;
-        out.legs.push(leg_export(cam, &sheet));
+        out.legs.push(leg_export(cam, &sheet, verdict));
     }
     if options.formats.opensim && stage.settings.joint == Joint::Hip {
         out.files.push((
@@ -435,16 +477,39 @@ pub fn export_cams(
     Ok(out)
 }
 
+/// One leg's cam drawing ([`cam_drawing`]) with the "NOT FOR MANUFACTURE" note of its verdict under
+/// the title block when the cam fails a check of `checks` ([`marks`]), and the verdict.
+pub fn marked_cam_drawing(
+    design: &Design,
+    settings: &crate::cam::CamSettings,
+    traj: &LegTrajectory,
+    cam: &CamLeg,
+    checks: &DrawingChecks,
+    options: &ExportOptions,
+) -> Result<(CamSheet, Verdict), ExportError> {
+    let mut sheet = cam_drawing(design, settings, traj, cam, options)?;
+    let verdict = checks.verdict(cam.joint, cam.leg, options.bore_diameter_m);
+    marks::draw_mark(&mut sheet.drawing, &verdict);
+    Ok((sheet, verdict))
+}
+
 /// The hip cams' drawings with the knee cams' after them, when the design has knee cams that could be
 /// made (knee cams that cannot be made have no drawings; the run's summary says why).
 pub fn with_knee_cams(
     design: &Design,
     knee: Option<&crate::analysis::KneeCams>,
+    checks: &DrawingChecks,
     options: &ExportOptions,
     mut hip: Export,
 ) -> Result<Export, ExportError> {
     if let Some((k, stage)) = knee.and_then(|k| k.cams.as_ref().ok().map(|s| (k, s))) {
-        hip.append(export_cams(design, &k.trajectories, stage, options)?);
+        hip.append(export_cams(
+            design,
+            &k.trajectories,
+            stage,
+            checks,
+            options,
+        )?);
     }
     Ok(hip)
 }
@@ -513,9 +578,10 @@ pub fn export_files(
     design: &Design,
     traj: &HipTrajectories,
     stage: &CamStage,
+    checks: &DrawingChecks,
     options: &ExportOptions,
 ) -> Result<Vec<(String, Vec<u8>)>, ExportError> {
-    Ok(export_cams(design, traj, stage, options)?.files)
+    Ok(export_cams(design, traj, stage, checks, options)?.files)
 }
 
 impl LegExport {
@@ -558,15 +624,32 @@ impl Export {
                 )
             })
             .collect();
+        let marked: Vec<String> = self
+            .legs
+            .iter()
+            .filter(|l| !l.verdict.passes())
+            .map(|l| {
+                format!(
+                    "{} ({})",
+                    l.label(),
+                    l.verdict.lines(DrawingUnits::Mm).join("; ")
+                )
+            })
+            .collect();
+        let marked = if marked.is_empty() {
+            String::new()
+        } else {
+            format!("; marked {NOT_FOR_MANUFACTURE}: {}", marked.join("; "))
+        };
         format!(
-            "cam drawings: {} files; {}",
+            "cam drawings: {} files; {}{marked}",
             self.files.len(),
             legs.join("; ")
         )
     }
 }
 
-fn leg_export(cam: &CamLeg, sheet: &CamSheet) -> LegExport {
+fn leg_export(cam: &CamLeg, sheet: &CamSheet, verdict: Verdict) -> LegExport {
     LegExport {
         joint: cam.joint,
         leg: cam.leg,
@@ -583,5 +666,6 @@ fn leg_export(cam: &CamLeg, sheet: &CamSheet) -> LegExport {
             .collect(),
         cam_outer_radius_m: cam.cam_outer_radius_m,
         keyway: sheet.keyway,
+        verdict,
     }
 }

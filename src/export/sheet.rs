@@ -299,6 +299,7 @@ fn bore(
         standard => Some(keyway_for_bore(standard, options.bore_diameter_m).ok_or(
             ExportError::NoKey {
                 standard,
+                units: options.units,
                 bore_diameter_m: options.bore_diameter_m,
             },
         )?),
@@ -307,6 +308,7 @@ fn bore(
     if top >= cam.base_circle_radius_m {
         return Err(ExportError::BoreTooLarge {
             leg: cam.leg,
+            units: options.units,
             bore_diameter_m: options.bore_diameter_m,
             keyway_top_m: top,
             base_circle_radius_m: cam.base_circle_radius_m,

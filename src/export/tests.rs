@@ -24,6 +24,24 @@ pub(super) fn reference() -> &'static (Design, HipTrajectories, CamStage) {
     })
 }
 
+/// Check results in which every cam of `stage` passed every check and its strength was evaluated (with
+/// no shaft sizes, so the bore is not checked): drawings without a mark.
+pub(super) fn all_passed(stage: &CamStage) -> DrawingChecks {
+    DrawingChecks {
+        cams: stage
+            .legs
+            .iter()
+            .map(|c| marks::CamChecks {
+                joint: c.joint,
+                leg: c.leg,
+                failed: Vec::new(),
+                not_evaluated: Vec::new(),
+                shaft: None,
+            })
+            .collect(),
+    }
+}
+
 fn sheet(leg: Leg, options: &ExportOptions) -> CamSheet {
     let (design, traj, stage) = reference();
     cam_drawing(
@@ -187,8 +205,9 @@ fn drawn_direction_of_rotation_matches_the_synthesis() {
 #[test]
 fn identical_input_gives_identical_files() {
     let (design, traj, stage) = reference();
-    let a = export_files(design, traj, stage, &ExportOptions::default()).unwrap();
-    let b = export_files(design, traj, stage, &ExportOptions::default()).unwrap();
+    let checks = all_passed(stage);
+    let a = export_files(design, traj, stage, &checks, &ExportOptions::default()).unwrap();
+    let b = export_files(design, traj, stage, &checks, &ExportOptions::default()).unwrap();
     let names: Vec<&str> = a.iter().map(|f| f.0.as_str()).collect();
     assert_eq!(
         names,
@@ -376,7 +395,7 @@ fn oversized_bore_is_refused() {
         keyway: KeyStandard::Din6885,
         ..Default::default()
     };
-    let e = export_files(design, traj, stage, &options).unwrap_err();
+    let e = export_files(design, traj, stage, &all_passed(stage), &options).unwrap_err();
     assert!(matches!(e, ExportError::BoreTooLarge { .. }), "{e}");
     let bad = ExportOptions {
         chordal_tolerance_m: f64::NAN,
@@ -435,4 +454,65 @@ fn each_cam_drawing_marks_its_own_legs_heel_strike() {
         }
     }
     assert_eq!(traj.data_leg, Leg::Left);
+}
+
+/// Issue 25 item 2: a cam that fails a check is drawn with a "NOT FOR MANUFACTURE" note on the NOTES
+/// layer naming the failed checks with value and limit, in the DXF (read back by the `dxf` crate) and in
+/// red in the SVG; a passing cam's files have neither the note nor the layer.
+#[test]
+fn a_failing_cam_is_drawn_with_the_not_for_manufacture_note() {
+    let (design, traj, stage) = reference();
+    let passed = all_passed(stage);
+    let mut failing = passed.clone();
+    let angle = crate::check::Check::at_most(
+        "pressure_angle",
+        34.85f64.to_radians(),
+        30f64.to_radians(),
+        "rad",
+    );
+    failing.cams[0].failed.push(angle);
+    let marked_leg = failing.cams[0].leg;
+    let options = ExportOptions::default();
+    let plain = export_cams(design, traj, stage, &passed, &options).unwrap();
+    let marked = export_cams(design, traj, stage, &failing, &options).unwrap();
+    assert!(plain.legs.iter().all(|l| l.verdict.passes()));
+    for ((name, a), (_, b)) in plain.files.iter().zip(&marked.files) {
+        let is_marked_leg = name.contains(marked_leg.name());
+        let text = String::from_utf8_lossy(b);
+        let mark = "NOT FOR MANUFACTURE: FAILS 1 CHECK";
+        let line = "pressure_angle: 34.85 deg, above the limit 30.00 deg";
+        assert!(
+            !String::from_utf8_lossy(a).contains("NOT FOR MANUFACTURE"),
+            "{name}"
+        );
+        if name.ends_with(".csv") || !is_marked_leg {
+            assert_eq!(a, b, "{name}: unchanged");
+            continue;
+        }
+        assert!(text.contains(mark) && text.contains(line), "{name}");
+        if name.ends_with(".svg") {
+            let at = text.find(mark).unwrap();
+            let group = text[..at].rfind("<g ").unwrap();
+            assert!(text[group..at].contains("id=\"NOTES\""), "{name}");
+            assert!(text[group..at].contains("fill=\"#d00000\""), "red: {name}");
+        }
+        if name.ends_with(".dxf") {
+            let d = dxf::Drawing::load(&mut b.as_slice()).unwrap();
+            assert!(d.layers().any(|l| l.name == "NOTES"));
+            let notes: Vec<(String, f64)> = d
+                .entities()
+                .filter(|e| e.common.layer == "NOTES")
+                .filter_map(|e| match &e.specific {
+                    dxf::entities::EntityType::Text(t) => Some((t.value.clone(), t.text_height)),
+                    _ => None,
+                })
+                .collect();
+            assert_eq!(notes.len(), 2, "{notes:?}");
+            assert_eq!(notes[0].0, mark);
+            assert!((notes[0].1 - 7.0).abs() < 1e-9, "twice the title's height");
+            assert_eq!(notes[1].0, line);
+            let plain = dxf::Drawing::load(&mut a.as_slice()).unwrap();
+            assert!(plain.layers().all(|l| l.name != "NOTES"));
+        }
+    }
 }

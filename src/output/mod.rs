@@ -17,6 +17,11 @@ pub use folder::{
     check_folder_target, replace_folder, OutputFile, FOLDER_NAME_EXTRA_BYTES, MARKER_FILE,
 };
 
+/// What `gaitcam export` appends to the design's name for its default output folder
+/// (`outputs/<design-name>-drawings/`, beside the run folder `outputs/<design-name>/`): the design's name
+/// leaves room for it.
+pub const DRAWINGS_FOLDER_SUFFIX: &str = "-drawings";
+
 #[cfg(test)]
 mod folder_tests;
 

@@ -176,9 +176,17 @@ pub fn run(
                 keyway: crate::export::KeyStandard::for_bore(bore_diameter_m),
                 ..Default::default()
             };
-            match crate::export::export_cams(design, trajectories, stage, &options).and_then(
-                |hip| crate::export::with_knee_cams(design, analysis.knee.as_ref(), &options, hip),
-            ) {
+            let checks = crate::export::DrawingChecks::of(&analysis);
+            match crate::export::export_cams(design, trajectories, stage, &checks, &options)
+                .and_then(|hip| {
+                    crate::export::with_knee_cams(
+                        design,
+                        analysis.knee.as_ref(),
+                        &checks,
+                        &options,
+                        hip,
+                    )
+                }) {
                 Ok(export) => {
                     summaries.push(export.summary());
                     outputs.extend(export.files.into_iter().map(|(name, bytes)| OutputFile {

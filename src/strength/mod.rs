@@ -68,7 +68,7 @@ pub use foot_release::{FootReleaseGeometry, FootReleaseInput};
 pub use load_path::{DriveState, HipLinkage, PhaseLoads};
 pub use material::Material;
 pub use motor::{Motor, MotorKind};
-pub use report::{StrengthReport, WormGearReport};
+pub use report::{is_cam_part_check, StrengthReport, WormGearReport, CAM_PART_CHECKS};
 pub use shaft::{ShaftSpec, ShaftSupports};
 pub use shared_shaft::{OtherCams, SharedShaft};
 pub use step_motor::{PullOutPoint, StepMotor};

@@ -117,6 +117,18 @@ pub struct StrengthReport {
     pub foot_release: Option<FootReleaseReport>,
 }
 
+/// The parts of a cam that its drawing answers for, as the first word of their check ids: the roller
+/// follower running in its groove (`follower.*`), the roller-on-flank contact (`contact.*`) and the cam
+/// shaft in its bore (`shaft.*`). The hip drive's motor and worm and the foot release are other parts.
+pub const CAM_PART_CHECKS: [&str; 3] = ["follower", "contact", "shaft"];
+
+/// True when the check `id` is one of the cam part's own ([`CAM_PART_CHECKS`]).
+pub fn is_cam_part_check(id: &str) -> bool {
+    id.split('.')
+        .next()
+        .is_some_and(|part| CAM_PART_CHECKS.contains(&part))
+}
+
 impl StrengthReport {
     /// The checks that fail.
     pub fn failures(&self) -> impl Iterator<Item = &Check> {

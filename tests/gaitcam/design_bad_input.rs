@@ -293,7 +293,8 @@ fn names_that_leave_the_outputs_folder_or_exceed_the_file_name_limit_are_refused
             &["name: must not start with \".\"", &format!("got \"{bad}\"")],
         );
     }
-    let longest = "n".repeat(235);
+    // 255 bytes less the temporary folders' `.<name>.gaitcam-new-XXXXXX` and export's `-drawings`.
+    let longest = "n".repeat(226);
     let (_dir, ok) = temp_file(
         "ok.toml",
         &thesis_with(
@@ -308,7 +309,7 @@ fn names_that_leave_the_outputs_folder_or_exceed_the_file_name_limit_are_refused
             "name = \"thesis_foot_release\"",
             &format!("name = \"{longest}n\""),
         ),
-        &["name: must be at most 235 bytes", "got 236 bytes"],
+        &["name: must be at most 226 bytes", "got 227 bytes"],
     );
 }
 

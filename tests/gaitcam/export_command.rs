@@ -10,10 +10,13 @@
 //! otherwise that part is skipped with a note.
 
 use crate::common::*;
+use gaitcam::analysis::Analysis;
 use gaitcam::cam::{run_cam_stage, CamSettings};
 use gaitcam::design::{load_design, DesignSource};
+use gaitcam::export::drawing::{Entity, Layer};
 use gaitcam::export::{
-    cam_drawing, dxf_entity_counts, file_stem, ContourForm, DrawingUnits, ExportOptions,
+    dxf_entity_counts, file_stem, marked_cam_drawing, ContourForm, DrawingChecks, DrawingUnits,
+    ExportOptions, KeyStandard,
 };
 use gaitcam::trajectory::{hip_trajectories, Leg};
 use std::path::Path;
@@ -21,20 +24,54 @@ use std::process::Command;
 
 const DESIGN: &str = "designs/thesis_foot_release.toml";
 
-/// What the DXF files must contain, per file name, as the checker reads it.
+/// A design whose cams pass every check their drawings answer for: the reference design with the
+/// optimizer's link lengths (`gaitcam optimize designs/reference_exact.toml`), a 16 mm roller and a light
+/// stated load case that the roller, its contact and a 14 mm shaft carry.
+const PASSING: (&str, &[&str]) = (
+    "designs/reference_exact.toml",
+    &[
+        "load-case.use=override",
+        "load-case.follower-force-peak=\"800 N\"",
+        "load-case.hip-moment-peak=\"8 N*m\"",
+        "load-case.hip-power-peak=\"20 W\"",
+        "hip-cam.roller-diameter=\"16 mm\"",
+        "hip-cam.r1=\"7.5375 in\"",
+        "hip-cam.r3=\"5.92 in\"",
+        "hip-cam.r4=\"2.0842 in\"",
+        "hip-cam.first-guess-r2=\"60.1 mm\"",
+        "hip-cam.first-guess-theta3=\"-70 deg\"",
+    ],
+);
+
+/// What the DXF files must contain, per file name, as the checker reads it: the drawings as `gaitcam
+/// export` makes them (the bore from the shaft check, the NOT FOR MANUFACTURE note of the design's
+/// failed checks, whose texts the checker reads on the NOTES layer).
 fn expectations(units: DrawingUnits, form: ContourForm) -> serde_json::Value {
     let design = load_design(&DesignSource::from_path(&repo().join(DESIGN)).unwrap(), &[]).unwrap();
-    let traj = hip_trajectories(&design).unwrap();
-    let settings = CamSettings::from_design(&design);
-    let stage = run_cam_stage(&settings, &traj, &Leg::BOTH).unwrap();
+    let analysis = Analysis::full(&design).unwrap();
+    let traj = &analysis.trajectories;
+    let stage = analysis.feasible_cams().unwrap();
+    let bore = gaitcam::drive::bore_diameter_m(&design, analysis.drive.as_ref().unwrap());
     let options = ExportOptions {
         units,
         contour: form,
+        bore_diameter_m: bore,
+        keyway: KeyStandard::for_bore(bore),
         ..Default::default()
     };
+    let checks = DrawingChecks::of(&analysis);
     let mut files = serde_json::Map::new();
     for cam in &stage.legs {
-        let sheet = cam_drawing(&design, &settings, traj.leg(cam.leg), cam, &options).unwrap();
+        let (sheet, verdict) = marked_cam_drawing(
+            &design,
+            &stage.settings,
+            traj.leg(cam.leg),
+            cam,
+            &checks,
+            &options,
+        )
+        .unwrap();
+        assert!(!verdict.passes(), "the design fails its pressure angle");
         files.insert(
             format!("{}.dxf", file_stem(cam.leg, units)),
             serde_json::json!({
@@ -42,10 +79,21 @@ fn expectations(units: DrawingUnits, form: ContourForm) -> serde_json::Value {
                 "outer_radius": cam.cam_outer_radius_m * units.per_metre(),
                 "design_hash": design.content_hash,
                 "chordal_tolerance": options.chordal_tolerance_m * units.per_metre(),
+                "notes": note_texts(&sheet.drawing),
             }),
         );
     }
     serde_json::Value::Object(files)
+}
+
+/// The texts on a drawing's NOTES layer, in order.
+fn note_texts(d: &gaitcam::export::drawing::Drawing) -> Vec<String> {
+    d.on(Layer::Notes)
+        .filter_map(|e| match e {
+            Entity::Text { text, .. } => Some(text.clone()),
+            _ => None,
+        })
+        .collect()
 }
 
 fn export(out: &Path, extra: &[&str]) -> Run {
@@ -59,14 +107,10 @@ fn export_writes_both_legs_refuses_to_overwrite_and_repeats_byte_for_byte() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("cams");
     let r = export(&out, &[]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
-    let mut names: Vec<String> = files_in(&out)
-        .iter()
-        .map(|p| p.file_name().unwrap().to_string_lossy().to_string())
-        .collect();
-    names.sort();
+    // The thesis cams fail their checks: drawn, marked NOT FOR MANUFACTURE, exit 1.
+    assert_eq!(r.code, 1, "{}", r.stderr);
     assert_eq!(
-        names,
+        drawing_names(&out),
         [
             "hip_cam_left_mm.dxf",
             "hip_cam_left_mm.svg",
@@ -82,28 +126,28 @@ fn export_writes_both_legs_refuses_to_overwrite_and_repeats_byte_for_byte() {
         .map(|p| std::fs::read(p).unwrap())
         .collect();
 
-    // Existing files are not overwritten without --force, and nothing is touched.
+    // An earlier export is not replaced without --force, and nothing is touched.
     let again = export(&out, &[]);
     assert_eq!(again.code, 2, "{}", again.stdout);
     assert!(
-        again.stderr.contains("exists; pass --force"),
+        again.stderr.contains("exists; --force replaces it"),
         "{}",
         again.stderr
     );
     let forced = export(&out, &["--force"]);
-    assert_eq!(forced.code, 0, "{}", forced.stderr);
+    assert_eq!(forced.code, 1, "{}", forced.stderr);
     let after: Vec<Vec<u8>> = files_in(&out)
         .iter()
         .map(|p| std::fs::read(p).unwrap())
         .collect();
     assert_eq!(before, after, "identical input gives byte-identical files");
-    assert_eq!(files_in(&out).len(), 6, "no temporary files left");
+    assert_eq!(drawing_names(&out).len(), 6, "no temporary files left");
 
     // Only the formats asked for.
     let only = dir.path().join("only");
     let r = export(&only, &["--format", "dxf", "--units", "in"]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
-    assert_eq!(files_in(&only).len(), 2);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(drawing_names(&only).len(), 2);
     assert!(only.join("hip_cam_left_in.dxf").is_file());
 
     // Bad options are bad input.
@@ -133,7 +177,7 @@ fn dxf_files_pass_the_ezdxf_checker() {
         let mut args = vec!["--format", "dxf,csv"];
         args.extend(flags);
         let r = export(&out, &args);
-        assert_eq!(r.code, 0, "{}", r.stderr);
+        assert_eq!(r.code, 1, "drawn, marked: {}", r.stderr);
         if let serde_json::Value::Object(m) = expectations(units, form) {
             expect.extend(m);
         }
@@ -188,7 +232,7 @@ fn svg_files_render_at_true_scale_with_the_cam_in_place() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("cams");
     let r = export(&out, &["--format", "svg,csv"]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(r.code, 1, "drawn, marked: {}", r.stderr);
     let design = load_design(&DesignSource::from_path(&repo().join(DESIGN)).unwrap(), &[]).unwrap();
     let traj = hip_trajectories(&design).unwrap();
     let stage = run_cam_stage(&CamSettings::from_design(&design), &traj, &Leg::BOTH).unwrap();
@@ -362,7 +406,8 @@ fn a_metric_bore_from_the_preferred_sizes_gets_a_metric_keyway() {
         let mut all = vec!["export", "--format", "svg", "--out", out.to_str().unwrap()];
         all.extend_from_slice(args);
         let r = gaitcam(&all);
-        assert_eq!(r.code, 0, "{}", r.stderr);
+        // The reference cams fail their follower check: drawn, marked, exit 1.
+        assert_eq!(r.code, 1, "{}", r.stderr);
         let svg = std::fs::read_to_string(out.join("hip_cam_left_mm.svg")).unwrap();
         (
             r.stderr,
@@ -383,4 +428,346 @@ fn a_metric_bore_from_the_preferred_sizes_gets_a_metric_keyway() {
     assert!(metric.contains("10 x 8 mm KEY, DIN 6885-1"), "{metric}");
     let (_, inch) = keyway_line(&["--bore", "0.75 in"], "inch");
     assert!(inch.contains("3/16 x 3/16 in KEY"), "{inch}");
+}
+
+/// The file names of an export folder, without gaitcam's marker (`.gaitcam-run`), sorted.
+fn drawing_names(out: &Path) -> Vec<String> {
+    let mut names: Vec<String> = files_in(out)
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().to_string())
+        .filter(|n| n != ".gaitcam-run")
+        .collect();
+    names.sort();
+    names
+}
+
+/// Every file of an export folder with its bytes.
+fn contents(out: &Path) -> std::collections::BTreeMap<String, Vec<u8>> {
+    files_in(out)
+        .into_iter()
+        .map(|p| {
+            let bytes = std::fs::read(&p).unwrap();
+            (p.file_name().unwrap().to_string_lossy().to_string(), bytes)
+        })
+        .collect()
+}
+
+/// The texts of the NOTES layer of a DXF file, read back by the `dxf` crate, with their heights.
+fn dxf_notes(path: &Path) -> Vec<(String, f64)> {
+    let d = dxf::Drawing::load_file(path).unwrap();
+    d.entities()
+        .filter(|e| e.common.layer == "NOTES")
+        .filter_map(|e| match &e.specific {
+            dxf::entities::EntityType::Text(t) => Some((t.value.clone(), t.text_height)),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The texts of the NOTES group of an SVG file, and whether the group is red.
+fn svg_notes(path: &Path) -> (Vec<String>, bool) {
+    let svg = std::fs::read_to_string(path).unwrap();
+    let Some(start) = svg
+        .find("id=\"NOTES\"")
+        .map(|i| svg[..i].rfind("<g").unwrap())
+    else {
+        return (Vec::new(), false);
+    };
+    let group = &svg[start..start + svg[start..].find("</g>").unwrap()];
+    // Every text of the group is filled red.
+    let red = group.matches("<text").count() == group.matches("<text fill=\"#d00000\"").count();
+    let texts = group
+        .split("<text")
+        .skip(1)
+        .map(|t| {
+            let body = &t[t.find('>').unwrap() + 1..];
+            body[..body.find("</text>").unwrap()].trim().to_string()
+        })
+        .collect();
+    (texts, red)
+}
+
+/// Issue 25 item 2: the thesis design's cams fail their pressure angle (34.85 deg, limit 30) and
+/// transmission angle (35.45 deg, least 40) and their follower; `export` drew them with exit 0 and no
+/// mark. Now each drawing carries the NOT FOR MANUFACTURE note naming its leg's failed checks, in the DXF
+/// (read back) and in red in the SVG, the failures are listed on stderr and the exit is 1; `--force`
+/// writes the drawings again, still marked. A design whose cams pass has no note and exits 0.
+#[test]
+fn a_failing_cam_is_drawn_marked_not_for_manufacture_and_exits_1() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("cams");
+    let r = export(&out, &[]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    let mut all_lines = Vec::new();
+    for leg in Leg::BOTH {
+        let stem = file_stem(leg, DrawingUnits::Mm);
+        let notes = dxf_notes(&out.join(format!("{stem}.dxf")));
+        assert!(notes.len() >= 2, "{leg:?}: {notes:?}");
+        assert!(
+            notes[0].0.starts_with("NOT FOR MANUFACTURE: FAILS "),
+            "{notes:?}"
+        );
+        assert!((notes[0].1 - 7.0).abs() < 1e-9, "a large heading: 7 mm");
+        let lines: Vec<String> = notes[1..].iter().map(|n| n.0.clone()).collect();
+        // stderr lists the same lines for this leg.
+        let listed = r
+            .stderr
+            .lines()
+            .find(|l| l.starts_with(&format!("{} leg drawn marked", leg.name())))
+            .unwrap_or_else(|| panic!("{}", r.stderr));
+        for l in &lines {
+            assert!(listed.contains(l.as_str()), "{l} not in {listed}");
+        }
+        let (svg_texts, red) = svg_notes(&out.join(format!("{stem}.svg")));
+        assert!(red, "the SVG's note is red");
+        assert_eq!(
+            svg_texts,
+            notes.iter().map(|n| n.0.clone()).collect::<Vec<_>>()
+        );
+        all_lines.extend(lines);
+    }
+    for want in [
+        "pressure_angle: 34.85 deg, above the limit 30.00 deg",
+        "transmission_angle.min: 35.45 deg, below the least 40.00 deg",
+        "follower.diameter: 15.24 mm, below the least 35.00 mm",
+    ] {
+        assert!(all_lines.iter().any(|l| l == want), "{want}: {all_lines:?}");
+    }
+    // Only the cam's own checks: the foot-release motor fails too, but it is not part of the cam.
+    assert!(
+        all_lines.iter().all(|l| !l.starts_with("motor.")),
+        "{all_lines:?}"
+    );
+
+    // --force replaces the set and keeps the mark.
+    let before = contents(&out);
+    let forced = export(&out, &["--force"]);
+    assert_eq!(forced.code, 1, "{}", forced.stderr);
+    assert!(forced.stderr.contains("NOT FOR MANUFACTURE"));
+    assert_eq!(contents(&out), before);
+
+    // A design whose cams pass every check: no note, no NOTES layer, exit 0.
+    let passing = dir.path().join("passing");
+    let mut args = vec![
+        "export",
+        PASSING.0,
+        "--out",
+        passing.to_str().unwrap(),
+        "--format",
+        "dxf,svg",
+    ];
+    for s in PASSING.1 {
+        args.extend(["--set", *s]);
+    }
+    let ok = gaitcam(&args);
+    assert_eq!(ok.code, 0, "{}", ok.stderr);
+    assert!(!ok.stderr.contains("NOT FOR MANUFACTURE"), "{}", ok.stderr);
+    for leg in Leg::BOTH {
+        let stem = file_stem(leg, DrawingUnits::Mm);
+        let dxf_text = std::fs::read_to_string(passing.join(format!("{stem}.dxf"))).unwrap();
+        assert!(!dxf_text.contains("NOT FOR MANUFACTURE") && !dxf_text.contains("NOTES"));
+        let svg = std::fs::read_to_string(passing.join(format!("{stem}.svg"))).unwrap();
+        assert!(!svg.contains("NOT FOR MANUFACTURE") && !svg.contains("NOTES"));
+    }
+}
+
+/// Issue 25 item 3: `--bore "10 mm"` was drawn without a word, though the cam shaft needs at least
+/// 31.55 mm (the thesis design's simulated loads). It is drawn marked (a `bore.diameter` line in both
+/// files), with the message in mm and exit 1; a bore of at least the least diameter adds no line.
+#[test]
+fn a_bore_below_the_shafts_least_diameter_is_marked() {
+    let dir = tempfile::tempdir().unwrap();
+    let small = dir.path().join("small");
+    let r = export(&small, &["--bore", "10 mm", "--format", "dxf,svg"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stderr
+            .contains("bore 10.00 mm below the cam shaft's least diameter 31.55 mm"),
+        "{}",
+        r.stderr
+    );
+    let line = "bore.diameter: 10.00 mm, below the least 31.55 mm";
+    for leg in Leg::BOTH {
+        let stem = file_stem(leg, DrawingUnits::Mm);
+        let notes = dxf_notes(&small.join(format!("{stem}.dxf")));
+        assert!(notes.iter().any(|n| n.0 == line), "{notes:?}");
+        let (svg_texts, _) = svg_notes(&small.join(format!("{stem}.svg")));
+        assert!(svg_texts.iter().any(|t| t == line), "{svg_texts:?}");
+    }
+    // In inches, the same check in inches.
+    let inch = dir.path().join("inch");
+    let r = export(
+        &inch,
+        &["--bore", "10 mm", "--units", "in", "--format", "dxf"],
+    );
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stderr
+            .contains("bore 0.3937 in below the cam shaft's least diameter 1.2421 in"),
+        "{}",
+        r.stderr
+    );
+    // 32 mm (the preferred size the shaft check selected) is no failure of the bore.
+    let enough = dir.path().join("enough");
+    let r = export(&enough, &["--bore", "32 mm", "--format", "dxf"]);
+    assert!(!r.stderr.contains("bore.diameter"), "{}", r.stderr);
+    let notes = dxf_notes(&enough.join("hip_cam_left_mm.dxf"));
+    assert!(notes.iter().all(|n| !n.0.starts_with("bore.")), "{notes:?}");
+}
+
+/// Issue 25 item 3: a bore too large for the cam was reported in metres ("diameter 0.060000 m"); the
+/// message now gives the sizes in the drawing's units, and nothing is written.
+#[test]
+fn a_too_large_bore_is_reported_in_millimetres() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("big");
+    let r = export(&out, &["--bore", "60 mm"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(r.stderr.contains("drawings NOT MADE"), "{}", r.stderr);
+    assert!(
+        r.stderr.contains("the bore (diameter 60.00 mm"),
+        "{}",
+        r.stderr
+    );
+    assert!(!r.stderr.contains("0.060000 m"), "{}", r.stderr);
+    assert!(files_in(&out).is_empty());
+    let r = export(&out, &["--bore", "60 mm", "--units", "in"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("the bore (diameter 2.3622 in"),
+        "{}",
+        r.stderr
+    );
+}
+
+/// Temporary folders gaitcam left beside `out` (not its lock file).
+fn temporaries(out: &Path) -> Vec<String> {
+    let prefix = format!(".{}.gaitcam-", out.file_name().unwrap().to_string_lossy());
+    std::fs::read_dir(out.parent().unwrap())
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().to_string())
+        .filter(|n| n.starts_with(&prefix) && !n.ends_with("-lock"))
+        .collect()
+}
+
+/// Issue 25 item 19: an export's drawings are one set. Without --force an earlier export is refused
+/// (exit 2) and left as it was; a folder holding a file of the user's own is refused with --force too;
+/// an export that fails after its analysis leaves the earlier set; with --force the set is replaced
+/// whole (a file of the earlier set that the new one does not write is gone, no temporary folder stays);
+/// and kill -9 at any moment of `export --force` leaves the earlier set or the new one, never a mix,
+/// and no leftover that stops the next export.
+#[test]
+fn export_force_replaces_the_set_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("cams");
+    let first = export(&out, &["--quiet"]);
+    assert!(first.code <= 1, "{}", first.stderr);
+    let earlier = contents(&out);
+    assert_eq!(drawing_names(&out).len(), 6);
+
+    let refused = export(&out, &["--quiet"]);
+    assert_eq!(refused.code, 2, "{}", refused.stderr);
+    assert!(
+        refused.stderr.contains("exists; --force replaces it"),
+        "{}",
+        refused.stderr
+    );
+    assert_eq!(contents(&out), earlier);
+
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let theirs = export(&out, &["--quiet", "--force"]);
+    assert_eq!(theirs.code, 2, "{}", theirs.stderr);
+    assert!(theirs.stderr.contains("notes.txt"), "{}", theirs.stderr);
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    std::fs::remove_file(out.join("notes.txt")).unwrap();
+    assert_eq!(contents(&out), earlier);
+
+    // A roller so large that a flank has a cusp: no drawing can be made, the earlier set stays.
+    let failed = export(
+        &out,
+        &[
+            "--quiet",
+            "--force",
+            "--set",
+            "hip-cam.roller-diameter=2 in",
+        ],
+    );
+    assert_eq!(failed.code, 1, "{}", failed.stderr);
+    assert_eq!(contents(&out), earlier);
+
+    // Replaced whole: the DXF files only now, the SVG and CSV files of the earlier set gone.
+    let only_dxf = [
+        "--quiet",
+        "--force",
+        "--format",
+        "dxf",
+        "--tolerance",
+        "0.005 mm",
+    ];
+    let replaced = export(&out, &only_dxf);
+    assert!(replaced.code <= 1, "{}", replaced.stderr);
+    assert_eq!(
+        drawing_names(&out),
+        ["hip_cam_left_mm.dxf", "hip_cam_right_mm.dxf"]
+    );
+    let newer = contents(&out);
+    assert_ne!(newer["hip_cam_left_mm.dxf"], earlier["hip_cam_left_mm.dxf"]);
+    assert_eq!(temporaries(&out), Vec::<String>::new());
+
+    // kill -9 during export --force, alternating between the two sets: each kill leaves one of them
+    // whole. The kills are spread over one export's duration, most of them late, where it writes.
+    let args = vec![
+        "export",
+        DESIGN,
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+        "--force",
+    ];
+    let started = std::time::Instant::now();
+    assert!(gaitcam(&args).code <= 1);
+    let duration = started.elapsed();
+    let sets = [earlier.clone(), newer.clone()];
+    assert!(contents(&out) == sets[0]);
+    let mut kills_while_writing = 0;
+    for k in 0..12u32 {
+        let mut a = args.clone();
+        if k % 2 == 0 {
+            a.extend(&only_dxf[2..]);
+        }
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_gaitcam"))
+            .args(&a)
+            .current_dir(repo())
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let at = duration.mul_f64(0.5 + 0.05 * f64::from(k));
+        let t0 = std::time::Instant::now();
+        while t0.elapsed() < at && child.try_wait().unwrap().is_none() {
+            if !temporaries(&out).is_empty() {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_micros(200));
+        }
+        kills_while_writing += usize::from(!temporaries(&out).is_empty());
+        let _ = child.kill();
+        let _ = child.wait();
+        let now = contents(&out);
+        assert!(
+            sets.contains(&now),
+            "kill {k}: a mixed set: {:?}",
+            now.keys().collect::<Vec<_>>()
+        );
+    }
+    eprintln!("{kills_while_writing} of 12 kills while the new set was being written");
+    // No leftover stops the next export, and none stays after it.
+    let after = gaitcam(&args);
+    assert!(after.code <= 1, "{}", after.stderr);
+    assert_eq!(contents(&out), sets[0]);
+    assert_eq!(temporaries(&out), Vec::<String>::new());
 }

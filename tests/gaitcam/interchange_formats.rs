@@ -76,7 +76,8 @@ fn interchange_files_open_in_readers_written_to_their_formats() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x");
     let r = export_all(&out);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    // The thesis cams fail their checks: the files are written, the chord DXF marked, exit 1.
+    assert_eq!(r.code, 1, "{}", r.stderr);
     for leg in ["right", "left"] {
         // SolidWorks curves: "x y z" per line, z = 0, CR LF, one point per distinct sample.
         for curve in ["inner_flank", "outer_flank", "pitch"] {
@@ -160,7 +161,8 @@ fn chord_dxf_passes_ezdxf_against_the_points_csv() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x");
     let r = export_all(&out);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    // The thesis cams fail their checks: the files are written, the chord DXF marked, exit 1.
+    assert_eq!(r.code, 1, "{}", r.stderr);
     let python_ok = Command::new("python3")
         .args(["-c", "import ezdxf"])
         .output()
@@ -244,7 +246,11 @@ fn a_mot_file_without_a_joint_column_is_refused_by_name() {
 fn the_device_motion_fits_back_to_its_series() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x");
-    assert_eq!(export_all(&out).code, 0);
+    assert_eq!(
+        export_all(&out).code,
+        1,
+        "written, the cams marked as failing"
+    );
     let mot = out.join("device_motion.mot");
     let r = gaitcam(&[
         "fit",

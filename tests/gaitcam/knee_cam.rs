@@ -112,7 +112,14 @@ fn export_draws_both_joints_and_ezdxf_reads_the_knee_cams() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("cams");
     let r = gaitcam(&["export", KNEE_RELEASE, "--out", out.to_str().unwrap()]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    // Both joints' cams fail their follower (and the hip cam its contact stress): drawn, marked, exit 1.
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stderr
+            .contains("right leg knee cam drawn marked NOT FOR MANUFACTURE"),
+        "{}",
+        r.stderr
+    );
     for joint in ["hip", "knee"] {
         for leg in ["right", "left"] {
             for ext in [".dxf", ".svg", "_points.csv"] {

@@ -85,7 +85,13 @@ fn export_force_does_not_pass_a_dangling_symlink() {
         args.extend_from_slice(force);
         let r = gaitcam(&args);
         assert_eq!(r.code, 2, "{force:?}: {}", r.stderr);
-        assert!(r.stderr.contains("a symbolic link"), "{}", r.stderr);
+        // Without --force the folder is an earlier export; with it, the link is not gaitcam's file.
+        let why = if force.is_empty() {
+            "exists; --force replaces it"
+        } else {
+            "hip_cam_left_mm.dxf"
+        };
+        assert!(r.stderr.contains(why), "{}", r.stderr);
     }
     assert!(!pointee.exists(), "the write did not go through the link");
     assert_eq!(files_in(&out), [link], "refused before writing anything");

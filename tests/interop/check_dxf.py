@@ -18,7 +18,8 @@ PATH is a .dxf file or a folder (every *.dxf in it). For every file:
 
 With --expect (JSON written by the Rust test, keyed by file name): the entity counts per layer and type,
 the outer radius R (drawing units, within 1e-9 R) and the design hash in the title block are checked
-against it too. When the CSV points file of the same cam lies beside the DXF, every exact flank point in it
+against it too, and, where it gives "notes", the texts of the NOT FOR MANUFACTURE note on the red layer
+NOTES (none for a cam that passes its checks). When the CSV points file of the same cam lies beside the DXF, every exact flank point in it
 must lie within the chordal tolerance (--expect, else 0.01 mm) of the groove's pieces. Exit status 0 when every file passes, 1 otherwise, 2 on bad usage or missing ezdxf.
 """
 
@@ -234,6 +235,14 @@ def check_file(path, expect):
                 problems.append(f"outer radius {r}, expected {e['outer_radius']}")
             if e["design_hash"] not in texts:
                 problems.append(f"title block lacks the design hash {e['design_hash']}")
+            if "notes" in e:
+                notes_text = [t.dxf.text for t in msp.query('TEXT[layer=="NOTES"]')]
+                if notes_text != e["notes"]:
+                    problems.append(f"NOTES layer reads {notes_text}, expected {e['notes']}")
+                if notes_text and doc.layers.get("NOTES").dxf.color != 1:
+                    problems.append("the NOTES layer is not red (ACI 1)")
+                if notes_text:
+                    notes.append(f"NOTES: {notes_text[0]}")
     total = sum(sum(c.values()) for c in counts.values())
     per_layer = ", ".join(f"{l} {dict(counts[l])}" for l in LAYERS if counts[l])
     notes.append(f"{total} entities: {per_layer}")
