@@ -1,13 +1,13 @@
 //! `gaitcam cam DESIGN`: the hip cam of each leg with every kinematic check, and the knee cam of each leg
 //! when the design has a `[knee-cam]`.
 
-use super::{load, Failure, Format, Outcome};
+use super::{Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
 use gaitcam::analysis::{Analysis, Scope};
 use gaitcam::cam::{cam_charts, infeasible_report, points_csv, report_text};
-use gaitcam::design::Override;
-use gaitcam::output::write_atomic;
+use gaitcam::design::{load_design, DesignSource, Override};
+use gaitcam::output::{check_replaceable, refuse_inputs_inside, replace_folder, OutputFile};
 use gaitcam::trajectory::Leg;
 use std::path::PathBuf;
 
@@ -31,7 +31,8 @@ pub struct CamArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
-    /// Write SVG plots (profile, r2, pressure angle, transmission angle, SVAJ) to this folder.
+    /// Write SVG plots (profile, r2, pressure angle, transmission angle, SVAJ) as this folder, replaced
+    /// whole (a folder holding files of your own is refused).
     #[arg(long)]
     plot: Option<PathBuf>,
 }
@@ -44,7 +45,15 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
             value: n.to_string(),
         });
     }
-    let design = load(args.design.as_deref(), &set)?;
+    let source = match args.design.as_deref() {
+        Some(p) => DesignSource::from_path(p)?,
+        None => DesignSource::builtin(),
+    };
+    let design = load_design(&source, &set)?;
+    if let Some(dir) = &args.plot {
+        refuse_inputs_inside(dir, &design.input_files(&source))?;
+        check_replaceable(dir)?;
+    }
     let legs: Vec<Leg> = match args.leg {
         LegChoice::Left => vec![Leg::Left],
         LegChoice::Right => vec![Leg::Right],
@@ -80,12 +89,14 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
     if args.plot.is_some() {
         for (settings, stage) in &stages {
             for leg in &stage.legs {
-                charts.extend(cam_charts(
-                    &design.name,
-                    settings,
-                    leg,
-                    design.gait.toe_off_fraction,
-                )?);
+                charts.extend(
+                    cam_charts(&design.name, settings, leg, design.gait.toe_off_fraction)?
+                        .into_iter()
+                        .map(|(name, svg)| OutputFile {
+                            name,
+                            bytes: svg.into_bytes(),
+                        }),
+                );
             }
         }
     }
@@ -105,9 +116,11 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
         Format::Text => printer.result(&report_text(&report)),
     }
     if let Some(dir) = &args.plot {
-        for (name, svg) in &charts {
-            write_atomic(&dir.join(name), svg.as_bytes(), true)?;
-        }
+        let about = format!(
+            "gaitcam cam --plot, design {}, hash {}",
+            design.name, design.content_hash
+        );
+        replace_folder(dir, &charts, &about)?;
         printer.note(&format!(
             "{} plots written to {}",
             charts.len(),

@@ -1,12 +1,12 @@
 //! `gaitcam simulate [DESIGN]`: the walking dynamics of a design (normal walking).
 
-use super::{load, Failure, Format, Outcome};
+use super::{Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
-use gaitcam::design::Override;
+use gaitcam::design::{load_design, DesignSource, Override};
 use gaitcam::dynamics::settings::Variant;
 use gaitcam::dynamics::{report, simulate, Outcome as Walk};
-use gaitcam::output::write_atomic;
+use gaitcam::output::{check_replaceable, refuse_inputs_inside, replace_folder, OutputFile};
 use std::path::PathBuf;
 
 /// A variant's name as `Variant::name` spells it.
@@ -37,13 +37,22 @@ pub struct SimulateArgs {
     /// Output format: text, json (dynamics.json) or csv (the time series).
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
-    /// Write dynamics.json, dynamics.csv and the SVG charts into this folder.
+    /// Write dynamics.json, dynamics.csv and the SVG charts as this folder, replaced whole (a folder
+    /// holding files of your own is refused).
     #[arg(long, value_name = "DIR")]
     plot: Option<PathBuf>,
 }
 
 pub fn run(args: &SimulateArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
-    let mut design = load(args.design.as_deref(), set)?;
+    let source = match args.design.as_deref() {
+        Some(p) => DesignSource::from_path(p)?,
+        None => DesignSource::builtin(),
+    };
+    let mut design = load_design(&source, set)?;
+    if let Some(dir) = &args.plot {
+        refuse_inputs_inside(dir, &design.input_files(&source))?;
+        check_replaceable(dir)?;
+    }
     if let Some(v) = args.variant {
         design.dynamics.variant = v;
     }
@@ -59,9 +68,15 @@ pub fn run(args: &SimulateArgs, set: &[Override], printer: &Printer) -> Result<O
         }
     };
     if let Some(dir) = &args.plot {
-        for (name, bytes) in report::files(&design.name, &sim)? {
-            write_atomic(&dir.join(&name), &bytes, true)?;
-        }
+        let files: Vec<OutputFile> = report::files(&design.name, &sim)?
+            .into_iter()
+            .map(|(name, bytes)| OutputFile { name, bytes })
+            .collect();
+        let about = format!(
+            "gaitcam simulate --plot, design {}, hash {}",
+            design.name, design.content_hash
+        );
+        replace_folder(dir, &files, &about)?;
         printer.note(&format!("dynamics files written to {}", dir.display()));
     }
     match args.format {

@@ -11,6 +11,7 @@ mod builtin;
 mod cam_fields;
 mod drive_fields;
 mod dynamics_fields;
+mod inputs;
 mod key_points;
 mod overrides;
 mod problems;

@@ -28,15 +28,25 @@ pub enum WriteError {
         /// What it is, in words ("a symbolic link", "a device", ...).
         kind: &'static str,
     },
-    /// The output folder exists and holds files that gaitcam did not write.
-    #[error("{path} exists and is not a gaitcam run folder (no {marker}; it holds {foreign}): refusing to replace it; remove it or choose another --out")]
+    /// The output folder holds something that gaitcam did not write, or changed since: the folder is
+    /// never replaced, and nothing in it is deleted.
+    #[error("refusing to replace {}: {} {why}; nothing was deleted: move it out, or choose another output folder", path.display(), path.join(entry).display())]
     NotOurs {
         /// The folder.
         path: PathBuf,
-        /// The marker file a gaitcam run folder holds.
-        marker: &'static str,
-        /// The first entry that no gaitcam run writes.
-        foreign: String,
+        /// The first such entry, relative to the folder (`/` separates a subfolder).
+        entry: String,
+        /// What shows that it is not gaitcam's.
+        why: Foreign,
+    },
+    /// An input of the run (the design file, or a file it reads) lies inside the output folder that the
+    /// run would replace.
+    #[error("refusing to write {}: it holds {}, an input of this run, which replacing the folder would delete; move the input out, or choose another output folder", folder.display(), input.display())]
+    InputInside {
+        /// The output folder.
+        folder: PathBuf,
+        /// The input file.
+        input: PathBuf,
     },
     /// The output folder's path does not end in a folder name (`.`, `..`, `/`), or the name is too long
     /// for the temporary folders beside it.
@@ -53,6 +63,32 @@ pub enum WriteError {
         /// The name.
         name: String,
     },
+}
+
+/// Why an entry of an output folder shows that the folder is not gaitcam's to replace.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum Foreign {
+    /// The folder has no marker: only an empty folder without one is replaced.
+    #[error(
+        "is not gaitcam's: the folder has no {} marker, so it is not a gaitcam run folder",
+        super::MARKER_FILE
+    )]
+    NoMarker,
+    /// The marker is not a manifest this gaitcam can check.
+    #[error("is not a manifest this gaitcam can check ({0})")]
+    BadManifest(String),
+    /// A file that the folder's manifest does not list.
+    #[error("was not written by gaitcam (the folder's manifest does not list it)")]
+    Unlisted,
+    /// A file of the manifest whose size or SHA-256 differs from what gaitcam wrote.
+    #[error("has changed since gaitcam wrote it")]
+    Changed,
+    /// A folder that holds no file of the manifest.
+    #[error("is a folder that gaitcam did not write")]
+    Folder,
+    /// A symbolic link, a FIFO, a device or a socket.
+    #[error("is {0}, which gaitcam never writes")]
+    NotRegular(&'static str),
 }
 
 impl WriteError {

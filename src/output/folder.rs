@@ -1,26 +1,31 @@
-//! One run's output folder, replaced whole: every file written into a fresh temporary folder beside the
-//! target, then swapped in (the old folder renamed away, the new one renamed in, the old one removed),
-//! under an exclusive lock on a lock file beside the target so that two runs cannot interleave.
+//! One output folder, replaced whole: every file written into a fresh temporary folder beside the
+//! target, then swapped in (the old folder renamed away, the new one renamed in, the old one's files
+//! removed), under an exclusive lock on the folder that holds the target (the directory itself: no lock
+//! file), so that two runs cannot interleave.
+//!
+//! A folder is replaced only when it is ours: it holds the marker [`MARKER_FILE`], and every entry in it
+//! is a file of that manifest with the size and SHA-256 gaitcam wrote (or a folder holding only such
+//! files); or it is an empty folder. Anything else (a file of the user's, a changed drawing, an extra
+//! folder, a symbolic link, a folder without a marker that is not empty) refuses the write, naming the
+//! entry; nothing is deleted.
 //!
 //! A run killed before the swap leaves the previous folder complete, plus a temporary folder that the
-//! next run on the same target removes. A folder is replaced only when it is ours: it holds the marker
-//! [`MARKER_FILE`], or every file in it is one this run writes (an older gaitcam's run, or `gaitcam
-//! export` into `drawings/`). Anything else is refused, never deleted.
+//! next write beside it removes (the files its manifest names, nothing else).
 
+use super::manifest::{self, is_plain_name, manifest_text, remove_listed, Ownership};
 use super::WriteError;
+pub use manifest::MARKER_FILE;
 use std::collections::BTreeSet;
 use std::ffi::{OsStr, OsString};
 use std::fs::File;
 use std::io::Write;
 use std::path::{Component, Path, PathBuf};
 
-/// The marker and manifest of a gaitcam run folder: which files the run wrote.
-pub const MARKER_FILE: &str = ".gaitcam-run";
-
-/// Temporary folders of new and of replaced runs, and the lock file: `.<name>` + the tag.
+/// Temporary folders of new and of replaced runs: `.<name>` + the tag + random characters.
 const NEW_TAG: &str = ".gaitcam-new-";
 const OLD_TAG: &str = ".gaitcam-old-";
-const LOCK_TAG: &str = ".gaitcam-lock";
+/// The lock file an older gaitcam left beside a folder: removed when found empty.
+const LEGACY_LOCK_TAG: &str = ".gaitcam-lock";
 /// Random characters tempfile appends to a temporary folder's name.
 const RANDOM_CHARS: usize = 6;
 
@@ -71,6 +76,12 @@ fn split(path: &Path) -> Result<(PathBuf, &OsStr), WriteError> {
     Ok((parent, name))
 }
 
+/// The folder `path` names, as written but without a trailing `.` (`x/.` is `x`): what is replaced, and
+/// the path that messages name.
+fn folder_of(path: &Path) -> PathBuf {
+    path.components().collect()
+}
+
 /// `.<name><tag>`.
 fn tagged(name: &OsStr, tag: &str) -> OsString {
     let mut s = OsString::from(".");
@@ -83,8 +94,8 @@ fn tagged(name: &OsStr, tag: &str) -> OsString {
 /// allowed length, and it does not exist or is a folder (not a symbolic link, file or device).
 pub fn check_folder_target(path: &Path) -> Result<(), WriteError> {
     // `dir/link/.` would look through the link: look at `dir/link` itself.
-    let (parent, name) = split(path)?;
-    match std::fs::symlink_metadata(parent.join(name)) {
+    split(path)?;
+    match std::fs::symlink_metadata(folder_of(path)) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
         Err(e) => Err(WriteError::io(path)(e)),
         Ok(m) if m.file_type().is_dir() => Ok(()),
@@ -114,8 +125,38 @@ fn builder(prefix: &OsStr, mode: u32) -> tempfile::Builder<'_, 'static> {
     b
 }
 
-/// Writes `files` as the folder `path`, replacing a previous run's folder whole; `about` is a line for
-/// the manifest (the design). Returns the paths written, in order. See the module documentation.
+/// Checks, before any work, that `path` can be replaced as an output folder: [`check_folder_target`],
+/// and what stands there is nothing, an empty folder, or a gaitcam folder exactly as its manifest says
+/// ([`WriteError::NotOurs`] otherwise, naming the first entry that is not). Writes nothing.
+/// [`replace_folder`] checks again, under its lock.
+pub fn check_replaceable(path: &Path) -> Result<(), WriteError> {
+    check_folder_target(path)?;
+    manifest::ownership(&folder_of(path)).map(|_| ())
+}
+
+/// Refuses ([`WriteError::InputInside`]) when one of `inputs` (the files a run reads) lies inside the
+/// folder `path` that the run would replace, comparing canonical paths (symbolic links resolved). Inputs
+/// that cannot be resolved, and a folder that does not exist yet, hold nothing.
+pub fn refuse_inputs_inside(path: &Path, inputs: &[PathBuf]) -> Result<(), WriteError> {
+    split(path)?;
+    let Ok(folder) = folder_of(path).canonicalize() else {
+        return Ok(());
+    };
+    for input in inputs {
+        if input.canonicalize().is_ok_and(|i| i.starts_with(&folder)) {
+            return Err(WriteError::InputInside {
+                folder: path.to_path_buf(),
+                input: input.clone(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Writes `files` as the folder `path`, replacing a previous gaitcam folder there whole; `about` is a
+/// line for the manifest (the design). Returns the paths written, in order. See the module
+/// documentation: a folder that is not ours is refused, and a failed write (a full disk) leaves the
+/// previous folder, or nothing, and no temporary folder.
 pub fn replace_folder(
     path: &Path,
     files: &[OutputFile],
@@ -123,57 +164,62 @@ pub fn replace_folder(
 ) -> Result<Vec<PathBuf>, WriteError> {
     check_folder_target(path)?;
     let (parent, name) = split(path)?;
-    let target = parent.join(name);
-    let names = checked_names(files)?;
-    std::fs::create_dir_all(&parent).map_err(WriteError::io(&parent))?;
-    let _lock = lock(&parent.join(tagged(name, LOCK_TAG)))?;
-    remove_stale(&parent, name);
-    let new = builder(&tagged(name, NEW_TAG), 0o777)
-        .tempdir_in(&parent)
-        .map_err(WriteError::io(&parent))?;
-    write_new(
-        &new.path().join(MARKER_FILE),
-        manifest(about, files).as_bytes(),
-    )?;
-    for f in files {
-        let p = new.path().join(&f.name);
-        if let Some(dir) = p.parent() {
-            std::fs::create_dir_all(dir).map_err(WriteError::io(dir))?;
+    let target = folder_of(path);
+    checked_names(files)?;
+    let created = create_parents(&parent)?;
+    let written = (|| {
+        let _lock = lock(&parent)?;
+        remove_stale(&parent, name);
+        // Refuse before writing anything; checked again just before the swap.
+        manifest::ownership(&target)?;
+        let new = builder(&tagged(name, NEW_TAG), 0o777)
+            .tempdir_in(&parent)
+            .map_err(WriteError::io(&parent))?;
+        write_new(
+            &new.path().join(MARKER_FILE),
+            manifest_text(about, files).as_bytes(),
+        )?;
+        for f in files {
+            let p = new.path().join(&f.name);
+            if let Some(dir) = p.parent() {
+                std::fs::create_dir_all(dir).map_err(WriteError::io(dir))?;
+            }
+            write_new(&p, &f.bytes)?;
         }
-        write_new(&p, &f.bytes)?;
+        swap_in(&target, &parent, name, new)
+    })();
+    if written.is_err() {
+        // Deepest first: the folders this call made for the target's parent, now empty again.
+        for dir in created.iter().rev() {
+            let _ = std::fs::remove_dir(dir);
+        }
     }
-    swap_in(&target, &parent, name, new, &names)?;
+    written?;
     Ok(files.iter().map(|f| path.join(&f.name)).collect())
 }
 
-/// The text of the marker file.
-fn manifest(about: &str, files: &[OutputFile]) -> String {
-    let mut s = format!(
-        "# gaitcam run folder ({about}): the next `gaitcam run` to this folder replaces it whole; keep no other files here.\n"
-    );
-    for f in files {
-        s.push_str(&f.name);
-        s.push('\n');
-    }
-    s
+/// Creates `dir` and the folders above it; returns those it made, outermost first.
+fn create_parents(dir: &Path) -> Result<Vec<PathBuf>, WriteError> {
+    let missing: Vec<PathBuf> = dir
+        .ancestors()
+        .take_while(|a| !a.as_os_str().is_empty() && std::fs::symlink_metadata(a).is_err())
+        .map(Path::to_path_buf)
+        .collect();
+    std::fs::create_dir_all(dir).map_err(WriteError::io(dir))?;
+    Ok(missing.into_iter().rev().collect())
 }
 
-/// The files' names, each a plain relative path inside the folder.
-fn checked_names(files: &[OutputFile]) -> Result<BTreeSet<String>, WriteError> {
+/// Every file name a plain relative path inside the folder, printable, none twice.
+fn checked_names(files: &[OutputFile]) -> Result<(), WriteError> {
     let mut names = BTreeSet::new();
     for f in files {
-        let plain = !f.name.is_empty()
-            && f.name != MARKER_FILE
-            && Path::new(&f.name)
-                .components()
-                .all(|c| matches!(c, Component::Normal(_)));
-        if !plain || !names.insert(f.name.clone()) {
+        if !is_plain_name(&f.name) || !names.insert(f.name.as_str()) {
             return Err(WriteError::BadName {
                 name: f.name.clone(),
             });
         }
     }
-    Ok(names)
+    Ok(())
 }
 
 /// Creates `path` (it must not exist), writes and syncs it.
@@ -187,28 +233,43 @@ fn write_new(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
     .map_err(io)
 }
 
-/// An exclusive lock on the lock file beside the folder, held until the returned file is dropped.
-fn lock(path: &Path) -> Result<File, WriteError> {
-    super::check_target(path, true)?;
-    let file = std::fs::OpenOptions::new()
-        .create(true)
-        .truncate(false)
-        .write(true)
-        .open(path)
-        .map_err(WriteError::io(path))?;
-    fs4::FileExt::lock(&file).map_err(WriteError::io(path))?;
+/// An exclusive lock on the folder `dir` itself (the directory, opened for reading), held until the
+/// returned handle is dropped: writes beside each other in `dir` take turns, and no lock file is left.
+fn lock(dir: &Path) -> Result<File, WriteError> {
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(windows)]
+    {
+        // FILE_FLAG_BACKUP_SEMANTICS: the flag Windows needs to open a directory.
+        use std::os::windows::fs::OpenOptionsExt;
+        options.custom_flags(0x0200_0000);
+    }
+    let file = options.open(dir).map_err(WriteError::io(dir))?;
+    fs4::FileExt::lock(&file).map_err(WriteError::io(dir))?;
     Ok(file)
 }
 
-/// Removes the temporary folders that killed runs on this target left behind (ours only: the tag, the
-/// random part, and a marker inside or nothing at all). Runs under the lock, so no live run owns them.
+/// Removes what killed runs on this target left behind: temporary folders (the tag and the random
+/// part), of which only the files their manifest names go (a half-written last file included), and
+/// the empty lock file of an older gaitcam. Runs under the lock, so no live run owns them.
 fn remove_stale(parent: &Path, name: &OsStr) {
     let Ok(entries) = std::fs::read_dir(parent) else {
         return;
     };
     let tags = [tagged(name, NEW_TAG), tagged(name, OLD_TAG)];
+    let legacy_lock = tagged(name, LEGACY_LOCK_TAG);
     for entry in entries.flatten() {
         let file_name = entry.file_name();
+        let p = entry.path();
+        let Ok(file_type) = entry.file_type() else {
+            continue;
+        };
+        if file_name == legacy_lock {
+            if file_type.is_file() && entry.metadata().is_ok_and(|m| m.len() == 0) {
+                let _ = std::fs::remove_file(&p);
+            }
+            continue;
+        }
         let bytes = file_name.as_encoded_bytes();
         let is_temp = tags.iter().any(|t| {
             let t = t.as_encoded_bytes();
@@ -216,40 +277,40 @@ fn remove_stale(parent: &Path, name: &OsStr) {
                 && bytes.starts_with(t)
                 && bytes[t.len()..].iter().all(u8::is_ascii_alphanumeric)
         });
-        let p = entry.path();
-        let is_dir = entry.file_type().is_ok_and(|t| t.is_dir());
-        if is_temp && is_dir && (p.join(MARKER_FILE).is_file() || is_empty(&p)) {
-            let _ = std::fs::remove_dir_all(&p);
+        if !is_temp || !file_type.is_dir() {
+            continue;
+        }
+        match manifest::read_marker(&p) {
+            // No marker: removed only when empty.
+            Ok(None) => remove_listed(&p, &[]),
+            Ok(Some(text)) => {
+                if let Some(names) = manifest::listed_names(&text) {
+                    remove_listed(&p, &names);
+                }
+            }
+            Err(_) => {}
         }
     }
 }
 
-fn is_empty(dir: &Path) -> bool {
-    std::fs::read_dir(dir).is_ok_and(|mut e| e.next().is_none())
-}
-
-/// Renames the finished folder `new` to `path`; a previous folder there is renamed away first (if it is
-/// ours) and removed after.
+/// Renames the finished folder `new` to `path`; a previous folder there, checked again to be ours, is
+/// renamed away first and its files removed after.
 fn swap_in(
     path: &Path,
     parent: &Path,
     name: &OsStr,
     new: tempfile::TempDir,
-    names: &BTreeSet<String>,
 ) -> Result<(), WriteError> {
     check_folder_target(path)?;
-    if std::fs::symlink_metadata(path).is_err() {
-        std::fs::rename(new.path(), path).map_err(WriteError::io(path))?;
-        let _ = new.keep();
-        return Ok(());
-    }
-    if let Some(foreign) = foreign_entry(path, path, names)? {
-        return Err(WriteError::NotOurs {
-            path: path.to_path_buf(),
-            marker: MARKER_FILE,
-            foreign,
-        });
-    }
+    let previous = match manifest::ownership(path)? {
+        Ownership::Absent => {
+            std::fs::rename(new.path(), path).map_err(WriteError::io(path))?;
+            let _ = new.keep();
+            return Ok(());
+        }
+        Ownership::Empty => Vec::new(),
+        Ownership::Ours(m) => m.names().map(str::to_string).collect(),
+    };
     let old = builder(&tagged(name, OLD_TAG), 0o700)
         .tempdir_in(parent)
         .map_err(WriteError::io(parent))?
@@ -263,43 +324,7 @@ fn swap_in(
         return Err(WriteError::io(path)(e));
     }
     let _ = new.keep();
-    let _ = std::fs::remove_dir_all(&old);
+    // Only what the manifest names: a file that appeared since the check stays (in the old folder).
+    remove_listed(&old, &previous);
     Ok(())
-}
-
-/// The first entry of the folder `dir` (under `root`) that shows it is not a gaitcam run folder: none
-/// when it holds the marker, or when every entry is a regular file among `names` or a
-/// folder that holds some of them.
-fn foreign_entry(
-    root: &Path,
-    dir: &Path,
-    names: &BTreeSet<String>,
-) -> Result<Option<String>, WriteError> {
-    if dir == root && std::fs::symlink_metadata(root.join(MARKER_FILE)).is_ok_and(|m| m.is_file()) {
-        return Ok(None);
-    }
-    let mut entries: Vec<_> = std::fs::read_dir(dir)
-        .map_err(WriteError::io(dir))?
-        .flatten()
-        .collect();
-    entries.sort_by_key(|e| e.file_name());
-    for e in entries {
-        let p = e.path();
-        let rel = p.strip_prefix(root).unwrap_or(&p);
-        let rel_name = rel
-            .components()
-            .map(|c| c.as_os_str().to_string_lossy())
-            .collect::<Vec<_>>()
-            .join("/");
-        let file_type = e.file_type().map_err(WriteError::io(&p))?;
-        let prefix = format!("{rel_name}/");
-        if file_type.is_dir() && names.iter().any(|n| n.starts_with(&prefix)) {
-            if let Some(f) = foreign_entry(root, &p, names)? {
-                return Ok(Some(f));
-            }
-        } else if !(file_type.is_file() && names.contains(&rel_name)) {
-            return Ok(Some(rel_name));
-        }
-    }
-    Ok(None)
 }

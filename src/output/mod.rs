@@ -5,16 +5,20 @@
 //! (a symbolic link, a device, a FIFO, a folder) is refused, never replaced.
 //!
 //! One run's folder ([`replace_folder`]): every file written into a fresh temporary folder beside the
-//! target, then swapped in whole under a lock, so that the folder always holds one complete run.
+//! target, then swapped in whole under a lock, so that the folder always holds one complete run; a
+//! folder is replaced only while it holds exactly what its manifest ([`MARKER_FILE`]) says gaitcam
+//! wrote, so that no file of the user's is ever deleted.
 
 mod error;
 mod file;
 mod folder;
+mod manifest;
 
-pub use error::WriteError;
+pub use error::{Foreign, WriteError};
 pub use file::{check_target, non_regular_kind, write_atomic};
 pub use folder::{
-    check_folder_target, replace_folder, OutputFile, FOLDER_NAME_EXTRA_BYTES, MARKER_FILE,
+    check_folder_target, check_replaceable, refuse_inputs_inside, replace_folder, OutputFile,
+    FOLDER_NAME_EXTRA_BYTES, MARKER_FILE,
 };
 
 #[cfg(test)]

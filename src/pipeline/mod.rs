@@ -16,7 +16,9 @@ pub use text::run_text;
 use crate::analysis::{Analysis, AnalysisError, LoadStage};
 use crate::cam::CamStage;
 use crate::design::Design;
-use crate::output::{check_folder_target, replace_folder, WriteError};
+use crate::output::{
+    check_folder_target, check_replaceable, refuse_inputs_inside, replace_folder, WriteError,
+};
 use crate::trajectory::HipTrajectories;
 use std::path::{Path, PathBuf};
 
@@ -92,7 +94,9 @@ pub struct RunReport {
 }
 
 /// Runs every stage on `design` and writes the results as the folder `out_dir`, replacing a previous
-/// run's folder there whole (a folder that is not a gaitcam run folder is refused before any work).
+/// run's folder there whole. Refused before any work: a folder that is not exactly a gaitcam run folder
+/// (a file of the user's, a changed file: [`crate::output::check_replaceable`]), and a folder that
+/// holds the design file or a file it reads ([`crate::output::refuse_inputs_inside`]).
 ///
 /// `source` and `overrides` are the design file and the `--set` overrides, from which the optimized
 /// design file is written.
@@ -104,6 +108,8 @@ pub fn run(
     progress: &mut dyn FnMut(&str),
 ) -> Result<RunReport, RunError> {
     check_folder_target(out_dir)?;
+    refuse_inputs_inside(out_dir, &design.input_files(source))?;
+    check_replaceable(out_dir)?;
     let mut outputs = Vec::new();
     let mut summaries = Vec::new();
     let mut any_check_failed = false;

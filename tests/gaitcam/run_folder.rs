@@ -1,6 +1,7 @@
 //! `gaitcam run`: one run, one consistent folder. The folder is swapped in whole, so a re-run leaves no
 //! file of the previous design, a killed run leaves the previous complete folder, concurrent runs do
-//! not mix files, and a folder that is not a gaitcam run folder is refused, not deleted.
+//! not mix files, and a folder that holds anything gaitcam did not write (by its manifest), or the
+//! run's own inputs, is refused, not deleted; no lock file is left beside it.
 
 use crate::common::*;
 use std::collections::BTreeMap;
@@ -26,28 +27,37 @@ fn contents(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
         .collect()
 }
 
-/// The files the folder's manifest lists, plus the manifest itself.
+/// The files the folder's manifest lists (`<sha256> <bytes> <name>`), plus the manifest itself.
 fn manifest_files(dir: &Path) -> Vec<PathBuf> {
     let text = std::fs::read_to_string(dir.join(MARKER)).unwrap();
     let mut v: Vec<PathBuf> = text
         .lines()
         .filter(|l| !l.starts_with('#'))
-        .map(PathBuf::from)
+        .map(|l| PathBuf::from(l.splitn(3, ' ').nth(2).unwrap()))
         .collect();
     v.push(PathBuf::from(MARKER));
     v.sort();
     v
 }
 
-/// Temporary folders of runs beside `out`.
+/// Temporary folders (and lock files) of runs beside `out`.
 fn temporaries(out: &Path) -> Vec<String> {
     let prefix = format!(".{}.gaitcam-", out.file_name().unwrap().to_string_lossy());
-    std::fs::read_dir(out.parent().unwrap())
+    beside(out)
+        .into_iter()
+        .filter(|n| n.starts_with(&prefix))
+        .collect()
+}
+
+/// Every name in the folder that holds `out`, sorted.
+fn beside(out: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(out.parent().unwrap())
         .unwrap()
         .flatten()
         .map(|e| e.file_name().to_string_lossy().to_string())
-        .filter(|n| n.starts_with(&prefix) && !n.ends_with("-lock"))
-        .collect()
+        .collect();
+    names.sort();
+    names
 }
 
 #[test]
@@ -181,4 +191,122 @@ fn out_without_a_folder_name_is_refused_before_any_work() {
         r.stderr
     );
     assert!(files_in(dir.path()).is_empty());
+}
+
+/// Issue 25 item 1: `gaitcam run designs/reference_exact.toml --out scratch; echo notes >
+/// scratch/notes.txt; mkdir scratch/cad; gaitcam run ... --out scratch` left neither, with exit 0.
+/// Item 19: a drawing hand-edited in CAD was deleted too. Each is refused, before any work, naming it.
+#[test]
+fn rerun_keeps_a_users_file_and_refuses_naming_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("scratch");
+    let design = "designs/reference_exact.toml";
+    let first = gaitcam(&run_args(design, &out, &[]));
+    assert_eq!(first.code, 0, "{}", first.stderr);
+    assert_eq!(beside(&out), ["scratch"], "no lock file beside the folder");
+    std::fs::write(out.join("notes.txt"), "notes\n").unwrap();
+    std::fs::create_dir(out.join("cad")).unwrap();
+    let before = contents(&out);
+    let refused = |entry: &str, why: &str| {
+        let r = gaitcam(&run_args(design, &out, &[]));
+        assert_eq!(r.code, 2, "{}", r.stderr);
+        let named = out.join(entry).display().to_string();
+        assert!(
+            r.stderr.contains(&format!("{named} {why}"))
+                && r.stderr.contains("nothing was deleted: move it out"),
+            "{}",
+            r.stderr
+        );
+        assert_eq!(beside(&out), ["scratch"], "nothing left beside the folder");
+    };
+    refused("cad", "is a folder that gaitcam did not write");
+    std::fs::remove_dir(out.join("cad")).unwrap();
+    refused("notes.txt", "was not written by gaitcam");
+    std::fs::remove_file(out.join("notes.txt")).unwrap();
+    let drawing = out.join("drawings/hip_cam_left_mm.dxf");
+    let mut edited = std::fs::read(&drawing).unwrap();
+    edited.extend_from_slice(b"999\nEOF\n");
+    std::fs::write(&drawing, &edited).unwrap();
+    refused(
+        "drawings/hip_cam_left_mm.dxf",
+        "has changed since gaitcam wrote it",
+    );
+    let mut now = contents(&out);
+    assert_eq!(
+        now.remove(Path::new("drawings/hip_cam_left_mm.dxf")),
+        Some(edited)
+    );
+    let mut was = before;
+    was.remove(Path::new("notes.txt"));
+    was.remove(Path::new("drawings/hip_cam_left_mm.dxf"));
+    assert_eq!(now, was, "nothing else changed");
+}
+
+/// Issue 25 item 19: a folder without gaitcam's marker whose files' names were a run's (a report.html
+/// of the user's own, a drawing edited in CAD) was replaced with exit 0.
+#[test]
+fn a_folder_without_marker_holding_a_users_report_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("study");
+    std::fs::create_dir_all(out.join("drawings")).unwrap();
+    std::fs::write(out.join("report.html"), "<p>my own report</p>").unwrap();
+    std::fs::write(out.join("drawings/hip_cam_left_mm.dxf"), "0\nEOF\n").unwrap();
+    let before = contents(&out);
+    let r = gaitcam(&run_args("designs/reference_exact.toml", &out, &[]));
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("is not a gaitcam run folder") && r.stderr.contains("drawings"),
+        "{}",
+        r.stderr
+    );
+    assert_eq!(contents(&out), before);
+    assert_eq!(beside(&out), ["study"]);
+}
+
+/// Issue 25 item 19: `gaitcam run out/reference_exact_optimized.toml --out out` deleted the very
+/// design file it was started from; a design reading its gait data from the folder is refused too.
+#[test]
+fn run_refuses_a_design_inside_its_output_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let first = gaitcam(&run_args("designs/reference_exact.toml", &out, &[]));
+    assert_eq!(first.code, 0, "{}", first.stderr);
+    let before = contents(&out);
+    let optimized = out.join("reference_exact_optimized.toml");
+    assert!(before.contains_key(Path::new("reference_exact_optimized.toml")));
+    // Also when --out names the folder another way.
+    for out_arg in [out.clone(), dir.path().join("out/../out")] {
+        let r = gaitcam(&run_args(optimized.to_str().unwrap(), &out_arg, &[]));
+        assert_eq!(r.code, 2, "{}", r.stderr);
+        assert!(
+            r.stderr.contains(&format!(
+                "it holds {}, an input of this run",
+                optimized.display()
+            )),
+            "{}",
+            r.stderr
+        );
+        assert_eq!(contents(&out), before);
+    }
+    // A design outside the folder whose gait data lie inside it.
+    std::fs::copy(
+        repo().join("tests/data/hand_walk.mot"),
+        dir.path().join("walk.mot"),
+    )
+    .unwrap();
+    let data = out.join("walk.mot");
+    std::fs::copy(repo().join("tests/data/hand_walk.mot"), &data).unwrap();
+    let text = thesis_with("data = \"winter\"", "data = \"out/walk.mot\"")
+        .replace("shift-samples = 25", "shift-samples = 13");
+    let design = dir.path().join("walk.toml");
+    std::fs::write(&design, text).unwrap();
+    let r = gaitcam(&run_args(design.to_str().unwrap(), &out, &[]));
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("walk.mot, an input of this run"),
+        "{}",
+        r.stderr
+    );
+    assert!(data.is_file());
+    assert_eq!(beside(&out), ["out", "walk.mot", "walk.toml"]);
 }

@@ -103,6 +103,7 @@ fn plot_writes_the_files_and_the_same_input_gives_the_same_bytes() {
     assert_eq!(
         names,
         [
+            ".gaitcam-run",
             "com_path.svg",
             "contact_timeline.svg",
             "dynamics.csv",
