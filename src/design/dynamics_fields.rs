@@ -306,10 +306,20 @@ fn per_point(
                 .iter()
                 .enumerate()
                 .map(|(i, v)| match v {
-                    Value::String(t) => crate::units::parse_si(t, dim).unwrap_or_else(|e| {
-                        p.push(format!("{}[{i}]", s.path_of(key)), e.to_string());
-                        f64::NAN
-                    }),
+                    Value::String(t) => match crate::units::parse_si(t, dim) {
+                        Ok(v) => super::reader::plausible_at(
+                            &format!("{}[{i}]", s.path_of(key)),
+                            Some(dim),
+                            super::ranges::Sign::Signed,
+                            v,
+                            &crate::units::excerpt(t.trim()),
+                            p,
+                        ),
+                        Err(e) => {
+                            p.push(format!("{}[{i}]", s.path_of(key)), e.to_string());
+                            f64::NAN
+                        }
+                    },
                     other => {
                         p.push(
                             format!("{}[{i}]", s.path_of(key)),

@@ -9,7 +9,7 @@
 //! path, per point where one point is at fault (`gait.hip.key-points[3]`).
 
 use super::problems::{DesignError, Problem, Problems};
-use super::reader::{show, Section};
+use super::reader::{plausible_at, show, Section};
 use crate::gait::{BezierCurve, GaitError};
 use crate::units::{parse_si, Dimension};
 use toml::Value;
@@ -59,7 +59,16 @@ pub fn key_points(section: &Section, key: &str, p: &mut Problems) -> Option<Bezi
         };
         let y = match &pair[1] {
             Value::String(s) => match parse_si(s, Dimension::Angle) {
-                Ok(rad) => rad.to_degrees(),
+                Ok(rad) => {
+                    let before = p.0.len();
+                    let written = crate::units::excerpt(s.trim());
+                    let sign = super::ranges::Sign::Signed;
+                    plausible_at(&at, Some(Dimension::Angle), sign, rad, &written, p);
+                    if p.0.len() > before {
+                        continue;
+                    }
+                    rad.to_degrees()
+                }
                 Err(e) => {
                     p.push(&at, e.to_string());
                     continue;

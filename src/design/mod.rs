@@ -14,6 +14,7 @@ mod dynamics_fields;
 mod key_points;
 mod overrides;
 mod problems;
+mod ranges;
 mod reader;
 mod strength_fields;
 mod text;

@@ -2,6 +2,7 @@
 //! so that unknown keys can be reported when the section is finished.
 
 use super::problems::Problems;
+use super::ranges::Sign;
 use crate::units::{parse_si, Dimension};
 use std::cell::RefCell;
 use toml::{Table, Value};
@@ -95,8 +96,41 @@ impl<'a> Section<'a> {
         }
     }
 
-    /// A quantity with a unit, in SI; `default` (SI) when absent, a problem when absent without default.
+    /// A quantity with a unit, in SI, within its plausible range (`ranges`, either sign); `default` (SI)
+    /// when absent, a problem when absent without default. A value outside its range is reported and
+    /// read as NaN, so that checks which build on it stay quiet.
     pub fn quantity(
+        &self,
+        key: &str,
+        dim: Dimension,
+        default: Option<f64>,
+        p: &mut Problems,
+    ) -> f64 {
+        let v = self.read_quantity(key, dim, default, p);
+        self.plausible(key, Some(dim), Sign::Signed, v, p)
+    }
+
+    /// `v` read from `key`, or NaN (with a problem) when the key was written and `v` lies outside the
+    /// field's plausible range. A default (the key absent) is not checked.
+    fn plausible(
+        &self,
+        key: &str,
+        dim: Option<Dimension>,
+        sign: Sign,
+        v: f64,
+        p: &mut Problems,
+    ) -> f64 {
+        let Some(raw) = self.table.get(key) else {
+            return v;
+        };
+        let written = match raw {
+            Value::String(s) => crate::units::excerpt(s.trim()),
+            other => show(other),
+        };
+        plausible_at(&self.path_of(key), dim, sign, v, &written, p)
+    }
+
+    fn read_quantity(
         &self,
         key: &str,
         dim: Dimension,
@@ -148,11 +182,14 @@ impl<'a> Section<'a> {
         default: Option<f64>,
         p: &mut Problems,
     ) -> f64 {
-        let v = self.quantity(key, dim, default, p);
+        let v = self.read_quantity(key, dim, default, p);
         if v.is_finite() && v <= 0.0 {
             let text = self.raw_text(key);
             p.push(self.path_of(key), format!("must be > 0, got {text}"));
-        } else if v.is_finite() && v < f64::MIN_POSITIVE {
+        } else if v >= f64::MIN_POSITIVE {
+            // Infinite too: "1e300 GPa" is a finite number times its unit's factor.
+            return self.plausible(key, Some(dim), Sign::Positive, v, p);
+        } else if v.is_finite() {
             // A subnormal value (5e-324 s) passed "> 0" and ended in a non-finite state much later.
             let text = self.raw_text(key);
             p.push(
@@ -196,8 +233,13 @@ impl<'a> Section<'a> {
             .unwrap_or_else(|| "the default".to_string())
     }
 
-    /// A plain (dimensionless) number, finite.
+    /// A plain (dimensionless) number, finite and within its plausible range (`ranges`).
     pub fn number(&self, key: &str, default: Option<f64>, p: &mut Problems) -> f64 {
+        let v = self.read_number(key, default, p);
+        self.plausible(key, None, Sign::Signed, v, p)
+    }
+
+    fn read_number(&self, key: &str, default: Option<f64>, p: &mut Problems) -> f64 {
         match self.get(key) {
             Some(Value::Float(f)) if f.is_finite() => *f,
             Some(Value::Integer(i)) => *i as f64,
@@ -222,7 +264,7 @@ impl<'a> Section<'a> {
         }
     }
 
-    /// A non-negative integer within `range`.
+    /// An integer within `range`; a value outside it is reported and read as the nearest end of the range.
     pub fn integer(
         &self,
         key: &str,
@@ -252,6 +294,8 @@ impl<'a> Section<'a> {
                 self.path_of(key),
                 format!("must be in {}..={}, got {v}", range.start(), range.end()),
             );
+            // A value out of range is never used: -1 points allocated 2^64 of them (a panic).
+            return v.clamp(*range.start(), *range.end());
         }
         v
     }
@@ -403,7 +447,11 @@ impl<'a> Section<'a> {
                 for (i, it) in items.iter().enumerate() {
                     match it {
                         Value::String(s) => match parse_si(s, dim) {
-                            Ok(v) => out[i] = v,
+                            Ok(v) => {
+                                let at = format!("{}[{i}]", self.path_of(key));
+                                let written = crate::units::excerpt(s.trim());
+                                out[i] = plausible_at(&at, Some(dim), Sign::Signed, v, &written, p);
+                            }
                             Err(e) => p.push(format!("{}[{i}]", self.path_of(key)), e.to_string()),
                         },
                         other => p.push(
@@ -446,6 +494,25 @@ impl<'a> Section<'a> {
                 );
             }
         }
+    }
+}
+
+/// `v` (written as `written`) at the field `path` (a list item: `dynamics.sole.stiffness[2]`), or NaN with
+/// a problem when it lies outside the field's plausible range (`ranges`).
+pub fn plausible_at(
+    path: &str,
+    dim: Option<Dimension>,
+    sign: Sign,
+    v: f64,
+    written: &str,
+    p: &mut Problems,
+) -> f64 {
+    match super::ranges::problem(path, dim, sign, v, written) {
+        Some(message) => {
+            p.push(path, message);
+            f64::NAN
+        }
+        None => v,
     }
 }
 

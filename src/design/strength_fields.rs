@@ -99,7 +99,7 @@ pub fn link_bars(cam: &Section, p: &mut Problems) -> crate::kinematics::LinkBars
     // Zero masses are allowed: a massless linkage, the quasi-static load path alone.
     let non_negative = |key: &str, dim, default: f64, p: &mut Problems| {
         let v = s.quantity(key, dim, Some(default), p);
-        if v.is_nan() || v < 0.0 {
+        if v < 0.0 {
             p.push(
                 s.path_of(key),
                 format!("must be finite and >= 0, got {}", s.raw_text(key)),

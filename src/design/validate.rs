@@ -24,6 +24,15 @@ pub const DEFAULT_STARTS: i64 = 8;
 /// 24 x 40 = 960. 1e9 was accepted before.
 pub const MAX_SWARM_EVALUATIONS: u64 = 100_000;
 
+/// What the optimizer appends to a design's name for the optimized design (`<name>_optimized.toml`).
+pub const OPTIMIZED_NAME_SUFFIX: &str = "_optimized";
+
+/// The longest design name, in bytes: the 255-byte file-name limit, less what the folders beside an
+/// output folder add (`output::FOLDER_NAME_EXTRA_BYTES`), less [`OPTIMIZED_NAME_SUFFIX`] (the optimized
+/// design's name must pass this check too).
+pub const MAX_NAME_BYTES: usize =
+    255 - crate::output::FOLDER_NAME_EXTRA_BYTES - OPTIMIZED_NAME_SUFFIX.len();
+
 /// Builds the checked design from a parsed table.
 pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, DesignError> {
     let mut p = Problems::default();
@@ -385,7 +394,9 @@ fn body_spec(root: &Section, p: &mut Problems) -> BodySpec {
 /// outputs folder (not `.` or `..`, nor hidden: a leading `.` is kept for gaitcam's own temporary
 /// folders) and whose derived names fit the file system's 255-byte limit.
 fn check_name(name: &str, p: &mut Problems) {
-    let max_bytes = 255 - crate::output::FOLDER_NAME_EXTRA_BYTES;
+    // The optimized design is named `<name>_optimized` and is read back (and names its own folder): a
+    // name of 226 to 235 bytes passed here and then failed as "cannot write the optimized design".
+    let max_bytes = MAX_NAME_BYTES;
     let message = if name.is_empty()
         || !name
             .chars()
@@ -396,7 +407,7 @@ fn check_name(name: &str, p: &mut Problems) {
         "must not start with \".\" (\".\" and \"..\" would leave the outputs folder; a hidden name is kept for gaitcam's temporary folders)".to_string()
     } else if name.len() > max_bytes {
         format!(
-            "must be at most {max_bytes} bytes, so that the names derived from it (its output folder and the folders beside it, {name_}_optimized.toml) fit the 255-byte file-name limit; got {} bytes",
+            "must be at most {max_bytes} bytes, so that the names derived from it (its output folder and the folders beside it, {name_}_optimized.toml and the optimized design's own folder) fit the 255-byte file-name limit; got {} bytes",
             name.len(),
             name_ = "<name>"
         )
@@ -720,8 +731,17 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
             DesignVariable::GuideOffset => cam.linkage.guide_offset_m,
             DesignVariable::CrankOffset => cam.linkage.crank_offset_rad,
         };
-        let default = var.default_bounds(current);
         let dim = if var.is_length() { Length } else { Angle };
+        // The default bounds stay inside the field's plausible range, so that the optimized design
+        // reads back (a bound of 1.6 r1 would pass 2 m for an r1 near it).
+        let sign = if var.is_length() && !matches!(var, DesignVariable::GuideOffset) {
+            super::ranges::Sign::Positive
+        } else {
+            super::ranges::Sign::Signed
+        };
+        let plausible = super::ranges::range_of(&format!("hip-cam.{}", var.key()), Some(dim), sign);
+        let (lo, hi) = var.default_bounds(current);
+        let default = (lo.max(plausible.lo_si), hi.min(plausible.hi_si));
         let (lower, upper) = match &b {
             Some(b) if b.has(var.key()) => b.quantity_pair(var.key(), dim, p).unwrap_or(default),
             // Defaults derived from a value already reported as bad are not checked again.

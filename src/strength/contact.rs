@@ -226,7 +226,7 @@ pub fn analyse_contact(phases: &[PhaseLoads], setup: &ContactSetup) -> (ContactR
                 }
                 out.push(c);
             }
-            None => out.skip(id, "no allowable contact stress: give the cam's hardness_hrc or allowable_contact_stress_pa"),
+            None => out.skip(id, "no allowable contact stress: give the cam material's hardness-hrc or allowable-contact-stress"),
         }
     }
     if let Some(f_sim) = setup.simulated_force_n {

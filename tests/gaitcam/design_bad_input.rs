@@ -293,7 +293,7 @@ fn names_that_leave_the_outputs_folder_or_exceed_the_file_name_limit_are_refused
             &["name: must not start with \".\"", &format!("got \"{bad}\"")],
         );
     }
-    let longest = "n".repeat(235);
+    let longest = "n".repeat(225);
     let (_dir, ok) = temp_file(
         "ok.toml",
         &thesis_with(
@@ -308,7 +308,7 @@ fn names_that_leave_the_outputs_folder_or_exceed_the_file_name_limit_are_refused
             "name = \"thesis_foot_release\"",
             &format!("name = \"{longest}n\""),
         ),
-        &["name: must be at most 235 bytes", "got 236 bytes"],
+        &["name: must be at most 225 bytes", "got 226 bytes"],
     );
 }
 
@@ -479,4 +479,104 @@ fn a_pgo_variant_needs_the_data_it_walks_with() {
             &["pgo.variant"],
         );
     }
+}
+
+/// `validate` with `--set`s: exit and stderr.
+fn validate_with(design: &str, sets: &[&str]) -> Run {
+    let mut args = vec!["validate", design];
+    for s in sets {
+        args.extend(["--set", *s]);
+    }
+    gaitcam(&args)
+}
+
+/// Issue 25, item 4: `r1 = "1e300 in"` validated, and `run` then blamed Newton. Every physical field has
+/// a plausible range for a wearable orthosis; the message names the field, the value and the range.
+#[test]
+fn r1_of_1e300_in_is_outside_the_plausible_range() {
+    let r = validate_with(DESIGN, &["hip-cam.r1=1e300 in"]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.contains(
+            "hip-cam.r1: 1e300 in is outside the plausible range 1 mm to 2 m for a wearable orthosis"
+        ),
+        "{}",
+        r.stderr
+    );
+    assert!(r.stderr.len() < 400, "{}", r.stderr);
+    // In the file itself, the same.
+    rejects(
+        &thesis_with("r1 = \"5 in\"", "r1 = \"1e300 in\""),
+        &["hip-cam.r1: 1e300 in is outside the plausible range 1 mm to 2 m"],
+    );
+}
+
+const DESIGN: &str = "designs/thesis_foot_release.toml";
+
+/// Issues 25, items 4, 15 and 16: values that validated and then ran without end or ended in exit 2
+/// (a hardness of 36 123 HRC, safety factors of 0, strengths of 1e300, a roller of 900 in, a plate
+/// stack of 1e38 mm, a follower force of 6e9 N, ...) are refused by field, with the range.
+#[test]
+fn absurd_values_are_validation_errors_naming_field_and_range() {
+    for (set, fragment) in [
+        ("hip-cam.guide-offset=1e300 in", "hip-cam.guide-offset: 1e300 in is outside the plausible range -2 m to 2 m"),
+        ("hip-cam.roller-diameter=900 in", "hip-cam.roller-diameter: 900 in is outside the plausible range 1 mm to 100 mm"),
+        ("hip-cam.r3=1e-300 in", "hip-cam.r3: 1e-300 in is outside the plausible range 1 mm to 2 m"),
+        ("hip-cam.cam-material.hardness-hrc=36123", "hip-cam.cam-material.hardness-hrc: 36123 is outside the plausible range 0 to 75"),
+        ("hip-cam.cam-material.hardness-hrc=-1", "hip-cam.cam-material.hardness-hrc: -1 is outside the plausible range 0 to 75"),
+        ("hip-cam.shaft.safety-factor=0", "hip-cam.shaft.safety-factor: 0 is outside the plausible range 0.01 to 100"),
+        ("hip-cam.follower-safety-factor=-2", "hip-cam.follower-safety-factor: -2 is outside"),
+        ("hip-cam.shaft.keyseat-kf=0", "hip-cam.shaft.keyseat-kf: 0 is outside the plausible range 1 to 10"),
+        ("hip-cam.shaft.material.yield-strength=1e300 MPa", "hip-cam.shaft.material.yield-strength: 1e300 MPa is outside the plausible range 1 MPa to 10 GPa"),
+        ("hip-cam.cam-material.youngs-modulus=1e300 GPa", "hip-cam.cam-material.youngs-modulus: 1e300 GPa is outside"),
+        ("foot-release.plate-stack=1e38 mm", "foot-release.plate-stack: 1e38 mm is outside the plausible range 1 mm to 500 mm"),
+        ("foot-release.plate-stack=1e24 mm", "foot-release.plate-stack: 1e24 mm is outside"),
+        ("load-case.follower-force-peak=6e9 N", "load-case.follower-force-peak: 6e9 N is outside the plausible range 0.001 N to 100 kN"),
+        ("limits.flank-curvature-ratio-min=1e6", "is outside the plausible range 1 to 100 for a wearable orthosis (flank radius over roller radius)"),
+        ("limits.transmission-angle-min=1.7e308 deg", "limits.transmission-angle-min: 1.7e308 deg is outside the plausible range 0.01 deg to 180 deg"),
+        ("load-case.hip-moment-peak=1e100 N*m", "load-case.hip-moment-peak: 1e100 N*m is outside the plausible range 1e-6 N*m to 10000 N*m"),
+        ("gait.stride-period=1e300 s", "gait.stride-period: 1e300 s is outside the plausible range 1e-9 s to 60 min"),
+    ] {
+        let r = validate_with(DESIGN, &[set]);
+        assert_eq!(r.code, 2, "{set}: {}", r.stderr);
+        assert!(r.stderr.contains(fragment), "{set}: expected {fragment:?} in\n{}", r.stderr);
+        assert!(r.stderr.contains("(from --set"), "{set}: {}", r.stderr);
+        for internal in ["hip_cam", "cam_material", "_hrc", "_pa", "_n_m", "plate_stack"] {
+            assert!(!r.stderr.contains(internal), "{set}: an internal name in\n{}", r.stderr);
+        }
+    }
+}
+
+/// Issue 25, item 14: `dynamics.sole.points = -1` panicked ("capacity overflow", exit 101) and 1e8
+/// allocated 5.5 GB before its range was checked; the range is checked first.
+#[test]
+fn negative_sole_points_are_a_validation_error_not_a_panic() {
+    for points in ["-1", "100000000", "1000000000", "-9223372036854775808"] {
+        let set = format!("dynamics.sole.points={points}");
+        let r = validate_with(DESIGN, &[&set]);
+        assert_eq!(r.code, 2, "{set}: {}", r.stderr);
+        assert!(
+            r.stderr.contains(&format!(
+                "dynamics.sole.points: must be in 1..=50, got {points}"
+            )),
+            "{set}: {}",
+            r.stderr
+        );
+    }
+}
+
+/// Issue 25, item 16: a design name of 226 to 235 bytes validated, and its optimized design
+/// (`<name>_optimized`) then could not be written.
+#[test]
+fn a_name_whose_optimized_design_would_not_fit_is_refused() {
+    let name = "n".repeat(226);
+    let set = format!("name={name}");
+    let r = validate_with(DESIGN, &[&set]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("name: must be at most 225 bytes"),
+        "{}",
+        r.stderr
+    );
+    assert!(r.stderr.contains("_optimized"), "{}", r.stderr);
 }
