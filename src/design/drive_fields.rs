@@ -42,7 +42,9 @@ fn read_or_builtin<T>(
     }
     let rel = s.string(key, None, p);
     let path = base_dir.join(&rel);
-    match std::fs::read_to_string(&path).map(|t| parse(&t)) {
+    // The same bounded, regular-file-only reader as every other input (a FIFO blocked, /dev/zero
+    // read without bound).
+    match crate::input::read_text(&path).map(|t| parse(&t)) {
         Ok(Ok(c)) => (c, path.display().to_string()),
         Ok(Err(e)) => {
             p.push(s.path_of(key), format!("{}: {e}", path.display()));

@@ -14,6 +14,41 @@ use super::error::GaitError;
 /// ankle angles at natural cadence, degrees, 51 samples from 0 % to 100 % of a stride.
 const WINTER_CSV: &str = include_str!("../../data/winter_natural_cadence_angles.csv");
 
+/// The most columns a gait table may have: a gait table has a handful (cycle_percent, hip_deg, knee_deg,
+/// ankle_deg, perhaps both legs and a few more joints); the bound keeps the work on a header small.
+pub const MAX_COLUMNS: usize = 1000;
+
+/// The largest magnitude of a joint angle in a gait table (a column whose name ends in `_deg`), in
+/// degrees: one turn either way.
+pub const ANGLE_CELL_MAX_DEG: f64 = 360.0;
+
+/// The largest magnitude of any other cell (cycle_percent, a time, a column the design does not read).
+pub const CELL_MAX_ABS: f64 = 1e6;
+
+/// The largest magnitude a cell of `column` may have: [`ANGLE_CELL_MAX_DEG`] for an angle in degrees
+/// (`*_deg`), else [`CELL_MAX_ABS`].
+pub fn cell_limit(column: &str) -> f64 {
+    if column.ends_with("_deg") {
+        ANGLE_CELL_MAX_DEG
+    } else {
+        CELL_MAX_ABS
+    }
+}
+
+/// A finite cell within its column's limit ([`cell_limit`]), or the error naming its line and column.
+pub(super) fn check_cell(line: u64, column: &str, value: f64) -> Result<(), GaitError> {
+    let limit = cell_limit(column);
+    if value.abs() <= limit {
+        return Ok(());
+    }
+    Err(GaitError::CellOutOfRange {
+        line,
+        column: column.to_string(),
+        value,
+        limit,
+    })
+}
+
 /// A table of gait samples, stored column by column; every column has the same length.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GaitTable {
@@ -51,9 +86,17 @@ impl GaitTable {
                 })
             }
         };
+        // A header of 100 001 columns took over 20 s (each name compared with every earlier one).
+        if header.len() > MAX_COLUMNS {
+            return Err(GaitError::TooManyColumns {
+                columns: header.len(),
+                limit: MAX_COLUMNS,
+            });
+        }
         let columns: Vec<String> = header.iter().map(str::to_string).collect();
-        for (i, name) in columns.iter().enumerate() {
-            if columns[..i].contains(name) {
+        let mut seen = std::collections::HashSet::with_capacity(columns.len());
+        for name in &columns {
+            if !seen.insert(name.as_str()) {
                 return Err(GaitError::DuplicateColumn { name: name.clone() });
             }
         }
@@ -81,6 +124,7 @@ impl GaitTable {
                         value,
                     });
                 }
+                check_cell(line, column, value)?;
                 values.push(value);
             }
         }

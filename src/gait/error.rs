@@ -5,6 +5,16 @@
 
 use std::path::PathBuf;
 
+/// A number for a message: as Rust writes it when moderate, else in 4 significant digits with an exponent
+/// (never 300 digits).
+fn short(v: f64) -> String {
+    if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) {
+        format!("{v:.3e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Everything that can go wrong while reading gait data or fitting a Fourier series to it.
 #[derive(Debug, thiserror::Error)]
 pub enum GaitError {
@@ -73,6 +83,28 @@ pub enum GaitError {
         column: String,
         /// The value read.
         value: f64,
+    },
+
+    /// A finite cell outside its column's plausible range (`data::cell_limit`).
+    #[error("gait data line {line}, column {column}: {} is outside the plausible range -{limit} .. {limit}{}", short(*value), if column.ends_with("_deg") { " deg of a joint angle" } else { "" })]
+    CellOutOfRange {
+        /// 1-based line in the text (0 when the value is not on one line, as a resampled one).
+        line: u64,
+        /// Header name of the cell's column.
+        column: String,
+        /// The value read.
+        value: f64,
+        /// The largest magnitude allowed.
+        limit: f64,
+    },
+
+    /// A header with more columns than a gait table may have (`data::MAX_COLUMNS`).
+    #[error("gait data header has {columns} columns; at most {limit} are read")]
+    TooManyColumns {
+        /// Columns in the header.
+        columns: usize,
+        /// The limit.
+        limit: usize,
     },
 
     /// Two header columns with the same name.

@@ -104,6 +104,16 @@ impl Storage {
             return Err(bad(0, "no column labels after endheader"));
         };
         let labels: Vec<String> = labels.split_whitespace().map(str::to_string).collect();
+        if labels.len() > super::data::MAX_COLUMNS {
+            return Err(bad(
+                label_line,
+                format!(
+                    "{} column labels; at most {} are read",
+                    labels.len(),
+                    super::data::MAX_COLUMNS
+                ),
+            ));
+        }
         if labels.first().map(String::as_str) != Some("time") {
             return Err(bad(
                 label_line,
@@ -222,6 +232,17 @@ impl GaitTable {
                 )
             })?;
             let degrees: Vec<f64> = values.iter().map(|v| v * to_deg).collect();
+            let limit = super::data::ANGLE_CELL_MAX_DEG;
+            if let Some(row) = degrees.iter().position(|d| d.abs() > limit) {
+                return Err(bad(
+                    0,
+                    format!(
+                        "data row {}, column {opensim}: {:.4e} deg is outside the plausible range -{limit} .. {limit} deg of a joint angle",
+                        row + 1,
+                        degrees[row]
+                    ),
+                ));
+            }
             data.push(resample(&percent, &degrees, &equal));
             columns.push(column.to_string());
         }

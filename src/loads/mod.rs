@@ -372,6 +372,10 @@ fn lerp(t: f64, t0: f64, y0: f64, t1: f64, y1: f64) -> f64 {
     y0 + (y1 - y0) * (t - t0) / (t1 - t0)
 }
 
+/// The largest magnitude of a hip moment in a hip-moment curve, N*m: the largest torque a design file
+/// may state (`design` ranges), a hundred times a walking adult's peak hip moment.
+pub const HIP_MOMENT_CELL_MAX_N_M: f64 = 10_000.0;
+
 /// Reads a hip-moment curve from CSV text: a header `stride_fraction,hip_moment_n_m`, then one row per
 /// sample (stride fraction in [0, 1], increasing; moment in N*m, sense of theta4). Other columns are errors.
 pub fn parse_hip_moment_csv(text: &str) -> Result<Vec<MomentSample>, LoadError> {
@@ -412,9 +416,20 @@ pub fn parse_hip_moment_csv(text: &str) -> Result<Vec<MomentSample>, LoadError> 
                     message: format!("{}: expected a finite number, got \"{text}\"", expected[k]),
                 })
         };
+        let (stride_fraction, hip_moment_n_m) = (number(0)?, number(1)?);
+        // A hip moment of 1e300 N*m was read (and ended in non-finite outputs).
+        if hip_moment_n_m.abs() > HIP_MOMENT_CELL_MAX_N_M {
+            return Err(LoadError::MomentCsv {
+                line,
+                message: format!(
+                    "{}: {hip_moment_n_m:.4e} N*m is outside the plausible range -{HIP_MOMENT_CELL_MAX_N_M} .. {HIP_MOMENT_CELL_MAX_N_M} N*m",
+                    expected[1]
+                ),
+            });
+        }
         samples.push(MomentSample {
-            stride_fraction: number(0)?,
-            hip_moment_n_m: number(1)?,
+            stride_fraction,
+            hip_moment_n_m,
         });
     }
     HipMoment::Curve {

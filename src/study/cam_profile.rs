@@ -123,7 +123,24 @@ pub enum ProfileError {
         /// The field.
         text: String,
     },
+    /// A CSV field that is a number, but NaN, infinite or outside the plausible range of its column.
+    #[error("cam table, line {line}, column {column}: \"{text}\" is not {allowed}")]
+    CellOutOfRange {
+        /// Line in the file (1 is the header).
+        line: usize,
+        /// Column name.
+        column: String,
+        /// The field.
+        text: String,
+        /// What the column holds.
+        allowed: &'static str,
+    },
 }
+
+/// The plausible cam angles of a cam table, in degrees: one revolution from any start within a turn.
+pub const CAM_TABLE_ANGLE_MAX_DEG: f64 = 720.0;
+/// The plausible radii r2 of a cam table, in metres (the largest link of an orthosis, `design::ranges`).
+pub const CAM_TABLE_RADIUS_MAX_M: f64 = 2.0;
 
 /// A cam profile r2(psi): the samples over one revolution and their trigonometric interpolant.
 #[derive(Debug, Clone, PartialEq)]
@@ -390,10 +407,40 @@ impl CamProfile {
                     text: text.to_string(),
                 })
             };
+            // Every cell finite and plausible, named by line and column (1e300 and NaN were read).
+            let within = |col: usize, name: &str, si: f64, ok: bool, allowed: &'static str| {
+                if si.is_finite() && ok {
+                    return Ok(si);
+                }
+                Err(ProfileError::CellOutOfRange {
+                    line,
+                    column: name.to_string(),
+                    text: crate::units::excerpt(record.get(col).unwrap_or("")),
+                    allowed: if si.is_finite() {
+                        allowed
+                    } else {
+                        "a finite number"
+                    },
+                })
+            };
             let angle = to_si(number(angle_col, angle_name)?, angle_unit, Dimension::Angle)
                 .unwrap_or(f64::NAN);
+            let angle = within(
+                angle_col,
+                angle_name,
+                angle,
+                angle.abs() <= CAM_TABLE_ANGLE_MAX_DEG.to_radians(),
+                "a cam angle within -720 deg .. 720 deg",
+            )?;
             let radius =
                 to_si(number(r2_col, r2_name)?, r2_unit, Dimension::Length).unwrap_or(f64::NAN);
+            let radius = within(
+                r2_col,
+                r2_name,
+                radius,
+                radius <= CAM_TABLE_RADIUS_MAX_M,
+                "a radius r2 of at most 2 m",
+            )?;
             let mut p = angle - theta2_design_rad + turns;
             if let Some(&prev) = psi.last() {
                 if p < prev - PI {
