@@ -86,6 +86,10 @@ pub const CRANK_ANGLE_RAD: f64 = 1e-12;
 /// narrower than this, in metres. Same scale argument as `LOOP_RESIDUAL_M`.
 pub const BISECTION_LENGTH_M: f64 = 1e-12;
 
+/// The most steps of a bisection. A bracket [0, b] narrows to a relative width of 4 epsilon in 51
+/// halvings, whatever b; the bound only ends a loop that a non-finite bracket would keep going.
+pub const BISECTION_MAX_STEPS: usize = 200;
+
 /// Imported cam samples lie on a uniform grid of cam angles when each is within this of its grid point, in
 /// radians (study of a given cam). 1e-6 rad is 5.7e-5 deg, below any angle a cam table is written to; the
 /// sample is then taken at its grid point, which moves r2 by |dr2/dphi| * 1e-6 rad, about 0.05 um for

@@ -53,13 +53,16 @@ fn set(
     let (last, parents) = keys
         .split_last()
         .ok_or_else(|| WriteDesignError(format!("empty path {path}")))?;
-    let mut table = doc.as_table_mut();
+    // A section may be written as a table or as an inline table (`hip-cam = { r1 = "5 in", ... }`,
+    // which validates like the other and ended in "hip-cam is not a table").
+    let mut table: &mut dyn toml_edit::TableLike = doc.as_table_mut();
     for k in parents {
         if !table.contains_key(k) {
             table.insert(k, toml_edit::Item::Table(toml_edit::Table::new()));
         }
-        table = table[k]
-            .as_table_mut()
+        table = table
+            .get_mut(k)
+            .and_then(toml_edit::Item::as_table_like_mut)
             .ok_or_else(|| WriteDesignError(format!("{path}: {k} is not a table")))?;
     }
     table.insert(last, value);
@@ -148,7 +151,7 @@ pub fn optimized_design_text(
                 "hip-cam.follower",
                 toml_edit::value(r.designation.clone()),
             )?;
-            if let Some(t) = doc.get_mut("hip-cam").and_then(|t| t.as_table_mut()) {
+            if let Some(t) = doc.get_mut("hip-cam").and_then(|t| t.as_table_like_mut()) {
                 t.remove("roller-width");
             }
         }
@@ -224,7 +227,7 @@ fn write_parts(
             PartRole::WormSet => ("foot-release", "worm"),
             PartRole::HipMotor => ("hip-cam", "motor"),
         };
-        if let Some(t) = doc.get_mut(table).and_then(|t| t.as_table_mut()) {
+        if let Some(t) = doc.get_mut(table).and_then(|t| t.as_table_like_mut()) {
             t.remove(key);
             if p.role == PartRole::HipMotor {
                 t.remove("reducer");

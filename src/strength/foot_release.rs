@@ -90,7 +90,12 @@ impl FootReleaseGeometry {
                 format!("the stroke {stroke_m} m must be shorter than the plate stack {plate_stack_m} m"),
             ));
         }
-        while hi - lo > tolerance::BISECTION_LENGTH_M {
+        // The bracket's width relative to its size as well: at a stack of 1e24 mm the spacing of f64
+        // values near b exceeds the absolute tolerance, and the loop never ended (issue 25, item 14).
+        let width = |hi: f64| tolerance::BISECTION_LENGTH_M.max(4.0 * f64::EPSILON * hi);
+        let mut steps = 0;
+        while hi - lo > width(hi) && steps < tolerance::BISECTION_MAX_STEPS {
+            steps += 1;
             let mid = 0.5 * (lo + hi);
             if make(mid).retraction_m(DEFAULT_SWEEP_RAD) < stroke_m {
                 lo = mid;
@@ -411,6 +416,22 @@ mod tests {
         let theta = g.retracted_crank_angle_rad(720).unwrap();
         assert!((theta - DEFAULT_SWEEP_RAD).abs() < 1e-9);
         assert!(FootReleaseGeometry::from_stroke(0.2, 0.1).is_err());
+    }
+
+    /// Issue 25, item 14: a plate stack of 1e24 mm or more looped forever (the bracket's absolute 1e-12 m
+    /// is below the spacing of f64 values at that scale). The bisection ends, at the scale's own
+    /// precision, for any size.
+    #[test]
+    fn a_huge_plate_stack_validates_or_refuses_in_bounded_time() {
+        for stack_m in [1e21, 1e35, 1e100] {
+            let stroke_m = 0.3 * stack_m;
+            let g = FootReleaseGeometry::from_stroke(stroke_m, stack_m).unwrap();
+            let rho = g.retraction_m(DEFAULT_SWEEP_RAD);
+            assert!(
+                (rho - stroke_m).abs() <= 1e-12 * stroke_m,
+                "{stack_m}: {rho}"
+            );
+        }
     }
 
     /// Virtual work: the wheel torque integrated over the stroke is the work of the force, F S.
