@@ -15,6 +15,7 @@ mod inputs;
 mod key_points;
 mod overrides;
 mod problems;
+mod ranges;
 mod reader;
 mod strength_fields;
 mod text;
