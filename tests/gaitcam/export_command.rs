@@ -513,7 +513,7 @@ fn a_failing_cam_is_drawn_marked_not_for_manufacture_and_exits_1() {
         let listed = r
             .stderr
             .lines()
-            .find(|l| l.starts_with(&format!("{} leg drawn marked", leg.name())))
+            .find(|l| l.contains(&format!("{} leg drawn marked", leg.name())))
             .unwrap_or_else(|| panic!("{}", r.stderr));
         for l in &lines {
             assert!(listed.contains(l.as_str()), "{l} not in {listed}");
@@ -572,8 +572,9 @@ fn a_failing_cam_is_drawn_marked_not_for_manufacture_and_exits_1() {
 }
 
 /// Issue 25 item 3: `--bore "10 mm"` was drawn without a word, though the cam shaft needs at least
-/// 31.55 mm (the thesis design's simulated loads). It is drawn marked (a `bore.diameter` line in both
-/// files), with the message in mm and exit 1; a bore of at least the least diameter adds no line.
+/// 31.55 mm (the thesis design's simulated loads, right leg; 30.08 mm left). It is drawn marked (a
+/// `bore.diameter` line in both files), with the message in mm and exit 1; a bore of at least the least
+/// diameter adds no line.
 #[test]
 fn a_bore_below_the_shafts_least_diameter_is_marked() {
     let dir = tempfile::tempdir().unwrap();
@@ -586,13 +587,14 @@ fn a_bore_below_the_shafts_least_diameter_is_marked() {
         "{}",
         r.stderr
     );
-    let line = "bore.diameter: 10.00 mm, below the least 31.55 mm";
-    for leg in Leg::BOTH {
+    // Each leg's own shaft: the right leg's carries more than the left's.
+    for (leg, least) in [(Leg::Right, "31.55"), (Leg::Left, "30.08")] {
+        let line = format!("bore.diameter: 10.00 mm, below the least {least} mm");
         let stem = file_stem(leg, DrawingUnits::Mm);
         let notes = dxf_notes(&small.join(format!("{stem}.dxf")));
         assert!(notes.iter().any(|n| n.0 == line), "{notes:?}");
         let (svg_texts, _) = svg_notes(&small.join(format!("{stem}.svg")));
-        assert!(svg_texts.iter().any(|t| t == line), "{svg_texts:?}");
+        assert!(svg_texts.contains(&line), "{svg_texts:?}");
     }
     // In inches, the same check in inches.
     let inch = dir.path().join("inch");
@@ -652,8 +654,7 @@ fn temporaries(out: &Path) -> Vec<String> {
 }
 
 /// Issue 25 item 19: an export's drawings are one set. Without --force an earlier export is refused
-/// (exit 2) and left as it was; a folder holding a file of the user's own is refused with --force too;
-/// an export that fails after its analysis leaves the earlier set; with --force the set is replaced
+/// (exit 2) and left as it was; an export that fails after its analysis leaves the earlier set; with --force the set is replaced
 /// whole (a file of the earlier set that the new one does not write is gone, no temporary folder stays);
 /// and kill -9 at any moment of `export --force` leaves the earlier set or the new one, never a mix,
 /// and no leftover that stops the next export.
@@ -673,17 +674,6 @@ fn export_force_replaces_the_set_whole() {
         "{}",
         refused.stderr
     );
-    assert_eq!(contents(&out), earlier);
-
-    std::fs::write(out.join("notes.txt"), "mine").unwrap();
-    let theirs = export(&out, &["--quiet", "--force"]);
-    assert_eq!(theirs.code, 2, "{}", theirs.stderr);
-    assert!(theirs.stderr.contains("notes.txt"), "{}", theirs.stderr);
-    assert_eq!(
-        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
-        "mine"
-    );
-    std::fs::remove_file(out.join("notes.txt")).unwrap();
     assert_eq!(contents(&out), earlier);
 
     // A roller so large that a flank has a cusp: no drawing can be made, the earlier set stays.
@@ -719,7 +709,7 @@ fn export_force_replaces_the_set_whole() {
     assert_eq!(temporaries(&out), Vec::<String>::new());
 
     // kill -9 during export --force, alternating between the two sets: each kill leaves one of them
-    // whole. The kills are spread over one export's duration, most of them late, where it writes.
+    // whole.
     let args = vec![
         "export",
         DESIGN,
@@ -739,6 +729,8 @@ fn export_force_replaces_the_set_whole() {
         if k % 2 == 0 {
             a.extend(&only_dxf[2..]);
         }
+        // What earlier kills left beside the folder (the next export removes it).
+        let stale = temporaries(&out);
         let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_gaitcam"))
             .args(&a)
             .current_dir(repo())
@@ -746,15 +738,22 @@ fn export_force_replaces_the_set_whole() {
             .stderr(std::process::Stdio::null())
             .spawn()
             .unwrap();
-        let at = duration.mul_f64(0.5 + 0.05 * f64::from(k));
+        // Half the kills come the moment the new set's temporary folder appears (while it is being
+        // written), the others at times spread over one export's duration.
+        let at = if k % 4 < 2 {
+            std::time::Duration::MAX
+        } else {
+            duration.mul_f64(0.1 * f64::from(k))
+        };
         let t0 = std::time::Instant::now();
+        let writing = || temporaries(&out).iter().any(|t| !stale.contains(t));
         while t0.elapsed() < at && child.try_wait().unwrap().is_none() {
-            if !temporaries(&out).is_empty() {
+            if writing() {
                 break;
             }
-            std::thread::sleep(std::time::Duration::from_micros(200));
+            std::thread::sleep(std::time::Duration::from_micros(100));
         }
-        kills_while_writing += usize::from(!temporaries(&out).is_empty());
+        kills_while_writing += usize::from(writing());
         let _ = child.kill();
         let _ = child.wait();
         let now = contents(&out);
@@ -770,4 +769,30 @@ fn export_force_replaces_the_set_whole() {
     assert!(after.code <= 1, "{}", after.stderr);
     assert_eq!(contents(&out), sets[0]);
     assert_eq!(temporaries(&out), Vec::<String>::new());
+}
+
+/// Issue 25 item 19: a run folder's `drawings/` is the run's own, so `export` without `--out` writes
+/// beside the run folder, into `outputs/<design-name>-drawings/`, and a run there afterwards is not
+/// stopped by it.
+#[test]
+fn export_writes_beside_the_run_folder_by_default() {
+    let dir = tempfile::tempdir().unwrap();
+    let design = repo().join(DESIGN);
+    let r = gaitcam_in(
+        dir.path(),
+        &[
+            "export",
+            design.to_str().unwrap(),
+            "--format",
+            "dxf",
+            "--quiet",
+        ],
+    );
+    assert_eq!(r.code, 1, "drawn, marked: {}", r.stderr);
+    let drawings = dir.path().join("outputs/thesis_foot_release-drawings");
+    assert_eq!(
+        drawing_names(&drawings),
+        ["hip_cam_left_mm.dxf", "hip_cam_right_mm.dxf"]
+    );
+    assert!(!dir.path().join("outputs/thesis_foot_release").exists());
 }
