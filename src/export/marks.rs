@@ -169,7 +169,7 @@ impl Verdict {
         self.failed
             .iter()
             .map(|c| check_line(c, units))
-            .chain(self.not_evaluated.iter().map(|w| w.to_uppercase()))
+            .chain(self.not_evaluated.iter().cloned())
             .collect()
     }
 
@@ -301,5 +301,10 @@ mod tests {
         // A cam the results do not cover is not evaluated, and marked.
         let left = checks.verdict(Joint::Hip, Leg::Left, 0.032);
         assert!(!left.passes() && left.heading().contains("NOT FULLY CHECKED"));
+        // The reason as it was given: "0.5 m" must not read "0.5 M".
+        assert_eq!(
+            left.lines(DrawingUnits::Mm),
+            ["no check results were given for this cam"]
+        );
     }
 }
