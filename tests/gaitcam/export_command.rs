@@ -708,6 +708,22 @@ fn export_force_replaces_the_set_whole() {
     assert_ne!(newer["hip_cam_left_mm.dxf"], earlier["hip_cam_left_mm.dxf"]);
     assert_eq!(temporaries(&out), Vec::<String>::new());
 
+    // A file of the user's own in the export folder: refused with --force too, naming it, and kept.
+    std::fs::write(out.join("notes.txt"), "my notes").unwrap();
+    let foreign = export(&out, &["--quiet", "--force"]);
+    assert_eq!(foreign.code, 2, "{}", foreign.stderr);
+    assert!(foreign.stderr.contains("notes.txt"), "{}", foreign.stderr);
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "my notes"
+    );
+    assert_eq!(contents(&out), {
+        let mut with_notes = newer.clone();
+        with_notes.insert("notes.txt".into(), b"my notes".to_vec());
+        with_notes
+    });
+    std::fs::remove_file(out.join("notes.txt")).unwrap();
+
     // kill -9 during export --force, alternating between the two sets: each kill leaves one of them
     // whole.
     let args = vec![
