@@ -4,7 +4,9 @@
 use super::{Failure, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::forceplate::{calibration_n_per_v, chart, csv, forces_text, parse_recording, process};
+use gaitcam::forceplate::{
+    calibration_n_per_v, chart, csv, forces_text, parse_recording, process, ThresholdRule,
+};
 use gaitcam::output::write_atomic;
 use gaitcam::plot::render_svg;
 use gaitcam::units::{parse_si, Dimension};
@@ -29,6 +31,10 @@ pub struct ForcePlateArgs {
     /// The known calibration weight, with its unit ("130 lbf").
     #[arg(long, value_name = "FORCE")]
     calibration: String,
+    /// The drop below the preload that counts as clearance, with its unit ("50 N"); without it, 6
+    /// standard deviations of the preload window's noise.
+    #[arg(long, value_name = "FORCE")]
+    clearance_drop: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     format: PlateFormat,
@@ -46,6 +52,19 @@ pub fn run(args: &ForcePlateArgs, printer: &Printer) -> Result<Outcome, Failure>
             args.calibration
         )));
     }
+    let rule = match &args.clearance_drop {
+        None => ThresholdRule::Noise,
+        Some(text) => {
+            let drop_n = parse_si(text, Dimension::Force)
+                .map_err(|e| Failure::context("--clearance-drop", e))?;
+            if !(drop_n > 0.0 && drop_n.is_finite()) {
+                return Err(Failure::message(format!(
+                    "--clearance-drop: must be a force > 0, got \"{text}\""
+                )));
+            }
+            ThresholdRule::StatedDrop { drop_n }
+        }
+    };
     let read = |p: &PathBuf, what: &str| -> Result<gaitcam::forceplate::Recording, Failure> {
         let text = gaitcam::input::read_text(p).map_err(|e| Failure::context(what, e))?;
         Ok(parse_recording(&p.display().to_string(), &text)?)
@@ -53,7 +72,7 @@ pub fn run(args: &ForcePlateArgs, printer: &Printer) -> Result<Outcome, Failure>
     let cal = read(&args.calibration_file, "--calibration-file")?;
     let rec = read(&args.recording, "recording")?;
     let c = calibration_n_per_v(&cal, weight)?;
-    let f = process(&rec, c);
+    let f = process(&rec, c, rule);
     if let Some(path) = &args.plot {
         let svg = render_svg(&chart(
             &format!("force plate: {}", args.recording.display()),
