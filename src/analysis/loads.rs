@@ -5,8 +5,7 @@
 
 use crate::check::Check;
 use crate::design::{Design, Joint, LoadCase};
-use crate::dynamics::integrate::Divergence;
-use crate::dynamics::{simulate, DynamicsError, Outcome, Simulation};
+use crate::dynamics::{simulate, DynamicsError, NotWalking, Outcome, Simulation};
 use crate::loads::{LegLoads, LoadHistory};
 use crate::trajectory::HipTrajectories;
 
@@ -24,12 +23,13 @@ pub enum LoadStage {
         /// Its loads, per leg.
         loads: LegLoads,
     },
-    /// The design's PGO does not walk: no loads to size the parts from.
+    /// The design's PGO does not walk (the integration stopped, a foot made no stance, a figure is not
+    /// finite): no loads to size the parts from, and no check reads its walk.
     NotWalking {
         /// The PGO variant.
         variant: &'static str,
-        /// When and why the walk stopped.
-        divergence: Divergence,
+        /// Why it does not walk.
+        divergence: NotWalking,
         /// The simulated time the walk should have lasted, s.
         duration_s: f64,
     },
@@ -53,7 +53,7 @@ impl LoadStage {
                     walk,
                 }
             }
-            Outcome::Diverged(divergence) => LoadStage::NotWalking {
+            Outcome::NotWalking(divergence) => LoadStage::NotWalking {
                 variant,
                 divergence,
                 duration_s: d.dynamics.strides as f64 * d.gait.stride_period_s,
@@ -105,11 +105,23 @@ impl LoadStage {
         else {
             return None;
         };
-        Some(
-            Check::at_least("dynamics.walks", divergence.time_s, *duration_s, "s")
-                .describe(format!(
+        let check = match divergence {
+            NotWalking::Diverged(d) => {
+                Check::at_least("dynamics.walks", d.time_s, *duration_s, "s").describe(format!(
                     "the {variant} PGO walks for the simulated strides (its walk gives the loads)"
                 ))
+            }
+            NotWalking::NoStance { .. } => Check::at_least("dynamics.walks", 0.0, 1.0, "stances")
+                .describe(format!(
+                    "the {variant} PGO walks: each foot makes a stance in the steady window (its walk gives the loads)"
+                )),
+            NotWalking::NotFinite { .. } => Check::at_most("dynamics.walks", 1.0, 0.0, "figures")
+                .describe(format!(
+                    "the {variant} PGO's walk is measured: every figure finite (its walk gives the loads)"
+                )),
+        };
+        Some(
+            check
                 .method("walking dynamics (docs/dynamics.md); the strength checks need its loads")
                 .note(format!(
                     "{divergence}: no loads, so no strength or drive check was run"

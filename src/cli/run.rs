@@ -14,7 +14,8 @@ pub struct RunArgs {
     /// Output folder (default: outputs/<design-name>/).
     #[arg(long)]
     out: Option<PathBuf>,
-    /// Exit 1 when any check fails (without it, 1 only when the cams cannot be synthesized or drawn).
+    /// Exit 1 when any check fails (without it, 1 only when the cams cannot be synthesized or drawn, or
+    /// the design's PGO does not walk).
     #[arg(long)]
     strict: bool,
 }

@@ -53,8 +53,8 @@ pub fn run(args: &SimulateArgs, set: &[Override], printer: &Printer) -> Result<O
     printer.progress("walking");
     let sim = match simulate(&design)? {
         Walk::Walked(s) => s,
-        Walk::Diverged(d) => {
-            printer.error(&d.to_string());
+        Walk::NotWalking(d) => {
+            printer.error(&format!("infeasible design: the PGO does not walk: {d}"));
             return Ok(Outcome::CheckFailed);
         }
     };

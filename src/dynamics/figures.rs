@@ -80,8 +80,9 @@ pub struct Figures {
     pub toe_off_fraction: f64,
     /// Heel to heel at heel strike, m.
     pub step_length_m: f64,
-    /// Between successive heel strikes of one foot, m.
-    pub stride_length_m: f64,
+    /// Between successive heel strikes of one foot, m; `None` when no foot made two stances in the steady
+    /// window (the reason in [`Figures::not_evaluated`]).
+    pub stride_length_m: Option<f64>,
     /// Hip advance over the steady window / its duration, m/s.
     pub walking_speed_m_per_s: f64,
     /// Force-weighted sliding distance per stance, m.
@@ -112,6 +113,63 @@ pub struct Figures {
     pub scuffs: usize,
     /// Largest vertical force of any scuff, N (0 when none).
     pub scuff_peak_force_n: f64,
+    /// The figures this walk could not give, each with the reason (empty for a full walk).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub not_evaluated: Vec<NotEvaluated>,
+}
+
+/// A figure a walk could not give, and why.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NotEvaluated {
+    /// The figure's field name in `dynamics.json` (`stride_length_m`).
+    pub figure: &'static str,
+    /// Why it was not evaluated.
+    pub reason: String,
+}
+
+impl Figures {
+    /// Every number of the figures that must be finite in a measured walk, by its `dynamics.json` name
+    /// (the optional ones, `None` when not evaluated, are not listed).
+    pub fn required(&self) -> [(&'static str, f64); 22] {
+        [
+            ("peak_vertical_force_n", self.peak_vertical_force_n),
+            ("peak_propulsive_force_n", self.peak_propulsive_force_n),
+            ("peak_braking_force_n", self.peak_braking_force_n),
+            ("stance_percent", self.stance_percent),
+            ("double_support_percent", self.double_support_percent),
+            ("heel_strike_fraction", self.heel_strike_fraction),
+            ("toe_off_fraction", self.toe_off_fraction),
+            ("step_length_m", self.step_length_m),
+            ("walking_speed_m_per_s", self.walking_speed_m_per_s),
+            ("slip_per_stance_m", self.slip_per_stance_m),
+            ("max_penetration_m", self.max_penetration_m),
+            ("com_rise_and_fall_m", self.com_rise_and_fall_m),
+            ("balance_torque_peak_n_m", self.balance_torque_peak_n_m),
+            (
+                "balance_torque_mean_abs_n_m",
+                self.balance_torque_mean_abs_n_m,
+            ),
+            ("mean_mechanical_power_w", self.mean_mechanical_power_w),
+            ("power_ratio_w_per_m", self.power_ratio_w_per_m),
+            ("mean_positive_power_w", self.mean_positive_power_w),
+            ("hip_moment_peak_n_m", self.hip_moment_peak_n_m),
+            ("knee_moment_peak_n_m", self.knee_moment_peak_n_m),
+            ("ankle_moment_peak_n_m", self.ankle_moment_peak_n_m),
+            (
+                "vertical_force_rms_vs_winter_bw",
+                self.vertical_force_rms_vs_winter_bw,
+            ),
+            ("scuff_peak_force_n", self.scuff_peak_force_n),
+        ]
+    }
+
+    /// The first figure of [`Figures::required`] that is not finite, if any.
+    pub fn first_non_finite(&self) -> Option<&'static str> {
+        self.required()
+            .into_iter()
+            .find(|(_, v)| !v.is_finite())
+            .map(|(name, _)| name)
+    }
 }
 
 /// Winter's measured vertical and fore-aft ground force over the stride, in body weights (embedded).
@@ -325,6 +383,17 @@ pub fn figures(
         sq.sqrt()
     }));
 
+    let mut not_evaluated = Vec::new();
+    if strides.is_empty() {
+        let end = samples.last().map_or(t_steady, |s| s.t_s);
+        not_evaluated.push(NotEvaluated {
+            figure: "stride_length_m",
+            reason: format!(
+                "not evaluated, because no foot made two stances wholly inside the steady window (t = {t_steady:.3} to {end:.3} s, {} strides after the first): walk at least one stride more (dynamics.strides, simulate --strides)",
+                ((end - t_steady) / model.stride_s).round()
+            ),
+        });
+    }
     let joints = joint_figures(model.leg_names, steady);
     let peak = |j: &str| {
         joints
@@ -350,7 +419,7 @@ pub fn figures(
                 (c.start_fraction + (c.end_s - c.start_s) / model.stride_s).rem_euclid(1.0)
             })),
             step_length_m: mean(steps),
-            stride_length_m: mean(strides),
+            stride_length_m: (!strides.is_empty()).then(|| mean(strides)),
             walking_speed_m_per_s: speed,
             slip_per_stance_m: mean(stances.iter().map(|c| c.slip_m)),
             max_penetration_m: steady
@@ -381,6 +450,7 @@ pub fn figures(
                 .iter()
                 .map(|c| c.peak_vertical_force_n)
                 .fold(0.0, f64::max),
+            not_evaluated,
         };
     (figures, stances, scuffs, joints)
 }

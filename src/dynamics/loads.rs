@@ -77,7 +77,7 @@ mod tests {
         d.dynamics.variant = Variant::FootRelease;
         match simulate(&d).unwrap() {
             Outcome::Walked(s) => *s,
-            Outcome::Diverged(e) => panic!("{e}"),
+            Outcome::NotWalking(e) => panic!("{e}"),
         }
     }
 

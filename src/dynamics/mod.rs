@@ -113,13 +113,122 @@ pub struct Simulation {
     pub notes: Vec<String>,
 }
 
-/// The outcome of a walk: it walked, or it diverged (with when and why).
+/// The outcome of a walk: it walked (every figure measured), or it does not walk (with why).
 #[derive(Debug, Clone)]
 pub enum Outcome {
-    /// The run finished.
+    /// The run finished, with a stance of each foot in the steady window and finite figures.
     Walked(Box<Simulation>),
-    /// The run stopped early.
+    /// The PGO does not walk: no loads, no figures.
+    NotWalking(NotWalking),
+}
+
+/// Why a design's PGO does not walk: an outcome, not an error. No figure is measured and no check reads
+/// its loads (docs/dynamics.md, "A walk that does not walk").
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum NotWalking {
+    /// The integration stopped early: the state is no longer finite, the body fell through the floor or
+    /// flew off.
     Diverged(Divergence),
+    /// The run ended, but a foot made no stance (a ground contact of at least
+    /// [`figures::MAIN_CONTACT_FRACTION`] of the stride wholly inside the steady window).
+    NoStance {
+        /// The foot without a stance.
+        leg: &'static str,
+        /// The steady window, s.
+        from_s: f64,
+        /// Its end, s.
+        to_s: f64,
+        /// The foot's longest ground contact in the window, s (0 when it never touched).
+        longest_contact_s: f64,
+        /// The shortest stance, s.
+        stance_min_s: f64,
+        /// The foot never left the ground in the window (the body sank onto its soles).
+        never_lifts: bool,
+    },
+    /// The run ended with stances, but a figure of the walk is not finite.
+    NotFinite {
+        /// The figure's `dynamics.json` name.
+        figure: &'static str,
+    },
+}
+
+impl std::fmt::Display for NotWalking {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            NotWalking::Diverged(d) => write!(f, "{d}"),
+            NotWalking::NoStance {
+                leg,
+                from_s,
+                to_s,
+                never_lifts: true,
+                ..
+            } => write!(
+                f,
+                "the walk yields no stance: the {leg} foot never leaves the ground from t = {from_s:.3} to {to_s:.3} s (the strides after the first); the body sinks onto its soles instead of walking (a sole too soft for the body's weight?)"
+            ),
+            NotWalking::NoStance {
+                leg,
+                from_s,
+                to_s,
+                longest_contact_s,
+                stance_min_s,
+                never_lifts: false,
+            } => write!(
+                f,
+                "the walk yields no stance: the {leg} foot's longest ground contact from t = {from_s:.3} to {to_s:.3} s (the strides after the first) lasts {longest_contact_s:.3} s, less than a stance ({stance_min_s:.3} s, {:.0} % of the stride); the body bounces or slides instead of walking",
+                100.0 * figures::MAIN_CONTACT_FRACTION
+            ),
+            NotWalking::NotFinite { figure } => write!(
+                f,
+                "the walk cannot be measured: its {figure} is not finite"
+            ),
+        }
+    }
+}
+
+impl From<Divergence> for NotWalking {
+    fn from(d: Divergence) -> Self {
+        NotWalking::Diverged(d)
+    }
+}
+
+/// The reason a finished run does not walk: a foot without a stance in the steady window, or a figure
+/// that is not finite. `None` for a walk.
+fn not_walking(model: &WalkingModel, sim: &Simulation, duration_s: f64) -> Option<NotWalking> {
+    let stance_min_s = figures::MAIN_CONTACT_FRACTION * model.stride_s;
+    let from = sim
+        .samples
+        .iter()
+        .position(|s| s.t_s >= model.stride_s - 1e-12)
+        .unwrap_or(sim.samples.len());
+    for (l, leg) in model.leg_names.into_iter().enumerate() {
+        if sim.stances.iter().any(|c| c.leg == leg) {
+            continue;
+        }
+        // Every contact of the window, those cut by its ends included.
+        let contacts = figures::contacts(model, &sim.samples, from, l);
+        let longest_contact_s = contacts
+            .iter()
+            .map(|c| c.end_s - c.start_s)
+            .fold(0.0, f64::max);
+        let never_lifts = contacts.len() == 1 && !contacts[0].complete && {
+            let c = &contacts[0];
+            c.start_s <= model.stride_s + 1e-9
+                && sim.samples.last().is_some_and(|s| c.end_s >= s.t_s)
+        };
+        return Some(NotWalking::NoStance {
+            leg,
+            from_s: model.stride_s,
+            to_s: duration_s,
+            longest_contact_s,
+            stance_min_s,
+            never_lifts,
+        });
+    }
+    sim.figures
+        .first_non_finite()
+        .map(|figure| NotWalking::NotFinite { figure })
 }
 
 /// The walking model of a design: body, gait series of both legs, sole and friction.
@@ -217,8 +326,9 @@ fn model_phase_of(design: &Design, shift: usize) -> f64 {
     shift as f64 / n.max(1) as f64
 }
 
-/// Walks `model` for the settings' strides and measures it.
-pub fn walk(model: &WalkingModel, settings: &DynamicsSettings) -> Result<Simulation, Divergence> {
+/// Walks `model` for the settings' strides and measures it: a walk, or why it does not walk (the
+/// integration stopped, a foot made no stance, a figure is not finite).
+pub fn walk(model: &WalkingModel, settings: &DynamicsSettings) -> Result<Simulation, NotWalking> {
     let duration = settings.strides as f64 * model.stride_s;
     let history = integrate(model, settings, model.start(false), duration)?;
     let samples: Vec<Sample> = history
@@ -247,7 +357,7 @@ pub fn walk(model: &WalkingModel, settings: &DynamicsSettings) -> Result<Simulat
         power_ratio_w_per_m: figures::power_ratio_w_per_m(&window_samples),
     };
     figures.power_ratio_w_per_m = study_window.power_ratio_w_per_m;
-    Ok(Simulation {
+    let sim = Simulation {
         model: model.clone(),
         settings: settings.clone(),
         figures,
@@ -260,7 +370,11 @@ pub fn walk(model: &WalkingModel, settings: &DynamicsSettings) -> Result<Simulat
         steps: history.steps,
         step_s: history.step_s,
         notes: Vec::new(),
-    })
+    };
+    match not_walking(model, &sim, duration) {
+        Some(why) => Err(why),
+        None => Ok(sim),
+    }
 }
 
 /// Walks the design: the design's friction law, then (for comparison) the other law with its defaults.
@@ -269,7 +383,7 @@ pub fn simulate(design: &Design) -> Result<Outcome, DynamicsError> {
     let settings = &design.dynamics;
     let mut sim = match walk(&model, settings) {
         Ok(s) => s,
-        Err(d) => return Ok(Outcome::Diverged(d)),
+        Err(why) => return Ok(Outcome::NotWalking(why)),
     };
     let other = match settings.friction {
         FrictionLaw::PseudoCoulomb { .. } => FrictionLaw::LUGRE,

@@ -15,8 +15,9 @@ pub struct Comparison {
     pub quantity: &'static str,
     /// Unit of the three values.
     pub unit: &'static str,
-    /// gaitcam's value.
-    pub gaitcam: f64,
+    /// gaitcam's value; `None` when the walk could not give it (the reason in the figures'
+    /// `not_evaluated`).
+    pub gaitcam: Option<f64>,
     /// The study's simulated value, where it gives one.
     pub study_simulated: Option<f64>,
     /// The measured or literature value, where there is one.
@@ -35,10 +36,10 @@ pub fn comparisons(
     use super::settings::Variant;
     if variant != Variant::Normal {
         let study = |x: f64| (variant == Variant::FootRelease).then_some(x);
-        let row = |quantity, unit, gaitcam, s: Option<f64>| Comparison {
+        let row = |quantity, unit, gaitcam: f64, s: Option<f64>| Comparison {
             quantity,
             unit,
-            gaitcam,
+            gaitcam: Some(gaitcam),
             study_simulated: s,
             measured: None,
             measured_source: "",
@@ -58,8 +59,16 @@ pub fn comparisons(
                 None,
             ),
             row("peak braking force", "N", f.peak_braking_force_n, None),
-            row("step length at heel strike", "m", f.step_length_m, None),
-            row("stride length", "m", f.stride_length_m, None),
+            row(
+                "simulated step length at heel strike",
+                "m",
+                f.step_length_m,
+                None,
+            ),
+            Comparison {
+                gaitcam: f.stride_length_m,
+                ..row("simulated stride length", "m", 0.0, None)
+            },
             row("walking speed", "m/s", f.walking_speed_m_per_s, None),
             row("maximum penetration", "mm", 1e3 * f.max_penetration_m, None),
             row("peak hip moment", "N*m", f.hip_moment_peak_n_m, study(77.5)),
@@ -77,10 +86,10 @@ pub fn comparisons(
             ),
         ];
     }
-    let row = |quantity, unit, gaitcam, study, measured, src| Comparison {
+    let row = |quantity, unit, gaitcam: f64, study, measured, src| Comparison {
         quantity,
         unit,
-        gaitcam,
+        gaitcam: Some(gaitcam),
         study_simulated: study,
         measured,
         measured_source: src,
@@ -127,21 +136,17 @@ pub fn comparisons(
             "",
         ),
         row(
-            "step length at heel strike",
+            "simulated step length at heel strike",
             "m",
             f.step_length_m,
             Some(0.4673),
             None,
             "",
         ),
-        row(
-            "stride length",
-            "m",
-            f.stride_length_m,
-            Some(1.0429),
-            None,
-            "",
-        ),
+        Comparison {
+            gaitcam: f.stride_length_m,
+            ..row("simulated stride length", "m", 0.0, Some(1.0429), None, "")
+        },
         row(
             "walking speed",
             "m/s",
@@ -214,8 +219,13 @@ pub struct DynamicsJson<'a> {
     pub friction: FrictionLaw,
     /// The scaled body.
     pub body: &'a super::body::Body,
-    /// Hip joint to sole, leg straight, m.
+    /// The body model's leg: hip joint to sole, leg straight, without the footplate (Hanavan segments
+    /// scaled to the stature), m. Not the design's `body.leg-length` (the kinematic step length's L).
     pub leg_length_m: f64,
+    /// The body model's leg standing on the orthosis' footplate stack: hip joint to the bottom of the
+    /// stack, m (PGO variants only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub leg_length_on_footplate_m: Option<f64>,
     /// Sole inclination used, deg (toe up positive).
     pub sole_inclination_deg: f64,
     /// Whether it was chosen to make the foot flat at mid-stance.
@@ -253,6 +263,10 @@ pub fn json<'a>(design: &'a str, sim: &'a Simulation) -> DynamicsJson<'a> {
         friction: sim.model.friction,
         body: &sim.model.body,
         leg_length_m: sim.model.body.leg_length_m(),
+        leg_length_on_footplate_m: sim
+            .model
+            .orthosis
+            .map(|o| sim.model.body.leg_length_m() + o.plate_stack_m),
         sole_inclination_deg: sim.model.inclination_rad.to_degrees(),
         sole_inclination_auto: sim.model.sole.inclination_rad.is_none(),
         contact_points: &sim.model.sole.points,
@@ -351,10 +365,15 @@ pub fn text(design: &str, sim: &Simulation) -> String {
     let b = &sim.model.body;
     let _ = writeln!(
         out,
-        "body {:.1} kg, {:.3} m; leg (hip to sole, footplate included) {:.1} mm; sole: {} points from {:.1} mm behind to {:.1} mm ahead of the ankle, inclined {:.2} deg toe up{}",
+        "body {:.1} kg, {:.3} m; body model's leg, hip joint to sole {:.1} mm{}; sole: {} points from {:.1} mm behind to {:.1} mm ahead of the ankle, inclined {:.2} deg toe up{}",
         b.mass_kg,
         b.stature_m,
-        1e3 * (b.leg_length_m() + sim.model.orthosis.map_or(0.0, |o| o.plate_stack_m)),
+        1e3 * b.leg_length_m(),
+        sim.model.orthosis.map_or(String::new(), |o| format!(
+            " ({:.1} mm to the bottom of the {:.1} mm footplate stack)",
+            1e3 * (b.leg_length_m() + o.plate_stack_m),
+            1e3 * o.plate_stack_m
+        )),
         sim.model.points(),
         1e3 * -sim.model.sole.points.first().map(|p| p.along_sole_m).unwrap_or(0.0),
         1e3 * sim.model.sole.points.last().map(|p| p.along_sole_m).unwrap_or(0.0),
@@ -363,7 +382,7 @@ pub fn text(design: &str, sim: &Simulation) -> String {
     );
     let _ = writeln!(
         out,
-        "\n{:<34} {:>12} {:>12} {:>12}  unit",
+        "\n{:<37} {:>13} {:>12} {:>12}  unit",
         "figure", "gaitcam", "study (sim)", "measured"
     );
     for c in comparisons(f, &sim.study_window, sim.model.variant) {
@@ -374,9 +393,10 @@ pub fn text(design: &str, sim: &Simulation) -> String {
         };
         let _ = writeln!(
             out,
-            "{:<34} {:>12} {:>12} {:>12}  {}{}",
+            "{:<37} {:>13} {:>12} {:>12}  {}{}",
             c.quantity,
-            format!("{:.dec$}", c.gaitcam),
+            c.gaitcam
+                .map_or("not evaluated".to_string(), |v| format!("{v:.dec$}")),
             opt(c.study_simulated, dec),
             opt(c.measured, dec),
             c.unit,
@@ -417,6 +437,9 @@ pub fn text(design: &str, sim: &Simulation) -> String {
         sim.study_window.mean_power_w,
         sim.study_window.power_ratio_w_per_m
     );
+    for n in &f.not_evaluated {
+        let _ = writeln!(out, "{}: {}", n.figure, n.reason);
+    }
     for n in &sim.notes {
         let _ = writeln!(out, "note: {n}");
     }

@@ -27,7 +27,7 @@ fn design(name: &str) -> Design {
 fn walked(d: &Design) -> Simulation {
     match simulate(d).unwrap() {
         Outcome::Walked(s) => *s,
-        Outcome::Diverged(d) => panic!("{d}"),
+        Outcome::NotWalking(d) => panic!("{d}"),
     }
 }
 
@@ -267,8 +267,8 @@ fn normal_walking_reaches_the_studys_figures() {
         f.step_length_m
     );
     assert!(
-        (f.stride_length_m / 1.0429 - 1.0).abs() < 0.05,
-        "stride {}",
+        (f.stride_length_m.unwrap() / 1.0429 - 1.0).abs() < 0.05,
+        "stride {:?}",
         f.stride_length_m
     );
     assert!(
@@ -304,10 +304,83 @@ fn body_falling_through_the_floor_is_reported_with_its_time() {
         p.damping_n_s_per_m = 0.0;
     }
     match simulate(&d).unwrap() {
-        Outcome::Diverged(div) => {
+        Outcome::NotWalking(NotWalking::Diverged(div)) => {
             assert!(div.cause.contains("fell through the floor"), "{div}");
             assert!(div.time_s > 0.0);
         }
+        Outcome::NotWalking(other) => panic!("not a divergence: {other}"),
         Outcome::Walked(_) => panic!("a 50 N/m sole cannot carry the body"),
+    }
+}
+
+/// Issue 25 item 18: three strides (the documented minimum) leave one stance of each foot wholly inside
+/// the steady window: the stride length is not evaluated, with the reason, and no figure is NaN (it
+/// printed "stride length NaN"); four strides give two stances of one foot, and the stride.
+#[test]
+fn a_walk_of_three_strides_reports_stride_length_not_evaluated() {
+    let mut d = design("exact");
+    d.dynamics.strides = 3;
+    let sim = walked(&d);
+    let f = &sim.figures;
+    assert_eq!(f.stride_length_m, None);
+    assert_eq!(f.not_evaluated.len(), 1);
+    assert_eq!(f.not_evaluated[0].figure, "stride_length_m");
+    assert!(
+        f.not_evaluated[0]
+            .reason
+            .starts_with("not evaluated, because"),
+        "{}",
+        f.not_evaluated[0].reason
+    );
+    assert_eq!(f.first_non_finite(), None);
+    let text = report::text("exact", &sim);
+    assert!(!text.contains("NaN"), "{text}");
+    assert!(text.contains("simulated stride length"), "{text}");
+    assert!(text.contains("not evaluated, because"), "{text}");
+    let json = serde_json::to_value(report::json("exact", &sim)).unwrap();
+    assert!(json["figures"]["stride_length_m"].is_null());
+    assert_eq!(
+        json["figures"]["not_evaluated"][0]["figure"],
+        "stride_length_m"
+    );
+    d.dynamics.strides = 4;
+    let four = walked(&d);
+    assert!(four.figures.stride_length_m.is_some_and(|s| s > 0.9));
+    assert!(four.figures.not_evaluated.is_empty());
+}
+
+/// Issue 25 item 18: a sole without damping bounces (contacts of about 0.12 s, no stance), and a 990 N/m
+/// sole lets the body sink onto its soles (one contact through the whole window): neither walks, and
+/// neither is a walk with NaN figures.
+#[test]
+fn a_walk_without_a_stance_does_not_walk() {
+    let mut bouncing = design("exact");
+    for p in &mut bouncing.dynamics.sole.points {
+        p.damping_n_s_per_m = 0.0;
+    }
+    bouncing.dynamics.variant = settings::Variant::FootRelease;
+    match simulate(&bouncing).unwrap() {
+        Outcome::NotWalking(NotWalking::NoStance {
+            longest_contact_s,
+            stance_min_s,
+            never_lifts: false,
+            ..
+        }) => assert!(longest_contact_s > 0.0 && longest_contact_s < stance_min_s),
+        Outcome::NotWalking(other) => panic!("{other}"),
+        Outcome::Walked(s) => panic!("walked: {:?}", s.figures),
+    }
+    let mut sinking = design("exact");
+    for p in &mut sinking.dynamics.sole.points {
+        p.stiffness_n_per_m = 990.0;
+    }
+    sinking.dynamics.variant = settings::Variant::FootRelease;
+    match simulate(&sinking).unwrap() {
+        Outcome::NotWalking(
+            why @ NotWalking::NoStance {
+                never_lifts: true, ..
+            },
+        ) => assert!(why.to_string().contains("never leaves the ground"), "{why}"),
+        Outcome::NotWalking(other) => panic!("{other}"),
+        Outcome::Walked(s) => panic!("walked: {:?}", s.figures),
     }
 }

@@ -84,7 +84,7 @@ pub fn compare(design: &Design) -> Result<Vec<VariantRow>, DynamicsError> {
         let standing = standing_posture(&model);
         let nan = f64::NAN;
         let row = match simulate(&d)? {
-            Outcome::Diverged(div) => VariantRow {
+            Outcome::NotWalking(div) => VariantRow {
                 variant: v.name(),
                 diverged: Some(div.to_string()),
                 power_ratio_w_per_m: nan,
@@ -120,7 +120,7 @@ pub fn compare(design: &Design) -> Result<Vec<VariantRow>, DynamicsError> {
                     peak_vertical_force_n: f.peak_vertical_force_n,
                     stance_percent: f.stance_percent,
                     step_length_m: f.step_length_m,
-                    stride_length_m: f.stride_length_m,
+                    stride_length_m: f.stride_length_m.unwrap_or(f64::NAN),
                     walking_speed_m_per_s: f.walking_speed_m_per_s,
                     hip_moment_peak_n_m: f.hip_moment_peak_n_m,
                     hip_moment_mean_abs_n_m: mean(&|j| j.moment_mean_abs_n_m),
@@ -229,7 +229,7 @@ pub fn release_sweep(
             dd.dynamics.orthosis.release_start_fraction = s;
             dd.dynamics.orthosis.release_fraction = d;
             match simulate(&dd)? {
-                Outcome::Diverged(div) => row.outcome = Some(div.to_string()),
+                Outcome::NotWalking(div) => row.outcome = Some(div.to_string()),
                 Outcome::Walked(sim) => {
                     let f = &sim.figures;
                     row.min_swing_clearance_m = super::figures::min_swing_clearance_m(&sim);

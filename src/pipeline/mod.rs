@@ -87,7 +87,8 @@ pub struct RunReport {
     pub cams: Option<CamStage>,
     /// True when any check failed or the design is infeasible.
     pub any_check_failed: bool,
-    /// True when every output was made: the cams could be synthesized and drawn.
+    /// True when every output was made: the cams could be synthesized and drawn, and the design's PGO
+    /// walks (or a load case gives the loads).
     pub complete: bool,
 }
 
@@ -118,7 +119,7 @@ pub fn run(
     let dynamics = match &analysis.loads {
         LoadStage::Simulated { walk, .. } => crate::dynamics::Outcome::Walked(walk.clone()),
         LoadStage::NotWalking { divergence, .. } => {
-            crate::dynamics::Outcome::Diverged(divergence.clone())
+            crate::dynamics::Outcome::NotWalking(divergence.clone())
         }
         LoadStage::Stated(_) | LoadStage::NotRun => {
             let mut d = design.clone();
@@ -131,8 +132,10 @@ pub fn run(
         crate::dynamics::Outcome::Walked(sim) => {
             let f = &sim.figures;
             summaries.push(format!(
-                "walking dynamics (the {variant} PGO): peak vertical ground force {:.1} N, stance {:.1} %, step {:.1} mm, stride {:.1} mm, slip {:.1} mm per stance, vertical force {:.3} body weights RMS from Winter's",
-                f.peak_vertical_force_n, f.stance_percent, 1e3 * f.step_length_m, 1e3 * f.stride_length_m, 1e3 * f.slip_per_stance_m, f.vertical_force_rms_vs_winter_bw
+                "walking dynamics (the {variant} PGO): peak vertical ground force {:.1} N, stance {:.1} %, simulated step length at heel strike {:.1} mm, stride {}, slip {:.1} mm per stance, vertical force {:.3} body weights RMS from Winter's",
+                f.peak_vertical_force_n, f.stance_percent, 1e3 * f.step_length_m,
+                f.stride_length_m.map_or("not evaluated".to_string(), |s| format!("{:.1} mm", 1e3 * s)),
+                1e3 * f.slip_per_stance_m, f.vertical_force_rms_vs_winter_bw
             ));
             for (name, bytes) in crate::dynamics::report::files(&design.name, sim)? {
                 outputs.push(OutputFile {
@@ -141,16 +144,17 @@ pub fn run(
                 });
             }
         }
-        crate::dynamics::Outcome::Diverged(d) => {
+        crate::dynamics::Outcome::NotWalking(d) => {
             any_check_failed = true;
             summaries.push(format!(
-                "walking dynamics (the {variant} PGO): DIVERGED: {d}"
+                "walking dynamics (the {variant} PGO): DOES NOT WALK: {d}"
             ));
         }
     }
     summaries.extend(crate::analysis::loads::load_summary(&analysis));
 
-    let mut complete = true;
+    // A PGO that does not walk gives no loads: the design cannot be sized, an infeasible design.
+    let mut complete = !matches!(analysis.loads, LoadStage::NotWalking { .. });
     let mut drawings_error = None;
     match &analysis.cams {
         Ok(stage) => {

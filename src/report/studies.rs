@@ -112,6 +112,7 @@ fn joint_cells<'a>(
 pub fn step_length_view(
     study: &Result<StepLengthStudy, String>,
     files: &[OutputFile],
+    walk: Option<&crate::dynamics::Simulation>,
 ) -> StudyView {
     let s = match study {
         Ok(s) => s,
@@ -128,15 +129,15 @@ pub fn step_length_view(
     let mut header = vec![heading("offset", "m"), heading(s.variable.name(), "m")];
     joint_headings(&mut header, "hip");
     header.extend([
-        heading("step length, raw", "m"),
-        heading("step length, aligned", "m"),
+        heading("kinematic step length, locked knee, raw", "m"),
+        heading("kinematic step length, locked knee, aligned", "m"),
         "solved".into(),
     ]);
     if s.knee.is_some() {
         joint_headings(&mut header, "knee");
         header.extend([
-            heading("knee-flexed step length, raw", "m"),
-            heading("knee-flexed step length, aligned", "m"),
+            heading("kinematic step length, knees flexed, raw", "m"),
+            heading("kinematic step length, knees flexed, aligned", "m"),
             "knees solved".into(),
         ]);
     }
@@ -169,7 +170,10 @@ pub fn step_length_view(
             format!("{} ({})", s.variable, s.variable_description),
         ),
         row("design value", display(s.design_value_m, "m")),
-        row("leg length, hip to sole", display(s.leg_length_m, "m")),
+        row(
+            "leg length L of the kinematic step length (body.leg-length, hip joint to sole)",
+            display(s.leg_length_m, "m"),
+        ),
         row(
             "toe-off",
             format!(
@@ -177,7 +181,10 @@ pub fn step_length_view(
                 100.0 * s.toe_off_fraction
             ),
         ),
-        row("design step length", display(s.design_step_length_m, "m")),
+        row(
+            "kinematic step length, locked knee (the design, at the data leg's heel strike)",
+            display(s.design_step_length_m, "m"),
+        ),
     ];
     if let Some(k) = &s.knee {
         figures.extend([
@@ -191,10 +198,13 @@ pub fn step_length_view(
                 display(k.below_knee_length_m, "m"),
             ),
             row(
-                "design step length, knees flexed",
+                "kinematic step length, knees flexed (the design)",
                 display(k.design_step_length_knee_flexed_m, "m"),
             ),
         ]);
+    }
+    if let Some(sim) = walk {
+        figures.extend(differences(s, sim));
     }
     StudyView {
         not_made: None,
@@ -204,4 +214,38 @@ pub fn step_length_view(
         chart: chart(files, STEP_LENGTH_SVG),
         file: STEP_LENGTH_JSON.to_string(),
     }
+}
+
+/// The step-length study's figures beside the walk's, where the report shows both (docs/report.md,
+/// "Figures with two meanings"): the leg length L of the kinematic step length against the walking
+/// model's leg, and the kinematic step length against the simulated one.
+fn differences(s: &StepLengthStudy, sim: &crate::dynamics::Simulation) -> Vec<[String; 2]> {
+    let body_leg = sim.model.body.leg_length_m();
+    let on_plate = sim.model.orthosis.map_or(String::new(), |o| {
+        format!(
+            ", {} to the bottom of its {} footplate stack",
+            display(body_leg + o.plate_stack_m, "m"),
+            display(o.plate_stack_m, "m")
+        )
+    });
+    let f = &sim.figures;
+    vec![
+        row(
+            "why the leg lengths differ",
+            format!(
+                "L ({}) is the design's body.leg-length (by default 0.530 x 1.755 m, Winter's greater-trochanter height), read only by the kinematic step length; the walking model's body (section 3) is {} from hip joint to sole, its Hanavan segments scaled to the stature{on_plate}",
+                display(s.leg_length_m, "m"),
+                display(body_leg, "m"),
+            ),
+        ),
+        row(
+            "why the step lengths differ",
+            format!(
+                "the kinematic step length ({}) is L (sin theta_lead - sin theta_trail) of the hip angles at the data leg's heel strike in the gait data, legs straight and rigid; the simulated step length at heel strike (section 3, {}) is the walking model's heel-to-heel distance where each simulated stance begins ({:.1} % of the leg's cycle after the data's heel strike), with its own leg, sole, knee and ankle and sliding soles",
+                display(s.design_step_length_m, "m"),
+                display(f.step_length_m, "m"),
+                100.0 * f.heel_strike_fraction,
+            ),
+        ),
+    ]
 }

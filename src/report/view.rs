@@ -248,8 +248,8 @@ impl ReportView {
             not_made.push(format!("cam drawings NOT MADE: {e}"));
         }
         let dynamics = input.dynamics.map(|o| dynamics_view(o, input.files));
-        if let Some(Outcome::Diverged(e)) = input.dynamics {
-            not_made.push(format!("walking dynamics diverged: {e}"));
+        if let Some(Outcome::NotWalking(e)) = input.dynamics {
+            not_made.push(format!("walking dynamics: the PGO does not walk: {e}"));
         }
         if let Some(Err(e)) = input.pareto {
             not_made.push(format!("Pareto front NOT MADE: {e}"));
@@ -345,7 +345,7 @@ impl ReportView {
                 .map(|p| super::studies::pareto_view(p, input.files)),
             step_length: input
                 .step_length
-                .map(|s| super::studies::step_length_view(s, input.files)),
+                .map(|s| super::studies::step_length_view(s, input.files, walk_of(input.dynamics))),
             drawings: input
                 .files
                 .iter()
@@ -378,9 +378,34 @@ fn fit_figures(input: &ReportInput) -> Vec<Figures> {
         .collect()
 }
 
+/// The walk of the run's dynamics, when the PGO walked.
+fn walk_of(dynamics: Option<&Outcome>) -> Option<&crate::dynamics::Simulation> {
+    match dynamics {
+        Some(Outcome::Walked(sim)) => Some(sim),
+        _ => None,
+    }
+}
+
+/// "why the stride is not twice the step": a stride is one heel's advance between its heel strikes, the
+/// sum of the two steps of a stride only when no sole slides in stance (docs/report.md, "Figures with
+/// two meanings").
+pub(super) fn stride_against_steps(f: &crate::dynamics::figures::Figures) -> Option<[String; 2]> {
+    let stride = f.stride_length_m?;
+    Some(row(
+        "why the stride is not twice the step",
+        format!(
+            "the stride ({}) is one heel's advance from one of its heel strikes to the next; the two steps of a stride (2 x {} = {}) add up to it only when no sole slides in stance, and these soles slide {} per stance (force-weighted)",
+            display(stride, "m"),
+            display(f.step_length_m, "m"),
+            display(2.0 * f.step_length_m, "m"),
+            display(f.slip_per_stance_m, "m"),
+        ),
+    ))
+}
+
 fn dynamics_view(outcome: &Outcome, files: &[OutputFile]) -> DynamicsView {
     match outcome {
-        Outcome::Diverged(e) => DynamicsView {
+        Outcome::NotWalking(e) => DynamicsView {
             diverged: Some(e.to_string()),
             panel: None,
         },
@@ -403,14 +428,28 @@ fn dynamics_view(outcome: &Outcome, files: &[OutputFile]) -> DynamicsView {
                     format!("{:.3} m/s", f.walking_speed_m_per_s),
                 ),
             ]);
+            rows.extend(shown(&[(
+                "simulated step length at heel strike (heel to heel)",
+                f.step_length_m,
+                "m",
+            )]));
+            rows.push(row(
+                "simulated stride length (one heel, heel strike to heel strike)",
+                f.stride_length_m
+                    .map_or("not evaluated".to_string(), |v| display(v, "m")),
+            ));
+            rows.extend(stride_against_steps(f));
             rows.extend(shown(&[
-                ("step length", f.step_length_m, "m"),
-                ("stride length", f.stride_length_m, "m"),
                 ("slip per stance", f.slip_per_stance_m, "m"),
                 ("hip moment peak", f.hip_moment_peak_n_m, "N*m"),
                 ("knee moment peak", f.knee_moment_peak_n_m, "N*m"),
                 ("mean mechanical power", f.mean_mechanical_power_w, "W"),
             ]));
+            rows.extend(
+                f.not_evaluated
+                    .iter()
+                    .map(|n| row(n.figure, n.reason.clone())),
+            );
             DynamicsView {
                 diverged: None,
                 panel: Some(Panel {

@@ -489,7 +489,8 @@ fn forceplate_calibrates_and_reports_the_release_dropping_below_the_preload() {
         ],
     );
     assert!(
-        r.stdout.contains("dropped below the preload"),
+        r.stdout
+            .contains("below the threshold from t = 0.0400 s: the release made clearance"),
         "{}",
         r.stdout
     );
@@ -537,7 +538,8 @@ fn data_leg_renames_the_walking_models_legs_and_changes_no_number() {
 }
 
 /// A PGO that does not walk gives no loads: `gaitcam check` says why and exits 1 (the design is valid),
-/// and `gaitcam run` still writes its folder, listing the failed `dynamics.walks` check.
+/// and `gaitcam run` still writes its folder, listing the failed `dynamics.walks` check, and exits 1: the
+/// design is infeasible, its drive cannot be sized (issue 25 item 18; it exited 0 before).
 #[test]
 fn a_pgo_that_does_not_walk_fails_its_checks_with_the_reason() {
     let (d, path) = temp_file(
@@ -561,7 +563,7 @@ fn a_pgo_that_does_not_walk_fails_its_checks_with_the_reason() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(run.code, 1, "{}", run.stderr);
     assert!(
         run.stdout
             .contains("loads: NONE: the foot-release PGO does not walk"),
@@ -578,4 +580,202 @@ fn a_pgo_that_does_not_walk_fails_its_checks_with_the_reason() {
         "--strict",
     ]);
     assert_eq!(strict.code, 1, "{}", strict.stderr);
+}
+
+/// Issue 25 item 18: `simulate --strides 3` (the documented minimum) printed "stride length NaN" with
+/// exit 0; the stride is "not evaluated, because ..." in the text, null in the JSON with the reason, and
+/// no output carries NaN.
+#[test]
+fn a_walk_of_three_strides_reports_stride_length_not_evaluated() {
+    let r = gaitcam(&["simulate", "designs/reference_exact.toml", "--strides", "3"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(!r.stdout.contains("NaN"), "{}", r.stdout);
+    let line = r
+        .stdout
+        .lines()
+        .find(|l| l.starts_with("simulated stride length"))
+        .unwrap_or_else(|| panic!("{}", r.stdout));
+    assert!(line.contains("not evaluated"), "{line}");
+    assert!(r
+        .stdout
+        .contains("stride_length_m: not evaluated, because no foot made two stances"));
+    let j = gaitcam(&[
+        "simulate",
+        "designs/reference_exact.toml",
+        "--strides",
+        "3",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(j.code, 0, "{}", j.stderr);
+    let v: serde_json::Value = serde_json::from_str(&j.stdout).unwrap();
+    assert!(v["figures"]["stride_length_m"].is_null());
+    assert_eq!(
+        v["figures"]["not_evaluated"][0]["figure"],
+        "stride_length_m"
+    );
+    let row = v["comparison"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["quantity"] == "simulated stride length")
+        .unwrap();
+    assert!(row["gaitcam"].is_null());
+}
+
+/// Issue 25 item 18: a release starting at 1 % of the cycle, a sole without damping (0 or 1 N*s/m) or
+/// of 990 N/m makes a walk with no stance, whose figures were all NaN while `check` and `run` sized the
+/// drive from its loads (a hip moment of 1553 N*m). Each is an infeasible design: exit 1 with the reason,
+/// and no strength or drive check reads its loads.
+#[test]
+fn a_diverging_walk_is_infeasible_and_no_check_reads_its_loads() {
+    for set in [
+        "pgo.release-start=0.01",
+        "dynamics.sole.damping=\"0 N*s/m\"",
+        "dynamics.sole.damping=\"1 N*s/m\"",
+        "dynamics.sole.stiffness=\"990 N/m\"",
+    ] {
+        let check = gaitcam(&["check", "designs/reference_exact.toml", "--set", set]);
+        assert_eq!(check.code, 1, "{set}: {}{}", check.stdout, check.stderr);
+        assert!(
+            check.stderr.contains("the walk yields no stance")
+                && check.stderr.contains("no strength or drive check was run"),
+            "{set}: {}",
+            check.stderr
+        );
+        assert!(!check.stdout.contains("N*m"), "{set}: {}", check.stdout);
+        let sim = gaitcam(&[
+            "simulate",
+            "designs/reference_exact.toml",
+            "--variant",
+            "foot-release",
+            "--set",
+            set,
+        ]);
+        assert_eq!(sim.code, 1, "{set}: {}", sim.stderr);
+        assert!(
+            sim.stderr.contains("the PGO does not walk"),
+            "{set}: {}",
+            sim.stderr
+        );
+        assert!(!sim.stdout.contains("NaN"), "{set}: {}", sim.stdout);
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let run = gaitcam(&[
+        "run",
+        "designs/reference_exact.toml",
+        "--set",
+        "pgo.release-start=0.01",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(
+        run.stdout
+            .contains("DOES NOT WALK: the walk yields no stance"),
+        "{}",
+        run.stdout
+    );
+    assert!(run.stdout.contains("loads: NONE"), "{}", run.stdout);
+    assert!(!run.stdout.contains("peak hip moment"), "{}", run.stdout);
+    // No strength.json: no check read the walk's loads.
+    assert!(!out.join("strength.json").exists());
+    assert!(!out.join("dynamics").exists());
+    let report = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(report.contains("The PGO does not walk"));
+    assert!(!report.contains("NaN"));
+}
+
+/// Issue 25 item 10: the output states the threshold and how it was set; `--clearance-drop` states the
+/// drop; a calibration recording whose vertical channels sum negative is refused (exit 2).
+#[test]
+fn forceplate_states_its_threshold_and_refuses_a_negative_calibration() {
+    let dir = tempfile::tempdir().unwrap();
+    let head = "t_s,Z1,Z2,Z3,Z4,X12,X34,Y14,Y23\n";
+    std::fs::write(
+        dir.path().join("cal.csv"),
+        format!("{head}0,0.5,0.5,0.5,0.5,0,0,0,0\n0.1,0.5,0.5,0.5,0.5,0,0,0,0\n"),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.path().join("neg.csv"),
+        format!("{head}0,-0.5,-0.5,-0.5,-0.5,0,0,0,0\n"),
+    )
+    .unwrap();
+    // 1156.5 N with +-1 mV on every channel (+-1.16 N; the first 10 samples' standard deviation 1.22
+    // N, the threshold about 7.3 N below the preload), and one dip of 20 N at t = 0.7 s.
+    let mut rec = String::from(head);
+    for i in 0..100 {
+        let z = match i {
+            70 => 1.0 - 5.0 / 289.134,
+            _ => 1.0 + if i % 2 == 0 { 1e-3 } else { -1e-3 },
+        };
+        rec.push_str(&format!("{},{z},{z},{z},{z},0,0,0,0\n", i as f64 * 0.01));
+    }
+    std::fs::write(dir.path().join("rec.csv"), rec).unwrap();
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "forceplate",
+            "rec.csv",
+            "--calibration-file",
+            "cal.csv",
+            "--calibration",
+            "130 lbf",
+        ];
+        args.extend_from_slice(extra);
+        gaitcam_in(dir.path(), &args)
+    };
+    let r = run(&[]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("clearance threshold"), "{}", r.stdout);
+    assert!(
+        r.stdout.contains("6 standard deviations of its noise"),
+        "{}",
+        r.stdout
+    );
+    assert!(
+        r.stdout
+            .contains("from t = 0.7000 s: the release made clearance"),
+        "{}",
+        r.stdout
+    );
+    let r = run(&["--clearance-drop", "50 N"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("the stated drop, 50.0 N"), "{}", r.stdout);
+    assert!(
+        r.stdout.contains("never below the threshold: no clearance"),
+        "{}",
+        r.stdout
+    );
+    for bad in ["--clearance-drop=-5 N", "--clearance-drop=0 N"] {
+        let r = run(&[bad]);
+        assert_eq!(r.code, 2, "{bad}: {}", r.stderr);
+        assert!(r.stderr.contains("--clearance-drop"), "{}", r.stderr);
+    }
+    let r = gaitcam_in(
+        dir.path(),
+        &[
+            "forceplate",
+            "rec.csv",
+            "--calibration-file",
+            "neg.csv",
+            "--calibration",
+            "130 lbf",
+        ],
+    );
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("negative"), "{}", r.stderr);
+    let r = gaitcam_in(
+        dir.path(),
+        &[
+            "forceplate",
+            "rec.csv",
+            "--calibration-file",
+            "cal.csv",
+            "--calibration=-130 lbf",
+        ],
+    );
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("--calibration"), "{}", r.stderr);
 }
