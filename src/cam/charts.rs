@@ -44,6 +44,9 @@ pub fn cam_charts(
         .heel_strike_point()
         .map(|p| mm(p.outer_flank_m))
         .unwrap_or((0.0, 0.0));
+    let heel_strike_angle = cam.heel_strike_point().map_or(String::new(), |p| {
+        format!(", cam angle {:.1} deg", p.cam_angle_rad.to_degrees())
+    });
     let profile = Chart {
         title: format!(
             "{design_name}: {leg} {joint} cam in its own frame (turns clockwise, 1 rev per stride)"
@@ -55,7 +58,10 @@ pub fn cam_charts(
             Series::line("inner flank", closed(&|p| mm(p.inner_flank_m))),
             Series::line("outer flank", closed(&|p| mm(p.outer_flank_m))),
             Series::line(
-                format!("{leg} heel strike (t = {:.3})", cam.heel_strike_fraction),
+                format!(
+                    "{leg} heel strike (t = {:.3}{heel_strike_angle})",
+                    cam.heel_strike_fraction
+                ),
                 vec![(0.0, 0.0), heel_strike],
             ),
             Series::points("cam centre", vec![(0.0, 0.0)]),
@@ -102,10 +108,10 @@ pub fn cam_charts(
             .warning(),
         ],
     );
+    let events = Events::of(cam, settings, toe_off_fraction);
     let pa = with_events(
         with_violations(pa, &pressure, |y| y.abs() > lim, "deg"),
-        cam.heel_strike_fraction,
-        toe_off_fraction,
+        &events,
     );
     out.push((
         format!("{prefix}cam_pressure_angle_{leg}.svg"),
@@ -140,8 +146,7 @@ pub fn cam_charts(
     );
     let ta = with_events(
         with_violations(ta, &transmission, |y| y < mu0 || y > mu1, "deg"),
-        cam.heel_strike_fraction,
-        toe_off_fraction,
+        &events,
     );
     out.push((
         format!("{prefix}cam_transmission_angle_{leg}.svg"),
@@ -149,14 +154,21 @@ pub fn cam_charts(
     ));
 
     let r2_min = cam.r2_min_m;
+    // The SVAJ's time runs from this leg's own heel strike (the samples' `time_s` from t = 0, the data
+    // leg's): the samples in the order of that time.
+    let from_heel_strike = svaj_order(cam, settings.stride_period_s);
+    let time_label = format!("time from the {leg} heel strike (s)");
     let panel = |name: &str, unit: &str, f: &dyn Fn(&super::CamPoint) -> f64| {
         chart(
             format!("{design_name}: {subject}, follower {name}"),
-            "time from heel strike (s)",
+            &time_label,
             &format!("{name} ({unit})"),
             vec![Series::line(
                 name,
-                pts.iter().map(|p| (p.time_s, f(p))).collect(),
+                from_heel_strike
+                    .iter()
+                    .map(|&(t, i)| (t, f(&pts[i])))
+                    .collect(),
             )],
         )
     };
@@ -238,9 +250,52 @@ fn with_violations(
     chart
 }
 
-/// Adds vertical lines at the leg's heel strike and toe-off (x = 360 deg x stride fraction) over the
-/// chart's y range.
-fn with_events(mut chart: Chart, heel_strike_fraction: f64, toe_off_fraction: f64) -> Chart {
+/// (time from this leg's heel strike, s; sample index) of every sample, in time order: the time
+/// ((t - t_hs) mod 1) T of the sample at stride fraction t, t_hs the leg's heel strike, T the stride
+/// period.
+pub fn svaj_order(cam: &CamLeg, stride_period_s: f64) -> Vec<(f64, usize)> {
+    let mut v: Vec<(f64, usize)> = cam
+        .points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let f = (p.stride_fraction - cam.heel_strike_fraction).rem_euclid(1.0);
+            (f * stride_period_s, i)
+        })
+        .collect();
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    v
+}
+
+/// A leg's heel strike and toe-off on the angle charts, whose x is the cam's rotation from its t = 0
+/// mark, 360 deg x stride fraction.
+struct Events {
+    leg: &'static str,
+    /// The heel-strike sample's rotation from the t = 0 mark, deg, and its cam angle in the cam frame
+    /// (`cam.json`'s `heel_strike_cam_angle_deg`, the same sample), deg.
+    heel_strike: Option<(f64, f64)>,
+    /// Toe-off's rotation from the t = 0 mark, deg.
+    toe_off_deg: f64,
+}
+
+impl Events {
+    fn of(cam: &CamLeg, settings: &CamSettings, toe_off_fraction: f64) -> Self {
+        let zero = settings.zero_mark_cam_angle_rad().to_degrees();
+        Events {
+            leg: cam.leg.name(),
+            heel_strike: cam.heel_strike_point().map(|p| {
+                let angle = p.cam_angle_rad.to_degrees();
+                (angle - zero, angle)
+            }),
+            toe_off_deg: 360.0 * (cam.heel_strike_fraction + toe_off_fraction).rem_euclid(1.0),
+        }
+    }
+}
+
+/// Adds vertical lines at the leg's heel strike (the sample `cam.json` reports it at) and toe-off over
+/// the chart's y range; the heel strike's label gives its rotation from t = 0 (the chart's x) and its cam
+/// angle in the cam frame, the figure `cam.json` and `gaitcam cam` report.
+fn with_events(mut chart: Chart, events: &Events) -> Chart {
     let ys = chart
         .series
         .iter()
@@ -252,16 +307,103 @@ fn with_events(mut chart: Chart, heel_strike_fraction: f64, toe_off_fraction: f6
     if !(lo.is_finite() && hi.is_finite()) {
         return chart;
     }
-    let at = |f: f64| 360.0 * f.rem_euclid(1.0);
-    let hs = at(heel_strike_fraction);
-    let to = at(heel_strike_fraction + toe_off_fraction);
-    chart.series.push(Series::segments(
-        format!("heel strike ({hs:.0} deg)"),
-        vec![(hs, lo), (hs, hi)],
-    ));
+    if let Some((hs, angle)) = events.heel_strike {
+        chart.series.push(Series::segments(
+            format!(
+                "{} heel strike ({hs:.1} deg from t = 0; cam angle {angle:.1} deg)",
+                events.leg
+            ),
+            vec![(hs, lo), (hs, hi)],
+        ));
+    }
+    let to = events.toe_off_deg;
     chart.series.push(Series::dashed(
-        format!("toe-off ({to:.0} deg)"),
+        format!("{} toe-off ({to:.1} deg from t = 0)", events.leg),
         vec![(to, lo), (to, hi)],
     ));
     chart
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cam::{synthesize_cam, CamLegSummary};
+    use crate::design::{load_design, DesignSource};
+    use crate::trajectory::{hip_trajectories, Leg};
+
+    /// The thesis design's right cam: its heel strike is 26/51 of the stride after t = 0 (a circular
+    /// shift of 25 of 51 samples), sampled at t = i / 100.
+    fn thesis_right() -> (CamSettings, CamLeg) {
+        let src = DesignSource {
+            name: "thesis.toml".into(),
+            base_dir: ".".into(),
+            text: include_str!("../../designs/thesis_foot_release.toml").into(),
+        };
+        let d = load_design(&src, &[]).unwrap();
+        let s = CamSettings::from_design(&d);
+        let traj = hip_trajectories(&d).unwrap();
+        let cam = synthesize_cam(&s, traj.leg(Leg::Right)).unwrap();
+        (s, cam)
+    }
+
+    fn svg<'a>(charts: &'a [(String, String)], name: &str) -> &'a str {
+        &charts.iter().find(|(n, _)| n == name).unwrap().1
+    }
+
+    /// Issue 25 item 9: the angle charts said "heel strike (184 deg)" (the rotation from t = 0) where
+    /// cam.json says cam angle 93.6 deg (the cam frame). By hand: the nearest sample to t = 26/51 =
+    /// 0.5098 is t = 0.51, 183.6 deg from the t = 0 mark; the mark is at theta2 = -90 deg, so the cam
+    /// angle is 93.6 deg. Every chart names both, from the sample cam.json reports.
+    #[test]
+    fn the_charts_heel_strike_cam_angle_matches_the_json() {
+        let (s, cam) = thesis_right();
+        let json = CamLegSummary::new(&cam, s.roller_radius_m);
+        assert!((json.heel_strike_cam_angle_deg - 93.6).abs() < 1e-9);
+        let charts = cam_charts("t", &s, &cam, 0.62).unwrap();
+        let label = format!(
+            "right heel strike ({:.1} deg from t = 0; cam angle {:.1} deg)",
+            183.6, json.heel_strike_cam_angle_deg
+        );
+        assert_eq!(
+            label,
+            "right heel strike (183.6 deg from t = 0; cam angle 93.6 deg)"
+        );
+        for name in [
+            "cam_pressure_angle_right.svg",
+            "cam_transmission_angle_right.svg",
+        ] {
+            assert!(svg(&charts, name).contains(&label), "{name}");
+        }
+        assert!(svg(&charts, "cam_profile_right.svg")
+            .contains("right heel strike (t = 0.510, cam angle 93.6 deg)"));
+    }
+
+    /// Issue 25 item 9: the right leg's SVAJ "time from heel strike" was the time from t = 0, the
+    /// left leg's heel strike: 26/51 x 1.1 s = 0.561 s off. Now it starts at the right heel strike: by
+    /// hand, the sample at t = 0.51 is 0.51 - 26/51 = 0.000196 of a stride (0.216 ms) after it, and the
+    /// sample at t = 0 is (1 - 26/51) x 1.1 s = 0.5392 s after it.
+    #[test]
+    fn the_right_legs_svaj_time_starts_at_its_heel_strike() {
+        let (s, cam) = thesis_right();
+        let t_hs = 26.0 / 51.0;
+        let order = svaj_order(&cam, s.stride_period_s);
+        let (t0, first) = order[0];
+        assert!((cam.points[first].stride_fraction - 0.51).abs() < 1e-12);
+        assert!((t0 - (0.51 - t_hs) * 1.1).abs() < 1e-12, "{t0}");
+        let at_zero = order
+            .iter()
+            .find(|&&(_, i)| cam.points[i].stride_fraction == 0.0)
+            .unwrap();
+        assert!(
+            (at_zero.0 - (1.0 - t_hs) * 1.1).abs() < 1e-12,
+            "{}",
+            at_zero.0
+        );
+        assert!(order.windows(2).all(|w| w[0].0 <= w[1].0));
+        assert!(order.iter().all(|&(t, _)| (0.0..1.1).contains(&t)));
+        let charts = cam_charts("t", &s, &cam, 0.62).unwrap();
+        let svaj = svg(&charts, "cam_svaj_right.svg");
+        assert!(svaj.contains("time from the right heel strike (s)"));
+        assert!(!svaj.contains("time from heel strike"));
+    }
 }

@@ -17,7 +17,8 @@ use std::f64::consts::TAU;
 pub struct CamPoint {
     /// Stride fraction t in [0, 1].
     pub stride_fraction: f64,
-    /// Time from heel strike, s.
+    /// Time from t = 0 (the data leg's heel strike; the other leg's heel strike is its
+    /// `heel_strike_fraction` later), s.
     pub time_s: f64,
     /// Cam angle phi = theta2 + 2 pi t of the roller in the cam's frame, rad.
     pub cam_angle_rad: f64,

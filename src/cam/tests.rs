@@ -273,8 +273,8 @@ fn angle_charts_mark_the_violation_its_peak_and_the_gait_events() {
         .fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a });
     assert!(pa.contains(&format!("peak {peak:.2} deg")), "{peak}");
     // The right leg strikes at 26/51 of the stride, toes off 62 % later.
-    assert!(pa.contains("heel strike (184 deg)"));
-    assert!(pa.contains("toe-off (47 deg)"));
+    assert!(pa.contains("right heel strike (183.6 deg from t = 0; cam angle 93.6 deg)"));
+    assert!(pa.contains("right toe-off (46.7 deg from t = 0)"));
     assert!(svg("cam_transmission_angle_right.svg").contains("beyond the limit"));
     // Loosened limits: nothing beyond them.
     let loose = design("thesis", &["limits.pressure-angle-max=\"60 deg\""]);

@@ -182,7 +182,7 @@ fn step_length_summary(s: &StepLengthStudy) -> String {
         });
     let unsolved = s.variants.iter().filter(|v| !v.solved).count();
     format!(
-        "step-length study ({} changed by {} variants, cams kept): step length {} .. {} (design {}){}; written {STEP_LENGTH_JSON}",
+        "step-length study ({} changed by {} variants, cams kept): kinematic step length, locked knee {} .. {} (design {}){}; written {STEP_LENGTH_JSON}",
         s.variable,
         s.variants.len(),
         display(lo, "m"),

@@ -10,7 +10,7 @@ use crate::trajectory::Leg;
 /// A step-length study for people: the design's figures, then one row per offset (or its failures).
 pub fn step_length_text(s: &StepLengthStudy) -> String {
     let mut t = format!(
-        "step-length study of {}: {} ({}) changed, design value {:.3} mm; cams kept; leg length {:.3} m\n",
+        "step-length study of {}: {} ({}) changed, design value {:.3} mm; cams kept; leg length L of the kinematic step length (body.leg-length) {:.3} m\n",
         s.design,
         s.variable,
         s.variable_description,
@@ -40,7 +40,7 @@ pub fn step_length_text(s: &StepLengthStudy) -> String {
         "",
         format!("{} hip (deg)", first.name()),
         format!("{} hip (deg)", second.name()),
-        "step length (m)"
+        "kinematic step (m)"
     ));
     t.push_str(&format!(
         "{:<12} {:>10} | {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8} | {:>9} {:>9}\n",

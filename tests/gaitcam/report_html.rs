@@ -394,7 +394,7 @@ fn the_report_shows_the_knee_cams_and_their_checks_as_their_json_files_say() {
         section.contains(&format!("{thigh_mm:.3} mm")),
         "thigh {thigh_mm:.3} mm"
     );
-    assert!(section.contains("knee-flexed step length, raw (mm)"));
+    assert!(section.contains("kinematic step length, knees flexed, raw (mm)"));
     let variants = study["variants"].as_array().unwrap();
     assert_eq!(variants.len(), 5);
     for v in variants {
@@ -413,4 +413,48 @@ fn the_report_shows_the_knee_cams_and_their_checks_as_their_json_files_say() {
             }
         }
     }
+}
+
+/// Issue 25 item 9: the report showed three step lengths and three leg lengths with no word on which was
+/// which. Each is named after its definition, and where two meanings are shown side by side a "why"
+/// row explains the difference, with the numbers of the JSON files.
+#[test]
+fn the_report_explains_the_figures_with_two_meanings() {
+    let out = shared_run();
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let read = |name: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(out.join(name)).unwrap()).unwrap()
+    };
+    let dynamics = read("dynamics/dynamics.json");
+    let study = read("step_length.json");
+    let mm = |v: &serde_json::Value| format!("{:.3} mm", v.as_f64().unwrap() * 1e3);
+    let f = &dynamics["figures"];
+    let simulated = mm(&f["step_length_m"]);
+    let kinematic = mm(&study["design_step_length_m"]);
+    assert!(html.contains("simulated step length at heel strike"));
+    assert!(html.contains("simulated stride length"));
+    assert!(html.contains("kinematic step length, locked knee"));
+    let why = |label: &str| -> &str {
+        let at = html
+            .find(&format!("{label}</td>"))
+            .unwrap_or_else(|| panic!("no row {label:?}"));
+        &html[at..at + html[at..].find("</tr>").unwrap()]
+    };
+    let steps = why("why the step lengths differ");
+    assert!(
+        steps.contains(&kinematic) && steps.contains(&simulated),
+        "{steps}"
+    );
+    let legs = why("why the leg lengths differ");
+    assert!(legs.contains(&mm(&study["leg_length_m"])), "{legs}");
+    assert!(legs.contains(&mm(&dynamics["leg_length_m"])), "{legs}");
+    assert!(
+        legs.contains(&mm(&dynamics["leg_length_on_footplate_m"])),
+        "{legs}"
+    );
+    let stride = why("why the stride is not twice the step");
+    assert!(stride.contains(&mm(&f["stride_length_m"])), "{stride}");
+    let twice = format!("{:.3} mm", 2e3 * f["step_length_m"].as_f64().unwrap());
+    assert!(stride.contains(&twice), "{stride}");
+    assert!(html.contains("leg length L of the kinematic step length"));
 }
