@@ -103,7 +103,7 @@ pub fn cam_charts(
         ],
     );
     let pa = with_events(
-        with_violations(pa, &pressure, |y| y.abs() > lim, "deg"),
+        with_violations(pa, &pressure, Limit::Magnitude(lim), "deg"),
         cam.heel_strike_fraction,
         toe_off_fraction,
     );
@@ -139,7 +139,7 @@ pub fn cam_charts(
         ],
     );
     let ta = with_events(
-        with_violations(ta, &transmission, |y| y < mu0 || y > mu1, "deg"),
+        with_violations(ta, &transmission, Limit::Band(mu0, mu1), "deg"),
         cam.heel_strike_fraction,
         toe_off_fraction,
     );
@@ -198,14 +198,42 @@ pub fn cam_charts(
     Ok(out)
 }
 
-/// Adds the stretches of `curve` where `violates` holds, in the warning colour, and its worst point
-/// (largest |y| among them) labelled with its value.
-fn with_violations(
-    mut chart: Chart,
-    curve: &[(f64, f64)],
-    violates: impl Fn(f64) -> bool,
-    unit: &str,
-) -> Chart {
+/// The limits a charted quantity must keep, in the chart's units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Limit {
+    /// |y| <= the bound (the pressure angle's +/- limit).
+    Magnitude(f64),
+    /// lower <= y <= upper; an infinite end is no limit on that side (a lower limit alone:
+    /// `Band(lower, f64::INFINITY)`).
+    Band(f64, f64),
+}
+
+impl Limit {
+    /// How far `y` lies beyond the limit (> 0 violates; <= 0 within it, by that much).
+    pub(crate) fn excess(self, y: f64) -> f64 {
+        match self {
+            Limit::Magnitude(bound) => y.abs() - bound,
+            Limit::Band(lower, upper) => (lower - y).max(y - upper),
+        }
+    }
+
+    /// The legend of the worst point `(x, y)`: its value and the limit it breaks, named by side
+    /// ("minimum 35.45 deg at 320.4 deg, below the 40 deg limit").
+    fn worst_label(self, (x, y): (f64, f64), unit: &str) -> String {
+        let (what, side, bound) = match self {
+            Limit::Magnitude(bound) => ("largest |value|", "beyond", format!("+/-{bound:.0}")),
+            Limit::Band(lower, _) if y < lower => ("minimum", "below", format!("{lower:.0}")),
+            Limit::Band(_, upper) => ("maximum", "above", format!("{upper:.0}")),
+        };
+        format!("{what} {y:.2} {unit} at {x:.1} deg, {side} the {bound} {unit} limit")
+    }
+}
+
+/// Adds the stretches of `curve` where it breaks `limit`, in the warning colour, and its worst point
+/// against that limit (the farthest beyond it: the minimum below a lower limit, the maximum above an
+/// upper one, the largest |y| beyond a magnitude) labelled with its value.
+fn with_violations(mut chart: Chart, curve: &[(f64, f64)], limit: Limit, unit: &str) -> Chart {
+    let violates = |y: f64| limit.excess(y) > 0.0;
     let bad: Vec<usize> = (0..curve.len()).filter(|&i| violates(curve[i].1)).collect();
     if bad.is_empty() {
         return chart;
@@ -220,22 +248,26 @@ fn with_violations(
             stretch.extend([curve[i], curve[i]]);
         }
     }
-    let peak = bad
-        .iter()
-        .map(|&i| curve[i])
-        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
-        .unwrap_or(curve[bad[0]]);
+    let worst = worst_point(curve, limit).unwrap_or(curve[bad[0]]);
     chart
         .series
         .push(Series::segments("beyond the limit", stretch).warning());
-    chart.series.push(
-        Series::points(
-            format!("peak {:.2} {unit} at {:.1} deg", peak.1, peak.0),
-            vec![peak],
-        )
-        .warning(),
-    );
     chart
+        .series
+        .push(Series::points(limit.worst_label(worst, unit), vec![worst]).warning());
+    chart
+}
+
+/// The point of `curve` farthest beyond `limit` (or nearest to it, when none breaks it); `None` for an
+/// empty curve. Ties go to the first.
+pub(crate) fn worst_point(curve: &[(f64, f64)], limit: Limit) -> Option<(f64, f64)> {
+    curve.iter().copied().reduce(|worst, p| {
+        if limit.excess(p.1) > limit.excess(worst.1) {
+            p
+        } else {
+            worst
+        }
+    })
 }
 
 /// Adds vertical lines at the leg's heel strike and toe-off (x = 360 deg x stride fraction) over the

@@ -240,6 +240,67 @@ fn infeasible_designs_say_why() {
     assert!(e.to_string().to_lowercase().contains("converge"), "{e}");
 }
 
+/// Issue 25 item 5: the transmission angle's limit is a band, and the thesis design breaks its lower
+/// end (35.45 deg against 40): the worst point marked is the minimum, not the largest |y| among the
+/// violating samples (which was 39.79 deg, the violating sample nearest the limit).
+#[test]
+fn the_transmission_angle_chart_marks_the_minimum() {
+    let d = design("thesis", &[]);
+    let s = CamSettings::from_design(&d);
+    let lower = s.limits.transmission_angle_min_rad.to_degrees();
+    let traj = hip_trajectories(&d).unwrap();
+    for leg in [Leg::Left, Leg::Right] {
+        let cam = synthesize_cam(&s, traj.leg(leg)).unwrap();
+        let charts = super::cam_charts("t", &s, &cam, 0.62).unwrap();
+        let ta = &charts
+            .iter()
+            .find(|(n, _)| *n == format!("cam_transmission_angle_{}.svg", leg.name()))
+            .unwrap()
+            .1;
+        let min = cam
+            .points
+            .iter()
+            .map(|p| p.transmission_angle_rad.to_degrees())
+            .fold(f64::INFINITY, f64::min);
+        assert!(min < lower, "{min} (the test needs a violation)");
+        assert!(
+            ta.contains(&format!("minimum {min:.2} deg at")),
+            "{} leg: {min:.2}",
+            leg.name()
+        );
+        assert!(ta.contains(&format!("below the {lower:.0} deg limit")));
+        assert!(!ta.contains("peak "));
+    }
+}
+
+/// The worst point against each kind of limit: a lower limit's is the minimum, an upper limit's the
+/// maximum, a band's whichever end is broken farther, a magnitude's the largest |y|.
+#[test]
+fn the_worst_point_is_taken_against_each_limit() {
+    use super::charts::{worst_point, Limit};
+    let curve = [
+        (0.0, 35.0),
+        (1.0, 39.0),
+        (2.0, 90.0),
+        (3.0, 150.0),
+        (4.0, 141.0),
+    ];
+    let y = |limit| worst_point(&curve, limit).unwrap().1;
+    assert_eq!(y(Limit::Band(40.0, f64::INFINITY)), 35.0);
+    assert_eq!(y(Limit::Band(f64::NEG_INFINITY, 140.0)), 150.0);
+    // 5 below 40 against 10 above 140: the upper end is broken farther.
+    assert_eq!(y(Limit::Band(40.0, 140.0)), 150.0);
+    assert_eq!(y(Limit::Band(40.0, 160.0)), 35.0);
+    // Within the band, the point nearest an end (150 is 10 from 160; 35 is 5 from 30).
+    assert_eq!(y(Limit::Band(30.0, 160.0)), 35.0);
+    let signed = [(0.0, 10.0), (1.0, -34.0), (2.0, 31.0)];
+    assert_eq!(
+        worst_point(&signed, Limit::Magnitude(30.0)).unwrap().1,
+        -34.0
+    );
+    assert_eq!(worst_point(&[], Limit::Magnitude(30.0)), None);
+}
+
 /// Issue 11 item 15: the limits in the warning colour, the stretch beyond them and its peak marked, and
 /// each leg's own heel strike and toe-off on the angle charts; a chart within its limits has no
 /// violation series.
@@ -271,7 +332,10 @@ fn angle_charts_mark_the_violation_its_peak_and_the_gait_events() {
         .iter()
         .map(|p| p.pressure_angle_rad.to_degrees())
         .fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a });
-    assert!(pa.contains(&format!("peak {peak:.2} deg")), "{peak}");
+    assert!(
+        pa.contains(&format!("largest |value| {peak:.2} deg")),
+        "{peak}"
+    );
     // The right leg strikes at 26/51 of the stride, toes off 62 % later.
     assert!(pa.contains("heel strike (184 deg)"));
     assert!(pa.contains("toe-off (47 deg)"));
