@@ -9,9 +9,11 @@
 //! - `checks`: the kinematic checks against the design's limits.
 //! - `pair`: are the two legs' cams one profile turned by half a revolution?
 //! - `summary`, `charts`: the JSON contract and the SVG plots.
+//! - `cause`: why a cam cannot be made, in a few words ([`Infeasible::cause`]).
 //!
 //! Equations: `docs/theory.md`.
 
+mod cause;
 mod charts;
 pub mod checks;
 pub mod geometry;

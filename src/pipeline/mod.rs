@@ -89,6 +89,10 @@ pub struct RunReport {
     pub any_check_failed: bool,
     /// True when every output was made: the cams could be synthesized and drawn.
     pub complete: bool,
+    /// The verdict in one line, as report.html's verdict box shows it (`report::verdict`): PASS, or
+    /// FAILED with the cause ("no cam can be made: the linkage does not assemble at 43 % of the stride
+    /// (left leg)") or the number of failed checks.
+    pub headline: String,
 }
 
 /// Runs every stage on `design` and writes the results as the folder `out_dir`, replacing a previous
@@ -231,7 +235,7 @@ pub fn run(
     let source_name = Path::new(&source.name)
         .file_name()
         .map_or_else(|| source.name.clone(), |n| n.to_string_lossy().into_owned());
-    let html = crate::report::report_html(&crate::report::ReportInput {
+    let view = crate::report::ReportView::new(&crate::report::ReportInput {
         design,
         source_name: &source_name,
         analysis: &analysis,
@@ -242,7 +246,8 @@ pub fn run(
         drawings_error: drawings_error.as_deref(),
         files: &outputs,
         stage_summaries: &summaries,
-    })?;
+    });
+    let html = crate::report::render(&view)?;
     outputs.push(OutputFile {
         name: crate::report::REPORT_FILE.into(),
         bytes: html.into_bytes(),
@@ -260,6 +265,7 @@ pub fn run(
         cams: analysis.cams.ok(),
         any_check_failed,
         complete,
+        headline: view.headline,
     })
 }
 

@@ -17,12 +17,12 @@ pub fn run_text(report: &RunReport) -> String {
     for f in &report.files {
         text.push_str(&format!("\n  {}", f.display()));
     }
-    if report.any_check_failed {
-        text.push_str(if report.complete {
-            "\nsome checks FAILED (listed above); --strict makes that exit 1"
-        } else {
-            "\nNOT every output was made: the cams could not be synthesized or drawn (above)"
-        });
+    if !report.complete {
+        // The cause in one line (the detail is the stage's line above, once).
+        text.push('\n');
+        text.push_str(&report.headline);
+    } else if report.any_check_failed {
+        text.push_str("\nsome checks FAILED (listed above); --strict makes that exit 1");
     }
     text
 }

@@ -11,6 +11,7 @@
 
 mod hints;
 pub mod studies;
+pub mod verdict;
 mod view;
 
 pub use hints::what_to_change;

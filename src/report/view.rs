@@ -27,7 +27,11 @@ pub struct ReportView {
     pub source_name: String,
     /// True when every check passes and every output was made.
     pub all_pass: bool,
-    /// "cams NOT MADE" lines: infeasible synthesis, drawings not made, dynamics diverged.
+    /// The verdict in one line: PASS, or FAILED with the cause ("no cam can be made: ...") or the
+    /// number of failed checks and the outputs not made (`verdict`).
+    pub headline: String,
+    /// The outputs not made, each with its detail once: infeasible synthesis, drawings not made,
+    /// dynamics diverged, studies not made.
     pub not_made: Vec<String>,
     /// Every failed check of the design, kinematic then strength.
     pub failed: Vec<CheckLine>,
@@ -240,22 +244,32 @@ impl ReportView {
     pub fn new(input: &ReportInput) -> Self {
         let d = input.design;
         let a = input.analysis;
-        let mut not_made = Vec::new();
+        // The outputs not made: (what, the detail once). The cause of cams that cannot be made is the
+        // headline (`verdict`); the studies that need them say only that.
+        let mut not_made: Vec<(&str, String)> = Vec::new();
+        let mut cause = None;
         if let Err(e) = &a.cams {
-            not_made.push(format!("cam synthesis infeasible: {e}; cams NOT MADE"));
+            cause = Some(super::verdict::no_cam_headline("hip", e));
+            not_made.push(("cams", format!("cam synthesis: {e}")));
         }
         if let Some(e) = input.drawings_error {
-            not_made.push(format!("cam drawings NOT MADE: {e}"));
+            not_made.push(("cam drawings", format!("cam drawings NOT MADE: {e}")));
         }
         let dynamics = input.dynamics.map(|o| dynamics_view(o, input.files));
         if let Some(Outcome::Diverged(e)) = input.dynamics {
-            not_made.push(format!("walking dynamics diverged: {e}"));
+            not_made.push((
+                "the walk (it diverged)",
+                format!("walking dynamics diverged: {e}"),
+            ));
         }
         if let Some(Err(e)) = input.pareto {
-            not_made.push(format!("Pareto front NOT MADE: {e}"));
+            not_made.push(("the Pareto front", format!("Pareto front NOT MADE: {e}")));
         }
         if let Some(Err(e)) = input.step_length {
-            not_made.push(format!("step-length study NOT MADE: {e}"));
+            not_made.push((
+                "the step-length study",
+                format!("step-length study NOT MADE: {e}"),
+            ));
         }
         let mut checks = Vec::new();
         let mut not_evaluated = Vec::new();
@@ -280,9 +294,8 @@ impl ReportView {
             }
         }
         if let Some(Err(e)) = a.knee.as_ref().map(|k| &k.cams) {
-            not_made.push(format!(
-                "knee cam synthesis infeasible: {e}; knee cams NOT MADE"
-            ));
+            cause.get_or_insert_with(|| super::verdict::no_cam_headline("knee", e));
+            not_made.push(("knee cams", format!("knee cam synthesis: {e}")));
         }
         if let Some(c) = a.loads.walking_check() {
             checks.push(CheckLine::new("both", "strength", &c));
@@ -317,7 +330,11 @@ impl ReportView {
             version: env!("CARGO_PKG_VERSION").to_string(),
             source_name: input.source_name.to_string(),
             all_pass: failed.is_empty() && not_made.is_empty(),
-            not_made,
+            headline: cause.unwrap_or_else(|| {
+                let what: Vec<&str> = not_made.iter().map(|(w, _)| *w).collect();
+                super::verdict::checks_headline(failed.len(), &what)
+            }),
+            not_made: not_made.into_iter().map(|(_, line)| line).collect(),
             failed,
             stage_summaries: input.stage_summaries.to_vec(),
             design_json: chart(input.files, "design.json")

@@ -81,7 +81,7 @@ fn strict_run_exits_1_on_a_failed_check_and_any_run_on_no_cam() {
     let no_cam = gaitcam(&["run", "--quiet", "--out", out, "--set", "hip-cam.r3=1 in"]);
     assert_eq!(no_cam.code, 1, "{}", no_cam.stderr);
     assert!(
-        no_cam.stdout.contains("NOT every output was made"),
+        no_cam.stdout.contains("FAILED: no cam can be made: "),
         "{}",
         no_cam.stdout
     );
