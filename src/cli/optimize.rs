@@ -8,7 +8,7 @@ use gaitcam::optimize::recheck::write_and_recheck;
 use gaitcam::optimize::roller::optimize_design;
 use gaitcam::optimize::text::{optimize_json, optimize_text, pareto_text};
 use gaitcam::optimize::write::relocate_paths;
-use gaitcam::optimize::{joint, limits_of, OptimizeSpec, Progress, Status};
+use gaitcam::optimize::{OptimizeSpec, Progress, Status};
 use gaitcam::output::write_atomic;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -119,40 +119,24 @@ pub fn run(
                 "--pareto: needs 2 to {MAX_PARETO_POINTS} designs (each one a whole optimization), got {n}"
             )));
         }
-        // With the roller among the variables, the front is drawn for the roller the optimizer chooses
-        // (the roller is not varied along the front).
-        let front_design = if spec.choose_roller {
-            let chosen = optimize_design(&design, &start, &spec, Arc::new(|_| {}))?;
-            if let Some(r) = chosen.rollers.iter().find(|r| r.chosen) {
-                printer.note(&format!(
-                    "note: the front is drawn for the roller the optimizer chooses, {} ({:.1} mm)",
-                    r.designation,
-                    1e3 * r.roller_diameter_m
-                ));
-            }
-            chosen.design
-        } else {
-            design.clone()
-        };
-        let front_start = if spec.choose_roller {
-            gaitcam::analysis::Analysis::full(&front_design)?
-        } else {
-            start.clone()
-        };
-        let (limits, notes) = limits_of(&front_design, &front_start, joint);
-        for n in &notes {
+        // The front of the optimizer's design (with the roller among the variables, the roller it
+        // chooses: the roller is not varied along the front) under the limits it honoured, every point
+        // re-checked: the front `gaitcam run` draws (`pareto_of`).
+        let optimized = optimize_design(&design, &start, &spec, Arc::new(|_| {}))?;
+        if let Some(r) = optimized.rollers.iter().find(|r| r.chosen) {
+            printer.note(&format!(
+                "note: the front is drawn for the roller the optimizer chooses, {} ({:.1} mm)",
+                r.designation,
+                1e3 * r.roller_diameter_m
+            ));
+        }
+        for n in &optimized.notes {
             printer.note(&format!("note: {n}"));
         }
         if joint == Joint::Knee {
             printer.note("note: the front of the knee cam (the hip cam held)");
         }
-        let front = gaitcam::optimize::pareto::pareto_front(
-            &front_design,
-            joint::trajectories(&front_start, joint)?,
-            &spec,
-            &limits,
-            n,
-        )?;
+        let front = gaitcam::optimize::pareto::pareto_of(&optimized, &start, &spec, n)?;
         if let Some(path) = &args.plot {
             let svg = gaitcam::plot::render_svg(&gaitcam::optimize::pareto::pareto_chart(
                 &front,

@@ -115,3 +115,16 @@ pub fn section(joint: Joint) -> &'static str {
         Joint::Knee => "knee-cam",
     }
 }
+
+/// Why the cams of `joint` cannot be made in the analysis `a` (`cam::Infeasible::cause`, in a few
+/// words), or `None` when they can.
+pub fn cams_not_made(a: &Analysis, joint: Joint) -> Option<String> {
+    match joint {
+        Joint::Hip => a.cams.as_ref().err().map(|e| e.cause()),
+        Joint::Knee => a
+            .knee
+            .as_ref()
+            .and_then(|k| k.cams.as_ref().err())
+            .map(|e| e.cause()),
+    }
+}

@@ -63,7 +63,7 @@ pub fn limits_of(design: &Design, start: &Analysis, joint: Joint) -> (LoadLimits
         .filter(|r| !r.is_empty());
     match reports {
         None => notes.push(format!(
-            "the starting design{} cannot be synthesized: no strength limits (least r2, follower force) applied",
+            "the starting design{} cannot be synthesized: no least r2 and no Hertz contact limit applied (the re-check applies them)",
             if joint == Joint::Hip { "" } else { "'s knee cams" }
         )),
         Some(reports) => {
@@ -78,9 +78,7 @@ pub fn limits_of(design: &Design, start: &Analysis, joint: Joint) -> (LoadLimits
                     1e3 * r2
                 ));
             }
-            let Some(r) = reports.values().next() else {
-                return (limits, notes);
-            };
+            if let Some(r) = reports.values().next() {
             let contact = &r.contact;
             // Materials and the follower safety factor are `[hip-cam]`'s for either cam (the knee cam's
             // strength checks read them there: `drive::strength_input`).
@@ -112,37 +110,77 @@ pub fn limits_of(design: &Design, start: &Analysis, joint: Joint) -> (LoadLimits
                     notes.push("no allowable contact stress: Hertz pressure not constrained".into())
                 }
             }
-            // The roller in use, rated from the catalog and the cam's hardness (the strength module's
-            // rule, as the follower check rates it).
-            let sf = c.follower_safety_factor;
-            let (designation, diameter_m) = joint::roller(design, joint);
-            let in_use = design.catalog.entry_in_use(designation, diameter_m);
-            match in_use {
-                Some(e) => {
-                    let capacity = crate::strength::follower::rate_entry(
-                        &design.catalog,
-                        e,
-                        c.cam_material.hardness_hrc,
-                        r.follower.selection.required_capacity_n,
-                    )
-                    .capacity_n;
-                    limits.follower_force_allow_n = Some(capacity / sf);
-                    notes.push(format!(
-                        "follower force at most {:.0} N: capacity {:.0} N of {} over safety factor {}",
-                        capacity / sf,
-                        capacity,
-                        e.designation,
-                        sf
-                    ));
-                }
-                None => notes.push(format!(
-                    "the roller in use ({:.2} mm) is not in the catalog: its capacity is unknown, follower force not constrained",
-                    1e3 * r.follower.roller_diameter_m
-                )),
             }
         }
     }
+    // The follower's capacity needs no strength report (its rating is the catalog's and the cam's
+    // hardness): a constraint whether or not the starting design's cams can be made.
+    let (allow, note) = follower_force_limit(design, joint);
+    limits.follower_force_allow_n = allow;
+    notes.push(note);
     (limits, notes)
+}
+
+/// The follower force the cam of `joint` may carry, N, with a note saying where it comes from: the
+/// follower check's own limit over the follower safety factor, rated as `strength::follower` rates it
+/// (the catalog entry at the cam's hardness).
+///
+/// - A catalog roller: its capacity (the limit of `follower.capacity`).
+/// - A stated roller that is not in the catalog, whose own rating is unknown (`follower.capacity` is
+///   not evaluated): the largest capacity of any catalog follower (the limit of `follower.selection`,
+///   which no roller of the catalog passes above it). `follower.diameter`, whether a catalog roller no
+///   larger than the stated one carries the force, is not a constraint (the roller is not a variable):
+///   the re-check applies it, and the note says so.
+///
+/// The follower check's design force is the larger of the load path's peak and the load case's
+/// simulated force; the constraint rows bound the load path's force (the part the linkage changes).
+/// `None` (with the reason) when the catalog rates no follower above zero.
+pub fn follower_force_limit(design: &Design, joint: Joint) -> (Option<f64>, String) {
+    let c = &design.hip_cam;
+    let sf = c.follower_safety_factor;
+    let hardness = c.cam_material.hardness_hrc;
+    let catalog = &design.catalog;
+    let capacity = |e| crate::strength::follower::rate_entry(catalog, e, hardness, 0.0).capacity_n;
+    let (designation, diameter_m) = joint::roller(design, joint);
+    if let Some(e) = catalog.entry_in_use(designation, diameter_m) {
+        let cap = capacity(e);
+        return (
+            Some(cap / sf),
+            format!(
+                "follower force at most {:.0} N: capacity {:.0} N of {} over safety factor {}",
+                cap / sf,
+                cap,
+                e.designation,
+                sf
+            ),
+        );
+    }
+    let best = catalog
+        .followers
+        .iter()
+        .map(|e| (capacity(e), e))
+        .filter(|(cap, _)| *cap > 0.0)
+        .max_by(|a, b| a.0.total_cmp(&b.0));
+    match best {
+        Some((cap, e)) => (
+            Some(cap / sf),
+            format!(
+                "the roller in use ({:.2} mm) is not in the catalog, so its own rating is unknown: follower force at most {:.0} N, the largest catalog capacity ({:.0} N of {}) over safety factor {} (the limit of follower.selection); follower.diameter (a catalog roller no larger than this one carrying the force) is not a constraint: the re-check applies it",
+                1e3 * diameter_m,
+                cap / sf,
+                cap,
+                e.designation,
+                sf
+            ),
+        ),
+        None => (
+            None,
+            format!(
+                "the roller in use ({:.2} mm) is not in the catalog and the catalog rates no follower: follower force not constrained (the re-check applies the follower checks)",
+                1e3 * diameter_m
+            ),
+        ),
+    }
 }
 
 /// The least r2 of cams whose strength reports are `reports`, by hand: the largest shaft radius (as the
@@ -167,6 +205,66 @@ pub(crate) fn least_r2_by_hand<'a>(
 mod tests {
     use super::*;
     use crate::design::{load_design, DesignSource};
+
+    /// Issue 25, item 6: the reference design's 0.6 in roller is not in the catalog, so its
+    /// `follower.capacity` is not evaluated and the optimizer used to leave the follower force free
+    /// (`--set 'hip-cam.r4="2.6 mm"'` reported feasible fronts at 112 to 301 kN). The follower force is
+    /// now bounded by the follower check's own limit, `follower.selection`'s: the largest capacity the
+    /// strength module rates any catalog follower at, over the safety factor; and so whether or not the
+    /// starting cams can be made. A catalog roller keeps its own capacity.
+    #[test]
+    fn a_stated_roller_bounds_the_follower_force_in_the_optimizer() {
+        let source = DesignSource::from_path(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/designs/reference_exact.toml"
+        )))
+        .unwrap();
+        let d = load_design(&source, &[]).unwrap();
+        let a = Analysis::full(&d).unwrap();
+        let r = a.drive.as_ref().unwrap().legs.values().next().unwrap();
+        assert!(r.not_evaluated.iter().any(|n| n.id == "follower.capacity"));
+        let best = r
+            .follower
+            .selection
+            .candidates
+            .iter()
+            .map(|c| c.capacity_n)
+            .fold(0.0, f64::max);
+        let sf = d.hip_cam.follower_safety_factor;
+        let (limits, notes) = limits_from_checks(&d, &a);
+        assert_eq!(limits.follower_force_allow_n, Some(best / sf));
+        assert!(notes
+            .iter()
+            .any(|n| n.contains("the limit of follower.selection")));
+        // The crank too short for any cam: the same bound, without a strength report.
+        let short = load_design(&source, &["hip-cam.r4=\"2.6 mm\"".parse().unwrap()]).unwrap();
+        let b = Analysis::full(&short).unwrap();
+        assert!(b.cams.is_err());
+        let (limits, _) = limits_from_checks(&short, &b);
+        assert_eq!(limits.follower_force_allow_n, Some(best / sf));
+        // The optimizer honours it: its rows bound the follower force, and the start's 100 kN breaks it.
+        let spec = crate::optimize::OptimizeSpec::from_design(&short);
+        let start =
+            crate::optimize::evaluate_start(&short, &b.trajectories, &spec, &limits).unwrap();
+        let row = start
+            .constraints
+            .iter()
+            .find(|c| c.group == crate::optimize::Group::FollowerForce)
+            .unwrap();
+        assert!(!row.satisfied, "{row:?}");
+        // A catalog roller: its own capacity, as before.
+        let entry = d.catalog.followers.last().unwrap();
+        let with = crate::optimize::joint::with_follower(&d, Joint::Hip, entry);
+        let (limits, _) = limits_from_checks(&with, &Analysis::full(&with).unwrap());
+        let own = crate::strength::follower::rate_entry(
+            &d.catalog,
+            entry,
+            d.hip_cam.cam_material.hardness_hrc,
+            0.0,
+        )
+        .capacity_n;
+        assert_eq!(limits.follower_force_allow_n, Some(own / sf));
+    }
 
     /// Issue 14, item 7: in every load mode the least r2 the optimizer inherits comes from a shaft bent
     /// by the follower's design force (under the load case's override, its stated 7245 N, not the load

@@ -6,13 +6,23 @@
 //! continuation from the least-force end: each epsilon is a little looser than the one before, so the
 //! previous point's optimum is feasible and close to the next; the local method starts there
 //! (`continuation::optimize_from`), one point after the other.
+//!
+//! [`pareto_of`] is the front `gaitcam run` and `gaitcam optimize --pareto` draw: that of an
+//! optimization's design (its chosen roller) under the limits that optimization honoured, every point
+//! then checked again in full (`recheck`), so that a point is *feasible* only when the re-check finds no
+//! failure the optimizer's variables reach (a check the optimizer cannot see, `follower.diameter` of a
+//! stated roller say, is applied there).
 
 use super::continuation::{optimize_from, optimum_point};
+use super::roller::Optimized;
 use super::{
-    optimize, LoadLimits, OptimizeError, OptimizeOutcome, OptimizeSpec, Progress, Status, Term,
+    joint, optimize, LoadLimits, OptimizeError, OptimizeOutcome, OptimizeSpec, Progress, Status,
+    Term, Variable,
 };
-use crate::design::Design;
+use crate::analysis::Analysis;
+use crate::design::{Design, Joint};
 use crate::plot::{Chart, Series};
+use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::Arc;
 
@@ -27,8 +37,115 @@ pub struct ParetoPoint {
     pub follower_force_n: f64,
     /// The variables (design-file key, SI value).
     pub variables: Vec<(&'static str, f64)>,
-    /// Feasible.
+    /// Meets every constraint of the optimizer (module `evaluate`).
+    pub meets_constraints: bool,
+    /// The closed-form pose (r2 m, theta3 rad) of the point's linkage at t = 0: Newton's first guess
+    /// for its re-check, as the optimized design file writes it.
+    #[serde(skip)]
+    pub first_pose: Option<(f64, f64)>,
+    /// The full re-check of the point's design ([`pareto_of`]; `None` from [`pareto_front`] alone).
+    pub recheck: Option<PointRecheck>,
+    /// Feasible: meets every constraint and, re-checked, fails no check that the starting design does
+    /// not fail with the same value (a failure the optimizer's variables cannot reach is listed in
+    /// `recheck`, not counted). Without a re-check: meets every constraint.
     pub feasible: bool,
+}
+
+/// The full re-check of one point of a front: every check of `gaitcam check --strict` on its design.
+#[derive(Debug, Clone, Serialize)]
+pub struct PointRecheck {
+    /// Why the point's cams cannot be synthesized, if so.
+    pub infeasible: Option<String>,
+    /// Each failing check.
+    pub failures: Vec<PointFailure>,
+}
+
+/// One failing check of a point of a front.
+#[derive(Debug, Clone, Serialize)]
+pub struct PointFailure {
+    /// Leg (`left`, `right`, `both`, `left knee`, ...).
+    pub leg: String,
+    /// The check's id.
+    pub id: String,
+    /// The starting design fails it with the same value: the optimizer's variables do not reach it.
+    pub unchanged_from_start: bool,
+}
+
+impl PointRecheck {
+    /// No failure that the optimizer's variables reach, and the cams can be made.
+    pub fn passes_what_the_variables_reach(&self) -> bool {
+        self.infeasible.is_none() && self.failures.iter().all(|f| f.unchanged_from_start)
+    }
+}
+
+/// The design of `design` with the variables of the cam of `joint` set to `values` (SI) and, as the
+/// optimized design file has it (`write`), Newton's first guess at `first_pose` (r2 m, theta3 rad: the
+/// closed-form pose of the new linkage at t = 0, `OptimizeOutcome::first_pose`), so that the synthesis
+/// starts on the linkage's own branch.
+pub fn design_with(
+    design: &Design,
+    joint: Joint,
+    values: &[(Variable, f64)],
+    first_pose: Option<(f64, f64)>,
+) -> Design {
+    let mut d = design.clone();
+    let (linkage, synthesis) = match (joint, &mut d.knee_cam) {
+        (Joint::Knee, Some(k)) => (&mut k.geometry.linkage, &mut k.geometry.synthesis),
+        _ => (&mut d.hip_cam.linkage, &mut d.hip_cam.synthesis),
+    };
+    if let Some((r2_m, theta3_rad)) = first_pose.filter(|(r2, _)| *r2 > 0.0) {
+        synthesis.first_guess_r2_m = r2_m;
+        synthesis.first_guess_theta3_rad = theta3_rad;
+    }
+    for &(v, x) in values {
+        match v {
+            Variable::R1 => linkage.r1_m = x,
+            Variable::R3 => linkage.r3_m = x,
+            Variable::R4 => linkage.r4_m = x,
+            Variable::GuideOffset => linkage.guide_offset_m = x,
+            Variable::CrankOffset => linkage.crank_offset_rad = x,
+        }
+    }
+    d
+}
+
+/// The Pareto front of an optimization (`roller::optimize_design`): the design it optimized, with the
+/// roller it chose, under the limits that optimization honoured (`Optimized::limits`), with `points`
+/// designs, each checked again in full against the starting design's analysis `start` (under its walk:
+/// `recheck::recheck_under_start_loads`). The one front of `gaitcam run` and `gaitcam optimize --pareto`.
+pub fn pareto_of(
+    optimized: &Optimized,
+    start: &Analysis,
+    spec: &OptimizeSpec,
+    points: usize,
+) -> Result<Vec<ParetoPoint>, OptimizeError> {
+    let traj = joint::trajectories(start, spec.joint)?;
+    let mut front = pareto_front(&optimized.design, traj, spec, &optimized.limits, points)?;
+    front.par_iter_mut().for_each(|p| {
+        let values: Vec<(Variable, f64)> = spec
+            .variables
+            .iter()
+            .zip(&p.variables)
+            .map(|(b, (_, v))| (b.variable, *v))
+            .collect();
+        let d = design_with(&optimized.design, spec.joint, &values, p.first_pose);
+        let full = super::recheck::recheck_under_start_loads(start, &d);
+        let r = PointRecheck {
+            infeasible: full.infeasible,
+            failures: full
+                .failures
+                .into_iter()
+                .map(|f| PointFailure {
+                    leg: f.leg,
+                    id: f.check.id,
+                    unchanged_from_start: f.unchanged_from_start,
+                })
+                .collect(),
+        };
+        p.feasible = p.meets_constraints && r.passes_what_the_variables_reach();
+        p.recheck = Some(r);
+    });
+    Ok(front)
 }
 
 fn term_value(o: &OptimizeOutcome, t: Term) -> f64 {
@@ -50,11 +167,15 @@ fn point(o: &OptimizeOutcome, eps: f64) -> ParetoPoint {
             .iter()
             .map(|v| (v.name, v.value_si))
             .collect(),
+        meets_constraints: !matches!(o.result, Status::Infeasible { .. }),
+        first_pose: o.first_pose,
+        recheck: None,
         feasible: !matches!(o.result, Status::Infeasible { .. }),
     }
 }
 
-/// The front with `points` designs (at least 2), from the smallest cam to the least follower force.
+/// The front with `points` designs (at least 2), from the smallest cam to the least follower force,
+/// under `limits`, not re-checked (`feasible`: meets every constraint; [`pareto_of`] re-checks).
 ///
 /// `traj`: the design's trajectories (from its analysis).
 pub fn pareto_front(
@@ -101,6 +222,44 @@ pub fn pareto_front(
     front.extend(between);
     front.push(point(&least_force, f_lo));
     Ok(front)
+}
+
+/// What the full re-check of a front's points found, in words: the checks that fail at points the
+/// optimizer's constraints admit (those that make a point infeasible), and those that fail as at the
+/// start (not counted: the optimizer's variables do not reach them).
+pub fn recheck_words(front: &[ParetoPoint]) -> String {
+    let mut reached: Vec<String> = Vec::new();
+    let mut as_at_start: Vec<String> = Vec::new();
+    let mut no_cam = 0;
+    for r in front.iter().filter_map(|p| p.recheck.as_ref()) {
+        if r.infeasible.is_some() {
+            no_cam += 1;
+        }
+        for f in &r.failures {
+            let list = if f.unchanged_from_start {
+                &mut as_at_start
+            } else {
+                &mut reached
+            };
+            if !list.contains(&f.id) {
+                list.push(f.id.clone());
+            }
+        }
+    }
+    let mut words = vec!["each re-checked in full".to_string()];
+    if no_cam > 0 {
+        words.push(format!("{no_cam} whose cams cannot be made"));
+    }
+    if !reached.is_empty() {
+        words.push(format!("failing {}", reached.join(", ")));
+    }
+    if !as_at_start.is_empty() {
+        words.push(format!(
+            "failing as the starting design does (not counted) {}",
+            as_at_start.join(", ")
+        ));
+    }
+    format!(" ({})", words.join("; "))
 }
 
 /// The front as CSV with units in the header.

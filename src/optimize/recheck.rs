@@ -30,21 +30,54 @@ pub struct Recheck {
     pub infeasible: Option<String>,
     /// Every failing check.
     pub failures: Vec<RecheckFailure>,
+    /// Why the cams could not be synthesized, in a few words (`cam::Infeasible::cause`; `infeasible`
+    /// is the full diagnostic), for a headline beside figures that are then not a cam's.
+    #[serde(skip)]
+    pub infeasible_cause: Option<String>,
 }
 
-fn all_checks(d: &Design) -> Result<Vec<CheckRow>, String> {
-    Analysis::full(d).map_err(|e| e.to_string())?.check_rows()
+/// Every check row of the analysis `a`, or why its cams cannot be made: (the full diagnostic, the cause in a few
+/// words).
+fn all_checks(
+    a: Result<Analysis, crate::analysis::AnalysisError>,
+) -> Result<Vec<CheckRow>, (String, String)> {
+    let a = a.map_err(|e| (e.to_string(), e.to_string()))?;
+    let cause = super::joint::cams_not_made(&a, crate::design::Joint::Hip).or_else(|| {
+        super::joint::cams_not_made(&a, crate::design::Joint::Knee)
+            .map(|c| format!("knee cam: {c}"))
+    });
+    a.check_rows().map_err(|e| (e.clone(), cause.unwrap_or(e)))
 }
 
 /// Checks `optimized` in full and compares its failures with the starting design's analysis `start`.
 pub fn recheck(start: &Analysis, optimized: &Design) -> Recheck {
-    let rows = match all_checks(optimized) {
+    recheck_of(start, all_checks(Analysis::full(optimized)))
+}
+
+/// [`recheck`] under the starting design's trajectories and walk: for a design that differs from the
+/// start only in its cams' links and roller (a Pareto point), whose walk is the start's (the walking
+/// model reads no cam, roller or follower field), so the walk is not simulated again.
+pub fn recheck_under_start_loads(start: &Analysis, optimized: &Design) -> Recheck {
+    recheck_of(
+        start,
+        all_checks(Analysis::with_loads(
+            optimized,
+            &crate::analysis::Scope::full(),
+            start.trajectories.clone(),
+            start.loads.clone(),
+        )),
+    )
+}
+
+fn recheck_of(start: &Analysis, rows: Result<Vec<CheckRow>, (String, String)>) -> Recheck {
+    let rows = match rows {
         Ok(r) => r,
-        Err(e) => {
+        Err((e, cause)) => {
             return Recheck {
                 passes: false,
                 infeasible: Some(e),
                 failures: Vec::new(),
+                infeasible_cause: Some(cause),
             }
         }
     };
@@ -73,6 +106,7 @@ pub fn recheck(start: &Analysis, optimized: &Design) -> Recheck {
         passes: failures.is_empty(),
         infeasible: None,
         failures,
+        infeasible_cause: None,
     }
 }
 

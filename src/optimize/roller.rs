@@ -77,6 +77,10 @@ pub struct Optimized {
     /// The strength limits the chosen roller's optimization honoured (from that design's checks): what a
     /// Pareto front of the same design starts from (`pareto::pareto_front`).
     pub limits: LoadLimits,
+    /// Why the starting design's cams of the optimized joint cannot be made (`cam::Infeasible::cause`),
+    /// if so: the start's objective figures (the closed form's at the samples) are then not those of a
+    /// cam, and the text says why instead of printing them.
+    pub start_not_made: Option<String>,
 }
 
 /// One candidate's optimization: its index among the trials, its design, its limits and their notes,
@@ -133,6 +137,7 @@ fn with_own_roller(
         start_roller_diameter_m: joint::roller(design, spec.joint).1,
         parts: Vec::new(),
         limits,
+        start_not_made: None,
     })
 }
 
@@ -159,6 +164,7 @@ pub fn optimize_design(
 ) -> Result<Optimized, OptimizeError> {
     joint::cam_settings(design, spec.joint)?;
     let mut o = optimize_links(design, start, spec, progress)?;
+    o.start_not_made = joint::cams_not_made(start, spec.joint);
     match spec.joint {
         Joint::Hip if design.knee_cam.is_some() => o.notes.push(KNEE_CAMS_KEPT.to_string()),
         Joint::Hip => {}
@@ -381,6 +387,7 @@ fn optimize_links(
         start_roller_diameter_m: joint::roller(design, spec.joint).1,
         parts: Vec::new(),
         limits,
+        start_not_made: None,
     })
 }
 

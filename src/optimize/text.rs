@@ -119,6 +119,16 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
         "\n  {:<16} {:>16} {:>16}\n",
         "objective", "start", "optimum"
     ));
+    // A figure of a cam that cannot be made is not a value: "no cam", and why below the table.
+    let start_made = optimized.start_not_made.is_none();
+    let optimum_made = full.infeasible.is_none();
+    let figure = |made: bool, v: f64, unit: &str| {
+        if made {
+            show(v, unit)
+        } else {
+            "no cam".to_string()
+        }
+    };
     for term in Term::ALL {
         let a = o.start.objective_terms.iter().find(|x| x.term == term);
         let b = o.optimum.objective_terms.iter().find(|x| x.term == term);
@@ -126,18 +136,26 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
             t.push_str(&format!(
                 "  {:<16} {:>16} {:>16}\n",
                 term.key(),
-                show(a.value_si, a.unit),
-                show(b.value_si, b.unit)
+                figure(start_made, a.value_si, a.unit),
+                figure(optimum_made, b.value_si, b.unit)
             ));
         }
     }
-    if !o.objective_change.is_nan() {
+    if let Some(why) = &optimized.start_not_made {
         t.push_str(&format!(
-            "  change of the objective: {:+.2} %\n",
-            100.0 * o.objective_change
+            "  the starting design's cams cannot be made ({why}): it has no figures to compare with\n"
         ));
     }
-    if o.start.assembles && !o.start.feasible {
+    if let Some(why) = &full.infeasible_cause {
+        t.push_str(&format!(
+            "  the optimized design's cams cannot be made in the full re-check ({why}): its figures are not given\n"
+        ));
+    }
+    let change = ObjectiveChange::of(o, optimized, full);
+    if let Some(words) = change.words() {
+        t.push_str(&format!("  change of the objective: {words}\n"));
+    }
+    if o.start.assembles && !o.start.feasible && start_made {
         let violated: Vec<String> = o
             .start
             .constraints
@@ -145,8 +163,23 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
             .filter(|c| !c.satisfied)
             .map(|c| c.group.to_string())
             .collect();
+        let then = match (&o.result, change) {
+            (Status::Infeasible { .. }, _) => {
+                "no design within the bounds meets every limit either"
+            }
+            (_, ObjectiveChange::Worsened(_)) => {
+                "a larger objective is the price of meeting every limit"
+            }
+            (_, ObjectiveChange::Improved(_)) => {
+                "the optimum meets every limit with a smaller objective as well"
+            }
+            (_, ObjectiveChange::Unchanged(_)) => {
+                "the optimum meets every limit at the same objective"
+            }
+            (_, ObjectiveChange::NotCompared) => "the optimum meets every limit",
+        };
         t.push_str(&format!(
-            "  the starting design is infeasible (violates {}): a larger objective is the price of meeting every limit\n",
+            "  the starting design is infeasible (violates {}): {then}\n",
             violated.join(", ")
         ));
     }
@@ -187,6 +220,160 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
     t
 }
 
+/// How the optimizer's objective moved from the start to the optimum, in words that agree with the
+/// percentage printed beside them. Every objective term is minimised (cam size, follower force,
+/// pressure angle), so a fall is an improvement for each. A change that prints as 0.00 % is
+/// unchanged; a start or optimum whose cams cannot be made has no figure to compare.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ObjectiveChange {
+    /// The objective fell by this relative amount (negative).
+    Improved(f64),
+    /// The objective rose by this relative amount (positive).
+    Worsened(f64),
+    /// Within the printed precision (|change| < 0.005 %).
+    Unchanged(f64),
+    /// No comparison: a cam that cannot be made, or no objective value.
+    NotCompared,
+}
+
+impl ObjectiveChange {
+    /// Half the last printed digit of a percentage with two decimals, as a relative change.
+    const PRINTED_ZERO: f64 = 0.5e-4;
+
+    /// The change of `o`'s objective, unless the start's or the optimum's cams cannot be made.
+    pub fn of(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck) -> Self {
+        let c = o.objective_change;
+        if optimized.start_not_made.is_some() || full.infeasible.is_some() || !c.is_finite() {
+            ObjectiveChange::NotCompared
+        } else if c.abs() < Self::PRINTED_ZERO {
+            ObjectiveChange::Unchanged(c)
+        } else if c < 0.0 {
+            ObjectiveChange::Improved(c)
+        } else {
+            ObjectiveChange::Worsened(c)
+        }
+    }
+
+    /// "-73.55 %, improved", or `None` when nothing is compared.
+    pub fn words(self) -> Option<String> {
+        Some(match self {
+            ObjectiveChange::Improved(c) => format!("{:+.2} %, improved", 100.0 * c),
+            ObjectiveChange::Worsened(c) => format!("{:+.2} %, worse", 100.0 * c),
+            ObjectiveChange::Unchanged(_) => "0.00 %, unchanged".to_string(),
+            ObjectiveChange::NotCompared => return None,
+        })
+    }
+}
+
+/// The run's summary lines of the optimizer (`gaitcam run`): its objective from the start to the
+/// optimum, in words that agree with the numbers ([`ObjectiveChange`]), no figure for a cam that cannot
+/// be made (the reason instead), and the full re-check. `file` is the optimized design's file name.
+pub fn optimize_summary(optimized: &Optimized, full: &Recheck, file: &str) -> Vec<String> {
+    let outcome = &optimized.outcome;
+    let show3 = |v: f64, unit: &str| crate::units::display_si(v, unit, 3);
+    let keys = outcome
+        .spec
+        .terms
+        .iter()
+        .map(|(t, _)| t.key())
+        .collect::<Vec<_>>()
+        .join("+");
+    let mut lines = Vec::new();
+    if let Status::Infeasible {
+        most_violated,
+        violation,
+        ..
+    } = &outcome.result
+    {
+        lines.push(format!(
+            "optimizer: no feasible design in the bounds; most violated {most_violated} by {:.2} % of its limit",
+            100.0 * violation
+        ));
+        return lines;
+    }
+    // Each term from the start to the optimum (a weighted objective's terms one by one), then the
+    // change of the objective itself.
+    let value = |c: &super::CandidateReport, term: Term| {
+        c.objective_terms
+            .iter()
+            .find(|x| x.term == term)
+            .map(|x| show3(x.value_si, x.unit))
+    };
+    let start_why = optimized
+        .start_not_made
+        .as_ref()
+        .map(|why| format!("a start whose cams cannot be made ({why})"));
+    let optimum_why = full
+        .infeasible_cause
+        .as_ref()
+        .map(|why| format!("a design whose cams cannot be made ({why})"));
+    let moves: Vec<String> = outcome
+        .spec
+        .terms
+        .iter()
+        .map(|(term, _)| {
+            let a = start_why
+                .clone()
+                .or_else(|| value(&outcome.start, *term))
+                .unwrap_or_else(|| "a start that does not assemble".into());
+            let b = optimum_why
+                .clone()
+                .or_else(|| value(&outcome.optimum, *term))
+                .unwrap_or_else(|| "no value".into());
+            if outcome.spec.terms.len() == 1 {
+                format!("{a} -> {b}")
+            } else {
+                format!("{} {a} -> {b}", term.key())
+            }
+        })
+        .collect();
+    let change = ObjectiveChange::of(outcome, optimized, full)
+        .words()
+        .map(|w| {
+            if outcome.spec.terms.len() == 1 {
+                format!(" ({w})")
+            } else {
+                format!("; weighted objective {w}")
+            }
+        })
+        .unwrap_or_default();
+    let roller = optimized
+        .rollers
+        .iter()
+        .find(|r| r.chosen)
+        .map(|r| format!(" with the roller {}", r.designation))
+        .unwrap_or_default();
+    lines.push(format!(
+        "optimizer ({keys}): {}{change}{roller}, seed {}, {} evaluations; written {file}",
+        moves.join(", "),
+        outcome.seed,
+        optimized.evaluations
+    ));
+    lines.push(if full.passes {
+        "optimized design: every check passes".to_string()
+    } else if let Some(e) = &full.infeasible {
+        format!("optimized design: cams cannot be synthesized: {e}")
+    } else {
+        let mut ids: Vec<String> = Vec::new();
+        for f in &full.failures {
+            let label = format!(
+                "{}{}",
+                f.check.id,
+                if f.unchanged_from_start {
+                    " (same value as the starting design: does not depend on the optimizer's variables)"
+                } else {
+                    ""
+                }
+            );
+            if !ids.contains(&label) {
+                ids.push(label);
+            }
+        }
+        format!("optimized design FAILS: {}", ids.join(", "))
+    });
+    lines
+}
+
 /// A Pareto front for people: per design the force limit, cam size, peak follower force and variables.
 pub fn pareto_text(front: &[ParetoPoint], design_name: &str, seed: u64) -> String {
     let mut t = format!(
@@ -209,7 +396,31 @@ pub fn pareto_text(front: &[ParetoPoint], design_name: &str, seed: u64) -> Strin
             1e3 * p.cam_size_m,
             p.follower_force_n,
             vars.join(", "),
-            if p.feasible { "" } else { "  (infeasible)" }
+            match (p.feasible, p.meets_constraints, &p.recheck) {
+                (true, _, _) => String::new(),
+                (false, false, _) => "  (infeasible: breaks the optimizer's constraints)".into(),
+                (false, true, Some(r)) => match &r.infeasible {
+                    Some(_) => "  (infeasible: its cams cannot be made)".into(),
+                    None => format!(
+                        "  (infeasible: fails {})",
+                        r.failures
+                            .iter()
+                            .filter(|f| !f.unchanged_from_start)
+                            .map(|f| format!("{} ({})", f.id, f.leg))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                },
+                (false, true, None) => "  (infeasible)".into(),
+            }
+        ));
+    }
+    if front.iter().any(|p| p.recheck.is_some()) {
+        t.push_str(&format!(
+            "  {} of {} feasible{}\n",
+            front.iter().filter(|p| p.feasible).count(),
+            front.len(),
+            super::pareto::recheck_words(front)
         ));
     }
     t
@@ -304,4 +515,81 @@ fn recheck_text(full: &Recheck) -> String {
 /// A value in its display unit, four significant digits.
 fn show(v: f64, unit: &str) -> String {
     crate::units::display_si(v, unit, 4)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::Analysis;
+    use crate::design::{load_design, DesignSource};
+
+    /// The run's summary line gives no figure of a cam that cannot be made, at either end: the reason
+    /// instead, and no change of the objective against it.
+    #[test]
+    fn the_summary_gives_no_figure_of_a_cam_that_cannot_be_made() {
+        let d = load_design(&DesignSource::builtin(), &[]).unwrap();
+        let start = Analysis::full(&d).unwrap();
+        let spec = crate::optimize::OptimizeSpec::from_design(&d);
+        let mut o = crate::optimize::roller::optimize_design(
+            &d,
+            &start,
+            &spec,
+            std::sync::Arc::new(|_| {}),
+        )
+        .unwrap();
+        let mut full = crate::optimize::recheck::recheck(&start, &o.design);
+        let line = |o: &Optimized, full: &Recheck| optimize_summary(o, full, "x.toml")[0].clone();
+        let made = line(&o, &full);
+        assert!(
+            made.contains(" mm -> ") && (made.contains(", improved") || made.contains(", worse")),
+            "{made}"
+        );
+        o.start_not_made =
+            Some("the linkage does not assemble at 43 % of the stride (left leg)".into());
+        let start_not_made = line(&o, &full);
+        assert!(
+            start_not_made
+                .contains("a start whose cams cannot be made (the linkage does not assemble")
+                && !start_not_made.contains(" mm -> ")
+                && !start_not_made.contains("improved")
+                && !start_not_made.contains("worse"),
+            "{start_not_made}"
+        );
+        o.start_not_made = None;
+        full.infeasible = Some("right leg: synthesis failed".into());
+        full.infeasible_cause =
+            Some("the linkage leaves its assembly branch at 0 % of the stride (right leg)".into());
+        let optimum_not_made = line(&o, &full);
+        assert!(
+            optimum_not_made.contains("-> a design whose cams cannot be made (the linkage leaves")
+                && !optimum_not_made.contains("improved")
+                && !optimum_not_made.contains("worse"),
+            "{optimum_not_made}"
+        );
+    }
+
+    /// The words follow the sign of the printed change, at its printed precision: every objective is
+    /// minimised, so a fall is an improvement.
+    #[test]
+    fn the_words_follow_the_sign_of_the_change() {
+        let words = |c| {
+            let change = if f64::is_finite(c) {
+                if c.abs() < ObjectiveChange::PRINTED_ZERO {
+                    ObjectiveChange::Unchanged(c)
+                } else if c < 0.0 {
+                    ObjectiveChange::Improved(c)
+                } else {
+                    ObjectiveChange::Worsened(c)
+                }
+            } else {
+                ObjectiveChange::NotCompared
+            };
+            change.words()
+        };
+        assert_eq!(words(-0.7355).as_deref(), Some("-73.55 %, improved"));
+        assert_eq!(words(0.0123).as_deref(), Some("+1.23 %, worse"));
+        assert_eq!(words(-1e-7).as_deref(), Some("0.00 %, unchanged"));
+        assert_eq!(words(4e-5).as_deref(), Some("0.00 %, unchanged"));
+        assert_eq!(words(f64::NAN), None);
+    }
 }

@@ -217,7 +217,6 @@ pub(super) fn optimize_files(
     let spec = OptimizeSpec::from_design(design);
     let optimized = optimize_design(design, analysis, &spec, std::sync::Arc::new(|_| {}))?;
     let outcome = &optimized.outcome;
-    let chosen = optimized.rollers.iter().find(|r| r.chosen);
     let name = format!("{}_optimized", design.name);
     let (text, full) = write_and_recheck(design, analysis, source, overrides, &optimized)?;
     let report = crate::optimize::text::optimize_json(&optimized, &full, false);
@@ -240,57 +239,12 @@ pub(super) fn optimize_files(
     let file = format!("{name}.toml");
     out.push(OutputFile {
         bytes: relocate_paths(&text, &source.base_dir, &out_dir.join(&file))?.into_bytes(),
-        name: file,
+        name: file.clone(),
     });
-    let size = |c: &crate::optimize::CandidateReport| {
-        c.objective_terms
-            .first()
-            .map(|t| t.value_si)
-            .unwrap_or(f64::NAN)
-    };
-    let unit = outcome
-        .spec
-        .terms
-        .first()
-        .map(|(t, _)| t.unit())
-        .unwrap_or("");
     let infeasible = matches!(outcome.result, Status::Infeasible { .. });
-    summaries.push(match &outcome.result {
-        Status::Infeasible { most_violated, violation, .. } => {
-            format!("optimizer: no feasible design in the bounds; most violated {most_violated} by {:.2} % of its limit", 100.0 * violation)
-        }
-        _ => format!(
-            "optimizer ({}): {} -> {} ({:+.2} %){}, seed {}, {} evaluations; written {name}.toml",
-            outcome.spec.terms.iter().map(|(t, _)| t.key()).collect::<Vec<_>>().join("+"),
-            show(size(&outcome.start), unit),
-            show(size(&outcome.optimum), unit),
-            100.0 * outcome.objective_change,
-            chosen.map(|r| format!(" with the roller {}", r.designation)).unwrap_or_default(),
-            outcome.seed,
-            optimized.evaluations
-        ),
-    });
-    if !infeasible {
-        summaries.push(if full.passes {
-            "optimized design: every check passes".to_string()
-        } else {
-            let mut ids: Vec<String> = Vec::new();
-            for f in &full.failures {
-                let label = format!(
-                    "{}{}",
-                    f.check.id,
-                    if f.unchanged_from_start { " (same value as the starting design: does not depend on the optimizer's variables)" } else { "" }
-                );
-                if !ids.contains(&label) {
-                    ids.push(label);
-                }
-            }
-            match &full.infeasible {
-                Some(e) => format!("optimized design: cams cannot be synthesized: {e}"),
-                None => format!("optimized design FAILS: {}", ids.join(", ")),
-            }
-        });
-    }
+    summaries.extend(crate::optimize::text::optimize_summary(
+        &optimized, &full, &file,
+    ));
     Ok(OptimizerResult {
         failed: infeasible || !full.passes,
         optimized,
@@ -307,8 +261,4 @@ pub(super) struct OptimizerResult {
     pub optimized: crate::optimize::roller::Optimized,
     /// The optimized design checked in full (`optimize.json`'s recheck).
     pub recheck: crate::optimize::recheck::Recheck,
-}
-
-fn show(v: f64, unit: &str) -> String {
-    crate::units::display_si(v, unit, 3)
 }

@@ -11,7 +11,7 @@ use super::OutputFile;
 use crate::analysis::Analysis;
 use crate::cam::CamSettings;
 use crate::design::Design;
-use crate::optimize::pareto::{pareto_chart, pareto_front, ParetoPoint};
+use crate::optimize::pareto::{pareto_chart, pareto_of, ParetoPoint};
 use crate::optimize::roller::Optimized;
 use crate::optimize::{OptimizeSpec, Status};
 use crate::plot::render_svg;
@@ -68,7 +68,8 @@ pub(super) fn study_files(
     }
 }
 
-/// The front of the optimizer's design (its chosen roller) under the limits its optimization honoured.
+/// The front of the optimizer's design (its chosen roller) under the limits its optimization honoured,
+/// every point re-checked (`optimize::pareto::pareto_of`, as `gaitcam optimize --pareto` draws it).
 fn pareto_files(
     design: &Design,
     analysis: &Analysis,
@@ -79,14 +80,8 @@ fn pareto_files(
         return Err("the optimizer found no feasible design to start the front from".into());
     }
     let spec = OptimizeSpec::from_design(design);
-    let front = pareto_front(
-        &optimized.design,
-        &analysis.trajectories,
-        &spec,
-        &optimized.limits,
-        RUN_PARETO_POINTS,
-    )
-    .map_err(|e| e.to_string())?;
+    let front =
+        pareto_of(optimized, analysis, &spec, RUN_PARETO_POINTS).map_err(|e| e.to_string())?;
     let svg = render_svg(&pareto_chart(&front, &design.name)).map_err(|e| e.to_string())?;
     let bytes = json(PARETO_JSON, &front).map_err(|e| e.to_string())?;
     out.push(OutputFile {
@@ -117,12 +112,20 @@ fn pareto_summary(front: &[ParetoPoint], optimized: &Optimized) -> String {
         .find(|r| r.chosen)
         .map(|r| format!(", roller {}", r.designation))
         .unwrap_or_default();
+    let spans = if feasible.is_empty() {
+        String::new()
+    } else {
+        format!(
+            ", cam outer radius {} for peak follower force {}",
+            span(&|p| p.cam_size_m, "m"),
+            span(&|p| p.follower_force_n, "N"),
+        )
+    };
     format!(
-        "Pareto front (cam size against peak follower force{roller}): {} designs, {} feasible, cam outer radius {} for peak follower force {}; written {PARETO_JSON}",
+        "Pareto front (cam size against peak follower force{roller}): {} designs, {} feasible{}{spans}; written {PARETO_JSON}",
         front.len(),
         feasible.len(),
-        span(&|p| p.cam_size_m, "m"),
-        span(&|p| p.follower_force_n, "N"),
+        crate::optimize::pareto::recheck_words(front),
     )
 }
 
@@ -135,16 +138,15 @@ fn step_length_files(
     let stage = analysis
         .cams
         .as_ref()
-        .map_err(|e| format!("the design's cams cannot be made ({e})"))?;
+        .map_err(|_| "the design's cams cannot be made (the verdict says why)".to_string())?;
     let hip_settings = CamSettings::from_design(design);
     let missing = || "the cam stage did not synthesize both legs".to_string();
     let hip = JointCams::of(&hip_settings, &analysis.trajectories, stage).ok_or_else(missing)?;
     let knee = match &analysis.knee {
         Some(k) => {
-            let knee_stage = k
-                .cams
-                .as_ref()
-                .map_err(|e| format!("the design's knee cams cannot be made ({e})"))?;
+            let knee_stage = k.cams.as_ref().map_err(|_| {
+                "the design's knee cams cannot be made (the verdict says why)".to_string()
+            })?;
             Some(JointCams::of(&k.settings, &k.trajectories, knee_stage).ok_or_else(missing)?)
         }
         None => None,
