@@ -26,7 +26,9 @@ pub use charts::cam_charts;
 pub use checks::{kinematic_checks, FlankDefect};
 pub use pair::{compare_legs, LegComparison};
 pub use stage::{legs_synthesized_on_this_thread, points_csv, run_cam_stage, CamStage};
-pub use summary::{infeasible_report, CamLegSummary, CamReport, KneeCamReport, PointSummary};
+pub use summary::{
+    infeasible_report, CamLegSummary, CamReport, InfeasibleReport, KneeCamReport, PointSummary,
+};
 pub use synthesis::{point_at, stride_fractions, synthesize_points, CamPoint, Infeasible};
 pub use text::{leg_text, report_text};
 

@@ -187,7 +187,29 @@ pub enum KneeCamReport {
     /// The knee cams (`joint: "knee"`).
     Feasible(Box<CamReport>),
     /// `{design, joint, feasible: false, reason, diagnostic}`.
-    Infeasible(serde_json::Value),
+    Infeasible(InfeasibleReport),
+}
+
+/// The report of cams that cannot be synthesized: the design, `feasible: false`, the reason in words and
+/// the diagnostic. Typed (not built as a `serde_json::Value`) so that every number in the diagnostic
+/// reaches the guard on non-finite numbers ([`crate::output::finite`]); its fields in alphabetical order,
+/// as the JSON has always listed them.
+#[derive(Debug, Clone, Serialize)]
+pub struct InfeasibleReport {
+    /// The design's name.
+    pub design: String,
+    /// Why, with the numbers.
+    pub diagnostic: Infeasible,
+    /// How this cam is driven (a knee cam's report).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub drive: Option<CamDrive>,
+    /// Always false.
+    pub feasible: bool,
+    /// The joint (a knee cam's report).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub joint: Option<Joint>,
+    /// Why, in words.
+    pub reason: String,
 }
 
 impl CamReport {
@@ -203,8 +225,8 @@ impl CamReport {
             }
             Err(infeasible) => {
                 let mut v = infeasible_report(&self.design, infeasible);
-                v["joint"] = serde_json::json!(Joint::Knee);
-                v["drive"] = serde_json::json!(drive);
+                v.joint = Some(Joint::Knee);
+                v.drive = Some(drive);
                 KneeCamReport::Infeasible(v)
             }
         });
@@ -214,6 +236,13 @@ impl CamReport {
 
 /// The `gaitcam cam` report of a design whose cams cannot be synthesized (`cam.json` of `gaitcam run`,
 /// `gaitcam cam --format json`): the design, `feasible: false`, the reason in words and the diagnostic.
-pub fn infeasible_report(design_name: &str, infeasible: &Infeasible) -> serde_json::Value {
-    serde_json::json!({"design": design_name, "feasible": false, "reason": infeasible.to_string(), "diagnostic": infeasible})
+pub fn infeasible_report(design_name: &str, infeasible: &Infeasible) -> InfeasibleReport {
+    InfeasibleReport {
+        design: design_name.to_string(),
+        diagnostic: infeasible.clone(),
+        drive: None,
+        feasible: false,
+        joint: None,
+        reason: infeasible.to_string(),
+    }
 }

@@ -31,10 +31,9 @@ pub fn report_text(report: &CamReport) -> String {
     }
     match &report.knee_cam {
         Some(KneeCamReport::Feasible(knee)) => text.push_str(&report_text(knee)),
-        Some(KneeCamReport::Infeasible(v)) => text.push_str(&format!(
-            "knee cams: INFEASIBLE: {}\n",
-            v["reason"].as_str().unwrap_or("")
-        )),
+        Some(KneeCamReport::Infeasible(v)) => {
+            text.push_str(&format!("knee cams: INFEASIBLE: {}\n", v.reason))
+        }
         None => {}
     }
     text

@@ -83,8 +83,9 @@ pub struct Check {
     pub unit: String,
     /// Which way the comparison goes.
     pub sense: Sense,
-    /// Margin as a fraction of the limit (see the module doc); negative when the check fails.
-    pub margin: f64,
+    /// Margin as a fraction of the limit (see the module doc); negative when the check fails. `None`
+    /// (null in the JSON) when undefined: a limit of zero has no relative margin.
+    pub margin: Option<f64>,
     /// Safety factor (see the module doc); `None` when undefined (zero demand).
     pub safety_factor: Option<f64>,
     /// Whether the check passes.
@@ -106,8 +107,7 @@ impl Check {
     /// The margin in per cent, where it is defined: `None` for a limit of zero (a relative margin of a
     /// zero limit is not a number), which every table shows as "-".
     pub fn margin_percent(&self) -> Option<f64> {
-        let m = 100.0 * self.margin;
-        m.is_finite().then_some(m)
+        self.margin.map(|m| 100.0 * m)
     }
 
     /// A demand `value` against a capacity `limit`: pass when value <= limit.
@@ -133,6 +133,7 @@ impl Check {
                 value >= limit,
             ),
         };
+        let margin = Some(margin).filter(|m| m.is_finite());
         Self {
             id,
             description: String::new(),
@@ -240,10 +241,10 @@ mod tests {
         // 112 N on a 100 N capacity fails by 12 %: margin -0.12, safety factor 100/112.
         let c = Check::at_most("x", 112.0, 100.0, "N");
         assert!(!c.pass);
-        assert!((c.margin + 0.12).abs() < 1e-15);
+        assert!((c.margin.unwrap() + 0.12).abs() < 1e-15);
         assert!((c.safety_factor.unwrap() - 100.0 / 112.0).abs() < 1e-15);
         let ok = Check::at_most("x", 40.0, 100.0, "N");
-        assert!(ok.pass && (ok.margin - 0.6).abs() < 1e-15);
+        assert!(ok.pass && (ok.margin.unwrap() - 0.6).abs() < 1e-15);
         assert!((ok.safety_factor.unwrap() - 2.5).abs() < 1e-15);
         assert_eq!(Check::at_most("x", 0.0, 1.0, "N").safety_factor, None);
         assert!(Check::at_most("x", 1.0, 1.0, "N").pass);
@@ -268,7 +269,7 @@ mod tests {
     fn at_least_margin_and_safety_factor() {
         let c = Check::at_least("d", 0.018, 0.015, "m");
         assert!(c.pass);
-        assert!((c.margin - 0.2).abs() < 1e-12);
+        assert!((c.margin.unwrap() - 0.2).abs() < 1e-12);
         assert!((c.safety_factor.unwrap() - 1.2).abs() < 1e-12);
         assert!(!Check::at_least("d", 0.01, 0.015, "m").pass);
     }

@@ -59,7 +59,7 @@ pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outc
     };
     let kinematics_pass = cams.all_pass() && analysis.knee.as_ref().is_none_or(|k| k.all_pass());
     match args.format {
-        Format::Json => printer.result(&serde_json::to_string_pretty(stage)?),
+        Format::Json => printer.json("the strength report", stage)?,
         Format::Text => printer.result(&drive_text(stage, kinematics_pass)),
     }
     let not_evaluated = stage

@@ -63,7 +63,7 @@ pub fn run(args: &ForcePlateArgs, printer: &Printer) -> Result<Outcome, Failure>
         printer.note(&format!("chart written to {}", path.display()));
     }
     match args.format {
-        PlateFormat::Csv => printer.result(&csv(&f)),
+        PlateFormat::Csv => printer.csv("the forces", &csv(&f))?,
         PlateFormat::Text => printer.result(&forces_text(c, weight, &f)),
     }
     Ok(Outcome::Ok)

@@ -16,6 +16,7 @@ use gaitcam::analysis::{Analysis, Scope};
 use gaitcam::cam::{stride_fractions, CamSettings, CamStage};
 use gaitcam::design::{Design, Joint, Override};
 use gaitcam::kinematics::{FourBar, FourBarBranch};
+use gaitcam::output::check_json;
 use gaitcam::output::write_atomic;
 use gaitcam::study::{
     design_crank_branch, fit_phase, forward_csv, forward_text, four_bar_csv, four_bar_svg,
@@ -294,8 +295,8 @@ fn run_step_length(
     };
     let study = step_length_study(&design, hip, knee, &settings)?;
     match args.format {
-        Format::Json => printer.result(&serde_json::to_string_pretty(&study)?),
-        Format::Csv => printer.result(&step_length_csv(&study)),
+        Format::Json => printer.json("the step-length study", &study)?,
+        Format::Csv => printer.csv("the step-length study", &step_length_csv(&study))?,
         Format::Text => printer.result(&step_length_text(&study)),
     }
     if let Some(path) = &args.plot {
@@ -369,8 +370,10 @@ fn run_forward(
         Ok(c) => c,
         Err(stop) => {
             if args.format == Format::Json {
+                // The typed part first: `json!` would turn a non-finite number into null.
+                check_json("the forward solve", &stop)?;
                 let json = serde_json::json!({"design": base.name, "leg": leg, "solved": false, "reason": stop.to_string(), "diagnostic": stop});
-                printer.result(&serde_json::to_string_pretty(&json)?);
+                printer.json("the forward solve", &json)?;
             }
             printer.error(&format!("{leg} leg cam {}: {stop}", args.cam.display()));
             return Ok(Outcome::CheckFailed);
@@ -380,6 +383,7 @@ fn run_forward(
     let report = ForwardReport::new(&curve, &design_curve, cam_settings.crank_offset_rad);
     match args.format {
         Format::Json => {
+            check_json("the forward solve", &report)?;
             let mut json = serde_json::json!({
                 "design": base.name,
                 "cam_file": args.cam.display().to_string(),
@@ -392,9 +396,9 @@ fn run_forward(
             if joint != Joint::Hip {
                 json["joint"] = serde_json::to_value(joint)?;
             }
-            printer.result(&serde_json::to_string_pretty(&json)?);
+            printer.json("the forward solve", &json)?;
         }
-        Format::Csv => printer.result(&forward_csv(joint, &report)),
+        Format::Csv => printer.csv("the forward solve", &forward_csv(joint, &report))?,
         Format::Text => printer.result(&forward_text(
             &args.cam.display().to_string(),
             joint,
@@ -457,8 +461,9 @@ fn run_four_bar(
         Ok(c) => c,
         Err(stop) => {
             if args.format == Format::Json {
+                check_json("the four-bar drive", &stop)?;
                 let json = serde_json::json!({"design": design.name, "leg": leg, "solved": false, "grashof": four_bar.grashof(), "reason": stop.to_string(), "diagnostic": stop});
-                printer.result(&serde_json::to_string_pretty(&json)?);
+                printer.json("the four-bar drive", &json)?;
             }
             printer.error(&format!(
                 "four-bar drive (Grashof class {}): {stop}",
@@ -470,10 +475,11 @@ fn run_four_bar(
     drive = cmp.drive;
     match args.format {
         Format::Json => {
+            check_json("the four-bar drive", &cmp)?;
             let json = serde_json::json!({"design": design.name, "leg": leg, "solved": true, "fitted": args.fit_phase, "comparison": cmp});
-            printer.result(&serde_json::to_string_pretty(&json)?);
+            printer.json("the four-bar drive", &json)?;
         }
-        Format::Csv => printer.result(&four_bar_csv(&cmp)),
+        Format::Csv => printer.csv("the four-bar drive", &four_bar_csv(&cmp))?,
         Format::Text => printer.result(&four_bar_text(
             &design.name,
             leg,

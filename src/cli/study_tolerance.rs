@@ -77,8 +77,8 @@ pub fn run(args: &ToleranceArgs, set: &[Override], printer: &Printer) -> Result<
     printer.progress(&format!("{} as-built machines", settings.samples));
     let study = tolerance_study(&design, &analysis.trajectories, [right, left], &settings)?;
     match args.format {
-        Format::Json => printer.result(&serde_json::to_string_pretty(&study)?),
-        Format::Csv => printer.result(&tolerance_csv(&study)),
+        Format::Json => printer.json("the tolerance study", &study)?,
+        Format::Csv => printer.csv("the tolerance study", &tolerance_csv(&study))?,
         Format::Text => printer.result(&tolerance_text(&study)),
     }
     if let Some(path) = &args.plot {

@@ -43,9 +43,14 @@ pub fn run(args: &VariantsArgs, set: &[Override], printer: &Printer) -> Result<O
     }
     match args.format {
         VariantsFormat::Text => printer.result(&variants_text(&rows)),
-        VariantsFormat::Json => printer.result(&serde_json::to_string_pretty(
-            &serde_json::json!({"design": design.name, "variants": rows}),
-        )?),
+        VariantsFormat::Json => {
+            // The typed rows first: `json!` would turn a non-finite number into null.
+            gaitcam::output::check_json("the variants study", &rows)?;
+            printer.json(
+                "the variants study",
+                &serde_json::json!({"design": design.name, "variants": rows}),
+            )?
+        }
     }
     Ok(if rows.iter().any(|r| r.diverged.is_some()) {
         Outcome::CheckFailed
@@ -120,9 +125,13 @@ pub fn run_release(
         swing,
     )?;
     match args.format {
-        VariantsFormat::Json => printer.result(&serde_json::to_string_pretty(
-            &serde_json::json!({"design": design.name, "variant": variant.name(), "timings": rows}),
-        )?),
+        VariantsFormat::Json => {
+            gaitcam::output::check_json("the release study", &rows)?;
+            printer.json(
+                "the release study",
+                &serde_json::json!({"design": design.name, "variant": variant.name(), "timings": rows}),
+            )?
+        }
         VariantsFormat::Text => printer.result(&release_text(
             &design.name,
             variant,

@@ -20,17 +20,19 @@ pub fn run(args: &ValidateArgs, set: &[Override], printer: &Printer) -> Result<O
         Ok(d) => d,
         Err(e) => {
             if args.format == Format::Json {
-                printer.result(&serde_json::to_string_pretty(
+                printer.json(
+                    "the validation",
                     &serde_json::json!({"valid": false, "error": e}),
-                )?);
+                )?;
             }
             return Err(e.into());
         }
     };
     match args.format {
         Format::Json => {
+            gaitcam::output::check_json("the resolved design", &design)?;
             let v = serde_json::json!({"valid": true, "design": design});
-            printer.result(&serde_json::to_string_pretty(&v)?);
+            printer.json("the resolved design", &v)?;
         }
         Format::Text => printer.result(&design_text(&design)),
     }

@@ -22,7 +22,8 @@ pub struct StandingPosture {
     pub exists: bool,
 }
 
-/// One variant's figures.
+/// One variant's figures. A figure of a variant that did not walk is absent from the JSON (never null):
+/// `diverged` says why.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct VariantRow {
     /// The variant's name.
@@ -30,37 +31,52 @@ pub struct VariantRow {
     /// Why it did not walk, if it did not.
     pub diverged: Option<String>,
     /// The study's power ratio (0 to 2 s from rest), W/m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub power_ratio_w_per_m: f64,
     /// Distance walked in the study's window, m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub study_window_distance_m: f64,
     /// Mean of the sum of |joint power| in steady walking, W.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub mean_mechanical_power_w: f64,
     /// Peak vertical ground force, N.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub peak_vertical_force_n: f64,
     /// Stance, % of the stride.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub stance_percent: f64,
     /// Step length at heel strike, m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub step_length_m: f64,
     /// Stride length, m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub stride_length_m: f64,
     /// Walking speed, m/s.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub walking_speed_m_per_s: f64,
     /// Largest |hip moment|, N*m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub hip_moment_peak_n_m: f64,
     /// Mean |hip moment| (both legs), N*m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub hip_moment_mean_abs_n_m: f64,
     /// Largest |hip power|, W.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub hip_power_peak_w: f64,
     /// Mean |hip power| (both legs), W.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub hip_power_mean_abs_w: f64,
     /// Least height of the swing sole's lowest point over the middle 80 % of each swing, m (negative: it
     /// touches the ground).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub min_swing_clearance_m: f64,
     /// Scuffs in swing.
     pub scuffs: usize,
     /// Largest scuff force, N.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub scuff_peak_force_n: f64,
     /// Mechanical cost of transport: mean power / (body mass x speed), J/(kg*m).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub mechanical_cost_of_transport_j_per_kg_m: f64,
     /// The phase closest to standing.
     pub standing_posture: StandingPosture,
@@ -170,26 +186,34 @@ pub fn standing_posture(model: &super::model::WalkingModel) -> StandingPosture {
     }
 }
 
-/// One release timing of a sweep.
+/// One release timing of a sweep. A figure of a timing that was not walked or did not walk is absent
+/// from the JSON (never null): `outcome` says why.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ReleaseRow {
     /// Release start in the leg's own cycle, stride fraction.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub start_fraction: f64,
     /// Release duration, stride fraction.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub duration_fraction: f64,
     /// Why this timing was not walked or did not walk, if so.
     pub outcome: Option<String>,
     /// Least swing clearance, m (negative: the swing foot touches).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub min_swing_clearance_m: f64,
     /// Scuffs in swing.
     pub scuffs: usize,
     /// Largest scuff force, N.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub scuff_peak_force_n: f64,
     /// Peak vertical ground force in stance, N.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub peak_vertical_force_n: f64,
     /// Step length at heel strike, m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub step_length_m: f64,
     /// The study's power ratio, W/m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub power_ratio_w_per_m: f64,
 }
 

@@ -153,7 +153,9 @@ pub struct SynthesisFailure {
     pub theta4_rad: f64,
     /// Newton steps taken at that sample.
     pub iterations: u32,
-    /// Largest residual component reached at that sample, in metres.
+    /// Largest residual component reached at that sample, in metres; NaN for a closed-form failure (no
+    /// iterate), which the JSON leaves out rather than write as null.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub residual_m: f64,
     /// The violated condition.
     pub condition: LoopFailure<super::slider_crank::Branch>,
@@ -168,7 +170,9 @@ pub struct ForwardFailure {
     pub r2_m: f64,
     /// Newton steps taken at that sample.
     pub iterations: u32,
-    /// Largest residual component reached at that sample, in metres.
+    /// Largest residual component reached at that sample, in metres; NaN for a closed-form failure (no
+    /// iterate), which the JSON leaves out rather than write as null.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub residual_m: f64,
     /// The violated condition.
     pub condition: LoopFailure<super::slider_crank::CrankBranch>,

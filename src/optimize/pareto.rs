@@ -21,9 +21,12 @@ use std::sync::Arc;
 pub struct ParetoPoint {
     /// The force limit epsilon of this point, N.
     pub force_limit_n: f64,
-    /// Cam outer radius, m.
+    /// Cam outer radius, m; left out of the JSON (an empty CSV cell) when not evaluated (the point's
+    /// linkage does not assemble).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub cam_size_m: f64,
-    /// Peak follower force, N.
+    /// Peak follower force, N; left out when not evaluated, as the cam size.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub follower_force_n: f64,
     /// The variables (design-file key, SI value).
     pub variables: Vec<(&'static str, f64)>,
@@ -113,9 +116,20 @@ pub fn pareto_csv(front: &[ParetoPoint]) -> String {
     }
     s.push('\n');
     for p in front {
+        // A figure that was not evaluated is an empty cell, never NaN.
+        let cell = |v: f64| {
+            if v.is_finite() {
+                v.to_string()
+            } else {
+                String::new()
+            }
+        };
         s.push_str(&format!(
             "{},{},{},{}",
-            p.force_limit_n, p.cam_size_m, p.follower_force_n, p.feasible
+            p.force_limit_n,
+            cell(p.cam_size_m),
+            cell(p.follower_force_n),
+            p.feasible
         ));
         for (_, v) in &p.variables {
             s.push_str(&format!(",{v}"));

@@ -33,7 +33,8 @@ pub struct VariableValue {
 pub struct TermValue {
     /// The term.
     pub term: Term,
-    /// Its peak over the cycle, SI.
+    /// Its peak over the cycle, SI; left out of the JSON when it overflowed (not evaluated).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub value_si: f64,
     /// SI unit.
     pub unit: &'static str,
@@ -44,9 +45,12 @@ pub struct TermValue {
 pub struct GroupValue {
     /// The group.
     pub group: Group,
-    /// Largest scaled constraint value max_i g_i (<= 0 satisfied).
+    /// Largest scaled constraint value max_i g_i (<= 0 satisfied); left out of the JSON when not
+    /// evaluated (a linkage that does not assemble has no value: `assembles` is false).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub worst_g: f64,
-    /// Where (stride fraction).
+    /// Where (stride fraction); left out of the JSON when not evaluated.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub at_stride_fraction: f64,
     /// Satisfied.
     pub satisfied: bool,
@@ -63,7 +67,9 @@ pub struct CandidateReport {
     pub assembles: bool,
     /// Objective terms.
     pub objective_terms: Vec<TermValue>,
-    /// Weighted scaled objective (1 = the starting design when it assembles).
+    /// Weighted scaled objective (1 = the starting design when it assembles); left out of the JSON when
+    /// the linkage does not assemble (`assembles` is false) and it could not be evaluated.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub objective_scaled: f64,
     /// Constraint groups.
     pub constraints: Vec<GroupValue>,
@@ -86,9 +92,12 @@ pub enum Status {
     Infeasible {
         /// The most violated constraint group.
         most_violated: Group,
-        /// Its scaled violation.
+        /// Its scaled violation; left out of the JSON when not evaluated (the least infeasible point
+        /// does not assemble: `most_violated` is `assembly`).
+        #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
         violation: f64,
-        /// Where.
+        /// Where; left out of the JSON when not evaluated.
+        #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
         at_stride_fraction: f64,
     },
 }
@@ -100,9 +109,12 @@ pub struct HistoryRow {
     pub phase: &'static str,
     /// Iteration.
     pub iteration: usize,
-    /// Scaled objective (global: penalty cost).
+    /// Scaled objective (global: penalty cost); left out of the JSON (an empty CSV cell) when not
+    /// evaluated (an iterate that does not assemble).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub objective: f64,
-    /// Largest constraint violation (global: not tracked, 0).
+    /// Largest constraint violation (global: not tracked, 0); left out when not evaluated.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub infeasibility: f64,
     /// Model evaluations spent when this row was reached, counted from the start of the optimization
     /// (the same counter as the outcome's `evaluations`).
@@ -253,7 +265,10 @@ pub(super) fn build(
             evaluations: h.evaluations,
         })
         .collect();
-    if history.is_empty() {
+    // A global phase that recorded no iterate but spent evaluations is one row at its end. One that
+    // spent none (a continuation from a neighbouring optimum with no other start: the chosen run is the
+    // only one) has no row: "iteration 40, 0 evaluations" would report a search that never ran.
+    if history.is_empty() && global_evaluations > 0 {
         history.push(HistoryRow {
             phase: "global",
             iteration: spec.iterations as usize,
@@ -345,10 +360,22 @@ pub(super) fn build(
 /// point).
 pub fn history_csv(o: &OptimizeOutcome) -> String {
     let mut s = String::from("phase,iteration,evaluations,objective_scaled,infeasibility\n");
+    // A figure that was not evaluated is an empty cell, never NaN.
+    let cell = |v: f64| {
+        if v.is_finite() {
+            v.to_string()
+        } else {
+            String::new()
+        }
+    };
     for h in &o.history {
         s.push_str(&format!(
             "{},{},{},{},{}\n",
-            h.phase, h.iteration, h.evaluations, h.objective, h.infeasibility
+            h.phase,
+            h.iteration,
+            h.evaluations,
+            cell(h.objective),
+            cell(h.infeasibility)
         ));
     }
     s

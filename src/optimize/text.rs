@@ -8,28 +8,42 @@ use super::{OptimizeOutcome, Status, Term};
 /// The optimizer's JSON report (`optimize.json` of `gaitcam run`; with the drive parts,
 /// `gaitcam optimize --format json`): the joint whose cam was optimized (`"hip"` or `"knee"`), notes,
 /// candidate rollers, evaluations, outcome and full re-check.
-pub fn optimize_json(optimized: &Optimized, full: &Recheck, with_parts: bool) -> serde_json::Value {
-    let joint = optimized.outcome.spec.joint;
-    if with_parts {
-        serde_json::json!({
-            "joint": joint,
-            "notes": optimized.notes,
-            "rollers": optimized.rollers,
-            "parts": optimized.parts,
-            "evaluations_all_rollers": optimized.evaluations,
-            "outcome": optimized.outcome,
-            "recheck": full,
-        })
-    } else {
-        serde_json::json!({
-            "joint": joint,
-            "notes": optimized.notes,
-            "rollers": optimized.rollers,
-            "evaluations_all_rollers": optimized.evaluations,
-            "outcome": optimized.outcome,
-            "recheck": full,
-        })
+pub fn optimize_json<'a>(
+    optimized: &'a Optimized,
+    full: &'a Recheck,
+    with_parts: bool,
+) -> OptimizeJson<'a> {
+    OptimizeJson {
+        evaluations_all_rollers: optimized.evaluations,
+        joint: optimized.outcome.spec.joint,
+        notes: &optimized.notes,
+        outcome: &optimized.outcome,
+        parts: with_parts.then_some(&optimized.parts),
+        recheck: full,
+        rollers: &optimized.rollers,
     }
+}
+
+/// The optimizer's JSON report ([`optimize_json`]). Typed, so that every number in it reaches the guard
+/// on non-finite numbers ([`crate::output::finite`]); its fields in alphabetical order, as the JSON has
+/// always listed them.
+#[derive(Debug, serde::Serialize)]
+pub struct OptimizeJson<'a> {
+    /// Problem evaluations over all candidate rollers.
+    pub evaluations_all_rollers: usize,
+    /// The joint whose cam was optimized.
+    pub joint: crate::design::Joint,
+    /// Notes.
+    pub notes: &'a [String],
+    /// The outcome for the chosen roller.
+    pub outcome: &'a OptimizeOutcome,
+    /// The drive parts chosen (`gaitcam optimize` only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub parts: Option<&'a Vec<crate::drive::parts::PartChoice>>,
+    /// The full re-check of the optimized design.
+    pub recheck: &'a Recheck,
+    /// Every candidate roller.
+    pub rollers: &'a [RollerTrial],
 }
 
 /// The optimizer's report for people: objective and variables, the result, the candidate rollers and
@@ -87,6 +101,9 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
             o.kkt_stationarity, o.kkt_infeasibility, o.kkt_complementarity, o.local_iterations
         ),
         Status::FeasibleNotConverged { stop } => format!("result: feasible, local phase stopped ({stop:?}) before the KKT tolerance (stationarity {:.2e})\n", o.kkt_stationarity),
+        Status::Infeasible { most_violated, violation, at_stride_fraction } if !violation.is_finite() || !at_stride_fraction.is_finite() => format!(
+            "result: NO FEASIBLE DESIGN within the bounds; the least infeasible point violates {most_violated} (by an amount not evaluated: its linkage does not assemble)\n"
+        ),
         Status::Infeasible { most_violated, violation, at_stride_fraction } => format!(
             "result: NO FEASIBLE DESIGN within the bounds; least infeasible point violates {most_violated} by {:.3} % of its limit at {:.1} % of the stride\n",
             100.0 * violation,

@@ -6,13 +6,17 @@
 //!
 //! One run's folder ([`replace_folder`]): every file written into a fresh temporary folder beside the
 //! target, then swapped in whole under a lock, so that the folder always holds one complete run.
+//!
+//! Every JSON document and CSV table ([`finite`]): refused when a number in it is NaN or infinite.
 
 mod error;
 mod file;
+pub mod finite;
 mod folder;
 
 pub use error::WriteError;
 pub use file::{check_target, non_regular_kind, write_atomic};
+pub use finite::{check_csv, check_json, json_document, JsonError, NonFinite};
 pub use folder::{
     check_folder_target, replace_folder, OutputFile, FOLDER_NAME_EXTRA_BYTES, MARKER_FILE,
 };

@@ -8,11 +8,9 @@ use crate::drive::DriveStage;
 use crate::plot::render_svg;
 use crate::trajectory::{fit_csv, hip_chart, FitSummary, HipTrajectories, Leg};
 
+/// `value` as a JSON file, refused when a number in it is not finite ([`crate::output::finite`]).
 pub(super) fn json<T: serde::Serialize>(what: &str, value: &T) -> Result<Vec<u8>, RunError> {
-    let mut s = serde_json::to_string_pretty(value).map_err(|e| RunError::Serialize {
-        what: what.to_string(),
-        reason: e.to_string(),
-    })?;
+    let mut s = crate::output::json_document(what, value)?;
     s.push('\n');
     Ok(s.into_bytes())
 }

@@ -50,6 +50,9 @@ pub enum RunError {
     /// The report could not be rendered (a bug).
     #[error(transparent)]
     Report(#[from] crate::report::ReportError),
+    /// A JSON document or CSV table would carry a non-finite number (a bug upstream).
+    #[error(transparent)]
+    NonFinite(#[from] crate::output::NonFinite),
     /// Serialisation failed (a bug).
     #[error("internal error serialising {what}: {reason}")]
     Serialize {
@@ -58,6 +61,18 @@ pub enum RunError {
         /// The cause.
         reason: String,
     },
+}
+
+impl From<crate::output::JsonError> for RunError {
+    fn from(e: crate::output::JsonError) -> Self {
+        match e {
+            crate::output::JsonError::NonFinite(e) => RunError::NonFinite(e),
+            crate::output::JsonError::Serialize { document, source } => RunError::Serialize {
+                what: document,
+                reason: source.to_string(),
+            },
+        }
+    }
 }
 
 impl From<AnalysisError> for RunError {
@@ -134,6 +149,10 @@ pub fn run(
                 "walking dynamics (the {variant} PGO): peak vertical ground force {:.1} N, stance {:.1} %, step {:.1} mm, stride {:.1} mm, slip {:.1} mm per stance, vertical force {:.3} body weights RMS from Winter's",
                 f.peak_vertical_force_n, f.stance_percent, 1e3 * f.step_length_m, 1e3 * f.stride_length_m, 1e3 * f.slip_per_stance_m, f.vertical_force_rms_vs_winter_bw
             ));
+            crate::output::check_json(
+                "dynamics/dynamics.json",
+                &crate::dynamics::report::json(&design.name, sim),
+            )?;
             for (name, bytes) in crate::dynamics::report::files(&design.name, sim)? {
                 outputs.push(OutputFile {
                     name: format!("dynamics/{name}"),
@@ -249,6 +268,10 @@ pub fn run(
     });
 
     progress("writing files");
+    // The boundary: no table leaves with a non-finite cell (the JSON documents were checked as made).
+    for file in outputs.iter().filter(|f| f.name.ends_with(".csv")) {
+        crate::output::check_csv(&file.name, &String::from_utf8_lossy(&file.bytes))?;
+    }
     let about = format!("design {}, hash {}", design.name, design.content_hash);
     let written = replace_folder(out_dir, &outputs, &about)?;
     Ok(RunReport {

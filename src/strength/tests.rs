@@ -657,7 +657,7 @@ fn reference_summary() {
     for c in &report.checks {
         println!("{}: {} [{}] {:?}", c.id, c.description, c.method, c.note);
         println!(
-            "{:40} value {:>14.6e} limit {:>14.6e} {:5} margin {:>8.3} sf {:?} pass {} at {:?}",
+            "{:40} value {:>14.6e} limit {:>14.6e} {:5} margin {:>8.3?} sf {:?} pass {} at {:?}",
             c.id,
             c.value,
             c.limit,
