@@ -57,7 +57,9 @@ enum Command {
     Check(check::CheckArgs),
     /// Choose the link lengths: the best design that meets every constraint.
     Optimize(optimize::OptimizeArgs),
-    /// Studies of a given cam: step length for changed links, forward solve, four-bar drive.
+    /// Studies: step length for changed links (step-length), an imported cam forward-solved (forward),
+    /// a four-bar drive (four-bar), the PGO variants walked (variants), the release timing (release),
+    /// manufacturing tolerances (tolerance).
     Study(study::StudyArgs),
     /// Walking dynamics: the body walking its gait on the ground (ground forces, timing, joint loads).
     Simulate(simulate::SimulateArgs),
@@ -98,11 +100,31 @@ pub use failure::Failure;
 
 /// Parses arguments, runs the command, maps the result to an exit code.
 pub fn main() -> ExitCode {
+    // A panic (a bug) is reported through the printer too: its message may quote a design's text.
+    std::panic::set_hook(Box::new(|info| {
+        Printer::new(false).error(&format!("internal error (a bug): {info}"));
+    }));
+    // Before anything opens a file: a closed stdout's descriptor would be handed to the next file opened,
+    // and Rust's stdout reports writes to a closed descriptor as done.
+    if printer::stdout_is_closed() {
+        Printer::new(false).error(
+            "standard output is closed, so the results could not be printed: redirect it to a file or to /dev/null instead of closing it",
+        );
+        return ExitCode::from(2);
+    }
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
-            let _ = e.print();
-            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+            let printer = Printer::new(false);
+            printer.clap_message(&e);
+            let code = if e.use_stderr() { 2 } else { 0 };
+            return match printer.finish() {
+                printer::Finish::Failed(e) => {
+                    printer.error(&format!("cannot write to standard output: {e}"));
+                    ExitCode::from(2)
+                }
+                _ => ExitCode::from(code),
+            };
         }
     };
     let printer = Printer::new(cli.quiet);
