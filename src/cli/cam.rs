@@ -39,10 +39,11 @@ pub struct CamArgs {
 pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
     let mut set = set.to_vec();
     if let Some(n) = args.samples {
-        set.push(Override {
-            path: "hip-cam.samples".into(),
-            value: n.to_string(),
-        });
+        set.push(Override::from_option(
+            format!("--samples {n}"),
+            "hip-cam.samples",
+            n.to_string(),
+        ));
     }
     let design = load(args.design.as_deref(), &set)?;
     let legs: Vec<Leg> = match args.leg {
@@ -56,10 +57,10 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
         Ok(s) => s,
         Err(infeasible) => {
             if args.format == Format::Json {
-                printer.result(&serde_json::to_string_pretty(&infeasible_report(
-                    &design.name,
-                    infeasible,
-                ))?);
+                printer.json(
+                    "the cam report",
+                    &infeasible_report(&design.name, infeasible),
+                )?;
             }
             printer.error(&format!("infeasible design: {infeasible}"));
             return Ok(Outcome::CheckFailed);
@@ -94,11 +95,11 @@ pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcom
         report = knee.joined_report(report);
     }
     match args.format {
-        Format::Json => printer.result(&serde_json::to_string_pretty(&report)?),
+        Format::Json => printer.json("the cam report", &report)?,
         Format::Csv => {
             for (_, stage) in &stages {
                 for leg in &stage.legs {
-                    printer.result(&points_csv(leg));
+                    printer.csv("the cam points", &points_csv(leg))?;
                 }
             }
         }

@@ -80,6 +80,30 @@ fn study_harmonics(joint: &str) -> Option<Vec<u32>> {
     }
 }
 
+/// `--joint` must name a joint or a column of the data before anything else is said about it: a mistyped
+/// `--joint hipp` is an unknown joint, with the nearest name when one is near enough to be what was meant.
+fn known_joint(table: &GaitTable, joint: &str) -> Result<(), Failure> {
+    if table.joint(joint).is_ok() {
+        return Ok(());
+    }
+    let mut names: Vec<&str> = ["hip", "knee", "ankle"]
+        .into_iter()
+        .filter(|j| table.joint(j).is_ok())
+        .collect();
+    names.extend(table.columns().iter().map(String::as_str));
+    let nearest = names
+        .iter()
+        .map(|n| (strsim::damerau_levenshtein(joint, n), *n))
+        .filter(|&(d, _)| d <= 2 && 2 * d < joint.chars().count())
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, n)| format!(", did you mean \"{n}\"?"))
+        .unwrap_or_default();
+    Err(Failure::message(format!(
+        "--joint: unknown joint \"{joint}\"{nearest} (the data has: {})",
+        names.join(", ")
+    )))
+}
+
 /// The period convention: as given, else the one the data's sampling calls for; "exact" (closed) on
 /// open data would drop a real sample and is refused.
 fn period_of(given: Option<Period>, table: &GaitTable) -> Result<PeriodConvention, Failure> {
@@ -114,6 +138,7 @@ pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
         (Some(p), None) => GaitTable::from_path(p).map_err(|e| Failure::context("--data", e))?,
         (None, None) => GaitTable::winter(),
     };
+    known_joint(&table, &args.joint)?;
     let selection = match (&args.harmonics, &args.max_error) {
         (Some(ks), _) => HarmonicSelection::Explicit(ks.clone()),
         (None, Some(e)) => {
@@ -182,8 +207,8 @@ pub fn run(args: &FitArgs, printer: &Printer) -> Result<Outcome, Failure> {
         None => None,
     };
     match args.format {
-        Format::Json => printer.result(&serde_json::to_string_pretty(&summary)?),
-        Format::Csv => printer.result(&fit_csv(&outcome.fit, &outcome.samples_deg)),
+        Format::Json => printer.json("the fit", &summary)?,
+        Format::Csv => printer.csv("the fit", &fit_csv(&outcome.fit, &outcome.samples_deg))?,
         Format::Text => printer.result(&fit_text(&summary)),
     }
     if let (Some(path), Some(svg)) = (&args.plot, svg) {

@@ -3,7 +3,8 @@
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::design::{DesignSource, Joint, Override};
+use gaitcam::design::{DesignSource, DesignVariable, Joint, ObjectiveTerm, Override};
+use gaitcam::drive::parts::PartRole;
 use gaitcam::optimize::recheck::write_and_recheck;
 use gaitcam::optimize::roller::optimize_design;
 use gaitcam::optimize::text::{optimize_json, optimize_text, pareto_text};
@@ -32,6 +33,14 @@ impl From<JointArg> for Joint {
     }
 }
 
+/// Every name `--variables` takes: the design variables, `roller` and the drive parts.
+fn variable_names() -> Vec<&'static str> {
+    let mut names: Vec<&'static str> = DesignVariable::ALL.map(DesignVariable::key).to_vec();
+    names.push("roller");
+    names.extend(PartRole::ALL.map(PartRole::key));
+    names
+}
+
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
     /// The design file (TOML); without it, the built-in reference design.
@@ -39,15 +48,15 @@ pub struct OptimizeArgs {
     /// The cam to optimize: hip ([hip-cam]) or knee ([knee-cam]); the other cam is held as it is.
     #[arg(long, value_enum, default_value = "hip")]
     joint: JointArg,
-    /// Objective: cam-size, follower-force or pressure-angle (overrides the design's [optimize]).
-    #[arg(long)]
+    /// Objective (overrides the design's optimize.objective).
+    #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(ObjectiveTerm::ALL.map(ObjectiveTerm::key)))]
     objective: Option<String>,
     /// Seed of the global phase (overrides optimize.seed).
     #[arg(long)]
     seed: Option<u64>,
-    /// Variables, comma-separated: r1, r3, r4, guide-offset, crank-offset, roller (overrides
-    /// optimize.variables), e.g. --variables r1,r3,r4,roller
-    #[arg(long, value_delimiter = ',')]
+    /// Variables, comma-separated (overrides optimize.variables), e.g. --variables r1,r3,r4,roller: the
+    /// [hip-cam] lengths, the roller from its catalog, the drive parts from theirs (docs/optimize.md).
+    #[arg(long, value_delimiter = ',', value_parser = clap::builder::PossibleValuesParser::new(variable_names()))]
     variables: Option<Vec<String>>,
     /// Output format (csv: only for the Pareto front).
     #[arg(long, value_enum, default_value = "text")]
@@ -77,23 +86,26 @@ pub fn run(
 ) -> Result<Outcome, Failure> {
     let mut set = set.to_vec();
     if let Some(seed) = args.seed {
-        set.push(Override {
-            path: "optimize.seed".into(),
-            value: seed.to_string(),
-        });
+        set.push(Override::from_option(
+            format!("--seed {seed}"),
+            "optimize.seed",
+            seed.to_string(),
+        ));
     }
     if let Some(v) = &args.variables {
         let list: Vec<String> = v.iter().map(|x| format!("\"{}\"", x.trim())).collect();
-        set.push(Override {
-            path: "optimize.variables".into(),
-            value: format!("[{}]", list.join(", ")),
-        });
+        set.push(Override::from_option(
+            format!("--variables {}", v.join(",")),
+            "optimize.variables",
+            format!("[{}]", list.join(", ")),
+        ));
     }
     if let Some(o) = &args.objective {
-        set.push(Override {
-            path: "optimize.objective".into(),
-            value: format!("\"{o}\""),
-        });
+        set.push(Override::from_option(
+            format!("--objective {o}"),
+            "optimize.objective",
+            format!("\"{o}\""),
+        ));
     }
     if args.format == Format::Csv && args.pareto.is_none() {
         return Err(Failure::message(
@@ -162,8 +174,11 @@ pub fn run(
             printer.note(&format!("Pareto front drawn to {}", path.display()));
         }
         match args.format {
-            Format::Json => printer.result(&serde_json::to_string_pretty(&front)?),
-            Format::Csv => printer.result(&gaitcam::optimize::pareto::pareto_csv(&front)),
+            Format::Json => printer.json("the Pareto front", &front)?,
+            Format::Csv => printer.csv(
+                "the Pareto front",
+                &gaitcam::optimize::pareto::pareto_csv(&front),
+            )?,
             Format::Text => printer.result(&pareto_text(&front, &design.name, spec.seed)),
         }
         return Ok(if front.iter().all(|p| p.feasible) {
@@ -232,9 +247,10 @@ pub fn run(
         printer.note(&format!("optimized design written to {}", path.display()));
     }
     match args.format {
-        Format::Json => printer.result(&serde_json::to_string_pretty(&optimize_json(
-            &optimized, &full, true,
-        ))?),
+        Format::Json => printer.json(
+            "the optimizer's report",
+            &optimize_json(&optimized, &full, true),
+        )?,
         _ => printer.result(&optimize_text(outcome, &optimized, &full)),
     }
     Ok(match outcome.result {

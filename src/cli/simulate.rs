@@ -23,13 +23,19 @@ fn parse_variant(text: &str) -> Result<Variant, String> {
         })
 }
 
+/// Every variant by name, listed in `--help` ([possible values: ...]) from `Variant::ALL`.
+fn variant_parser() -> impl clap::builder::TypedValueParser<Value = Variant> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(Variant::ALL.map(Variant::name))
+        .try_map(|text: String| parse_variant(&text))
+}
+
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
     /// The design file (TOML); without it, the built-in reference design.
     design: Option<PathBuf>,
     /// What walks (default: the design's dynamics.variant, normal walking unless it says otherwise).
-    /// (normal, foot-release, knee-release, foot-knee-release).
-    #[arg(long, value_parser = parse_variant)]
+    #[arg(long, value_parser = variant_parser())]
     variant: Option<Variant>,
     /// Strides to simulate (the first is discarded); overrides dynamics.strides.
     #[arg(long, value_parser = clap::value_parser!(u32).range(3..=50))]
@@ -66,11 +72,8 @@ pub fn run(args: &SimulateArgs, set: &[Override], printer: &Printer) -> Result<O
     }
     match args.format {
         Format::Text => printer.result(&report::text(&design.name, &sim)),
-        Format::Json => printer.result(&serde_json::to_string_pretty(&report::json(
-            &design.name,
-            &sim,
-        ))?),
-        Format::Csv => printer.result(&report::csv(&sim)),
+        Format::Json => printer.json("the walk", &report::json(&design.name, &sim))?,
+        Format::Csv => printer.csv("the walk", &report::csv(&sim))?,
     }
     Ok(Outcome::Ok)
 }

@@ -19,12 +19,15 @@ pub fn blame_overrides(problems: &mut [Problem], overrides: &[Override]) {
     };
     for p in problems {
         if let Some(o) = overrides.iter().rev().find(|o| related(&p.path, &o.path)) {
-            p.message = format!(
-                "{} (from --set {}={})",
-                p.message,
-                excerpt(&o.path),
-                excerpt(&o.value)
-            );
+            p.message = match &o.option {
+                Some(option) => format!("{} (from {})", p.message, excerpt(option)),
+                None => format!(
+                    "{} (from --set {}={})",
+                    p.message,
+                    excerpt(&o.path),
+                    excerpt(&o.value)
+                ),
+            };
             p.line = None;
             p.column = None;
         }
@@ -38,6 +41,21 @@ pub struct Override {
     pub path: String,
     /// The value: a TOML literal (`101`, `true`, `[1, 2]`, `"2.7 in"`), or else taken as a string.
     pub value: String,
+    /// The command-line option it came from with the value as typed (`--samples 0`), when not `--set`:
+    /// a problem with the field then blames that option.
+    pub option: Option<String>,
+}
+
+impl Override {
+    /// The override that a command's own option makes (`cam --samples 0` sets `hip-cam.samples`): a
+    /// problem with the field is blamed on `option` as the user typed it.
+    pub fn from_option(option: impl Into<String>, path: &str, value: impl Into<String>) -> Self {
+        Override {
+            path: path.to_string(),
+            value: value.into(),
+            option: Some(option.into()),
+        }
+    }
 }
 
 impl std::str::FromStr for Override {
@@ -60,6 +78,7 @@ impl std::str::FromStr for Override {
         Ok(Override {
             path: path.to_string(),
             value: value.trim().to_string(),
+            option: None,
         })
     }
 }
@@ -154,6 +173,7 @@ mod tests {
         let o = Override {
             path: path.into(),
             value: value.into(),
+            option: None,
         };
         apply_overrides(&mut t, &[o]).map(|()| t)
     }

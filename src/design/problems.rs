@@ -63,9 +63,11 @@ pub struct Problems(pub Vec<Problem>);
 impl Problems {
     /// Records a problem at `path`.
     pub fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
+        let message: String = message.into();
         self.0.push(Problem {
             path: path.into(),
-            message: message.into(),
+            // No 300-digit echo of a value (`{}` of 1e300): a handful of significant digits.
+            message: crate::units::shorten_long_numbers(&message).into_owned(),
             line: None,
             column: None,
         });

@@ -434,9 +434,16 @@ impl<'a> Section<'a> {
     /// Reports every key of this table that was never read.
     pub fn finish(&self, p: &mut Problems) {
         let used = self.used.borrow();
+        // A key read more than once (a default, then its value) is listed once.
+        let mut distinct: Vec<&str> = Vec::new();
+        for u in used.iter() {
+            if !distinct.contains(&u.as_str()) {
+                distinct.push(u);
+            }
+        }
         for key in self.table.keys() {
             if !used.iter().any(|u| u == key) {
-                let known = used.join(", ");
+                let known = distinct.join(", ");
                 let hint = nearest_key(key, &used)
                     .map(|k| format!("did you mean \"{k}\"? "))
                     .unwrap_or_default();

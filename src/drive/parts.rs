@@ -34,6 +34,13 @@ pub enum PartRole {
 }
 
 impl PartRole {
+    /// Every part the optimizer can choose from its catalog.
+    pub const ALL: [PartRole; 3] = [
+        PartRole::FootReleaseMotor,
+        PartRole::WormSet,
+        PartRole::HipMotor,
+    ];
+
     /// The optimizer's variable name, also used in reports.
     pub fn key(self) -> &'static str {
         match self {

@@ -351,14 +351,14 @@ pub fn text(design: &str, sim: &Simulation) -> String {
     let b = &sim.model.body;
     let _ = writeln!(
         out,
-        "body {:.1} kg, {:.3} m; leg (hip to sole, footplate included) {:.1} mm; sole: {} points from {:.1} mm behind to {:.1} mm ahead of the ankle, inclined {:.2} deg toe up{}",
+        "body {:.1} kg, {:.3} m; leg (hip to sole, footplate included) {:.1} mm; sole: {} points from {:.1} mm behind to {:.1} mm ahead of the ankle, inclined {}{}",
         b.mass_kg,
         b.stature_m,
         1e3 * (b.leg_length_m() + sim.model.orthosis.map_or(0.0, |o| o.plate_stack_m)),
         sim.model.points(),
         1e3 * -sim.model.sole.points.first().map(|p| p.along_sole_m).unwrap_or(0.0),
         1e3 * sim.model.sole.points.last().map(|p| p.along_sole_m).unwrap_or(0.0),
-        sim.model.inclination_rad.to_degrees(),
+        inclination_text(sim.model.inclination_rad),
         if sim.model.sole.inclination_rad.is_none() { " (flat at mid-stance)" } else { "" }
     );
     let _ = writeln!(
@@ -440,6 +440,20 @@ pub fn text(design: &str, sim: &Simulation) -> String {
     out
 }
 
+/// The sole's inclination in words: "1.99 deg toe down" for -1.99 deg (toe up is positive), "0.00 deg"
+/// when it rounds to zero (never a signed zero).
+fn inclination_text(inclination_rad: f64) -> String {
+    let deg = inclination_rad.to_degrees();
+    let shown = format!("{:.2}", deg.abs());
+    if shown == "0.00" {
+        "0.00 deg".into()
+    } else if deg > 0.0 {
+        format!("{shown} deg toe up")
+    } else {
+        format!("{shown} deg toe down")
+    }
+}
+
 /// Every file of a run: `dynamics.json`, `dynamics.csv` and the charts, as (name, bytes).
 pub fn files(
     design: &str,
@@ -455,4 +469,19 @@ pub fn files(
         out.push((name, svg.into_bytes()));
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::inclination_text;
+
+    #[test]
+    fn a_sole_inclined_toe_down_reads_toe_down_without_a_sign() {
+        assert_eq!(
+            inclination_text((-1.99f64).to_radians()),
+            "1.99 deg toe down"
+        );
+        assert_eq!(inclination_text(2.5f64.to_radians()), "2.50 deg toe up");
+        assert_eq!(inclination_text(-1e-9), "0.00 deg");
+    }
 }

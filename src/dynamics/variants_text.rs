@@ -99,14 +99,26 @@ pub fn release_text(
             opt(r.peak_vertical_force_n, 1.0, 0),
             opt(r.step_length_m, 1e3, 0),
             opt(r.power_ratio_w_per_m, 1.0, 1),
-            r.outcome.as_deref().unwrap_or(if r.scuffs == 0 {
-                "walks, clears the ground"
-            } else {
-                "walks, scuffs in swing"
-            })
+            r.outcome.clone().unwrap_or_else(|| walked_outcome(r))
         ));
     }
     t
+}
+
+/// A release timing that walked, in words: "walks" forward, "steps backward" when the step (shown in whole
+/// millimetres) is negative, and whether the swing clears the ground.
+fn walked_outcome(r: &ReleaseRow) -> String {
+    let gait = if (1e3 * r.step_length_m).round() < 0.0 {
+        "steps backward"
+    } else {
+        "walks"
+    };
+    let swing = if r.scuffs == 0 {
+        "clears the ground"
+    } else {
+        "scuffs in swing"
+    };
+    format!("{gait}, {swing}")
 }
 
 /// A scaled value with `decimals` decimals, or "-" when it is not finite; a value that rounds to zero
@@ -121,5 +133,38 @@ fn opt(v: f64, scale: f64, decimals: usize) -> String {
         unsigned.to_string()
     } else {
         text
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(step_length_m: f64, scuffs: usize) -> ReleaseRow {
+        ReleaseRow {
+            start_fraction: 0.6,
+            duration_fraction: 0.2,
+            outcome: None,
+            min_swing_clearance_m: 0.01,
+            scuffs,
+            scuff_peak_force_n: 0.0,
+            peak_vertical_force_n: 800.0,
+            step_length_m,
+            power_ratio_w_per_m: 1.0,
+        }
+    }
+
+    /// Issue 25 item 12: a timing whose step lands behind the other foot was reported as "walks".
+    #[test]
+    fn a_backward_step_is_not_called_walking() {
+        assert_eq!(
+            walked_outcome(&row(-0.12, 0)),
+            "steps backward, clears the ground"
+        );
+        assert_eq!(walked_outcome(&row(0.35, 2)), "walks, scuffs in swing");
+        // A step that shows as 0 mm (the current PGO's -0.00001 m) is not backward.
+        assert_eq!(walked_outcome(&row(-1e-5, 0)), "walks, clears the ground");
+        let text = release_text("d", Variant::FootRelease, 0.03, &[row(-0.12, 0)]);
+        assert!(text.contains("steps backward"), "{text}");
     }
 }

@@ -35,6 +35,13 @@ pub enum LoadError {
         /// What is wrong.
         message: String,
     },
+    /// A hip-moment CSV whose rows each read, but whose curve as a whole is not one (no line to blame:
+    /// never "line 0").
+    #[error("hip-moment CSV: {message}")]
+    MomentCurve {
+        /// What is wrong with the curve.
+        message: String,
+    },
 }
 
 impl LoadError {
@@ -421,8 +428,7 @@ pub fn parse_hip_moment_csv(text: &str) -> Result<Vec<MomentSample>, LoadError> 
         samples: samples.clone(),
     }
     .validate()
-    .map_err(|e| LoadError::MomentCsv {
-        line: 0,
+    .map_err(|e| LoadError::MomentCurve {
         message: e.to_string(),
     })?;
     Ok(samples)
@@ -503,5 +509,13 @@ mod tests {
         );
         let e = parse_hip_moment_csv("stride_fraction,hip_moment_n_m\n0.5,1\n0.2,1\n").unwrap_err();
         assert!(e.to_string().contains("must increase"), "{e}");
+    }
+
+    /// Issue 25 item 12: a curve whose rows each read but that is not a curve blamed "line 0".
+    #[test]
+    fn a_curve_error_names_no_line_zero() {
+        let e = parse_hip_moment_csv("stride_fraction,hip_moment_n_m\n0.5,1\n0.2,1\n").unwrap_err();
+        assert!(matches!(e, LoadError::MomentCurve { .. }), "{e}");
+        assert!(!e.to_string().contains("line 0"), "{e}");
     }
 }

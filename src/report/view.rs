@@ -567,8 +567,8 @@ fn optimizer_view(o: &Optimized, recheck: &Recheck) -> OptimizerView {
             let start = out.start.constraints.iter().find(|s| s.group == g.group);
             [
                 g.group.to_string(),
-                start.map_or("-".into(), |s| format!("{:+.4}", s.worst_g)),
-                format!("{:+.4}", g.worst_g),
+                start.map_or("-".into(), |s| signed_g(s.worst_g)),
+                signed_g(g.worst_g),
                 yes(g.satisfied),
                 yes(g.active),
             ]
@@ -629,5 +629,19 @@ fn optimizer_view(o: &Optimized, recheck: &Recheck) -> OptimizerView {
         rollers,
         notes: o.notes.clone(),
         recheck,
+    }
+}
+
+/// A scaled constraint value with its sign and 4 decimals: "0.0000" when it rounds to zero (an active
+/// constraint), never "-0.0000"; "-" when not evaluated (a linkage that does not assemble).
+pub(crate) fn signed_g(g: f64) -> String {
+    if !g.is_finite() {
+        return "-".into();
+    }
+    let text = format!("{g:+.4}");
+    if text[1..].chars().all(|c| c == '0' || c == '.') {
+        "0.0000".into()
+    } else {
+        text
     }
 }

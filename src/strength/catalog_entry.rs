@@ -7,13 +7,16 @@ use super::error::StrengthError;
 
 /// One catalog entry being read.
 pub(crate) struct Entry<'a> {
+    catalog: &'static str,
     table: &'a toml::Table,
     name: String,
 }
 
 impl<'a> Entry<'a> {
-    /// The entry `kind[index]` of `value`, named by its `name_key` field; keys outside `keys` are errors.
+    /// The entry `kind[index]` of `value` in the `catalog` (`motor`, `worm-set`), named by its `name_key`
+    /// field; keys outside `keys` are errors.
     pub fn new(
+        catalog: &'static str,
         kind: &str,
         index: usize,
         value: &'a toml::Value,
@@ -21,6 +24,7 @@ impl<'a> Entry<'a> {
         keys: &[&str],
     ) -> Result<Self, StrengthError> {
         let table = value.as_table().ok_or_else(|| StrengthError::Catalog {
+            catalog,
             entry: format!("{kind}[{index}]"),
             field: "-".into(),
             message: "must be a table".into(),
@@ -30,6 +34,7 @@ impl<'a> Entry<'a> {
             .and_then(toml::Value::as_str)
             .unwrap_or("?");
         let e = Self {
+            catalog,
             table,
             name: format!("{kind}[{index}] \"{label}\""),
         };
@@ -47,6 +52,7 @@ impl<'a> Entry<'a> {
     /// An error of `field`.
     pub fn err(&self, field: &str, message: String) -> StrengthError {
         StrengthError::Catalog {
+            catalog: self.catalog,
             entry: self.name.clone(),
             field: field.into(),
             message,
@@ -155,12 +161,14 @@ impl<'a> Entry<'a> {
     }
 }
 
-/// The entries `kind` of a catalog file after checking its top-level keys and schema version.
+/// The entries `kind` of a `catalog` file after checking its top-level keys and schema version.
 pub(crate) fn entries<'a>(
+    catalog: &'static str,
     top: &'a toml::Table,
     kinds: &[&'a str],
 ) -> Result<Vec<(&'a str, &'a [toml::Value])>, StrengthError> {
     let file_err = |field: &str, message: String| StrengthError::Catalog {
+        catalog,
         entry: "file".into(),
         field: field.into(),
         message,
@@ -176,12 +184,15 @@ pub(crate) fn entries<'a>(
             ));
         }
     }
-    match top.get("schema-version").and_then(toml::Value::as_integer) {
-        Some(1) => {}
+    match top.get("schema-version") {
+        Some(toml::Value::Integer(1)) => {}
         other => {
             return Err(file_err(
                 "schema-version",
-                format!("must be 1, got {other:?}"),
+                match other {
+                    None => "missing (it must be 1)".to_string(),
+                    Some(v) => format!("must be 1, got {v}"),
+                },
             ))
         }
     }
@@ -195,9 +206,10 @@ pub(crate) fn entries<'a>(
         .collect()
 }
 
-/// Parses catalog TOML text.
-pub(crate) fn parse_text(text: &str) -> Result<toml::Table, StrengthError> {
+/// Parses the TOML text of a `catalog` (`motor`, `worm-set`).
+pub(crate) fn parse_text(catalog: &'static str, text: &str) -> Result<toml::Table, StrengthError> {
     toml::from_str(text).map_err(|e| StrengthError::Catalog {
+        catalog,
         entry: "file".into(),
         field: "-".into(),
         message: e.to_string(),

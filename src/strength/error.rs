@@ -21,9 +21,11 @@ pub enum StrengthError {
         /// What is wrong.
         message: String,
     },
-    /// A roller-follower catalog entry is malformed.
-    #[error("roller catalog, {entry}, field `{field}`: {message}")]
+    /// A catalog entry (or the catalog file) is malformed.
+    #[error("{catalog} catalog, {entry}, field `{field}`: {message}")]
     Catalog {
+        /// Which catalog: `roller`, `motor` or `worm-set`.
+        catalog: &'static str,
         /// The entry (`follower[3] "IKO CF 6 WBUUR/SG"`) or table (`track-factor-tables.rbc`).
         entry: String,
         /// The field.

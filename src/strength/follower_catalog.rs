@@ -117,11 +117,13 @@ impl FollowerCatalog {
     /// name the entry and the field.
     pub fn from_toml_str(text: &str) -> Result<Self, StrengthError> {
         let top: toml::Table = toml::from_str(text).map_err(|e| StrengthError::Catalog {
+            catalog: "roller",
             entry: "file".into(),
             field: "-".into(),
             message: e.to_string(),
         })?;
         let file_err = |field: &str, message: String| StrengthError::Catalog {
+            catalog: "roller",
             entry: "file".into(),
             field: field.into(),
             message,
@@ -134,12 +136,15 @@ impl FollowerCatalog {
                 ));
             }
         }
-        match top.get("schema-version").and_then(toml::Value::as_integer) {
-            Some(1) => {}
+        match top.get("schema-version") {
+            Some(toml::Value::Integer(1)) => {}
             other => {
                 return Err(file_err(
                     "schema-version",
-                    format!("must be 1, got {other:?}"),
+                    match other {
+                        None => "missing (it must be 1)".to_string(),
+                        Some(v) => format!("must be 1, got {v}"),
+                    },
                 ))
             }
         }
@@ -214,6 +219,7 @@ impl FollowerCatalog {
 fn parse_table(name: &str, v: &toml::Value) -> Result<TrackFactorTable, StrengthError> {
     let entry = format!("track-factor-tables.{name}");
     let err = |field: &str, message: String| StrengthError::Catalog {
+        catalog: "roller",
         entry: entry.clone(),
         field: field.into(),
         message,
@@ -277,6 +283,7 @@ fn parse_entry(
     tables: &BTreeMap<String, TrackFactorTable>,
 ) -> Result<FollowerEntry, StrengthError> {
     let t = v.as_table().ok_or_else(|| StrengthError::Catalog {
+        catalog: "roller",
         entry: format!("follower[{index}]"),
         field: "-".into(),
         message: "must be a table".into(),
@@ -287,6 +294,7 @@ fn parse_entry(
         .unwrap_or("?");
     let entry = format!("follower[{index}] \"{name}\"");
     let err = |field: &str, message: String| StrengthError::Catalog {
+        catalog: "roller",
         entry: entry.clone(),
         field: field.into(),
         message,

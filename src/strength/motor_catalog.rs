@@ -94,7 +94,7 @@ const GEAR_KEYS: [&str; 10] = [
 ];
 
 fn step_motor(i: usize, v: &toml::Value) -> Result<StepMotor, StrengthError> {
-    let e = Entry::new("step-motor", i, v, "model", &STEP_KEYS)?;
+    let e = Entry::new("motor", "step-motor", i, v, "model", &STEP_KEYS)?;
     let rates = e.numbers("pull-out-steps-per-s")?;
     let torques = e.quantities("pull-out-torque", Dimension::Torque)?;
     if rates.len() != torques.len() {
@@ -128,7 +128,7 @@ fn step_motor(i: usize, v: &toml::Value) -> Result<StepMotor, StrengthError> {
 }
 
 fn gearmotor(i: usize, v: &toml::Value) -> Result<Gearmotor, StrengthError> {
-    let e = Entry::new("gearmotor", i, v, "model", &GEAR_KEYS)?;
+    let e = Entry::new("motor", "gearmotor", i, v, "model", &GEAR_KEYS)?;
     let eff = e
         .number("gear-efficiency")?
         .ok_or_else(|| e.err("gear-efficiency", "missing".into()))?;
@@ -154,8 +154,8 @@ impl MotorCatalog {
     /// Reads a catalog from TOML text (format: `designs/catalogs/motors.toml`); errors name the entry and
     /// the field.
     pub fn from_toml_str(text: &str) -> Result<Self, StrengthError> {
-        let top = parse_text(text)?;
-        let lists = entries(&top, &["step-motor", "gearmotor"])?;
+        let top = parse_text("motor", text)?;
+        let lists = entries("motor", &top, &["step-motor", "gearmotor"])?;
         let mut out = Self::default();
         for (kind, list) in lists {
             for (i, v) in list.iter().enumerate() {
@@ -222,5 +222,30 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("colour"), "{e}");
+    }
+
+    /// Issue 25 item 12: every catalog's errors said "roller catalog", and a missing schema version
+    /// "got None".
+    #[test]
+    fn a_catalog_error_names_its_own_catalog() {
+        let unknown = "schema-version = 1\n[[gearmotor]]\nmodel = \"G\"\ncolour = \"red\"\n";
+        let e = MotorCatalog::from_toml_str(unknown)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("motor catalog, gearmotor[0]"), "{e}");
+        let e = super::super::worm_catalog::WormSetCatalog::from_toml_str("x = [")
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("worm-set catalog, file"), "{e}");
+        let e = MotorCatalog::from_toml_str("").unwrap_err().to_string();
+        assert!(e.contains("schema-version`: missing (it must be 1)"), "{e}");
+        let e =
+            super::super::follower_catalog::FollowerCatalog::from_toml_str("schema-version = 2")
+                .unwrap_err()
+                .to_string();
+        assert!(
+            e.starts_with("roller catalog, file") && e.contains("got 2"),
+            "{e}"
+        );
     }
 }

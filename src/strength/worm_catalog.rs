@@ -50,7 +50,7 @@ const KEYS: [&str; 15] = [
 ];
 
 fn parse_set(i: usize, v: &toml::Value) -> Result<WormSetEntry, StrengthError> {
-    let e = Entry::new("worm-set", i, v, "designation", &KEYS)?;
+    let e = Entry::new("worm-set", "worm-set", i, v, "designation", &KEYS)?;
     let count = |field: &str| -> Result<u32, StrengthError> {
         match e.number(field)? {
             Some(x) if x.fract() == 0.0 && x <= 10_000.0 => Ok(x as u32),
@@ -88,8 +88,8 @@ fn parse_set(i: usize, v: &toml::Value) -> Result<WormSetEntry, StrengthError> {
 impl WormSetCatalog {
     /// Reads a catalog from TOML text; errors name the entry and the field.
     pub fn from_toml_str(text: &str) -> Result<Self, StrengthError> {
-        let top = parse_text(text)?;
-        let lists = entries(&top, &["worm-set"])?;
+        let top = parse_text("worm-set", text)?;
+        let lists = entries("worm-set", &top, &["worm-set"])?;
         let sets = lists[0]
             .1
             .iter()

@@ -210,13 +210,104 @@ pub fn display_si(value_si: f64, si_unit: &str, decimals: usize) -> String {
     format!("{} {}", u.number_with(value_si, decimals), u.unit)
 }
 
+/// Significant digits of a number that a message echoes ([`echo_number`]).
+pub const ECHO_SIGNIFICANT_DIGITS: usize = 6;
+
+/// A number as a message echoes it: at most [`ECHO_SIGNIFICANT_DIGITS`] significant digits, trailing zeros
+/// dropped; in exponent form below 1e-4 or from 1e6 up ("2.54e298", never 300 digits); zero without a
+/// sign; `NaN` and `inf` as Rust writes them.
+pub fn echo_number(value: f64) -> String {
+    if !value.is_finite() {
+        return format!("{value}");
+    }
+    if value == 0.0 {
+        return "0".into();
+    }
+    let digits = ECHO_SIGNIFICANT_DIGITS;
+    let trim = |s: &str| -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s.to_string()
+        }
+    };
+    let magnitude = value.abs().log10().floor() as i32;
+    if (-4..6).contains(&magnitude) {
+        let decimals = (digits as i32 - 1 - magnitude).max(0) as usize;
+        let fixed = format!("{value:.decimals$}");
+        // Rounding may carry into a new digit (999999.7 -> "1000000"): then the exponent form.
+        if fixed
+            .trim_start_matches('-')
+            .split('.')
+            .next()
+            .map_or(0, str::len)
+            <= digits
+        {
+            return trim(&fixed);
+        }
+    }
+    let sci = format!("{:.*e}", digits - 1, value);
+    match sci.split_once('e') {
+        Some((mantissa, exponent)) => format!("{}e{exponent}", trim(mantissa)),
+        None => sci,
+    }
+}
+
+/// The most digits a number in a message is written with as it is: an `f64` written by Rust's shortest
+/// round-trip formatting has at most 17 significant digits, so a longer run is the zeros of a very large
+/// or very small value (`{}` of 1e300 writes 301 digits).
+pub const MESSAGE_NUMBER_DIGITS: usize = 17;
+
+/// `message` with every number written with more than [`MESSAGE_NUMBER_DIGITS`] digits shortened to
+/// [`echo_number`]'s form ("got 1e300", not 301 digits); other text, and numbers inside words (a hash),
+/// unchanged. The messages of a design's problems and every error the command line prints go through it.
+pub fn shorten_long_numbers(message: &str) -> std::borrow::Cow<'_, str> {
+    let b = message.as_bytes();
+    let word = |i: usize| {
+        b.get(i)
+            .is_some_and(|c| c.is_ascii_alphanumeric() || *c == b'_')
+    };
+    let mut out = String::new();
+    let mut copied = 0;
+    let mut i = 0;
+    while i < b.len() {
+        let starts = b[i].is_ascii_digit() && (i == 0 || !word(i - 1));
+        if !starts {
+            i += 1;
+            continue;
+        }
+        let mut j = i;
+        let mut digits = 0;
+        while j < b.len()
+            && (b[j].is_ascii_digit()
+                || (b[j] == b'.' && b.get(j + 1).is_some_and(u8::is_ascii_digit)))
+        {
+            digits += usize::from(b[j].is_ascii_digit());
+            j += 1;
+        }
+        if digits > MESSAGE_NUMBER_DIGITS && !word(j) {
+            if let Ok(v) = message[i..j].parse::<f64>() {
+                out.push_str(&message[copied..i]);
+                out.push_str(&echo_number(v));
+                copied = j;
+            }
+        }
+        i = j;
+    }
+    if copied == 0 {
+        return std::borrow::Cow::Borrowed(message);
+    }
+    out.push_str(&message[copied..]);
+    std::borrow::Cow::Owned(out)
+}
+
 /// An SI value formatted with its SI unit, for messages and the resolved design.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Si(pub f64, pub Dimension);
 
 impl fmt::Display for Si {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} {}", self.0, self.1.si_unit())
+        write!(f, "{} {}", echo_number(self.0), self.1.si_unit())
     }
 }
 

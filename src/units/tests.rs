@@ -76,3 +76,40 @@ fn excerpt_cuts_long_values_and_says_how_long() {
     assert!(e.starts_with(&"é".repeat(EXCERPT_CHARS)));
     assert!(e.ends_with("... (100 characters)"), "{e}");
 }
+
+/// Issue 25 item 12: a number echoed in a message has a handful of significant digits, never 300.
+#[test]
+fn an_echoed_number_has_six_significant_digits_at_most() {
+    assert_eq!(echo_number(2.54e298), "2.54e298");
+    assert_eq!(echo_number(1e300), "1e300");
+    assert_eq!(echo_number(-1.234_567_89e-7), "-1.23457e-7");
+    assert_eq!(echo_number(0.0254), "0.0254");
+    assert_eq!(echo_number(0.1 + 0.2), "0.3");
+    assert_eq!(echo_number(123_456.7), "123457");
+    assert_eq!(echo_number(999_999.7), "1e6");
+    assert_eq!(echo_number(-0.0), "0");
+    assert_eq!(echo_number(7245.0), "7245");
+    assert_eq!(echo_number(f64::NAN), "NaN");
+    assert_eq!(format!("{}", Si(2.54e298, Dimension::Length)), "2.54e298 m");
+}
+
+#[test]
+fn a_number_of_300_digits_in_a_message_is_shortened() {
+    let long = format!(
+        "must be in (0, 1), got {} (from --set x={})",
+        1e300,
+        -1e300 / 3.0
+    );
+    assert_eq!(
+        shorten_long_numbers(&long),
+        "must be in (0, 1), got 1e300 (from --set x=-3.33333e299)"
+    );
+    let tiny = format!("got {} m", 1.5e-30);
+    assert_eq!(shorten_long_numbers(&tiny), "got 1.5e-30 m");
+    let plain = "hash 98a3db57803f4cdf, 0.1 + 0.2 = 0.30000000000000004, 123456789012345678901x";
+    assert_eq!(shorten_long_numbers(plain), plain);
+    assert!(matches!(
+        shorten_long_numbers("r1 46.2 mm"),
+        std::borrow::Cow::Borrowed(_)
+    ));
+}

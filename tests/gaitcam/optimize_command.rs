@@ -459,3 +459,28 @@ fn the_history_counts_evaluations_as_the_console_does() {
         t.stdout
     );
 }
+
+/// Issue 25 item 12: the thesis design's roller choice continues from a neighbouring optimum with no
+/// other start, so its global phase spent no evaluation; its history had a row "global,40,0" (iteration
+/// 40 of a search that never ran).
+#[test]
+fn a_global_phase_that_never_ran_has_no_history_row() {
+    let r = gaitcam(&[
+        "optimize",
+        "designs/thesis_foot_release.toml",
+        "--format",
+        "json",
+        "--quiet",
+    ]);
+    assert!(r.code <= 1, "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let o = &v["outcome"];
+    let rows = o["history"].as_array().unwrap();
+    assert!(rows.iter().any(|h| h["phase"] == "local"), "{rows:?}");
+    for h in rows.iter().filter(|h| h["phase"] == "global") {
+        assert!(h["evaluations"].as_u64().unwrap() > 0, "{h}");
+    }
+    if o["global_evaluations"].as_u64() == Some(0) {
+        assert!(rows.iter().all(|h| h["phase"] != "global"), "{rows:?}");
+    }
+}
