@@ -136,17 +136,22 @@ pub struct OptimizeOutcome {
     pub start: CandidateReport,
     /// The optimized design.
     pub optimum: CandidateReport,
-    /// KKT stationarity residual at the optimum (scaled units).
+    /// KKT stationarity residual at the optimum (scaled units). The KKT residuals and the objective's
+    /// change are left out of the JSON when not evaluated (no local run: the start does not assemble).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub kkt_stationarity: f64,
     /// KKT feasibility residual max(0, g).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub kkt_infeasibility: f64,
     /// KKT complementarity max |lambda g|.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub kkt_complementarity: f64,
     /// Why the local phase stopped.
     pub local_stop: Option<SqpStop>,
     /// Local iterations.
     pub local_iterations: usize,
     /// Relative change of the scaled objective (negative: better).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub objective_change: f64,
     /// The history.
     pub history: Vec<HistoryRow>,

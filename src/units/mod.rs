@@ -254,9 +254,10 @@ pub fn echo_number(value: f64) -> String {
 }
 
 /// The most digits a number in a message is written with as it is: an `f64` written by Rust's shortest
-/// round-trip formatting has at most 17 significant digits, so a longer run is the zeros of a very large
-/// or very small value (`{}` of 1e300 writes 301 digits).
-pub const MESSAGE_NUMBER_DIGITS: usize = 17;
+/// round-trip formatting has at most 17 significant digits, so with a few zeros before them (0.000012...)
+/// no ordinary value needs more; a longer run is the zeros of a very large or very small value (`{}` of
+/// 1e300 writes 301 digits, of 1.5e-30 32).
+pub const MESSAGE_NUMBER_DIGITS: usize = 24;
 
 /// `message` with every number written with more than [`MESSAGE_NUMBER_DIGITS`] digits shortened to
 /// [`echo_number`]'s form ("got 1e300", not 301 digits); other text, and numbers inside words (a hash),

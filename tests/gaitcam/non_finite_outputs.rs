@@ -44,6 +44,10 @@ fn number_keys(v: &serde_json::Value, out: &mut BTreeSet<String>) {
     }
 }
 
+/// Numbers documented as null where undefined (docs/strength.md): a check's safety factor for a zero
+/// demand, its margin for a zero limit.
+const NULLABLE: [&str; 2] = ["margin", "safety_factor"];
+
 /// Paths of nulls under a key that holds a number in the reference document.
 fn nulls_for_numbers(
     v: &serde_json::Value,
@@ -55,7 +59,7 @@ fn nulls_for_numbers(
         serde_json::Value::Object(m) => {
             for (k, x) in m {
                 let p = format!("{path}.{k}");
-                if x.is_null() && numbers.contains(k) {
+                if x.is_null() && numbers.contains(k) && !NULLABLE.contains(&k.as_str()) {
                     out.push(p.clone());
                 }
                 nulls_for_numbers(x, numbers, &p, out);

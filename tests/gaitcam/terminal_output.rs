@@ -44,8 +44,11 @@ fn a_design_string_with_escape_codes_is_printed_escaped() {
         assert_inert("stdout", &o.stdout);
         assert_inert("stderr", &o.stderr);
         if args[0] != "run" {
+            // Shown with its escapes visible: as the printer escapes it, or (the resolved design's
+            // values are JSON) as JSON does.
             assert!(
-                o.stdout.contains(r"\u{1b}[2J\u{1b}[32mALL CHECKS PASSED"),
+                o.stdout.contains(r"\u{1b}[2J\u{1b}[32mALL CHECKS PASSED")
+                    || o.stdout.contains(r"\u001b[2J\u001b[32mALL CHECKS PASSED"),
                 "{args:?}: the model is shown with its escapes visible:\n{}",
                 o.stdout
             );
