@@ -3,7 +3,7 @@
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::design::{DesignSource, DesignVariable, Joint, ObjectiveTerm, Override};
+use gaitcam::design::{DesignSource, DesignVariable, Joint, Override};
 use gaitcam::drive::parts::PartRole;
 use gaitcam::optimize::recheck::write_and_recheck;
 use gaitcam::optimize::roller::optimize_design;
@@ -48,8 +48,8 @@ pub struct OptimizeArgs {
     /// The cam to optimize: hip ([hip-cam]) or knee ([knee-cam]); the other cam is held as it is.
     #[arg(long, value_enum, default_value = "hip")]
     joint: JointArg,
-    /// Objective (overrides the design's optimize.objective).
-    #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(ObjectiveTerm::ALL.map(ObjectiveTerm::key)))]
+    /// Objective: cam-size, follower-force or pressure-angle (overrides the design's optimize.objective).
+    #[arg(long)]
     objective: Option<String>,
     /// Seed of the global phase (overrides optimize.seed).
     #[arg(long)]

@@ -61,56 +61,80 @@ pub struct JointFigures {
     pub power_mean_abs_w: f64,
 }
 
-/// The figures of a normal-walking run.
+/// The figures of a normal-walking run. A figure that is not a number (a walk too short for a stride
+/// length) is left out of the JSON, never written as null.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Figures {
     /// Mean over stances of the peak vertical ground force, N.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub peak_vertical_force_n: f64,
     /// Mean over stances of the peak propulsive force, N.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub peak_propulsive_force_n: f64,
     /// Mean over stances of the peak braking force, N.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub peak_braking_force_n: f64,
     /// Mean stance duration, % of the stride.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub stance_percent: f64,
     /// Share of the steady window with both feet in stance, %.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub double_support_percent: f64,
     /// Heel strike as a fraction of each leg's gait cycle (mean), 0 = the data's heel strike.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub heel_strike_fraction: f64,
     /// Toe-off as a fraction of each leg's gait cycle (mean).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub toe_off_fraction: f64,
     /// Heel to heel at heel strike, m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub step_length_m: f64,
     /// Between successive heel strikes of one foot, m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub stride_length_m: f64,
     /// Hip advance over the steady window / its duration, m/s.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub walking_speed_m_per_s: f64,
     /// Force-weighted sliding distance per stance, m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub slip_per_stance_m: f64,
     /// Deepest penetration of any sole point, m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub max_penetration_m: f64,
     /// Centre-of-mass rise and fall per stride (max - min height), m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub com_rise_and_fall_m: f64,
     /// Largest |balance torque|, N*m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub balance_torque_peak_n_m: f64,
     /// Mean |balance torque|, N*m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub balance_torque_mean_abs_n_m: f64,
     /// Mean of the sum of |joint power| over six joints, W.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub mean_mechanical_power_w: f64,
     /// The study's power ratio over its window from rest (see [`super::StudyWindow`]), W/m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub power_ratio_w_per_m: f64,
     /// Mean of the sum of positive joint power over six joints, W.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub mean_positive_power_w: f64,
     /// Largest |hip moment| of either leg, N*m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub hip_moment_peak_n_m: f64,
     /// Largest |knee moment| of either leg, N*m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub knee_moment_peak_n_m: f64,
     /// Largest |ankle moment| of either leg, N*m.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub ankle_moment_peak_n_m: f64,
     /// RMS difference of the vertical force from Winter's measured curve, body weights.
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub vertical_force_rms_vs_winter_bw: f64,
     /// Number of scuffs (contacts shorter than a stance) in the steady window.
     pub scuffs: usize,
     /// Largest vertical force of any scuff, N (0 when none).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub scuff_peak_force_n: f64,
 }
 

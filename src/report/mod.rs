@@ -12,6 +12,7 @@
 mod hints;
 pub mod studies;
 mod view;
+pub use view::signed_g;
 
 pub use hints::what_to_change;
 pub use view::{CheckLine, ReportView, StudyView};

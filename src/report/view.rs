@@ -634,7 +634,7 @@ fn optimizer_view(o: &Optimized, recheck: &Recheck) -> OptimizerView {
 
 /// A scaled constraint value with its sign and 4 decimals: "0.0000" when it rounds to zero (an active
 /// constraint), never "-0.0000"; "-" when not evaluated (a linkage that does not assemble).
-pub(crate) fn signed_g(g: f64) -> String {
+pub fn signed_g(g: f64) -> String {
     if !g.is_finite() {
         return "-".into();
     }
