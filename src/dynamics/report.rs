@@ -15,7 +15,8 @@ pub struct Comparison {
     pub quantity: &'static str,
     /// Unit of the three values.
     pub unit: &'static str,
-    /// gaitcam's value.
+    /// gaitcam's value; left out of the JSON when it is not a number (a walk too short for it).
+    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
     pub gaitcam: f64,
     /// The study's simulated value, where it gives one.
     pub study_simulated: Option<f64>,

@@ -254,6 +254,9 @@ pub(super) fn optimize_files(
         .unwrap_or("");
     let infeasible = matches!(outcome.result, Status::Infeasible { .. });
     summaries.push(match &outcome.result {
+        Status::Infeasible { most_violated, violation, .. } if !violation.is_finite() => {
+            format!("optimizer: no feasible design in the bounds; most violated {most_violated} (by an amount not evaluated: the linkage does not assemble)")
+        }
         Status::Infeasible { most_violated, violation, .. } => {
             format!("optimizer: no feasible design in the bounds; most violated {most_violated} by {:.2} % of its limit", 100.0 * violation)
         }
