@@ -8,14 +8,18 @@
 //! target, then swapped in whole under a lock, so that the folder always holds one complete run; a
 //! folder is replaced only while it holds exactly what its manifest ([`MARKER_FILE`]) says gaitcam
 //! wrote, so that no file of the user's is ever deleted.
+//!
+//! Every JSON document and CSV table ([`finite`]): refused when a number in it is NaN or infinite.
 
 mod error;
 mod file;
+pub mod finite;
 mod folder;
 mod manifest;
 
 pub use error::{Foreign, WriteError};
 pub use file::{check_target, non_regular_kind, write_atomic};
+pub use finite::{check_csv, check_json, json_document, JsonError, NonFinite};
 pub use folder::{
     check_folder_target, check_replaceable, refuse_inputs_inside, replace_folder, OutputFile,
     FOLDER_NAME_EXTRA_BYTES, MARKER_FILE,

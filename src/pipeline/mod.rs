@@ -52,6 +52,9 @@ pub enum RunError {
     /// The report could not be rendered (a bug).
     #[error(transparent)]
     Report(#[from] crate::report::ReportError),
+    /// A JSON document or CSV table would carry a non-finite number (a bug upstream).
+    #[error(transparent)]
+    NonFinite(#[from] crate::output::NonFinite),
     /// Serialisation failed (a bug).
     #[error("internal error serialising {what}: {reason}")]
     Serialize {
@@ -60,6 +63,18 @@ pub enum RunError {
         /// The cause.
         reason: String,
     },
+}
+
+impl From<crate::output::JsonError> for RunError {
+    fn from(e: crate::output::JsonError) -> Self {
+        match e {
+            crate::output::JsonError::NonFinite(e) => RunError::NonFinite(e),
+            crate::output::JsonError::Serialize { document, source } => RunError::Serialize {
+                what: document,
+                reason: source.to_string(),
+            },
+        }
+    }
 }
 
 impl From<AnalysisError> for RunError {
@@ -147,6 +162,10 @@ pub fn run(
                 f.stride_length_m.map_or("not evaluated".to_string(), |s| format!("{:.1} mm", 1e3 * s)),
                 1e3 * f.slip_per_stance_m, f.vertical_force_rms_vs_winter_bw
             ));
+            crate::output::check_json(
+                "dynamics/dynamics.json",
+                &crate::dynamics::report::json(&design.name, sim),
+            )?;
             for (name, bytes) in crate::dynamics::report::files(&design.name, sim)? {
                 outputs.push(OutputFile {
                     name: format!("dynamics/{name}"),
@@ -272,6 +291,10 @@ pub fn run(
     });
 
     progress("writing files");
+    // The boundary: no table leaves with a non-finite cell (the JSON documents were checked as made).
+    for file in outputs.iter().filter(|f| f.name.ends_with(".csv")) {
+        crate::output::check_csv(&file.name, &String::from_utf8_lossy(&file.bytes))?;
+    }
     let about = format!("design {}, hash {}", design.name, design.content_hash);
     let written = replace_folder(out_dir, &outputs, &about)?;
     Ok(RunReport {

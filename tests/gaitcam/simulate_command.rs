@@ -579,7 +579,7 @@ fn a_pgo_that_does_not_walk_fails_its_checks_with_the_reason() {
 }
 
 /// Issue 25 item 18: `simulate --strides 3` (the documented minimum) printed "stride length NaN" with
-/// exit 0; the stride is "not evaluated, because ..." in the text, null in the JSON with the reason, and
+/// exit 0; the stride is "not evaluated, because ..." in the text, left out of the JSON, the reason given, and
 /// no output carries NaN.
 #[test]
 fn a_walk_of_three_strides_reports_stride_length_not_evaluated() {
