@@ -283,13 +283,26 @@ fn remove_stale(parent: &Path, name: &OsStr) {
         match manifest::read_marker(&p) {
             // No marker: removed only when empty.
             Ok(None) => remove_listed(&p, &[]),
-            Ok(Some(text)) => {
-                if let Some(names) = manifest::listed_names(&text) {
-                    remove_listed(&p, &names);
-                }
-            }
-            Err(_) => {}
+            Ok(Some(text)) => match manifest::listed_names(&text) {
+                Some(names) => remove_listed(&p, &names),
+                None => remove_if_only_the_marker(&p),
+            },
+            Err(_) => remove_if_only_the_marker(&p),
         }
+    }
+}
+
+/// Removes the temporary folder `dir` when it holds nothing but a marker that does not parse: a run
+/// killed while it wrote the marker, which it writes before any file. Anything more is left alone.
+fn remove_if_only_the_marker(dir: &Path) {
+    let only_the_marker = std::fs::read_dir(dir).is_ok_and(|entries| {
+        entries
+            .map(|e| e.map(|e| e.file_name()))
+            .collect::<Result<Vec<_>, _>>()
+            .is_ok_and(|names| names == [OsString::from(MARKER_FILE)])
+    });
+    if only_the_marker {
+        remove_listed(dir, &[]);
     }
 }
 

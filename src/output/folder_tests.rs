@@ -512,3 +512,30 @@ fn a_trailing_dot_names_the_folder_before_it() {
         "{e}"
     );
 }
+
+/// A run killed while it wrote its marker (the first file of a new folder) leaves a temporary folder
+/// holding a half manifest alone: the next run removes it (`export_force_replaces_the_set_whole` found
+/// one left after its kills), whether or not its first lines parse; a file it does not list stays.
+#[test]
+fn a_temporary_folder_holding_a_half_written_marker_alone_is_removed() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let half = dir.path().join(".o.gaitcam-new-Half01");
+    let half_and_more = dir.path().join(".o.gaitcam-new-Half02");
+    let full = [file("cam.json", "complete")];
+    let manifest = super::manifest::manifest_text("a", &full);
+    let empty_marker = dir.path().join(".o.gaitcam-new-Half03");
+    for (d, cut) in [(&half, 3), (&half_and_more, 3), (&empty_marker, usize::MAX)] {
+        std::fs::create_dir(d).unwrap();
+        let bytes = manifest.len().checked_div(cut).unwrap_or(0);
+        std::fs::write(d.join(MARKER_FILE), &manifest[..bytes]).unwrap();
+    }
+    std::fs::write(half_and_more.join("mine.txt"), "mine").unwrap();
+    replace_folder(&out, &run_a(), "a").unwrap();
+    assert!(!half.exists(), "the half-written temporary folder stays");
+    assert!(
+        !empty_marker.exists(),
+        "the folder with an empty marker stays"
+    );
+    assert!(half_and_more.join("mine.txt").is_file());
+}

@@ -26,6 +26,9 @@ fn shared_run() -> &'static Path {
     static RUN: OnceLock<PathBuf> = OnceLock::new();
     RUN.get_or_init(|| {
         let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("report_html/run");
+        // The test's own folder, left by an earlier test run (perhaps of an older gaitcam, whose run
+        // folders this one refuses to replace).
+        let _ = std::fs::remove_dir_all(&out);
         run_into(&out);
         out
     })
