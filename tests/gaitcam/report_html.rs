@@ -457,3 +457,39 @@ fn the_report_explains_the_figures_with_two_meanings() {
     assert!(stride.contains(&twice), "{stride}");
     assert!(html.contains("leg length L of the kinematic step length"));
 }
+
+/// Issue 25 item 11: the README's pictures were stale (its report showed 10 failed checks and another
+/// hash while the run showed 8). Its report caption names the hash and the verdict of today's run of
+/// the reference design, and its hip-trajectory chart is byte for byte the one `gaitcam run` writes for
+/// the built-in design.
+#[test]
+fn the_readme_pictures_are_of_todays_run() {
+    let readme = std::fs::read_to_string(repo().join("README.md")).unwrap();
+    let html = std::fs::read_to_string(shared_run().join("report.html")).unwrap();
+    let between = |text: &str, start: &str, end: &str| {
+        let i = text.find(start).unwrap_or_else(|| panic!("no {start:?}")) + start.len();
+        text[i..][..text[i..].find(end).unwrap()].to_string()
+    };
+    let hash = between(&html, "<tr><td>content hash</td><td><code>", "</code>");
+    let headline = between(&html, "<p class=\"big\">", "</p>");
+    let caption = between(&readme, "*The first screen of `report.html`", "*");
+    assert!(
+        caption.contains(&format!("content hash\n`{hash}`"))
+            || caption.contains(&format!("content hash `{hash}`")),
+        "README's report caption names another hash than today's {hash}: {caption}"
+    );
+    assert!(
+        caption.contains(&format!("verdict \"{headline}\"")),
+        "README's report caption gives another verdict than today's {headline:?}: {caption}; \
+         render the picture anew (GAITCAM_REPORT_PNG) and mend the caption"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("builtin");
+    let r = gaitcam(&["run", "--out", out.to_str().unwrap(), "--quiet"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(
+        std::fs::read(out.join("hip_trajectory.svg")).unwrap()
+            == std::fs::read(repo().join("docs/images/hip_trajectory.svg")).unwrap(),
+        "docs/images/hip_trajectory.svg is not the chart `gaitcam run` writes today: copy it from the run"
+    );
+}
