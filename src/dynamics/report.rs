@@ -304,34 +304,44 @@ pub fn csv(sim: &Simulation) -> String {
         }
     }
     out.push_str(",balance_torque_n_m\n");
+    // Fixed decimals from the rounded integer: a value that rounds to zero is "0.0000", never "-0.0000".
+    let f = crate::units::decimal::fixed;
     for s in &sim.samples {
         let stride = (s.t_s / sim.model.stride_s + 1e-9).floor() as usize + 1;
-        let _ = write!(
-            out,
-            "{:.4},{stride},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
-            s.t_s, s.hip.x_m, s.hip.y_m, s.hip.vx_m_per_s, s.hip.vy_m_per_s, s.com_m.x, s.com_m.y
-        );
+        let _ = write!(out, "{},{stride}", f(s.t_s, 4));
+        for v in [
+            s.hip.x_m,
+            s.hip.y_m,
+            s.hip.vx_m_per_s,
+            s.hip.vy_m_per_s,
+            s.com_m.x,
+            s.com_m.y,
+        ] {
+            let _ = write!(out, ",{}", f(v, 6));
+        }
         for l in &s.legs {
-            let cop = l.cop_x_m.map(|x| format!("{x:.6}")).unwrap_or_default();
+            let cop = l.cop_x_m.map(|x| f(x, 6)).unwrap_or_default();
             let _ = write!(
                 out,
-                ",{:.3},{:.3},{cop},{:.6}",
-                l.ground_force_n.x, l.ground_force_n.y, l.penetration_m
+                ",{},{},{cop},{}",
+                f(l.ground_force_n.x, 3),
+                f(l.ground_force_n.y, 3),
+                f(l.penetration_m, 6)
             );
         }
         for (l, pose) in s.legs.iter().zip(&s.poses) {
             let j = &pose.joints;
             for a in [j.hip, j.knee, j.ankle] {
-                let _ = write!(out, ",{:.4}", a.value_rad.to_degrees());
+                let _ = write!(out, ",{}", f(a.value_rad.to_degrees(), 4));
             }
             for m in l.moments_n_m {
-                let _ = write!(out, ",{m:.4}");
+                let _ = write!(out, ",{}", f(m, 4));
             }
             for p in l.powers_w {
-                let _ = write!(out, ",{p:.4}");
+                let _ = write!(out, ",{}", f(p, 4));
             }
         }
-        let _ = writeln!(out, ",{:.4}", s.balance_torque_n_m);
+        let _ = writeln!(out, ",{}", f(s.balance_torque_n_m, 4));
     }
     out
 }

@@ -384,3 +384,20 @@ fn a_walk_without_a_stance_does_not_walk() {
         Outcome::Walked(s) => panic!("walked: {:?}", s.figures),
     }
 }
+
+/// Issue 25 item 12: dynamics.csv wrote 2751 cells of "-0.0000" for the built-in design (a value just
+/// below zero rounded by `{:.4}`); its cells are written from the rounded integer, so none carries the
+/// sign of a zero, and every cell still reads back within half a unit of its last decimal.
+#[test]
+fn dynamics_csv_has_no_negative_zero() {
+    let sim = walked(&design("exact"));
+    let csv = report::csv(&sim);
+    let negative_zero = csv
+        .split([',', '\n'])
+        .filter(|c| c.starts_with('-') && c[1..].chars().all(|ch| ch == '0' || ch == '.'))
+        .count();
+    assert_eq!(negative_zero, 0);
+    let first = csv.lines().nth(1).unwrap();
+    let t: f64 = first.split(',').next().unwrap().parse().unwrap();
+    assert!((t - sim.samples[0].t_s).abs() <= 0.5e-4, "{first}");
+}
