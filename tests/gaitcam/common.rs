@@ -93,3 +93,14 @@ pub fn missing(what: &str) -> ! {
          tests/interop/README.md) and run the tests again"
     );
 }
+
+/// `gaitcam run` with `args` (a design and `--set`s; `--quiet` is added) into a fresh temporary folder:
+/// the folder's guard, the run folder inside it, and the run.
+pub fn run_in_temp(args: &[&str]) -> (tempfile::TempDir, PathBuf, Run) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let mut all = vec!["run", "--quiet", "--out", out.to_str().unwrap()];
+    all.extend_from_slice(args);
+    let r = gaitcam(&all);
+    (dir, out, r)
+}

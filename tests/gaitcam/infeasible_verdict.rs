@@ -5,16 +5,7 @@ use crate::common::*;
 
 #[test]
 fn an_infeasible_run_has_one_headline_naming_the_cause() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("o");
-    let r = gaitcam(&[
-        "run",
-        "--quiet",
-        "--out",
-        out.to_str().unwrap(),
-        "--set",
-        "hip-cam.r3=\"1 in\"",
-    ]);
+    let (_dir, out, r) = run_in_temp(&["--set", "hip-cam.r3=\"1 in\""]);
     assert_eq!(r.code, 1, "{}", r.stderr);
     let headline = r
         .stdout

@@ -15,16 +15,7 @@ fn json_of(r: &Run) -> Value {
 /// starting design fails with the same value; and its force is within what a catalog follower carries.
 #[test]
 fn every_reported_pareto_point_passes_the_recheck() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("o");
-    let r = gaitcam(&[
-        "run",
-        "--quiet",
-        "--out",
-        out.to_str().unwrap(),
-        "--set",
-        "hip-cam.r4=\"2.6 mm\"",
-    ]);
+    let (_dir, out, r) = run_in_temp(&["--set", "hip-cam.r4=\"2.6 mm\""]);
     assert!(r.code <= 1, "{}", r.stderr);
     assert!(!r.stdout.contains("5 designs, 5 feasible"), "{}", r.stdout);
     let front = out.join("optimize_pareto.json");
@@ -51,15 +42,7 @@ fn every_reported_pareto_point_passes_the_recheck() {
 /// (one library function, `optimize::pareto::pareto_of`): the same points, the same re-check.
 #[test]
 fn the_run_and_optimize_draw_the_same_pareto_front() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("o");
-    let run = gaitcam(&[
-        "run",
-        "designs/reference_exact.toml",
-        "--quiet",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (_dir, out, run) = run_in_temp(&["designs/reference_exact.toml"]);
     assert!(run.code <= 1, "{}", run.stderr);
     let from_run: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("optimize_pareto.json")).unwrap())
@@ -132,15 +115,7 @@ fn the_summary_says_improved_when_the_objective_fell() {
         }
     }
     // The run's summary line of the same optimization says it too.
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("o");
-    let run = gaitcam(&[
-        "run",
-        "designs/reference_exact.toml",
-        "--quiet",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (_dir, _out, run) = run_in_temp(&["designs/reference_exact.toml"]);
     let line = run
         .stdout
         .lines()
