@@ -15,9 +15,9 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use gaitcam::cam::{stride_fractions, synthesize_cam, CamSettings};
 use gaitcam::design::{load_design, Design, DesignSource, Override};
-use gaitcam::trajectory::hip_trajectories;
+use gaitcam::stages::cam::{stride_fractions, synthesize_cam, CamSettings};
+use gaitcam::stages::trajectory::hip_trajectories;
 
 /// The sample counts of issue 3: the study's 101 and a dense 3600 (one sample per 0.1 deg of cam).
 const SAMPLES: [usize; 2] = [101, 3600];

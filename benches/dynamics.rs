@@ -3,15 +3,19 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use gaitcam::design::{load_design, DesignSource};
-use gaitcam::dynamics::integrate::semi_implicit;
-use gaitcam::dynamics::walking_model;
+use gaitcam::math::dynamics::integrate::semi_implicit;
+use gaitcam::math::dynamics::walking_model;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
     let src = DesignSource {
         name: "reference_exact.toml".into(),
         base_dir: ".".into(),
-        text: include_str!("../designs/reference_exact.toml").into(),
+        text: include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/designs/reference_exact.toml"
+        ))
+        .into(),
     };
     let design = load_design(&src, &[]).unwrap();
     let model = walking_model(&design).unwrap();

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Independent numpy/scipy peer of `gaitcam simulate` (src/dynamics/): the 2-DOF walking model of the
+"""Independent numpy/scipy peer of `gaitcam simulate` (src/math/dynamics/): the 2-DOF walking model of the
 dynamics check, PGO-BRIEF section 7 (/work/shared/brief/PGO-BRIEF.md, "Walking dynamics" and its
 modelling notes), written from the equations, not from gaitcam's code.
 

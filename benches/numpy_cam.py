@@ -46,7 +46,7 @@ except ImportError:  # pragma: no cover
 ROOT = Path(__file__).resolve().parent.parent
 TAU = 2.0 * np.pi
 
-# Exact factors of the units the two example designs use (as gaitcam's src/units/table.rs).
+# Exact factors of the units the two example designs use (as gaitcam's src/core/units/table.rs).
 UNITS = {"m": 1.0, "mm": 1e-3, "in": 0.0254, "rad": 1.0, "deg": np.pi / 180.0, "s": 1.0}
 
 # The sample counts of issue 3.

@@ -22,7 +22,6 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, Criterion, SamplingMode};
-use gaitcam::analysis::Analysis;
 use gaitcam::design::{load_design, Design, DesignSource};
 use gaitcam::optimize::pareto::pareto_front;
 use gaitcam::optimize::problem::CamProblem;
@@ -31,7 +30,8 @@ use gaitcam::optimize::sqp::{self, SqpResult, SqpSettings};
 use gaitcam::optimize::{
     build_problem, limits_from_checks, optimize, LoadLimits, OptimizeSpec, Progress,
 };
-use gaitcam::trajectory::HipTrajectories;
+use gaitcam::stages::analysis::Analysis;
+use gaitcam::stages::trajectory::HipTrajectories;
 
 /// The seed of issue 6 (also the design's default).
 const SEED: u64 = 7;

@@ -81,7 +81,7 @@ ROOT = Path(__file__).resolve().parent.parent
 DESIGN = ROOT / "designs" / "thesis_foot_release.toml"
 TAU = 2.0 * np.pi
 
-# Exact unit factors (as gaitcam's src/units/table.rs) for the quantities of the design file.
+# Exact unit factors (as gaitcam's src/core/units/table.rs) for the quantities of the design file.
 UNITS = {"m": 1.0, "mm": 1e-3, "in": 0.0254, "rad": 1.0, "deg": np.pi / 180.0, "s": 1.0, "N": 1.0}
 
 ASSEMBLY_MARGIN = 1e-3   # gaitcam's tolerance::ASSEMBLY_MARGIN: |c| / r3 <= 1 - m

@@ -10,10 +10,10 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use gaitcam::analysis::{Analysis, Scope};
+use gaitcam::core::legs::Leg;
 use gaitcam::design::{load_design, DesignSource};
+use gaitcam::stages::analysis::{Analysis, Scope};
 use gaitcam::study::tolerance::{tolerance_study, ToleranceSettings};
-use gaitcam::trajectory::Leg;
 
 const SAMPLES: usize = 10_000;
 

@@ -3,9 +3,9 @@
 //!
 //! Run with `cargo run --example analyse_design`.
 
-use gaitcam::analysis::Analysis;
+use gaitcam::core::units::display;
 use gaitcam::design::{load_design, DesignSource, Override};
-use gaitcam::units::display;
+use gaitcam::stages::analysis::Analysis;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     // The study's design with a 5 % longer crank, 2.73 in instead of 2.6 in (overrides use the design

@@ -27,7 +27,7 @@
 //! ```no_run
 //! // The library without the command line (examples/analyse_design.rs has more).
 //! let design = gaitcam::design::load_design(&gaitcam::design::DesignSource::builtin(), &[])?;
-//! let analysis = gaitcam::analysis::Analysis::full(&design)?;
+//! let analysis = gaitcam::stages::analysis::Analysis::full(&design)?;
 //! let failed = analysis.check_rows()?.into_iter().filter(|(_, _, c)| !c.pass).count();
 //! println!("{}: {failed} checks fail", design.name);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -36,28 +36,16 @@
 //! The library never prints; the `gaitcam` binary is a thin layer over it.
 #![warn(missing_docs)]
 
-pub mod analysis;
-pub mod cam;
-pub mod check;
+pub mod core;
 pub mod design;
-pub mod drive;
-pub mod dynamics;
 pub mod export;
-pub mod forceplate;
-pub mod gait;
-pub mod input;
-pub mod kinematics;
-pub mod loads;
+pub mod io;
+pub mod math;
 pub mod optimize;
-pub mod output;
 pub mod pipeline;
-pub mod plot;
-pub mod report;
-pub mod strength;
+pub mod render;
+pub mod stages;
 pub mod study;
-pub mod tolerance;
-pub mod trajectory;
-pub mod units;
 
 #[cfg(test)]
 mod module_map_tests {
@@ -66,7 +54,7 @@ mod module_map_tests {
     #[test]
     fn module_map_matches_the_code() {
         let lib = include_str!("lib.rs");
-        let doc = include_str!("../docs/architecture.md");
+        let doc = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/architecture.md"));
         let modules: Vec<&str> = lib
             .lines()
             .filter_map(|l| l.strip_prefix("pub mod "))

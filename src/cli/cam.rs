@@ -4,11 +4,11 @@
 use super::{Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::analysis::{Analysis, Scope};
-use gaitcam::cam::{cam_charts, infeasible_report, points_csv, report_text};
+use gaitcam::core::legs::Leg;
 use gaitcam::design::{load_design, DesignSource, Override};
-use gaitcam::output::{check_replaceable, refuse_inputs_inside, replace_folder, OutputFile};
-use gaitcam::trajectory::Leg;
+use gaitcam::io::output::{check_replaceable, refuse_inputs_inside, replace_folder, OutputFile};
+use gaitcam::stages::analysis::{Analysis, Scope};
+use gaitcam::stages::cam::{cam_charts, infeasible_report, points_csv, report_text};
 use std::path::PathBuf;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -3,9 +3,9 @@
 use super::{load, Failure, Outcome, ReportFormat as Format};
 use crate::cli::printer::Printer;
 use clap::Args;
-use gaitcam::analysis::Analysis;
 use gaitcam::design::Override;
-use gaitcam::drive::drive_text;
+use gaitcam::stages::analysis::Analysis;
+use gaitcam::stages::drive::drive_text;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]

@@ -6,15 +6,17 @@
 use super::{load, Failure, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::analysis::{Analysis, Scope};
+use gaitcam::core::units::{parse_si, Dimension};
 use gaitcam::design::{Design, Override};
 use gaitcam::export::marks::BORE_CHECK_ID;
 use gaitcam::export::{
     export_cams, opensim, with_knee_cams, ContourForm, DrawingChecks, DrawingUnits, ExportError,
     ExportOptions, Formats, KeyStandard,
 };
-use gaitcam::output::{check_folder_target, replace_folder, OutputFile, DRAWINGS_FOLDER_SUFFIX};
-use gaitcam::units::{parse_si, Dimension};
+use gaitcam::io::output::{
+    check_folder_target, replace_folder, OutputFile, DRAWINGS_FOLDER_SUFFIX,
+};
+use gaitcam::stages::analysis::{Analysis, Scope};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -184,7 +186,7 @@ pub fn run(args: &ExportArgs, set: &[Override], printer: &Printer) -> Result<Out
     let mut options = options;
     match (&args.bore, &analysis.drive) {
         (None, Some(drive)) => {
-            options.bore_diameter_m = gaitcam::drive::bore_diameter_m(&design, drive);
+            options.bore_diameter_m = gaitcam::stages::drive::bore_diameter_m(&design, drive);
             printer.note(&format!(
                 "bore {} (from the cam shaft's strength check)",
                 length(options.bore_diameter_m, options.units)

@@ -3,18 +3,18 @@
 use super::{Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
+use gaitcam::core::units::{parse_si, Dimension};
 use gaitcam::design::read_key_points;
-use gaitcam::gait::{
+use gaitcam::io::input::read_text;
+use gaitcam::io::output::write_atomic;
+use gaitcam::io::plot::render_svg;
+use gaitcam::math::gait::{
     joint_column, FitMethod, GaitTable, HarmonicSelection, PeriodConvention, StrideSampling,
     BEZIER_RESAMPLE_POINTS,
 };
-use gaitcam::input::read_text;
-use gaitcam::output::write_atomic;
-use gaitcam::plot::render_svg;
-use gaitcam::trajectory::{
+use gaitcam::stages::trajectory::{
     fit_chart, fit_csv, fit_text, key_point_series, run_fit, FitRequest, FitSummary,
 };
-use gaitcam::units::{parse_si, Dimension};
 use std::path::PathBuf;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]

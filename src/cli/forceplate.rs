@@ -4,12 +4,12 @@
 use super::{Failure, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::forceplate::{
+use gaitcam::core::units::{parse_si, Dimension};
+use gaitcam::io::output::write_atomic;
+use gaitcam::io::plot::render_svg;
+use gaitcam::math::forceplate::{
     calibration_n_per_v, chart, csv, forces_text, parse_recording, process, ThresholdRule,
 };
-use gaitcam::output::write_atomic;
-use gaitcam::plot::render_svg;
-use gaitcam::units::{parse_si, Dimension};
 use std::path::PathBuf;
 
 /// Output format.
@@ -65,8 +65,8 @@ pub fn run(args: &ForcePlateArgs, printer: &Printer) -> Result<Outcome, Failure>
             ThresholdRule::StatedDrop { drop_n }
         }
     };
-    let read = |p: &PathBuf, what: &str| -> Result<gaitcam::forceplate::Recording, Failure> {
-        let text = gaitcam::input::read_text(p).map_err(|e| Failure::context(what, e))?;
+    let read = |p: &PathBuf, what: &str| -> Result<gaitcam::math::forceplate::Recording, Failure> {
+        let text = gaitcam::io::input::read_text(p).map_err(|e| Failure::context(what, e))?;
         Ok(parse_recording(&p.display().to_string(), &text)?)
     };
     let cal = read(&args.calibration_file, "--calibration-file")?;

@@ -3,14 +3,15 @@
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::design::{DesignSource, DesignVariable, Joint, Override};
-use gaitcam::drive::parts::PartRole;
+use gaitcam::core::legs::Joint;
+use gaitcam::design::{DesignSource, DesignVariable, Override};
+use gaitcam::io::output::write_atomic;
 use gaitcam::optimize::recheck::write_and_recheck;
 use gaitcam::optimize::roller::optimize_design;
 use gaitcam::optimize::text::{optimize_json, optimize_text, pareto_text};
 use gaitcam::optimize::write::relocate_paths;
 use gaitcam::optimize::{OptimizeSpec, Progress, Status};
-use gaitcam::output::write_atomic;
+use gaitcam::stages::drive::parts::PartRole;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -122,7 +123,7 @@ pub fn run(
     }
     // The starting design analysed once: its cams and strength checks give the optimizer's limits, its
     // roller selection, its drive parts and the re-check's comparison.
-    let start = gaitcam::analysis::Analysis::full(&design)?;
+    let start = gaitcam::stages::analysis::Analysis::full(&design)?;
     let spec = OptimizeSpec::for_joint(&design, joint)?;
     if let Some(n) = args.pareto {
         // Each point of the front is a whole optimization: 1e9 was accepted before.
@@ -150,7 +151,7 @@ pub fn run(
         }
         let front = gaitcam::optimize::pareto::pareto_of(&optimized, &start, &spec, n)?;
         if let Some(path) = &args.plot {
-            let svg = gaitcam::plot::render_svg(&gaitcam::optimize::pareto::pareto_chart(
+            let svg = gaitcam::io::plot::render_svg(&gaitcam::optimize::pareto::pareto_chart(
                 &front,
                 &design.name,
             ))?;

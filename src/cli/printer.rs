@@ -51,7 +51,7 @@ impl Printer {
         document: &str,
         value: &T,
     ) -> Result<(), super::Failure> {
-        let text = gaitcam::output::json_document(document, value)?;
+        let text = gaitcam::io::output::json_document(document, value)?;
         self.to_stdout(&json_text(&text));
         Ok(())
     }
@@ -59,7 +59,7 @@ impl Printer {
     /// A CSV table as a result, once no cell of it is a non-finite number (else the failure names the
     /// row and column).
     pub fn csv(&self, document: &str, text: &str) -> Result<(), super::Failure> {
-        gaitcam::output::check_csv(document, text)?;
+        gaitcam::io::output::check_csv(document, text)?;
         self.result(text);
         Ok(())
     }
@@ -146,10 +146,10 @@ impl Printer {
     }
 
     /// One line on stderr, its control characters escaped ([`terminal_text`]) and no number in it written
-    /// with hundreds of digits ([`gaitcam::units::shorten_long_numbers`]); a failure there has nowhere to
+    /// with hundreds of digits ([`gaitcam::core::units::shorten_long_numbers`]); a failure there has nowhere to
     /// be reported (and must not panic, as `eprintln!` does).
     fn to_stderr(text: &str) {
-        let text = gaitcam::units::shorten_long_numbers(text);
+        let text = gaitcam::core::units::shorten_long_numbers(text);
         let _ = writeln!(std::io::stderr().lock(), "{}", terminal_text(&text));
     }
 }

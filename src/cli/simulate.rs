@@ -4,9 +4,9 @@ use super::{Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
 use gaitcam::design::{load_design, DesignSource, Override};
-use gaitcam::dynamics::settings::Variant;
-use gaitcam::dynamics::{report, simulate, Outcome as Walk};
-use gaitcam::output::{check_replaceable, refuse_inputs_inside, replace_folder, OutputFile};
+use gaitcam::io::output::{check_replaceable, refuse_inputs_inside, replace_folder, OutputFile};
+use gaitcam::math::dynamics::settings::Variant;
+use gaitcam::math::dynamics::{report, simulate, Outcome as Walk};
 use std::path::PathBuf;
 
 /// A variant's name as `Variant::name` spells it.

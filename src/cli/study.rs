@@ -12,21 +12,23 @@
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, Subcommand, ValueEnum};
-use gaitcam::analysis::{Analysis, Scope};
-use gaitcam::cam::{stride_fractions, CamSettings, CamStage};
-use gaitcam::design::{Design, Joint, Override};
-use gaitcam::kinematics::{FourBar, FourBarBranch};
-use gaitcam::output::check_json;
-use gaitcam::output::write_atomic;
+use gaitcam::core::legs::Joint;
+use gaitcam::core::legs::Leg;
+use gaitcam::core::tolerance;
+use gaitcam::core::units::{parse_si, Dimension};
+use gaitcam::design::{Design, Override};
+use gaitcam::io::output::check_json;
+use gaitcam::io::output::write_atomic;
+use gaitcam::math::kinematics::{FourBar, FourBarBranch};
+use gaitcam::stages::analysis::{Analysis, Scope};
+use gaitcam::stages::cam::{stride_fractions, CamSettings, CamStage};
+use gaitcam::stages::trajectory::{hip_trajectories, knee_trajectories, JointTrajectories};
 use gaitcam::study::{
     design_crank_branch, fit_phase, forward_csv, forward_text, four_bar_csv, four_bar_svg,
     four_bar_text, joint_named, serde_name, step_length_csv, step_length_study, step_length_svg,
     step_length_text, CamGuide, CamProfile, CrankDirection, ForwardProblem, ForwardReport,
     FourBarDrive, FourBarTarget, JointCams, StepLengthSettings, StudyVariable,
 };
-use gaitcam::tolerance;
-use gaitcam::trajectory::{hip_trajectories, knee_trajectories, JointTrajectories, Leg};
-use gaitcam::units::{parse_si, Dimension};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]
@@ -337,7 +339,7 @@ fn run_forward(
     } else {
         load(args.design.as_deref(), set)?
     };
-    let text = gaitcam::input::read_text(&args.cam).map_err(|e| {
+    let text = gaitcam::io::input::read_text(&args.cam).map_err(|e| {
         Failure::context(format!("--cam: cannot read \"{}\"", args.cam.display()), e)
     })?;
     let joint = args.joint.joint();

@@ -7,14 +7,14 @@
 use super::{load, Failure, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::analysis::{Analysis, Scope};
+use gaitcam::core::legs::Leg;
 use gaitcam::design::Override;
-use gaitcam::output::write_atomic;
+use gaitcam::io::output::write_atomic;
+use gaitcam::stages::analysis::{Analysis, Scope};
 use gaitcam::study::tolerance::{
     tolerance_band_svg, tolerance_csv, tolerance_histogram_svg, tolerance_study, tolerance_text,
     ToleranceSettings,
 };
-use gaitcam::trajectory::Leg;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -4,11 +4,11 @@ use super::{load, Failure, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
 use gaitcam::design::Override;
-use gaitcam::dynamics::charts::variants_chart;
-use gaitcam::dynamics::variants::compare;
-use gaitcam::dynamics::variants_text::{release_text, variants_text};
-use gaitcam::output::write_atomic;
-use gaitcam::plot::render_svg;
+use gaitcam::io::output::write_atomic;
+use gaitcam::io::plot::render_svg;
+use gaitcam::math::dynamics::charts::variants_chart;
+use gaitcam::math::dynamics::variants::compare;
+use gaitcam::math::dynamics::variants_text::{release_text, variants_text};
 use std::path::PathBuf;
 
 /// Output format of the comparison.
@@ -45,7 +45,7 @@ pub fn run(args: &VariantsArgs, set: &[Override], printer: &Printer) -> Result<O
         VariantsFormat::Text => printer.result(&variants_text(&rows)),
         VariantsFormat::Json => {
             // The typed rows first: `json!` would turn a non-finite number into null.
-            gaitcam::output::check_json("the variants study", &rows)?;
+            gaitcam::io::output::check_json("the variants study", &rows)?;
             printer.json(
                 "the variants study",
                 &serde_json::json!({"design": design.name, "variants": rows}),
@@ -112,12 +112,14 @@ pub fn run_release(
     }
     let design = load(args.design.as_deref(), set)?;
     let variant = match args.variant {
-        ReleasingVariant::FootRelease => gaitcam::dynamics::settings::Variant::FootRelease,
-        ReleasingVariant::FootKneeRelease => gaitcam::dynamics::settings::Variant::FootKneeRelease,
+        ReleasingVariant::FootRelease => gaitcam::math::dynamics::settings::Variant::FootRelease,
+        ReleasingVariant::FootKneeRelease => {
+            gaitcam::math::dynamics::settings::Variant::FootKneeRelease
+        }
     };
     printer.progress("walking every release timing");
     let swing = 1.0 - design.gait.toe_off_fraction;
-    let rows = gaitcam::dynamics::variants::release_sweep(
+    let rows = gaitcam::math::dynamics::variants::release_sweep(
         &design,
         variant,
         &args.starts,
@@ -126,7 +128,7 @@ pub fn run_release(
     )?;
     match args.format {
         VariantsFormat::Json => {
-            gaitcam::output::check_json("the release study", &rows)?;
+            gaitcam::io::output::check_json("the release study", &rows)?;
             printer.json(
                 "the release study",
                 &serde_json::json!({"design": design.name, "variant": variant.name(), "timings": rows}),

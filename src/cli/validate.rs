@@ -30,7 +30,7 @@ pub fn run(args: &ValidateArgs, set: &[Override], printer: &Printer) -> Result<O
     };
     match args.format {
         Format::Json => {
-            gaitcam::output::check_json("the resolved design", &design)?;
+            gaitcam::io::output::check_json("the resolved design", &design)?;
             let v = serde_json::json!({"valid": true, "design": design});
             printer.json("the resolved design", &v)?;
         }

@@ -6,5 +6,8 @@ pub const BUILTIN_NAME: &str = "built-in thesis_foot_release.toml";
 
 /// The text of the built-in reference design.
 pub fn builtin_design_text() -> &'static str {
-    include_str!("../../designs/thesis_foot_release.toml")
+    include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/designs/thesis_foot_release.toml"
+    ))
 }

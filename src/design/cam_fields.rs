@@ -6,11 +6,11 @@ use super::reader::Section;
 use super::strength_fields as sf;
 use super::types::{
     CamDrive, CamGeometrySpec, CamLinkageSpec, CamSynthesisSpec, KinematicLimits, KneeCamSpec,
-    Sampling,
 };
 use super::validate::MAX_CAM_SAMPLES;
-use crate::kinematics::Branch;
-use crate::units::Dimension::*;
+use crate::core::sampling::Sampling;
+use crate::core::units::Dimension::*;
+use crate::math::kinematics::Branch;
 use toml::Table;
 
 /// Reads the linkage, roller and sampling fields of a cam section (`[hip-cam]` or `[knee-cam]`):
@@ -18,7 +18,7 @@ use toml::Table;
 /// `roller-diameter`, `rim-width`, `[links]`, `sampling`, `first-guess-r2`, `first-guess-theta3`.
 /// Defaults are documented in `docs/design-file.md`.
 pub(super) fn cam_geometry(c: &Section, p: &mut Problems) -> CamGeometrySpec {
-    let in_m = crate::units::INCH_M;
+    let in_m = crate::core::units::INCH_M;
     let linkage = CamLinkageSpec {
         // `run` holds about 25 KB a sample (its files about 5 KB a sample) and its optimizer's time grows
         // with them: 100 000 samples (0.0036 deg of cam angle) need about 2.5 GB; 1 000 000 needed 17 GB.

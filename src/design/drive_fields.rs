@@ -5,15 +5,21 @@
 
 use super::problems::Problems;
 use super::reader::Section;
-use crate::strength::motor_catalog::{Gearmotor, MotorCatalog};
-use crate::strength::worm_catalog::WormSetCatalog;
-use crate::strength::{StepMotor, WormGeometry};
-use crate::units::Dimension::*;
+use crate::core::units::Dimension::*;
+use crate::math::strength::motor_catalog::{Gearmotor, MotorCatalog};
+use crate::math::strength::worm_catalog::WormSetCatalog;
+use crate::math::strength::{StepMotor, WormGeometry};
 
 /// The built-in motor catalog (`designs/catalogs/motors.toml`).
-pub const BUILTIN_MOTORS: &str = include_str!("../../designs/catalogs/motors.toml");
+pub const BUILTIN_MOTORS: &str = include_str!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/designs/catalogs/motors.toml"
+));
 /// The built-in worm-set catalog (`designs/catalogs/worm_sets.toml`).
-pub const BUILTIN_WORM_SETS: &str = include_str!("../../designs/catalogs/worm_sets.toml");
+pub const BUILTIN_WORM_SETS: &str = include_str!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/designs/catalogs/worm_sets.toml"
+));
 
 /// The drive catalogs a design uses.
 #[derive(Debug, Clone, Default)]
@@ -33,7 +39,7 @@ fn read_or_builtin<T>(
     key: &str,
     builtin: (&str, &str),
     base_dir: &std::path::Path,
-    parse: impl Fn(&str) -> Result<T, crate::strength::StrengthError>,
+    parse: impl Fn(&str) -> Result<T, crate::math::strength::StrengthError>,
     p: &mut Problems,
 ) -> (T, String) {
     let fallback = || parse(builtin.1).expect("built-in catalog parses");
@@ -44,7 +50,7 @@ fn read_or_builtin<T>(
     let path = base_dir.join(&rel);
     // The same bounded, regular-file-only reader as every other input (a FIFO blocked, /dev/zero
     // read without bound).
-    match crate::input::read_text(&path).map(|t| parse(&t)) {
+    match crate::io::input::read_text(&path).map(|t| parse(&t)) {
         Ok(Ok(c)) => (c, path.display().to_string()),
         Ok(Err(e)) => {
             p.push(s.path_of(key), format!("{}: {e}", path.display()));

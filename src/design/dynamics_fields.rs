@@ -3,12 +3,14 @@
 
 use super::problems::Problems;
 use super::reader::Section;
-use crate::dynamics::body::{HEEL_BEHIND_ANKLE_M, METATARSALS_AHEAD_OF_ANKLE_M, TABLE_STATURE_M};
-use crate::dynamics::current_pgo::FourBarHip;
-use crate::dynamics::settings::{
+use crate::core::units::Dimension::*;
+use crate::math::dynamics::body::{
+    HEEL_BEHIND_ANKLE_M, METATARSALS_AHEAD_OF_ANKLE_M, TABLE_STATURE_M,
+};
+use crate::math::dynamics::current_pgo::FourBarHip;
+use crate::math::dynamics::settings::{
     ContactPoint, DynamicsSettings, FrictionLaw, Integrator, Orthosis, Sole, Variant,
 };
-use crate::units::Dimension::*;
 use toml::Value;
 
 /// Most contact points a sole may have.
@@ -50,7 +52,7 @@ pub(super) fn dynamics_spec(
         Some(b) => {
             let m = b.positive("mass", Mass, Some(d0.body_mass_kg), p);
             let h = b.positive("stature", Length, Some(d0.stature_m), p);
-            let (lo, hi) = crate::dynamics::body::STATURE_RANGE_M;
+            let (lo, hi) = crate::math::dynamics::body::STATURE_RANGE_M;
             in_range(
                 &b,
                 "stature",
@@ -62,7 +64,7 @@ pub(super) fn dynamics_spec(
                 ),
                 p,
             );
-            let (blo, bhi) = crate::dynamics::body::BODY_MASS_INDEX_RANGE;
+            let (blo, bhi) = crate::math::dynamics::body::BODY_MASS_INDEX_RANGE;
             if m.is_finite() && h.is_finite() && h > 0.0 && !(blo..=bhi).contains(&(m / (h * h))) {
                 p.push(b.path_of("mass"), format!("{} at {} is a body-mass index of {:.1} kg/m^2, outside {blo} to {bhi}, where the table's mass distribution holds", b.raw_text("mass"), b.raw_text("stature"), m / (h * h)));
             }
@@ -289,7 +291,7 @@ fn four_bar_hip_spec(s: &Section, p: &mut Problems) -> Option<FourBarHip> {
 fn per_point(
     s: &Section,
     key: &str,
-    dim: crate::units::Dimension,
+    dim: crate::core::units::Dimension,
     default: f64,
     n: usize,
     p: &mut Problems,
@@ -306,13 +308,13 @@ fn per_point(
                 .iter()
                 .enumerate()
                 .map(|(i, v)| match v {
-                    Value::String(t) => match crate::units::parse_si(t, dim) {
+                    Value::String(t) => match crate::core::units::parse_si(t, dim) {
                         Ok(v) => super::reader::plausible_at(
                             &format!("{}[{i}]", s.path_of(key)),
                             Some(dim),
                             super::ranges::Sign::Signed,
                             v,
-                            &crate::units::excerpt(t.trim()),
+                            &crate::core::units::excerpt(t.trim()),
                             p,
                         ),
                         Err(e) => {
@@ -345,7 +347,7 @@ fn sole_spec(d: &Section, scale: f64, p: &mut Problems) -> Sole {
         .unwrap_or_else(|| Section::absent(&d.path_of("sole"), &empty));
     let n = s.integer(
         "points",
-        Some(crate::dynamics::settings::DEFAULT_POINTS as i64),
+        Some(crate::math::dynamics::settings::DEFAULT_POINTS as i64),
         1..=MAX_POINTS,
         p,
     ) as usize;

@@ -3,15 +3,15 @@
 //! for `gaitcam fit --key-points`.
 //!
 //! Each entry is one control point `[stride fraction, angle with its unit]`; 3m + 1 of them make m cubic
-//! Bezier segments sharing end points ([`crate::gait::bezier`]): the 1st, 4th, 7th, ... points are on the
+//! Bezier segments sharing end points ([`crate::math::gait::bezier`]): the 1st, 4th, 7th, ... points are on the
 //! curve, the two between each pair shape its tangents. The first point is at 0, the last at 1, and the
 //! last angle must equal the first (one stride of a periodic trajectory). Problems are reported by field
 //! path, per point where one point is at fault (`gait.hip.key-points[3]`).
 
 use super::problems::{DesignError, Problem, Problems};
 use super::reader::{plausible_at, show, Section};
-use crate::gait::{BezierCurve, GaitError};
-use crate::units::{parse_si, Dimension};
+use crate::core::units::{parse_si, Dimension};
+use crate::math::gait::{BezierCurve, GaitError};
 use toml::Value;
 
 /// The closure of a key-point trajectory: last and first angle may differ by this, in degrees (1e-9 deg
@@ -61,7 +61,7 @@ pub fn key_points(section: &Section, key: &str, p: &mut Problems) -> Option<Bezi
             Value::String(s) => match parse_si(s, Dimension::Angle) {
                 Ok(rad) => {
                     let before = p.0.len();
-                    let written = crate::units::excerpt(s.trim());
+                    let written = crate::core::units::excerpt(s.trim());
                     let sign = super::ranges::Sign::Signed;
                     plausible_at(&at, Some(Dimension::Angle), sign, rad, &written, p);
                     if p.0.len() > before {

@@ -52,7 +52,7 @@ pub struct DesignSource {
 impl DesignSource {
     /// Reads a design file from disk.
     pub fn from_path(path: &Path) -> Result<Self, DesignError> {
-        let text = crate::input::read_text(path).map_err(|e| DesignError {
+        let text = crate::io::input::read_text(path).map_err(|e| DesignError {
             source_name: path.display().to_string(),
             problems: vec![Problem {
                 path: String::new(),

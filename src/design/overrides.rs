@@ -2,7 +2,7 @@
 //! TOML table before validation, so an override is checked exactly like the file itself.
 
 use super::problems::Problem;
-use crate::units::excerpt;
+use crate::core::units::excerpt;
 use toml::{Table, Value};
 
 /// The most keys in a `--set` path. The design file's deepest field has four (`gait.hip.column` is three);

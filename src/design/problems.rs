@@ -67,7 +67,7 @@ impl Problems {
         self.0.push(Problem {
             path: path.into(),
             // No 300-digit echo of a value (`{}` of 1e300): a handful of significant digits.
-            message: crate::units::shorten_long_numbers(&message).into_owned(),
+            message: crate::core::units::shorten_long_numbers(&message).into_owned(),
             line: None,
             column: None,
         });

@@ -10,7 +10,7 @@
 //! everything in between. `docs/design-file.md`, "Plausible ranges", lists this table; a test keeps
 //! the two equal.
 
-use crate::units::{parse_si, Dimension};
+use crate::core::units::{parse_si, Dimension};
 
 /// The default range of a dimension: the smallest magnitude of a value that must be positive, and the
 /// largest magnitude of any value (a signed value lies in -largest ..= largest).
@@ -426,7 +426,7 @@ mod tests {
     /// The docs' tables are this module's, verbatim (the code is the source of truth).
     #[test]
     fn the_design_file_reference_lists_these_ranges() {
-        let doc = include_str!("../../docs/design-file.md");
+        let doc = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/design-file.md"));
         let tables = markdown_tables();
         assert!(
             doc.contains(&tables),

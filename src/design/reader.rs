@@ -3,7 +3,7 @@
 
 use super::problems::Problems;
 use super::ranges::Sign;
-use crate::units::{parse_si, Dimension};
+use crate::core::units::{parse_si, Dimension};
 use std::cell::RefCell;
 use toml::{Table, Value};
 
@@ -124,7 +124,7 @@ impl<'a> Section<'a> {
             return v;
         };
         let written = match raw {
-            Value::String(s) => crate::units::excerpt(s.trim()),
+            Value::String(s) => crate::core::units::excerpt(s.trim()),
             other => show(other),
         };
         plausible_at(&self.path_of(key), dim, sign, v, &written, p)
@@ -353,7 +353,7 @@ impl<'a> Section<'a> {
                         self.path_of(key),
                         format!(
                             "unknown value \"{}\"; expected one of {}",
-                            crate::units::excerpt(s),
+                            crate::core::units::excerpt(s),
                             names.join(", ")
                         ),
                     );
@@ -449,7 +449,7 @@ impl<'a> Section<'a> {
                         Value::String(s) => match parse_si(s, dim) {
                             Ok(v) => {
                                 let at = format!("{}[{i}]", self.path_of(key));
-                                let written = crate::units::excerpt(s.trim());
+                                let written = crate::core::units::excerpt(s.trim());
                                 out[i] = plausible_at(&at, Some(dim), Sign::Signed, v, &written, p);
                             }
                             Err(e) => p.push(format!("{}[{i}]", self.path_of(key)), e.to_string()),
@@ -536,7 +536,7 @@ fn nearest_key<'k>(key: &str, known: &'k [String]) -> Option<&'k str> {
 
 /// A TOML value as the user wrote it, for messages.
 pub fn show(v: &Value) -> String {
-    use crate::units::excerpt;
+    use crate::core::units::excerpt;
     match v {
         Value::String(s) => format!("\"{}\"", excerpt(s)),
         Value::Table(_) => "a table".to_string(),

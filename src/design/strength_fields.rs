@@ -4,18 +4,26 @@
 use super::problems::Problems;
 use super::reader::Section;
 use super::types::HipCamSpec;
-use crate::strength::shaft;
-use crate::strength::{
+use crate::core::units::Dimension::*;
+use crate::math::strength::shaft;
+use crate::math::strength::{
     FollowerCatalog, FootReleaseGeometry, Material, Motor, MotorKind, ShaftSpec, ShaftSupports,
     WheelMaterial, WormGeometry,
 };
-use crate::units::Dimension::*;
 use toml::Table;
 
 /// The built-in roller follower catalog (`designs/catalogs/rollers.toml`).
-pub const BUILTIN_CATALOG: &str = include_str!("../../designs/catalogs/rollers.toml");
+pub const BUILTIN_CATALOG: &str = include_str!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/designs/catalogs/rollers.toml"
+));
 
-fn optional(s: &Section, key: &str, dim: crate::units::Dimension, p: &mut Problems) -> Option<f64> {
+fn optional(
+    s: &Section,
+    key: &str,
+    dim: crate::core::units::Dimension,
+    p: &mut Problems,
+) -> Option<f64> {
     s.has(key).then(|| s.positive(key, dim, None, p))
 }
 
@@ -91,7 +99,7 @@ pub fn default_shaft_material() -> Material {
 /// Reads `[hip-cam.links]`: the bars of the coupler and the crank and the follower's moving mass, for
 /// the linkage's inertia at the hip. Defaults (assumed, the study gives none): steel bars 1/2 in wide and
 /// 1/4 in thick, a 0.1 kg follower (a 15 to 20 mm stud roller with its slide block).
-pub fn link_bars(cam: &Section, p: &mut Problems) -> crate::kinematics::LinkBars {
+pub fn link_bars(cam: &Section, p: &mut Problems) -> crate::math::kinematics::LinkBars {
     let empty = Table::new();
     let s = cam
         .section("links", false, p)
@@ -107,9 +115,14 @@ pub fn link_bars(cam: &Section, p: &mut Problems) -> crate::kinematics::LinkBars
         }
         v
     };
-    let bars = crate::kinematics::LinkBars {
-        width_m: s.positive("width", Length, Some(0.5 * crate::units::INCH_M), p),
-        thickness_m: s.positive("thickness", Length, Some(0.25 * crate::units::INCH_M), p),
+    let bars = crate::math::kinematics::LinkBars {
+        width_m: s.positive("width", Length, Some(0.5 * crate::core::units::INCH_M), p),
+        thickness_m: s.positive(
+            "thickness",
+            Length,
+            Some(0.25 * crate::core::units::INCH_M),
+            p,
+        ),
         density_kg_per_m3: non_negative("density", Density, 7850.0, p),
         follower_mass_kg: non_negative("follower-mass", Mass, 0.1, p),
     };
@@ -214,7 +227,7 @@ pub fn worm(w: &Section, p: &mut Problems) -> WormGeometry {
     // Centre distance = (wheel pitch diameter + worm pitch diameter) / 2.
     if let Some(cd) = set.center_distance_m {
         let expected = 0.5 * (set.wheel_pitch_diameter_m + set.worm_pitch_diameter_m);
-        if (cd - expected).abs() > crate::tolerance::WORM_CENTER_DISTANCE_M {
+        if (cd - expected).abs() > crate::core::tolerance::WORM_CENTER_DISTANCE_M {
             p.push(
                 w.path_of("center-distance"),
                 format!(
@@ -291,7 +304,7 @@ pub fn catalog(
     let out = if s.has("catalog") {
         let rel = s.string("catalog", None, p);
         let path = base_dir.join(&rel);
-        match crate::input::read_text(&path) {
+        match crate::io::input::read_text(&path) {
             Ok(text) => match FollowerCatalog::from_toml_str(&text) {
                 Ok(c) => (path.display().to_string(), c),
                 Err(e) => {
@@ -354,7 +367,7 @@ pub fn named_follower(
     };
     if diameter_given
         && (spec.roller_diameter_m - e.roller_diameter_m).abs()
-            >= crate::tolerance::CATALOG_DIAMETER_M
+            >= crate::core::tolerance::CATALOG_DIAMETER_M
     {
         p.push(
             "hip-cam.roller-diameter",

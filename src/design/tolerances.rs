@@ -4,7 +4,7 @@
 
 use super::problems::Problems;
 use super::reader::Section;
-use crate::units::Dimension::Length;
+use crate::core::units::Dimension::Length;
 use serde::Serialize;
 use toml::Table;
 

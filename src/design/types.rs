@@ -1,11 +1,13 @@
 //! The checked design, in SI units. Field names carry their unit.
 
-pub use crate::gait::FitMethod;
-use crate::gait::{GaitTable, HarmonicSelection, PeriodConvention};
-use crate::kinematics::{Branch, SliderCrank};
-use crate::strength::motor_catalog::{Gearmotor, MotorCatalog};
-use crate::strength::worm_catalog::WormSetCatalog;
-use crate::strength::{
+use crate::core::legs::Leg;
+use crate::core::sampling::Sampling;
+use crate::math::gait::FitMethod;
+use crate::math::gait::{GaitTable, HarmonicSelection, PeriodConvention};
+use crate::math::kinematics::{Branch, SliderCrank};
+use crate::math::strength::motor_catalog::{Gearmotor, MotorCatalog};
+use crate::math::strength::worm_catalog::WormSetCatalog;
+use crate::math::strength::{
     FollowerCatalog, FootReleaseGeometry, Material, Motor, ShaftSpec, StepMotor, WormGeometry,
 };
 use serde::Serialize;
@@ -43,7 +45,7 @@ pub struct Design {
     #[serde(skip_serializing_if = "super::ManufacturingTolerances::all_assumed")]
     pub tolerances: super::ManufacturingTolerances,
     /// The walking model (`[dynamics]`).
-    pub dynamics: crate::dynamics::settings::DynamicsSettings,
+    pub dynamics: crate::math::dynamics::settings::DynamicsSettings,
     /// Where the roller catalog came from.
     pub catalog_source: String,
     /// The roller follower catalog.
@@ -117,41 +119,6 @@ pub struct GaitSpec {
     pub opposite_leg: OppositeLeg,
 }
 
-/// Which leg.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Leg {
-    /// The right leg.
-    Right,
-    /// The left leg.
-    Left,
-}
-
-impl Leg {
-    /// Both legs, right first (the order of outputs, not of the data).
-    pub const BOTH: [Leg; 2] = [Leg::Right, Leg::Left];
-
-    /// The leg whose hip the study's data are (`[gait] data-leg`'s default): the study calls the unshifted
-    /// series its left hip and makes the right one by the circular shift.
-    pub const STUDY_DATA_LEG: Leg = Leg::Left;
-
-    /// "right" or "left".
-    pub fn name(self) -> &'static str {
-        match self {
-            Leg::Right => "right",
-            Leg::Left => "left",
-        }
-    }
-
-    /// The other leg.
-    pub fn other(self) -> Leg {
-        match self {
-            Leg::Right => Leg::Left,
-            Leg::Left => Leg::Right,
-        }
-    }
-}
-
 /// The fit of one joint's data.
 #[derive(Debug, Clone, Serialize)]
 pub struct JointFit {
@@ -164,9 +131,9 @@ pub struct JointFit {
     /// Fit the negated data, as the study did for the hip (theta4 = -series).
     pub negate: bool,
     /// A designed trajectory (`key-points`, degrees) fitted instead of the data column: resampled on
-    /// [`crate::gait::BEZIER_RESAMPLE_POINTS`] points over the stride (closed convention).
+    /// [`crate::math::gait::BEZIER_RESAMPLE_POINTS`] points over the stride (closed convention).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub key_points: Option<crate::gait::BezierCurve>,
+    pub key_points: Option<crate::math::gait::BezierCurve>,
 }
 
 /// The body the orthosis fits.
@@ -174,16 +141,6 @@ pub struct JointFit {
 pub struct BodySpec {
     /// Leg length from hip joint to sole, for the kinematic step length.
     pub leg_length_m: f64,
-}
-
-/// How the stride is sampled for synthesis.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Sampling {
-    /// t = i / N, i = 0..N-1 (the last sample is not t = 1).
-    Periodic,
-    /// t = i / (N - 1), i = 0..N-1, from t = 0 to t = 1 inclusive (the study's 101 samples).
-    Closed,
 }
 
 /// The hip cam's cam-modulated slider crank (brief section 3): the fields every cam has (`linkage`,
@@ -219,35 +176,6 @@ pub struct HipCamSpec {
     pub synthesis: CamSynthesisSpec,
 }
 
-/// The joint a cam-modulated slider crank drives.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Joint {
-    /// The hip: theta4 = hip flexion + crank offset (`[hip-cam]`).
-    Hip,
-    /// The knee: theta4 = knee flexion + crank offset (`[knee-cam]`).
-    Knee,
-}
-
-impl Joint {
-    /// "hip" or "knee".
-    pub fn name(self) -> &'static str {
-        match self {
-            Joint::Hip => "hip",
-            Joint::Knee => "knee",
-        }
-    }
-
-    /// Prefix of the cam stage's output files (`cam.json`, `cam_points_<leg>.csv`, `cam_profile_<leg>.svg`):
-    /// none for the hip, whose files keep their names, `knee_` for the knee.
-    pub fn file_prefix(self) -> &'static str {
-        match self {
-            Joint::Hip => "",
-            Joint::Knee => "knee_",
-        }
-    }
-}
-
 /// The samples and linkage of one cam-modulated slider crank (`[hip-cam]`, `[knee-cam]`).
 #[derive(Debug, Clone, Serialize)]
 pub struct CamLinkageSpec {
@@ -278,7 +206,7 @@ pub struct CamSynthesisSpec {
     pub rim_width_m: f64,
     /// The coupler and crank bars and the follower's moving mass (`[<cam>.links]`), for the linkage's
     /// inertia at the joint.
-    pub link_bars: crate::kinematics::LinkBars,
+    pub link_bars: crate::math::kinematics::LinkBars,
     /// Sampling rule: periodic t = i/N or the study's closed t = i/(N-1).
     pub sampling: Sampling,
     /// Newton's first guess for r2 at the first sample, m.
@@ -394,7 +322,7 @@ pub struct LoadCase {
     /// Optional CSV of the hip moment over the stride (`stride_fraction,hip_moment_n_m`).
     pub hip_moment_curve: Option<String>,
     /// The curve's samples (empty without a curve).
-    pub hip_moment_samples: Vec<crate::loads::MomentSample>,
+    pub hip_moment_samples: Vec<crate::core::loads::MomentSample>,
     /// Peak hip power.
     pub hip_power_peak_w: Option<f64>,
     /// Peak cam-follower contact force from the study's simulation.
@@ -410,8 +338,8 @@ pub struct LoadCase {
 
 impl LoadCase {
     /// The load case as the load history the strength checks and the optimizer read.
-    pub fn load_history(&self) -> crate::loads::LoadHistory {
-        use crate::loads::{HipMoment, LoadHistory, LoadSource};
+    pub fn load_history(&self) -> crate::core::loads::LoadHistory {
+        use crate::core::loads::{HipMoment, LoadHistory, LoadSource};
         let (source, hip_moment) =
             match (&self.hip_moment_curve, self.hip_moment_samples.is_empty()) {
                 (Some(file), false) => (
@@ -441,8 +369,8 @@ impl LoadCase {
     /// The load case's knee moment as the load history a knee cam's strength checks read: its
     /// `knee-moment-peak` at every phase (an envelope), when it states one. No follower force or power:
     /// the study's figures are the hip's.
-    pub fn knee_load_history(&self) -> Option<crate::loads::LoadHistory> {
-        use crate::loads::{HipMoment, LoadHistory, LoadSource};
+    pub fn knee_load_history(&self) -> Option<crate::core::loads::LoadHistory> {
+        use crate::core::loads::{HipMoment, LoadHistory, LoadSource};
         Some(LoadHistory {
             source: LoadSource::LoadCaseKneeEnvelope,
             hip_moment: HipMoment::Envelope {

@@ -6,10 +6,12 @@ use super::reader::Section;
 use super::strength_fields as sf;
 use super::types::*;
 use super::{DesignSource, SCHEMA_VERSION};
-use crate::gait::{
+use crate::core::legs::Leg;
+use crate::core::units::Dimension::*;
+use crate::math::gait::FitMethod;
+use crate::math::gait::{
     GaitTable, HarmonicSelection, PeriodConvention, StrideSampling, BEZIER_RESAMPLE_POINTS,
 };
-use crate::units::Dimension::*;
 use sha2::{Digest, Sha256};
 use toml::Table;
 
@@ -32,9 +34,9 @@ pub const OPTIMIZED_NAME_SUFFIX: &str = "_optimized";
 /// design's name must pass this check too) and export's `output::DRAWINGS_FOLDER_SUFFIX` (the optimized
 /// design's drawings have a folder of their own).
 pub const MAX_NAME_BYTES: usize = 255
-    - crate::output::FOLDER_NAME_EXTRA_BYTES
+    - crate::io::output::FOLDER_NAME_EXTRA_BYTES
     - OPTIMIZED_NAME_SUFFIX.len()
-    - crate::output::DRAWINGS_FOLDER_SUFFIX.len();
+    - crate::io::output::DRAWINGS_FOLDER_SUFFIX.len();
 
 /// Builds the checked design from a parsed table.
 pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, DesignError> {
@@ -131,7 +133,7 @@ fn gait_spec(root: &Section, source: &DesignSource, p: &mut Problems) -> Option<
         (DataSource::Winter, Some(GaitTable::winter()))
     } else {
         let path = source.base_dir.join(&data_text);
-        let kind = if crate::gait::data::is_storage_path(&path) {
+        let kind = if crate::math::gait::data::is_storage_path(&path) {
             DataSource::Storage
         } else {
             DataSource::Csv
@@ -436,14 +438,14 @@ fn hip_cam_spec(root: &Section, drive: &DriveCatalogs, p: &mut Problems) -> (Hip
             .then(|| c.positive("roller-width", Length, None, p)),
         follower_safety_factor: c.number(
             "follower-safety-factor",
-            Some(crate::strength::follower::DEFAULT_SAFETY_FACTOR),
+            Some(crate::math::strength::follower::DEFAULT_SAFETY_FACTOR),
             p,
         ),
         cam_material: sf::material(&c, "cam-material", sf::default_cam_material(), p),
         roller_material: sf::material(
             &c,
             "roller-material",
-            crate::strength::Material::bearing_steel(),
+            crate::math::strength::Material::bearing_steel(),
             p,
         ),
         shaft: sf::shaft(&c, p),
@@ -452,7 +454,7 @@ fn hip_cam_spec(root: &Section, drive: &DriveCatalogs, p: &mut Problems) -> (Hip
             Some(_) => None,
             None => c
                 .section("motor", false, p)
-                .map(|m| sf::motor(&m, crate::strength::MotorKind::Dc, p)),
+                .map(|m| sf::motor(&m, crate::math::strength::MotorKind::Dc, p)),
         },
         gearmotor: super::drive_fields::hip_gearmotor(&c, drive, p),
         synthesis: g.synthesis,
@@ -524,12 +526,12 @@ fn solver_spec(root: &Section, p: &mut Problems) -> SolverSpec {
         residual_tolerance_m: s.positive(
             "residual-tolerance",
             Length,
-            Some(crate::tolerance::LOOP_RESIDUAL_M),
+            Some(crate::core::tolerance::LOOP_RESIDUAL_M),
             p,
         ),
         max_iterations: s.integer(
             "max-iterations",
-            Some(crate::tolerance::LOOP_MAX_ITERATIONS as i64),
+            Some(crate::core::tolerance::LOOP_MAX_ITERATIONS as i64),
             1..=10_000,
             p,
         ) as u32,
@@ -590,8 +592,8 @@ fn load_case_spec(
     };
     if let Some(rel) = &lc.hip_moment_curve {
         let path = base_dir.join(rel);
-        match crate::input::read_text(&path) {
-            Ok(text) => match crate::loads::parse_hip_moment_csv(&text) {
+        match crate::io::input::read_text(&path) {
+            Ok(text) => match crate::core::loads::parse_hip_moment_csv(&text) {
                 Ok(s) => lc.hip_moment_samples = s,
                 Err(e) => p.push(
                     "load-case.hip-moment-curve",
@@ -659,7 +661,7 @@ fn foot_release_spec(
     };
     let motor_safety_factor = factor(
         "motor-safety-factor",
-        crate::strength::step_motor::STEP_MOTOR_SAFETY_FACTOR,
+        crate::math::strength::step_motor::STEP_MOTOR_SAFETY_FACTOR,
     );
     let worm_overload_safety_factor = factor("worm-overload-safety-factor", 2.0);
     f.finish(p);

@@ -24,7 +24,7 @@
 //! `TOLERANCE_SHARE`, a margin for the maximum falling between samples) is halved, until it fits or the
 //! interval is shorter than `MIN_INTERVAL` (then the fit fails with the place and the deviation).
 
-use crate::tolerance;
+use crate::core::tolerance;
 use nalgebra::Vector2;
 use std::f64::consts::TAU;
 

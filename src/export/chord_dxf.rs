@@ -9,8 +9,8 @@ use super::drawing::{Drawing, Entity, Layer};
 use super::profile::Curve;
 use super::sheet::{tolerance_text, CamSheet};
 use super::{DrawingUnits, ExportError};
-use crate::cam::CamSettings;
-use crate::trajectory::LegTrajectory;
+use crate::stages::cam::CamSettings;
+use crate::stages::trajectory::LegTrajectory;
 
 /// The chords of one curve of a leg's cam, metres.
 #[derive(Debug, Clone)]

@@ -2,7 +2,7 @@
 //! arc length, each with the flank's nominal surface normal, so the CMM can compensate its probe radius
 //! along it.
 //!
-//! **Arc length.** The exact flank P(t) ([`crate::cam::point_at`]) is sampled at `ARC_TABLE_SAMPLES`
+//! **Arc length.** The exact flank P(t) ([`crate::stages::cam::point_at`]) is sampled at `ARC_TABLE_SAMPLES`
 //! equal steps of t and its length tabulated as the sum of chords, s_j = sum |P(t_i) - P(t_{i-1})|
 //! (a chord of length c on radius R is shorter than its arc by c^3 / (24 R^2): below 1e-9 of the flank's
 //! length for these tables). The flank of length L gets n = max(3, round(L / spacing)) points at
@@ -17,14 +17,14 @@
 //!
 //! **File.** CSV, header `point,x_<u>,y_<u>,z_<u>,i,j,k`, one point per row counter-clockwise about the
 //! cam centre from the heel-strike (t = 0) point, coordinates in the drawing's units and the normal's
-//! direction cosines, every number with the chosen fixed decimals ([`crate::units::decimal`]).
+//! direction cosines, every number with the chosen fixed decimals ([`crate::core::units::decimal`]).
 
 use super::biarc::FitFailure;
 use super::profile::Curve;
 use super::DrawingUnits;
-use crate::cam::{point_at, CamSettings};
-use crate::trajectory::LegTrajectory;
-use crate::units::decimal::fixed;
+use crate::core::units::decimal::fixed;
+use crate::stages::cam::{point_at, CamSettings};
+use crate::stages::trajectory::LegTrajectory;
 
 /// Steps of t in the arc-length table.
 pub const ARC_TABLE_SAMPLES: usize = 20_000;

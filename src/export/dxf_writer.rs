@@ -14,7 +14,7 @@
 use super::biarc::Segment;
 use super::drawing::{Drawing, Entity, Layer, LinePattern};
 use super::{ContourForm, DrawingUnits, ExportError};
-use crate::trajectory::Leg;
+use crate::core::legs::Leg;
 use dxf::entities::{self as de, EntityType};
 use dxf::enums::{AcadVersion, Units};
 use dxf::tables::{Layer as DxfLayer, LineType};

@@ -8,8 +8,8 @@ use super::chord_dxf::{chord_curves, distance_to_polyline};
 use super::profile::Curve;
 use super::tests::reference;
 use super::*;
-use crate::gait::{fit_least_squares, GaitTable, PeriodConvention};
-use crate::trajectory::Leg;
+use crate::core::legs::Leg;
+use crate::math::gait::{fit_least_squares, GaitTable, PeriodConvention};
 
 /// Every chord's sagitta against the exact curve, measured at 20 000 points of the exact curve (each
 /// against the nearest chord), is within the chord tolerance; every vertex lies on the exact curve.
@@ -91,8 +91,8 @@ fn sldcrv_lines_are_the_synthesized_points() {
     for (line, p) in lines.iter().zip(points) {
         let xyz: Vec<f64> = line.split(' ').map(|c| c.parse().unwrap()).collect();
         assert_eq!(xyz.len(), 3);
-        assert!((xyz[0] * crate::units::INCH_M - p.outer_flank_m[0]).abs() < 2e-9);
-        assert!((xyz[1] * crate::units::INCH_M - p.outer_flank_m[1]).abs() < 2e-9);
+        assert!((xyz[0] * crate::core::units::INCH_M - p.outer_flank_m[0]).abs() < 2e-9);
+        assert!((xyz[1] * crate::core::units::INCH_M - p.outer_flank_m[1]).abs() < 2e-9);
         assert_eq!(xyz[2], 0.0);
     }
 }
@@ -120,7 +120,7 @@ fn device_motion_reads_back_as_the_hip_series() {
     }
     assert!(worst < 1e-5, "hip differs by {worst} deg");
     // The knee as the variant holds it: its series at the rows' stride fractions, or straight.
-    let knee = crate::trajectory::joint_trajectories(design, &design.gait.knee).unwrap();
+    let knee = crate::stages::trajectory::joint_trajectories(design, &design.gait.knee).unwrap();
     let knee = knee.leg(Leg::Right);
     let rows = table.joint("knee").unwrap();
     let cycle = table.column("cycle_percent").unwrap();

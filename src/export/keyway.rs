@@ -36,7 +36,7 @@ pub struct Keyway {
     pub top_from_center_m: f64,
 }
 
-const IN: f64 = crate::units::INCH_M;
+const IN: f64 = crate::core::units::INCH_M;
 const MM: f64 = 1e-3;
 
 /// ANSI B17.1 table 1, square keys: (shaft diameter over, up to and including, key width = height), in.
@@ -158,7 +158,7 @@ mod preferred_tests {
         let k = keyway_for_bore(KeyStandard::for_bore(0.022), 0.022).unwrap();
         assert_eq!(k.key, "6 x 6 mm");
         // Every preferred shaft size (the bore a design without a shaft diameter gets) is metric.
-        for d in crate::strength::shaft_sizes::preferred_diameters_m() {
+        for d in crate::math::strength::shaft_sizes::preferred_diameters_m() {
             assert_eq!(KeyStandard::for_bore(d), KeyStandard::Din6885, "{d}");
         }
     }

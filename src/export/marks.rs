@@ -4,7 +4,7 @@
 //!
 //! A cam's drawing answers for the cam's kinematic checks (pressure angle, flank curvature, transmission
 //! angle, ...), for the strength checks of the cam part itself when they were evaluated (the follower, the
-//! contact on the flanks, the cam shaft: [`crate::strength::CAM_PART_CHECKS`]), and for the bore it is
+//! contact on the flanks, the cam shaft: [`crate::math::strength::CAM_PART_CHECKS`]), and for the bore it is
 //! drawn with against the cam shaft's least diameter. The checks come from the analysis' rows
 //! ([`Analysis::owned_rows`]), the same rows `gaitcam check` and `run` report; a passing cam's drawing
 //! carries no mark and is unchanged.
@@ -12,12 +12,12 @@
 use super::biarc::V2;
 use super::drawing::{Drawing, Entity, Layer};
 use super::DrawingUnits;
-use crate::analysis::{Analysis, LoadStage, RowOwner};
-use crate::check::{Check, Sense};
-use crate::design::Joint;
-use crate::strength::is_cam_part_check;
-use crate::trajectory::Leg;
-use crate::units::DisplayUnit;
+use crate::core::check::{Check, Sense};
+use crate::core::legs::Joint;
+use crate::core::legs::Leg;
+use crate::core::units::DisplayUnit;
+use crate::math::strength::is_cam_part_check;
+use crate::stages::analysis::{Analysis, LoadStage, RowOwner};
 
 /// The heading of the mark.
 pub const NOT_FOR_MANUFACTURE: &str = "NOT FOR MANUFACTURE";

@@ -19,7 +19,7 @@
 //!
 //! Everything is a pure function of the design, the cam stage and its check results: identical input
 //! gives identical bytes (no dates, no random identifiers). Files are returned as bytes; the caller
-//! writes them as one set ([`crate::output::replace_folder`]). Conventions and CAD/CAM import:
+//! writes them as one set ([`crate::io::output::replace_folder`]). Conventions and CAD/CAM import:
 //! `docs/export.md`.
 
 pub mod biarc;
@@ -50,10 +50,12 @@ pub use profile::{fit_curve, Curve, FittedCurve};
 pub use sheet::{cam_drawing, CamSheet};
 pub use svg_writer::svg_string;
 
-use crate::cam::{CamLeg, CamStage};
-use crate::design::{Design, Joint};
-use crate::trajectory::{HipTrajectories, Leg, LegTrajectory};
-use crate::units::display_si;
+use crate::core::legs::Joint;
+use crate::core::legs::Leg;
+use crate::core::units::display_si;
+use crate::design::Design;
+use crate::stages::cam::{CamLeg, CamStage};
+use crate::stages::trajectory::{HipTrajectories, LegTrajectory};
 use biarc::FitFailure;
 use serde::Serialize;
 
@@ -72,7 +74,7 @@ impl DrawingUnits {
     pub fn per_metre(self) -> f64 {
         match self {
             DrawingUnits::Mm => 1e3,
-            DrawingUnits::In => 1.0 / crate::units::INCH_M,
+            DrawingUnits::In => 1.0 / crate::core::units::INCH_M,
         }
     }
 
@@ -176,7 +178,7 @@ impl Default for ExportOptions {
         ExportOptions {
             units: DrawingUnits::Mm,
             chordal_tolerance_m: 1e-5,
-            bore_diameter_m: 0.75 * crate::units::INCH_M,
+            bore_diameter_m: 0.75 * crate::core::units::INCH_M,
             keyway: KeyStandard::AnsiB17_1,
             contour: ContourForm::Arcs,
             formats: Formats::default(),
@@ -232,13 +234,13 @@ impl ExportOptions {
             CMM_SPACING_MIN_M,
             CMM_SPACING_MAX_M,
         )?;
-        if self.cmm_decimals > crate::units::decimal::MAX_DECIMALS {
+        if self.cmm_decimals > crate::core::units::decimal::MAX_DECIMALS {
             return Err(ExportError::Option {
                 field: "cmm_decimals",
                 value: f64::from(self.cmm_decimals),
                 reason: format!(
                     "must be at most {}, got {}",
-                    crate::units::decimal::MAX_DECIMALS,
+                    crate::core::units::decimal::MAX_DECIMALS,
                     self.cmm_decimals
                 ),
             });
@@ -481,7 +483,7 @@ pub fn export_cams(
 /// the title block when the cam fails a check of `checks` ([`marks`]), and the verdict.
 pub fn marked_cam_drawing(
     design: &Design,
-    settings: &crate::cam::CamSettings,
+    settings: &crate::stages::cam::CamSettings,
     traj: &LegTrajectory,
     cam: &CamLeg,
     checks: &DrawingChecks,
@@ -497,7 +499,7 @@ pub fn marked_cam_drawing(
 /// made (knee cams that cannot be made have no drawings; the run's summary says why).
 pub fn with_knee_cams(
     design: &Design,
-    knee: Option<&crate::analysis::KneeCams>,
+    knee: Option<&crate::stages::analysis::KneeCams>,
     checks: &DrawingChecks,
     options: &ExportOptions,
     mut hip: Export,

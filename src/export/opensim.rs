@@ -1,6 +1,6 @@
 //! The device's motion and hip moment as OpenSim Storage files, so the cam can be checked in an OpenSim
 //! (or gait2d) model: `device_motion.mot`, the joint angles the orthosis imposes over one stride, and
-//! `device_hip_moment.sto`, the hip moment the drive delivers. Format: [`crate::gait::storage`].
+//! `device_hip_moment.sto`, the hip moment the drive delivers. Format: [`crate::math::gait::storage`].
 //!
 //! Rows at the cam's stride fractions t (the design's samples, with t = 1 added when the sampling is
 //! periodic, so the file runs from one heel strike of the data leg to the next), time = t T (T the stride
@@ -17,17 +17,18 @@
 //!   series in normal walking and stands on the footplate (0) in every orthosis variant. Signs as in the
 //!   design's data (Winter: knee flexion and ankle dorsiflexion positive).
 //! - **Hip moment** (`hip_flexion_<data leg>_moment`, N*m, flexion positive): the design's load history
-//!   as the strength checks read it ([`crate::loads::HipMoment::moment_at_n_m`]), on the data leg's
+//!   as the strength checks read it ([`crate::core::loads::HipMoment::moment_at_n_m`]), on the data leg's
 //!   stride fraction. An envelope load case writes its peak at every row and says so on the name line.
 
 use super::ExportError;
-use crate::cam::{stride_fractions, CamSettings, CamStage};
+use crate::core::legs::Leg;
+use crate::core::loads::LegLoads;
+use crate::core::tolerance;
 use crate::design::Design;
-use crate::gait::storage::Storage;
-use crate::loads::LegLoads;
+use crate::math::gait::storage::Storage;
+use crate::stages::cam::{stride_fractions, CamSettings, CamStage};
+use crate::stages::trajectory::{joint_trajectories, HipTrajectories};
 use crate::study::{design_crank_branch, CamGuide, CamProfile, ForwardProblem};
-use crate::tolerance;
-use crate::trajectory::{joint_trajectories, HipTrajectories, Leg};
 
 /// File name of the joint motion.
 pub const MOTION_FILE: &str = "device_motion.mot";

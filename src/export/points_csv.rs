@@ -4,7 +4,7 @@
 //! 6 decimals of a degree), far below any machining or inspection resolution.
 
 use super::DrawingUnits;
-use crate::cam::CamLeg;
+use crate::stages::cam::CamLeg;
 
 /// Decimals of the cam angle in degrees.
 pub const ANGLE_DECIMALS: usize = 6;

@@ -2,16 +2,17 @@
 //! stride fraction, and their biarc chains.
 //!
 //! The exact point at any stride fraction t comes from the synthesis in closed form
-//! ([`crate::cam::point_at`]). The pitch curve's unit tangent T (direction of growing t) follows from the
+//! ([`crate::stages::cam::point_at`]). The pitch curve's unit tangent T (direction of growing t) follows from the
 //! flank construction itself: the inner flank is P + rho J T, so T = -J (P_inner - P) / rho. A flank is a
 //! true offset of the pitch curve, so where its regularity factor 1 -+ kappa rho is positive (no cusp,
 //! which the cam checks report) its tangent is T as well.
 
 use super::biarc::{fit_closed, max_joint_angle_rad, CurveSample, FitFailure, Segment, V2};
 use super::ExportError;
-use crate::cam::{point_at, CamPoint, CamSettings};
-use crate::tolerance;
-use crate::trajectory::{Leg, LegTrajectory};
+use crate::core::legs::Leg;
+use crate::core::tolerance;
+use crate::stages::cam::{point_at, CamPoint, CamSettings};
+use crate::stages::trajectory::LegTrajectory;
 use serde::Serialize;
 
 /// Which curve of the groove.

@@ -12,9 +12,9 @@ use super::drawing::{text_width, Drawing, Entity, Layer};
 use super::keyway::{keyway_for_bore, KeyStandard, Keyway};
 use super::profile::{fit_curve, Curve, FittedCurve};
 use super::{DrawingUnits, ExportError, ExportOptions};
-use crate::cam::{point_at, CamLeg, CamPoint, CamSettings};
 use crate::design::Design;
-use crate::trajectory::LegTrajectory;
+use crate::stages::cam::{point_at, CamLeg, CamPoint, CamSettings};
+use crate::stages::trajectory::LegTrajectory;
 use std::f64::consts::{PI, TAU};
 
 /// Lengths of the layout, metres (ISO 128 / ISO 3098 practice for a 1:1 part drawing).

@@ -9,9 +9,9 @@
 
 use super::profile::Curve;
 use super::DrawingUnits;
-use crate::cam::CamLeg;
-use crate::tolerance;
-use crate::units::decimal::fixed;
+use crate::core::tolerance;
+use crate::core::units::decimal::fixed;
+use crate::stages::cam::CamLeg;
 
 /// The file text of one curve of one leg's cam.
 pub fn sldcrv_text(cam: &CamLeg, curve: Curve, units: DrawingUnits) -> String {
@@ -28,7 +28,7 @@ pub fn sldcrv_text(cam: &CamLeg, curve: Curve, units: DrawingUnits) -> String {
 }
 
 /// The cam's points without a closed sampling's repeat of the first at t = 1.
-pub fn distinct_points(cam: &CamLeg) -> &[crate::cam::CamPoint] {
+pub fn distinct_points(cam: &CamLeg) -> &[crate::stages::cam::CamPoint] {
     let n = cam.points.len();
     match (cam.points.first(), cam.points.last()) {
         (Some(a), Some(b))

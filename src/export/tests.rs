@@ -7,9 +7,10 @@
 use super::biarc::{Segment, V2};
 use super::drawing::{Entity, Layer};
 use super::*;
-use crate::cam::{run_cam_stage, CamSettings, CamStage};
+use crate::core::legs::Leg;
 use crate::design::{load_design, Design, DesignSource};
-use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
+use crate::stages::cam::{run_cam_stage, CamSettings, CamStage};
+use crate::stages::trajectory::{hip_trajectories, HipTrajectories};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
@@ -437,7 +438,7 @@ fn each_cam_drawing_marks_its_own_legs_heel_strike() {
             .collect();
         assert_eq!(marks.len(), 1, "{leg:?}: {marks:?}");
         let own = traj.leg(leg).heel_strike_fraction;
-        let phi = crate::cam::point_at(&stage.settings, traj.leg(leg), own)
+        let phi = crate::stages::cam::point_at(&stage.settings, traj.leg(leg), own)
             .unwrap()
             .cam_angle_rad;
         assert!(same_line(marks[0].1, phi), "{leg:?}: {marks:?} vs {phi}");
@@ -464,7 +465,7 @@ fn a_failing_cam_is_drawn_with_the_not_for_manufacture_note() {
     let (design, traj, stage) = reference();
     let passed = all_passed(stage);
     let mut failing = passed.clone();
-    let angle = crate::check::Check::at_most(
+    let angle = crate::core::check::Check::at_most(
         "pressure_angle",
         34.85f64.to_radians(),
         30f64.to_radians(),

@@ -7,10 +7,9 @@
 //! with the method named [`GlobalMethod::Neighbours`].
 
 use super::multistart::run_from;
-use super::{
-    build_problem, GlobalMethod, LoadLimits, OptimizeError, OptimizeOutcome, OptimizeSpec,
-};
+use super::{build_problem, LoadLimits, OptimizeError, OptimizeOutcome, OptimizeSpec};
 use crate::design::Design;
+use crate::design::GlobalMethod;
 
 /// The normalised variables of an outcome's optimum (the start its neighbours take).
 pub fn optimum_point(spec: &OptimizeSpec, o: &OptimizeOutcome) -> Vec<f64> {
@@ -26,7 +25,7 @@ pub fn optimum_point(spec: &OptimizeSpec, o: &OptimizeOutcome) -> Vec<f64> {
 /// `from_design`, one after the other.
 pub fn optimize_from(
     design: &Design,
-    traj: &crate::trajectory::JointTrajectories,
+    traj: &crate::stages::trajectory::JointTrajectories,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
     starts: &[Vec<f64>],

@@ -4,8 +4,8 @@
 
 use super::sqp::SmoothProblem;
 use super::{build_problem, limits_from_checks, CamProblem, OptimizeSpec};
-use crate::analysis::Analysis;
 use crate::design::{load_design, DesignSource};
+use crate::stages::analysis::Analysis;
 use rand::{Rng, SeedableRng};
 
 /// The built-in design with all five continuous variables, the given overrides, and the analysis the

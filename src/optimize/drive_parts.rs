@@ -6,10 +6,10 @@
 //! on the starting design with the chosen roller, and holds for the optimum; the re-check confirms it.
 
 use super::OptimizeError;
-use crate::analysis::Analysis;
 use crate::design::Design;
-use crate::drive::parts::{foot_release_parts, hip_motor_part, PartChoice, PartRole};
-use crate::strength::hip_motor::HipDemand;
+use crate::math::strength::hip_motor::HipDemand;
+use crate::stages::analysis::Analysis;
+use crate::stages::drive::parts::{foot_release_parts, hip_motor_part, PartChoice, PartRole};
 
 /// The chosen parts for `roles`, and notes on the choice (a part no catalog entry can supply is kept as
 /// the design has it, and the note says so). The hip motor is chosen from the hip demand of the starting

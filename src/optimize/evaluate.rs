@@ -26,11 +26,12 @@
 //! |kappa| <= 1 / ((k + 1) rho_f).
 
 use super::samples::Samples;
-use super::Term;
-use crate::cam::geometry::{pitch_jet_at, pressure_angle_rad};
-use crate::cam::CamSettings;
-use crate::kinematics::{transmission_angle_rad, Real, SliderCrank};
-use crate::loads::{HipMoment, LegLoads};
+use crate::core::loads::{HipMoment, LegLoads};
+use crate::core::scalar::Real;
+use crate::design::ObjectiveTerm;
+use crate::math::kinematics::{transmission_angle_rad, SliderCrank};
+use crate::stages::cam::geometry::{pitch_jet_at, pressure_angle_rad};
+use crate::stages::cam::CamSettings;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::f64::consts::TAU;
@@ -171,7 +172,7 @@ impl ContactLimit {
         simulated_force_n: Option<f64>,
     ) -> Self {
         ContactLimit {
-            flat_track_force_n: crate::strength::hertz::flat_track_force_n(
+            flat_track_force_n: crate::math::strength::hertz::flat_track_force_n(
                 allowable_pa,
                 width_m,
                 roller_radius_m,
@@ -183,7 +184,7 @@ impl ContactLimit {
 }
 
 /// Per-sample values of one candidate, both legs concatenated: `f64`, or dual numbers carrying the
-/// exact derivatives with respect to the design variables (`kinematics::real`, `derivatives`).
+/// exact derivatives with respect to the design variables (`core::scalar`, `derivatives`).
 #[derive(Debug, Clone)]
 pub struct Evaluation<T = f64> {
     /// Constraint values g (<= 0 feasible), one per row.
@@ -239,7 +240,7 @@ pub fn evaluate(
     s: &CamSettings,
     samples: &Samples,
     limits: &LoadLimits,
-    terms: &[Term],
+    terms: &[ObjectiveTerm],
 ) -> Result<Evaluation, NoAssembly> {
     evaluate_candidate(s, &Candidate::of(s), samples, limits, terms)
 }
@@ -251,12 +252,12 @@ pub fn evaluate_candidate<T: Real>(
     p: &Candidate<T>,
     samples: &Samples,
     limits: &LoadLimits,
-    terms: &[Term],
+    terms: &[ObjectiveTerm],
 ) -> Result<Evaluation<T>, NoAssembly> {
     let link = &p.linkage;
     let rho_f = s.roller_radius_m;
     let k1 = s.limits.flank_curvature_ratio_min + 1.0;
-    let margin = 1.0 - crate::tolerance::ASSEMBLY_MARGIN;
+    let margin = 1.0 - crate::core::tolerance::ASSEMBLY_MARGIN;
     let guide = link.theta2_rad.sin_cos();
     let hip_on_guide = link.hip_on_guide_m();
     let cap = samples.len();
@@ -298,9 +299,9 @@ pub fn evaluate_candidate<T: Real>(
                 worst = worst.max(0.0);
                 continue;
             };
-            let lj = crate::kinematics::LoopJet {
-                r2_m: crate::kinematics::compose_jet(wrt_theta4.r2_m, hip),
-                theta3_rad: crate::kinematics::compose_jet(wrt_theta4.theta3_rad, hip),
+            let lj = crate::math::kinematics::LoopJet {
+                r2_m: crate::math::kinematics::compose_jet(wrt_theta4.r2_m, hip),
+                theta3_rad: crate::math::kinematics::compose_jet(wrt_theta4.theta3_rad, hip),
             };
             let r2 = lj.r2_m;
             let r2_phi = [r2[1] / TAU, r2[2] / (TAU * TAU)];
@@ -356,7 +357,7 @@ pub fn evaluate_candidate<T: Real>(
                 T::constant(hip[1] / period),
                 T::constant(hip[2] / (period * period)),
             );
-            let force = crate::strength::load_path::normal_force_magnitude_from_n(
+            let force = crate::math::strength::load_path::normal_force_magnitude_from_n(
                 sample.drive_moment_n_m(inertia),
                 link.r4_m,
                 cos_psi,
@@ -378,12 +379,12 @@ pub fn evaluate_candidate<T: Real>(
                     }
                 }
             }
-            let outer = crate::kinematics::real::norm(&outer_flank) + s.rim_width_m;
+            let outer = crate::core::scalar::norm(&outer_flank) + s.rim_width_m;
             for (j, term) in terms.iter().enumerate() {
                 ev.terms[j].push(match term {
-                    Term::CamSize => outer,
-                    Term::FollowerForce => force,
-                    Term::PressureAngle => alpha.abs(),
+                    ObjectiveTerm::CamSize => outer,
+                    ObjectiveTerm::FollowerForce => force,
+                    ObjectiveTerm::PressureAngle => alpha.abs(),
                 });
             }
         }
@@ -397,12 +398,13 @@ pub fn evaluate_candidate<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::Analysis;
-    use crate::cam::{run_cam_stage, stride_fractions};
+    use crate::core::legs::Leg;
     use crate::design::Design;
     use crate::design::{load_design, DesignSource};
-    use crate::drive::DriveStage;
-    use crate::trajectory::{hip_trajectories, HipTrajectories, Leg};
+    use crate::stages::analysis::Analysis;
+    use crate::stages::cam::{run_cam_stage, stride_fractions};
+    use crate::stages::drive::DriveStage;
+    use crate::stages::trajectory::{hip_trajectories, HipTrajectories};
 
     /// The reference design with a 3 mm guide offset (so that the offset terms count) and `more`
     /// overrides, its settings, trajectories, strength checks on the synthesized cams, the loads they
@@ -443,7 +445,7 @@ mod tests {
                     &s,
                     &Samples::new(&[traj.leg(leg)], &ts, &limits),
                     &limits,
-                    &[Term::FollowerForce],
+                    &[ObjectiveTerm::FollowerForce],
                 )
                 .unwrap();
                 let statics = drive.leg(leg).unwrap().hip_drive.normal_force_peak_n.value;
@@ -488,7 +490,7 @@ mod tests {
                 }
                 .with_loads(&loads);
                 let samples = Samples::new(&[traj.leg(leg)], &ts, &limits);
-                let ev = evaluate(&s, &samples, &limits, &[Term::CamSize]).unwrap();
+                let ev = evaluate(&s, &samples, &limits, &[ObjectiveTerm::CamSize]).unwrap();
                 let worst =
                     ev.g.iter()
                         .zip(&ev.groups)

@@ -11,13 +11,14 @@
 //! [`OptimizeSpec::joint`]: super::OptimizeSpec::joint
 
 use super::OptimizeError;
-use crate::analysis::Analysis;
-use crate::cam::CamSettings;
-use crate::design::{Design, Joint};
-use crate::drive::DriveStage;
-use crate::loads::LegLoads;
-use crate::strength::{FollowerCatalog, FollowerEntry, StrengthReport};
-use crate::trajectory::JointTrajectories;
+use crate::core::legs::Joint;
+use crate::core::loads::LegLoads;
+use crate::design::Design;
+use crate::math::strength::{FollowerCatalog, FollowerEntry, StrengthReport};
+use crate::stages::analysis::Analysis;
+use crate::stages::cam::CamSettings;
+use crate::stages::drive::DriveStage;
+use crate::stages::trajectory::JointTrajectories;
 use std::collections::BTreeMap;
 
 /// The error of a knee optimization on a design without a `[knee-cam]`.

@@ -3,10 +3,12 @@
 //! strength checks.
 
 use super::*;
-use crate::analysis::Analysis;
-use crate::cam::knee_tests::{forward_solve_error_rad, knee_design};
-use crate::cam::{run_cam_stage, CamSettings};
-use crate::trajectory::{knee_trajectories, Leg};
+use crate::core::legs::Leg;
+use crate::design::DesignVariable;
+use crate::stages::analysis::Analysis;
+use crate::stages::cam::knee_tests::{forward_solve_error_rad, knee_design};
+use crate::stages::cam::{run_cam_stage, CamSettings};
+use crate::stages::trajectory::knee_trajectories;
 
 fn quiet() -> Arc<dyn Fn(Progress) + Send + Sync> {
     Arc::new(|_| {})
@@ -31,9 +33,9 @@ fn the_knee_problem_reads_the_knee_cam_its_trajectories_and_its_checks() {
     assert_eq!(spec.variables.len(), 3, "the default r1, r3, r4");
     for b in &spec.variables {
         let v = match b.variable {
-            Variable::R1 => k.linkage.r1_m,
-            Variable::R3 => k.linkage.r3_m,
-            Variable::R4 => k.linkage.r4_m,
+            DesignVariable::R1 => k.linkage.r1_m,
+            DesignVariable::R3 => k.linkage.r3_m,
+            DesignVariable::R4 => k.linkage.r4_m,
             other => panic!("unexpected variable {other:?}"),
         };
         assert_eq!((b.lower, b.upper), (0.6 * v, 1.6 * v), "{:?}", b.variable);
@@ -129,7 +131,11 @@ fn the_knee_optimum_meets_every_knee_constraint_at_a_kkt_point() {
     let source = crate::design::DesignSource {
         name: "knee_release.toml".into(),
         base_dir: ".".into(),
-        text: include_str!("../../designs/knee_release.toml").into(),
+        text: include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/designs/knee_release.toml"
+        ))
+        .into(),
     };
     let (text, full) = recheck::write_and_recheck(&d, &a, &source, &[], &optimized).unwrap();
     let written = crate::design::load_design(
@@ -176,12 +182,12 @@ fn a_hip_only_design_has_no_knee_problem() {
 #[test]
 fn given_bounds_bound_the_hip_cam_alone() {
     let d = knee_design(&[r#"optimize.bounds.r1=["5 in", "9 in"]"#]).unwrap();
-    let inch = crate::units::INCH_M;
+    let inch = crate::core::units::INCH_M;
     let r1 = |s: &OptimizeSpec| {
         let b = s
             .variables
             .iter()
-            .find(|b| b.variable == Variable::R1)
+            .find(|b| b.variable == DesignVariable::R1)
             .unwrap();
         (b.lower, b.upper)
     };
@@ -191,7 +197,7 @@ fn given_bounds_bound_the_hip_cam_alone() {
     let knee = OptimizeSpec::for_joint(&d, Joint::Knee).unwrap();
     let k = d.knee_cam.as_ref().unwrap().geometry.linkage.r1_m;
     assert_eq!(r1(&knee), (0.6 * k, 1.6 * k));
-    assert_eq!(OptimizeSpec::hip_bounds_given(&d), vec![Variable::R1]);
+    assert_eq!(OptimizeSpec::hip_bounds_given(&d), vec![DesignVariable::R1]);
     let a = Analysis::full(&d).unwrap();
     let o = roller::optimize_design(&d, &a, &knee, quiet()).unwrap();
     assert!(

@@ -13,9 +13,10 @@
 
 use super::joint;
 use super::{ContactLimit, LoadLimits};
-use crate::analysis::Analysis;
-use crate::design::{Design, Joint};
-use crate::strength::FollowerSelection;
+use crate::core::legs::Joint;
+use crate::design::Design;
+use crate::math::strength::FollowerSelection;
+use crate::stages::analysis::Analysis;
 
 /// How the notes naming the source of each leg's loads begin (`optimize_text` prints them).
 pub const LOAD_NOTE: &str = "loads, ";
@@ -85,7 +86,7 @@ pub fn limits_of(design: &Design, start: &Analysis, joint: Joint) -> (LoadLimits
             let c = &design.hip_cam;
             // The allowable from the materials (the strength module's rule), the roller's width as the
             // follower check chose it (the design's, else its catalog entry's).
-            match crate::strength::contact::allowable_pa(&c.cam_material, &c.roller_material) {
+            match crate::math::strength::contact::allowable_pa(&c.cam_material, &c.roller_material) {
                 Some((allow, allowable_source)) => {
                     let compliance =
                         c.cam_material.compliance_per_pa() + c.roller_material.compliance_per_pa();
@@ -140,7 +141,8 @@ pub fn follower_force_limit(design: &Design, joint: Joint) -> (Option<f64>, Stri
     let sf = c.follower_safety_factor;
     let hardness = c.cam_material.hardness_hrc;
     let catalog = &design.catalog;
-    let capacity = |e| crate::strength::follower::rate_entry(catalog, e, hardness, 0.0).capacity_n;
+    let capacity =
+        |e| crate::math::strength::follower::rate_entry(catalog, e, hardness, 0.0).capacity_n;
     let (designation, diameter_m) = joint::roller(design, joint);
     if let Some(e) = catalog.entry_in_use(designation, diameter_m) {
         let cap = capacity(e);
@@ -188,7 +190,7 @@ pub fn follower_force_limit(design: &Design, joint: Joint) -> (Option<f64>, Stri
 #[cfg(test)]
 pub(crate) fn least_r2_by_hand<'a>(
     d: &Design,
-    reports: impl Iterator<Item = &'a crate::strength::StrengthReport>,
+    reports: impl Iterator<Item = &'a crate::math::strength::StrengthReport>,
     roller_diameter_m: f64,
 ) -> f64 {
     reports
@@ -256,7 +258,7 @@ mod tests {
         let entry = d.catalog.followers.last().unwrap();
         let with = crate::optimize::joint::with_follower(&d, Joint::Hip, entry);
         let (limits, _) = limits_from_checks(&with, &Analysis::full(&with).unwrap());
-        let own = crate::strength::follower::rate_entry(
+        let own = crate::math::strength::follower::rate_entry(
             &d.catalog,
             entry,
             d.hip_cam.cam_material.hardness_hrc,
@@ -282,7 +284,7 @@ mod tests {
                 );
                 assert_eq!(
                     r.shaft.diameter_source,
-                    crate::strength::shaft::DiameterSource::Selected
+                    crate::math::strength::shaft::DiameterSource::Selected
                 );
             }
             let (limits, _) = limits_from_checks(&d, &a);

@@ -37,18 +37,19 @@ mod knee_tests;
 pub use evaluate::{ContactLimit, Group, LoadLimits};
 pub use limits::{limits_from_checks, limits_of};
 pub use report::{CandidateReport, OptimizeOutcome, Status};
-pub use variables::{Bounded, Variable, VariableAccess};
+pub use variables::{Bounded, VariableAccess};
 
-use crate::cam::stride_fractions;
-use crate::design::{Design, Joint};
-use crate::trajectory::Leg;
+use crate::core::legs::Joint;
+use crate::core::legs::Leg;
+use crate::design::Design;
+use crate::design::DesignVariable;
+use crate::design::GlobalMethod;
+use crate::design::ObjectiveTerm;
+use crate::stages::cam::stride_fractions;
 use problem::CamProblem;
 use serde::Serialize;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
-
-pub use crate::design::GlobalMethod;
-pub use crate::design::ObjectiveTerm as Term;
 
 /// What to optimize and how.
 #[derive(Debug, Clone, Serialize)]
@@ -60,9 +61,9 @@ pub struct OptimizeSpec {
     /// Choose the roller follower from the catalog too (module `roller`).
     pub choose_roller: bool,
     /// Drive parts chosen from their catalogs (module `drive_parts`).
-    pub drive_parts: Vec<crate::drive::parts::PartRole>,
+    pub drive_parts: Vec<crate::stages::drive::parts::PartRole>,
     /// Objective terms with weights (one term with weight 1 for a plain objective).
-    pub terms: Vec<(Term, f64)>,
+    pub terms: Vec<(ObjectiveTerm, f64)>,
     /// Seed of the global phase.
     pub seed: u64,
     /// The global phase's method.
@@ -106,37 +107,37 @@ pub enum Progress {
 pub enum OptimizeError {
     /// The gait stage failed.
     #[error(transparent)]
-    Gait(#[from] crate::gait::GaitError),
+    Gait(#[from] crate::math::gait::GaitError),
     /// The global phase failed.
     #[error("{0}")]
     Global(String),
     /// A drive part could not be rated (bad input).
     #[error(transparent)]
-    Strength(#[from] crate::strength::StrengthError),
+    Strength(#[from] crate::math::strength::StrengthError),
     /// The specification is unusable.
     #[error("optimize: {0}")]
     Spec(String),
     /// The walking model could not be built.
     #[error("walking dynamics: {0}")]
-    Dynamics(#[from] crate::dynamics::DynamicsError),
+    Dynamics(#[from] crate::math::dynamics::DynamicsError),
 }
 
-impl From<crate::analysis::AnalysisError> for OptimizeError {
-    fn from(e: crate::analysis::AnalysisError) -> Self {
+impl From<crate::stages::analysis::AnalysisError> for OptimizeError {
+    fn from(e: crate::stages::analysis::AnalysisError) -> Self {
         match e {
-            crate::analysis::AnalysisError::Gait(e) => OptimizeError::Gait(e),
-            crate::analysis::AnalysisError::Strength(e) => OptimizeError::Strength(e),
-            crate::analysis::AnalysisError::Dynamics(e) => OptimizeError::Dynamics(e),
+            crate::stages::analysis::AnalysisError::Gait(e) => OptimizeError::Gait(e),
+            crate::stages::analysis::AnalysisError::Strength(e) => OptimizeError::Strength(e),
+            crate::stages::analysis::AnalysisError::Dynamics(e) => OptimizeError::Dynamics(e),
         }
     }
 }
 
 /// Typical size of each term, used to scale when the starting design does not assemble.
-pub(crate) fn nominal_scale(t: Term) -> f64 {
+pub(crate) fn nominal_scale(t: ObjectiveTerm) -> f64 {
     match t {
-        Term::CamSize => 0.1,
-        Term::FollowerForce => 1e4,
-        Term::PressureAngle => 0.5,
+        ObjectiveTerm::CamSize => 0.1,
+        ObjectiveTerm::FollowerForce => 1e4,
+        ObjectiveTerm::PressureAngle => 0.5,
     }
 }
 
@@ -159,10 +160,16 @@ impl OptimizeSpec {
             drive_parts: [
                 (
                     o.choose_foot_release_motor,
-                    crate::drive::parts::PartRole::FootReleaseMotor,
+                    crate::stages::drive::parts::PartRole::FootReleaseMotor,
                 ),
-                (o.choose_worm_set, crate::drive::parts::PartRole::WormSet),
-                (o.choose_hip_motor, crate::drive::parts::PartRole::HipMotor),
+                (
+                    o.choose_worm_set,
+                    crate::stages::drive::parts::PartRole::WormSet,
+                ),
+                (
+                    o.choose_hip_motor,
+                    crate::stages::drive::parts::PartRole::HipMotor,
+                ),
             ]
             .into_iter()
             .filter_map(|(on, role)| on.then_some(role))
@@ -198,7 +205,7 @@ impl OptimizeSpec {
 
     /// The variables whose bounds the design file gives (`[optimize.bounds]`): the hip cam's, which a
     /// knee optimization does not apply.
-    pub fn hip_bounds_given(d: &Design) -> Vec<Variable> {
+    pub fn hip_bounds_given(d: &Design) -> Vec<DesignVariable> {
         d.optimize
             .variables
             .iter()
@@ -215,7 +222,7 @@ pub fn build_problem(
     design: &Design,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
-    traj: &crate::trajectory::JointTrajectories,
+    traj: &crate::stages::trajectory::JointTrajectories,
 ) -> Result<(CamProblem, Vec<f64>), OptimizeError> {
     let base = joint::cam_settings(design, spec.joint)?;
     // t = 1 repeats t = 0 in a closed sampling: one constraint row per distinct phase.
@@ -250,7 +257,7 @@ pub fn build_problem(
 /// `limits`, without optimizing (`traj`: the trajectories of `spec.joint`, from its analysis).
 pub fn evaluate_start(
     design: &Design,
-    traj: &crate::trajectory::JointTrajectories,
+    traj: &crate::stages::trajectory::JointTrajectories,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
 ) -> Result<CandidateReport, OptimizeError> {
@@ -313,7 +320,7 @@ pub(crate) fn outcome_of_runs(
 /// design's analysis: `joint::trajectories`).
 pub fn optimize(
     design: &Design,
-    traj: &crate::trajectory::JointTrajectories,
+    traj: &crate::stages::trajectory::JointTrajectories,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
     progress: Arc<dyn Fn(Progress) + Send + Sync>,
@@ -351,7 +358,7 @@ pub fn optimize(
         .ok()
         .filter(|ev| {
             ev.g.iter()
-                .all(|g| *g <= crate::tolerance::CONSTRAINT_SATISFIED)
+                .all(|g| *g <= crate::core::tolerance::CONSTRAINT_SATISFIED)
         })
         .map(|ev| problem.objective(&ev));
     // (start index, the problem's evaluation count when the run began, the run)
@@ -362,8 +369,9 @@ pub fn optimize(
         if let Some((_, _, first)) = runs.first() {
             let settled = first.stop == sqp::SqpStop::Converged
                 && first.infeasibility <= tol
-                && start_objective
-                    .is_none_or(|f0| first.objective <= f0 + crate::tolerance::OBJECTIVE_NO_WORSE);
+                && start_objective.is_none_or(|f0| {
+                    first.objective <= f0 + crate::core::tolerance::OBJECTIVE_NO_WORSE
+                });
             if settled {
                 break;
             }

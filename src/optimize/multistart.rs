@@ -184,9 +184,9 @@ pub(super) mod tests {
     /// tolerance (1e-9 in scaled constraint units) leaves open: 1.7e-9 of the cam size at worst here.
     #[test]
     fn the_same_optimum_from_every_seed() {
-        use crate::analysis::Analysis;
         use crate::design::{load_design, DesignSource};
         use crate::optimize::{limits_from_checks, optimize, OptimizeSpec, Status};
+        use crate::stages::analysis::Analysis;
         let d = load_design(&DesignSource::builtin(), &[]).unwrap();
         let a = Analysis::full(&d).unwrap();
         let (limits, _) = limits_from_checks(&d, &a);

@@ -17,11 +17,13 @@ use super::continuation::{optimize_from, optimum_point};
 use super::roller::Optimized;
 use super::{
     joint, optimize, LoadLimits, OptimizeError, OptimizeOutcome, OptimizeSpec, Progress, Status,
-    Term, Variable,
 };
-use crate::analysis::Analysis;
-use crate::design::{Design, Joint};
-use crate::plot::{Chart, Series};
+use crate::core::legs::Joint;
+use crate::design::Design;
+use crate::design::DesignVariable;
+use crate::design::ObjectiveTerm;
+use crate::io::plot::{Chart, Series};
+use crate::stages::analysis::Analysis;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::Arc;
@@ -33,10 +35,10 @@ pub struct ParetoPoint {
     pub force_limit_n: f64,
     /// Cam outer radius, m; left out of the JSON (an empty CSV cell) when not evaluated (the point's
     /// linkage does not assemble).
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub cam_size_m: f64,
     /// Peak follower force, N; left out when not evaluated, as the cam size.
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub follower_force_n: f64,
     /// The variables (design-file key, SI value).
     pub variables: Vec<(&'static str, f64)>,
@@ -88,7 +90,7 @@ impl PointRecheck {
 pub fn design_with(
     design: &Design,
     joint: Joint,
-    values: &[(Variable, f64)],
+    values: &[(DesignVariable, f64)],
     first_pose: Option<(f64, f64)>,
 ) -> Design {
     let mut d = design.clone();
@@ -102,11 +104,11 @@ pub fn design_with(
     }
     for &(v, x) in values {
         match v {
-            Variable::R1 => linkage.r1_m = x,
-            Variable::R3 => linkage.r3_m = x,
-            Variable::R4 => linkage.r4_m = x,
-            Variable::GuideOffset => linkage.guide_offset_m = x,
-            Variable::CrankOffset => linkage.crank_offset_rad = x,
+            DesignVariable::R1 => linkage.r1_m = x,
+            DesignVariable::R3 => linkage.r3_m = x,
+            DesignVariable::R4 => linkage.r4_m = x,
+            DesignVariable::GuideOffset => linkage.guide_offset_m = x,
+            DesignVariable::CrankOffset => linkage.crank_offset_rad = x,
         }
     }
     d
@@ -125,7 +127,7 @@ pub fn pareto_of(
     let traj = joint::trajectories(start, spec.joint)?;
     let mut front = pareto_front(&optimized.design, traj, spec, &optimized.limits, points)?;
     front.par_iter_mut().for_each(|p| {
-        let values: Vec<(Variable, f64)> = spec
+        let values: Vec<(DesignVariable, f64)> = spec
             .variables
             .iter()
             .zip(&p.variables)
@@ -151,7 +153,7 @@ pub fn pareto_of(
     Ok(front)
 }
 
-fn term_value(o: &OptimizeOutcome, t: Term) -> f64 {
+fn term_value(o: &OptimizeOutcome, t: ObjectiveTerm) -> f64 {
     o.optimum
         .objective_terms
         .iter()
@@ -162,8 +164,8 @@ fn term_value(o: &OptimizeOutcome, t: Term) -> f64 {
 fn point(o: &OptimizeOutcome, eps: f64) -> ParetoPoint {
     ParetoPoint {
         force_limit_n: eps,
-        cam_size_m: term_value(o, Term::CamSize),
-        follower_force_n: term_value(o, Term::FollowerForce),
+        cam_size_m: term_value(o, ObjectiveTerm::CamSize),
+        follower_force_n: term_value(o, ObjectiveTerm::FollowerForce),
         variables: o
             .optimum
             .variables
@@ -183,19 +185,25 @@ fn point(o: &OptimizeOutcome, eps: f64) -> ParetoPoint {
 /// `traj`: the design's trajectories (from its analysis).
 pub fn pareto_front(
     design: &Design,
-    traj: &crate::trajectory::HipTrajectories,
+    traj: &crate::stages::trajectory::HipTrajectories,
     spec: &OptimizeSpec,
     limits: &LoadLimits,
     points: usize,
 ) -> Result<Vec<ParetoPoint>, OptimizeError> {
     let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
     // Both terms are tracked in every run; the weight of the force term is tiny in the size runs.
-    let with = |terms: Vec<(Term, f64)>| OptimizeSpec {
+    let with = |terms: Vec<(ObjectiveTerm, f64)>| OptimizeSpec {
         terms,
         ..spec.clone()
     };
-    let size_first = with(vec![(Term::CamSize, 1.0), (Term::FollowerForce, 0.0)]);
-    let force_first = with(vec![(Term::FollowerForce, 1.0), (Term::CamSize, 0.0)]);
+    let size_first = with(vec![
+        (ObjectiveTerm::CamSize, 1.0),
+        (ObjectiveTerm::FollowerForce, 0.0),
+    ]);
+    let force_first = with(vec![
+        (ObjectiveTerm::FollowerForce, 1.0),
+        (ObjectiveTerm::CamSize, 0.0),
+    ]);
     // The two ends (independent, seeded runs in parallel), then the points between them from the
     // least-force end up, each from the one before.
     let (smallest, least_force) = rayon::join(
@@ -204,8 +212,8 @@ pub fn pareto_front(
     );
     let (smallest, least_force) = (smallest?, least_force?);
     let (f_hi, f_lo) = (
-        term_value(&smallest, Term::FollowerForce),
-        term_value(&least_force, Term::FollowerForce),
+        term_value(&smallest, ObjectiveTerm::FollowerForce),
+        term_value(&least_force, ObjectiveTerm::FollowerForce),
     );
     let n = points.max(2);
     let mut previous = optimum_point(&force_first, &least_force);
@@ -320,9 +328,9 @@ pub fn pareto_chart(front: &[ParetoPoint], design: &str) -> Chart {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::Analysis;
     use crate::design::{load_design, DesignSource};
     use crate::optimize::limits_from_checks;
+    use crate::stages::analysis::Analysis;
 
     /// The continuation's inner points are as good as a full optimization (the design's multi-start)
     /// at the same force limit: the cam no larger than 1e-8 relative above it, and the force within
@@ -337,7 +345,10 @@ mod tests {
         assert_eq!(front.len(), 4);
         let quiet: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(|_| {});
         let size_first = OptimizeSpec {
-            terms: vec![(Term::CamSize, 1.0), (Term::FollowerForce, 0.0)],
+            terms: vec![
+                (ObjectiveTerm::CamSize, 1.0),
+                (ObjectiveTerm::FollowerForce, 0.0),
+            ],
             ..spec.clone()
         };
         for p in &front[1..3] {
@@ -355,7 +366,7 @@ mod tests {
                 ..limits.clone()
             };
             let full = optimize(&d, &a.trajectories, &size_first, &lim, quiet.clone()).unwrap();
-            let full_size = term_value(&full, Term::CamSize);
+            let full_size = term_value(&full, ObjectiveTerm::CamSize);
             assert!(
                 p.cam_size_m <= full_size * (1.0 + 1e-8),
                 "{} vs {full_size}",

@@ -14,7 +14,7 @@
 use super::evaluate::Candidate;
 use super::problem::CamProblem;
 use super::sqp::{self, SmoothProblem, SqpResult, SqpSettings};
-use crate::tolerance::{ASSEMBLY_MARGIN, PHASE_ONE_DEPTH};
+use crate::core::tolerance::{ASSEMBLY_MARGIN, PHASE_ONE_DEPTH};
 use std::sync::atomic::Ordering;
 
 /// The phase-one problem of a cam problem.
@@ -53,7 +53,7 @@ impl SmoothProblem for AssemblyProblem<'_> {
         let mut lo = vec![0.0; n];
         let mut hi = vec![1.0; n];
         lo.push(-PHASE_ONE_DEPTH);
-        hi.push(crate::tolerance::EPIGRAPH_MAX);
+        hi.push(crate::core::tolerance::EPIGRAPH_MAX);
         (lo, hi)
     }
 
@@ -85,9 +85,9 @@ pub fn assemble(problem: &CamProblem, xi: &[f64], settings: &SqpSettings) -> (Ve
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::Analysis;
     use crate::design::{load_design, DesignSource};
     use crate::optimize::{build_problem, limits_from_checks, OptimizeSpec};
+    use crate::stages::analysis::Analysis;
 
     /// From a corner of the box where the reference linkage does not close (the shortest coupler and
     /// the longest crank: |c| > r3), phase one reaches a point where the cam problem is defined at

@@ -15,10 +15,10 @@ use super::evaluate::{
 use super::samples::Samples;
 use super::sqp::{FirstOrder, SmoothProblem};
 use super::variables::{apply, Bounded, VariableAccess};
-use super::Term;
-use crate::cam::CamSettings;
-use crate::kinematics::real::{gradient, seeded, Dual};
-use crate::kinematics::Real;
+use crate::core::scalar::Real;
+use crate::core::scalar::{gradient, seeded, Dual};
+use crate::design::ObjectiveTerm;
+use crate::stages::cam::CamSettings;
 use nalgebra::{DMatrix, DVector};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -33,7 +33,7 @@ pub struct CamProblem {
     /// Load and strength limits.
     pub limits: LoadLimits,
     /// Objective terms and weights.
-    pub terms: Vec<(Term, f64)>,
+    pub terms: Vec<(ObjectiveTerm, f64)>,
     /// Scale of each term (its value at the start, or a typical size), SI.
     pub scales: Vec<f64>,
     /// Evaluations so far.
@@ -49,7 +49,7 @@ impl CamProblem {
     /// Evaluates the design part of a point.
     pub fn evaluate_design(&self, xi: &[f64]) -> Result<Evaluation, NoAssembly> {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
-        let terms: Vec<Term> = self.terms.iter().map(|(t, _)| *t).collect();
+        let terms: Vec<ObjectiveTerm> = self.terms.iter().map(|(t, _)| *t).collect();
         evaluate(&self.settings(xi), &self.samples, &self.limits, &terms)
     }
 
@@ -94,7 +94,7 @@ impl CamProblem {
             b.variable
                 .set_in(&mut cand, seeded(v, k, b.upper - b.lower));
         }
-        let terms: Vec<Term> = self.terms.iter().map(|(t, _)| *t).collect();
+        let terms: Vec<ObjectiveTerm> = self.terms.iter().map(|(t, _)| *t).collect();
         let ev = evaluate_candidate(&settings, &cand, &self.samples, &self.limits, &terms).ok()?;
         let dim = self.dimension();
         let rows = ev.g.len() + ev.terms.iter().map(Vec::len).sum::<usize>();
@@ -111,7 +111,7 @@ impl CamProblem {
                     jac[(i, n + j)] = -1.0;
                     g.push(v.value() / scale - z);
                 }
-                None => g.push(v.value() + crate::tolerance::CONSTRAINT_BACKOFF),
+                None => g.push(v.value() + crate::core::tolerance::CONSTRAINT_BACKOFF),
             }
         };
         for v in &ev.g {
@@ -143,7 +143,7 @@ impl SmoothProblem for CamProblem {
         let mut hi = vec![1.0; n];
         for _ in &self.terms {
             lo.push(0.0);
-            hi.push(crate::tolerance::EPIGRAPH_MAX);
+            hi.push(crate::core::tolerance::EPIGRAPH_MAX);
         }
         (lo, hi)
     }
@@ -181,7 +181,7 @@ impl SmoothProblem for CamProblem {
             .sum();
         let mut g: Vec<f64> =
             ev.g.iter()
-                .map(|v| v + crate::tolerance::CONSTRAINT_BACKOFF)
+                .map(|v| v + crate::core::tolerance::CONSTRAINT_BACKOFF)
                 .collect();
         for j in 0..self.terms.len() {
             g.extend(ev.terms[j].iter().map(|v| v / self.scales[j] - x[n + j]));

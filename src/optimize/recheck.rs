@@ -3,9 +3,9 @@
 //! starting design shows with the same value is marked *unchanged*: it does not depend on the
 //! optimizer's variables (the foot-release motor, say), so no choice of them can mend it.
 
-use crate::analysis::{Analysis, CheckRow};
-use crate::check::Check;
+use crate::core::check::Check;
 use crate::design::Design;
+use crate::stages::analysis::{Analysis, CheckRow};
 use serde::Serialize;
 
 /// One failing check of the optimized design.
@@ -39,11 +39,11 @@ pub struct Recheck {
 /// Every check row of the analysis `a`, or why its cams cannot be made: (the full diagnostic, the cause in a few
 /// words).
 fn all_checks(
-    a: Result<Analysis, crate::analysis::AnalysisError>,
+    a: Result<Analysis, crate::stages::analysis::AnalysisError>,
 ) -> Result<Vec<CheckRow>, (String, String)> {
     let a = a.map_err(|e| (e.to_string(), e.to_string()))?;
-    let cause = super::joint::cams_not_made(&a, crate::design::Joint::Hip).or_else(|| {
-        super::joint::cams_not_made(&a, crate::design::Joint::Knee)
+    let cause = super::joint::cams_not_made(&a, crate::core::legs::Joint::Hip).or_else(|| {
+        super::joint::cams_not_made(&a, crate::core::legs::Joint::Knee)
             .map(|c| format!("knee cam: {c}"))
     });
     a.check_rows().map_err(|e| (e.clone(), cause.unwrap_or(e)))
@@ -62,7 +62,7 @@ pub fn recheck_under_start_loads(start: &Analysis, optimized: &Design) -> Rechec
         start,
         all_checks(Analysis::with_loads(
             optimized,
-            &crate::analysis::Scope::full(),
+            &crate::stages::analysis::Scope::full(),
             start.trajectories.clone(),
             start.loads.clone(),
         )),
@@ -91,7 +91,7 @@ fn recheck_of(start: &Analysis, rows: Result<Vec<CheckRow>, (String, String)>) -
                     && b.id == check.id
                     && !b.pass
                     && (b.value - check.value).abs()
-                        <= crate::tolerance::UNCHANGED_RELATIVE
+                        <= crate::core::tolerance::UNCHANGED_RELATIVE
                             * check.value.abs().max(f64::MIN_POSITIVE)
             });
             RecheckFailure {

@@ -6,9 +6,10 @@ use super::evaluate::Group;
 use super::problem::CamProblem;
 use super::sqp::{SqpResult, SqpStop};
 use super::variables::VariableAccess;
-use super::{OptimizeError, OptimizeSpec, Term};
-use crate::cam::CamSettings;
+use super::{OptimizeError, OptimizeSpec};
 use crate::design::Design;
+use crate::design::ObjectiveTerm;
+use crate::stages::cam::CamSettings;
 use serde::Serialize;
 
 /// A variable's value.
@@ -32,9 +33,9 @@ pub struct VariableValue {
 #[derive(Debug, Clone, Serialize)]
 pub struct TermValue {
     /// The term.
-    pub term: Term,
+    pub term: ObjectiveTerm,
     /// Its peak over the cycle, SI; left out of the JSON when it overflowed (not evaluated).
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub value_si: f64,
     /// SI unit.
     pub unit: &'static str,
@@ -47,10 +48,10 @@ pub struct GroupValue {
     pub group: Group,
     /// Largest scaled constraint value max_i g_i (<= 0 satisfied); left out of the JSON when not
     /// evaluated (a linkage that does not assemble has no value: `assembles` is false).
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub worst_g: f64,
     /// Where (stride fraction); left out of the JSON when not evaluated.
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub at_stride_fraction: f64,
     /// Satisfied.
     pub satisfied: bool,
@@ -69,7 +70,7 @@ pub struct CandidateReport {
     pub objective_terms: Vec<TermValue>,
     /// Weighted scaled objective (1 = the starting design when it assembles); left out of the JSON when
     /// the linkage does not assemble (`assembles` is false) and it could not be evaluated.
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub objective_scaled: f64,
     /// Constraint groups.
     pub constraints: Vec<GroupValue>,
@@ -94,10 +95,10 @@ pub enum Status {
         most_violated: Group,
         /// Its scaled violation; left out of the JSON when not evaluated (the least infeasible point
         /// does not assemble: `most_violated` is `assembly`).
-        #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+        #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
         violation: f64,
         /// Where; left out of the JSON when not evaluated.
-        #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+        #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
         at_stride_fraction: f64,
     },
 }
@@ -111,10 +112,10 @@ pub struct HistoryRow {
     pub iteration: usize,
     /// Scaled objective (global: penalty cost); left out of the JSON (an empty CSV cell) when not
     /// evaluated (an iterate that does not assemble).
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub objective: f64,
     /// Largest constraint violation (global: not tracked, 0); left out when not evaluated.
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub infeasibility: f64,
     /// Model evaluations spent when this row was reached, counted from the start of the optimization
     /// (the same counter as the outcome's `evaluations`).
@@ -138,20 +139,20 @@ pub struct OptimizeOutcome {
     pub optimum: CandidateReport,
     /// KKT stationarity residual at the optimum (scaled units). The KKT residuals and the objective's
     /// change are left out of the JSON when not evaluated (no local run: the start does not assemble).
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub kkt_stationarity: f64,
     /// KKT feasibility residual max(0, g).
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub kkt_infeasibility: f64,
     /// KKT complementarity max |lambda g|.
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub kkt_complementarity: f64,
     /// Why the local phase stopped.
     pub local_stop: Option<SqpStop>,
     /// Local iterations.
     pub local_iterations: usize,
     /// Relative change of the scaled objective (negative: better).
-    #[serde(skip_serializing_if = "crate::output::finite::not_finite")]
+    #[serde(skip_serializing_if = "crate::io::output::finite::not_finite")]
     pub objective_change: f64,
     /// The history.
     pub history: Vec<HistoryRow>,
@@ -171,7 +172,7 @@ pub(super) fn candidate(problem: &CamProblem, xi: &[f64]) -> CandidateReport {
         .iter()
         .map(|b| {
             let v = b.variable.get(&s);
-            let tol = crate::tolerance::BOUND_ACTIVE * (b.upper - b.lower);
+            let tol = crate::core::tolerance::BOUND_ACTIVE * (b.upper - b.lower);
             VariableValue {
                 name: b.variable.key(),
                 value_si: v,
@@ -211,8 +212,8 @@ pub(super) fn candidate(problem: &CamProblem, xi: &[f64]) -> CandidateReport {
                         group: grp,
                         worst_g: g,
                         at_stride_fraction: t,
-                        satisfied: g <= crate::tolerance::CONSTRAINT_SATISFIED,
-                        active: g.abs() <= crate::tolerance::CONSTRAINT_ACTIVE,
+                        satisfied: g <= crate::core::tolerance::CONSTRAINT_SATISFIED,
+                        active: g.abs() <= crate::core::tolerance::CONSTRAINT_ACTIVE,
                     });
                 }
             }
@@ -389,8 +390,8 @@ pub fn history_csv(o: &OptimizeOutcome) -> String {
 /// The convergence of both phases against the model evaluations spent (the counter the console and
 /// `evaluations` report): the global phase's best penalty cost above, the SQP iterates' scaled objective and
 /// largest constraint violation below.
-pub fn history_charts(o: &OptimizeOutcome, design: &str) -> Vec<crate::plot::Chart> {
-    use crate::plot::{Chart, Series};
+pub fn history_charts(o: &OptimizeOutcome, design: &str) -> Vec<crate::io::plot::Chart> {
+    use crate::io::plot::{Chart, Series};
     let rows = |phase: &str, f: fn(&HistoryRow) -> f64| -> Vec<(f64, f64)> {
         o.history
             .iter()
@@ -409,9 +410,9 @@ pub fn history_charts(o: &OptimizeOutcome, design: &str) -> Vec<crate::plot::Cha
             title: format!(
                 "{design}: optimizer convergence, global phase ({}, seed {})",
                 match o.spec.global {
-                    super::GlobalMethod::Multistart => "multi-start SQP",
-                    super::GlobalMethod::Swarm => "particle swarm",
-                    super::GlobalMethod::Neighbours => "SQP from a neighbouring optimum",
+                    crate::design::GlobalMethod::Multistart => "multi-start SQP",
+                    crate::design::GlobalMethod::Swarm => "particle swarm",
+                    crate::design::GlobalMethod::Neighbours => "SQP from a neighbouring optimum",
                 },
                 o.seed
             ),
@@ -421,10 +422,9 @@ pub fn history_charts(o: &OptimizeOutcome, design: &str) -> Vec<crate::plot::Cha
                 Series::line("best cost so far", rows("global", |h| h.objective)),
                 Series::points(
                     match o.spec.global {
-                        super::GlobalMethod::Multistart | super::GlobalMethod::Neighbours => {
-                            "after each other start"
-                        }
-                        super::GlobalMethod::Swarm => "after each swarm iteration",
+                        crate::design::GlobalMethod::Multistart
+                        | crate::design::GlobalMethod::Neighbours => "after each other start",
+                        crate::design::GlobalMethod::Swarm => "after each swarm iteration",
                     },
                     rows("global", |h| h.objective),
                 ),
@@ -455,8 +455,8 @@ pub fn history_charts(o: &OptimizeOutcome, design: &str) -> Vec<crate::plot::Cha
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::Analysis;
     use crate::design::{load_design, DesignSource};
+    use crate::stages::analysis::Analysis;
 
     /// The convergence chart draws both phases against the evaluation counter the console reports.
     #[test]

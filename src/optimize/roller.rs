@@ -25,9 +25,10 @@ use super::{
     nominal_scale, optimize, CandidateReport, LoadLimits, OptimizeError, OptimizeOutcome,
     OptimizeSpec, Progress, Status,
 };
-use crate::analysis::Analysis;
-use crate::design::{Design, Joint};
-use crate::strength::FollowerEntry;
+use crate::core::legs::Joint;
+use crate::design::Design;
+use crate::math::strength::FollowerEntry;
+use crate::stages::analysis::Analysis;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::Arc;
@@ -73,7 +74,7 @@ pub struct Optimized {
     /// The starting design's roller diameter, m.
     pub start_roller_diameter_m: f64,
     /// The drive parts chosen from their catalogs (module `drive_parts`).
-    pub parts: Vec<crate::drive::parts::PartChoice>,
+    pub parts: Vec<crate::stages::drive::parts::PartChoice>,
     /// The strength limits the chosen roller's optimization honoured (from that design's checks): what a
     /// Pareto front of the same design starts from (`pareto::pareto_front`).
     pub limits: LoadLimits,
@@ -207,7 +208,7 @@ fn optimize_links(
         .filter(|_| spec.joint == Joint::Hip);
     let Some(selection) = super::limits::starting_selection(start, spec.joint).or_else(|| {
         fallback.map(|f| {
-            crate::strength::follower::select_follower(
+            crate::math::strength::follower::select_follower(
                 &design.catalog,
                 f,
                 design.hip_cam.follower_safety_factor,
@@ -296,7 +297,7 @@ fn optimize_links(
             for_limits.foot_release = None;
             let candidate = Analysis::with_loads(
                 &for_limits,
-                &crate::analysis::Scope::cams_and_strength(),
+                &crate::stages::analysis::Scope::cams_and_strength(),
                 start.trajectories.clone(),
                 start.loads.clone(),
             )?;
@@ -425,7 +426,7 @@ mod tests {
             lean.foot_release = None;
             let lean_analysis = Analysis::with_loads(
                 &lean,
-                &crate::analysis::Scope::cams_and_strength(),
+                &crate::stages::analysis::Scope::cams_and_strength(),
                 start.trajectories.clone(),
                 start.loads.clone(),
             )

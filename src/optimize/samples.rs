@@ -5,8 +5,8 @@
 //! the series and the curve give at each call.
 
 use super::evaluate::LoadLimits;
-use crate::loads::HipMomentAt;
-use crate::trajectory::LegTrajectory;
+use crate::core::loads::HipMomentAt;
+use crate::stages::trajectory::LegTrajectory;
 use std::f64::consts::TAU;
 
 /// One sample of one leg.
@@ -79,9 +79,9 @@ impl SamplePoint {
     /// The moment the cam must deliver here with the linkage's inertia moment `inertia_n_m`
     /// (`strength::load_path::drive_moment_at_n_m`), N*m; a leg without a load carries the inertia
     /// alone.
-    pub fn drive_moment_n_m<T: crate::kinematics::Real>(&self, inertia_n_m: T) -> T {
+    pub fn drive_moment_n_m<T: crate::core::scalar::Real>(&self, inertia_n_m: T) -> T {
         match self.load {
-            Some(load) => crate::strength::load_path::drive_moment_at_n_m(load, inertia_n_m),
+            Some(load) => crate::math::strength::load_path::drive_moment_at_n_m(load, inertia_n_m),
             None => inertia_n_m,
         }
     }
@@ -90,8 +90,9 @@ impl SamplePoint {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::core::legs::Leg;
     use crate::design::{load_design, DesignSource};
-    use crate::trajectory::{hip_trajectories, Leg};
+    use crate::stages::trajectory::hip_trajectories;
 
     /// Each cached value is what its source gives at the sample, bit for bit: the series' jet, the
     /// rotation and the load (here the load case's curve and the walking dynamics' curve).
@@ -99,7 +100,7 @@ mod tests {
     fn every_cached_value_is_its_source_at_the_sample() {
         let d = load_design(&DesignSource::builtin(), &[]).unwrap();
         let traj = hip_trajectories(&d).unwrap();
-        let a = crate::analysis::Analysis::full(&d).unwrap();
+        let a = crate::stages::analysis::Analysis::full(&d).unwrap();
         let limits = LoadLimits::default().with_loads(a.loads.loads().unwrap());
         let legs = [traj.leg(Leg::Right), traj.leg(Leg::Left)];
         let ts: Vec<f64> = (0..100).map(|i| i as f64 / 100.0).collect();
@@ -113,7 +114,7 @@ mod tests {
                 let inertia = 0.25;
                 assert_eq!(
                     p.drive_moment_n_m(inertia),
-                    crate::strength::load_path::drive_moment_n_m(m, t, inertia)
+                    crate::math::strength::load_path::drive_moment_n_m(m, t, inertia)
                 );
             }
         }

@@ -3,7 +3,8 @@
 use super::pareto::ParetoPoint;
 use super::recheck::Recheck;
 use super::roller::{Optimized, RollerTrial};
-use super::{OptimizeOutcome, Status, Term};
+use super::{OptimizeOutcome, Status};
+use crate::design::ObjectiveTerm;
 
 /// The optimizer's JSON report (`optimize.json` of `gaitcam run`; with the drive parts,
 /// `gaitcam optimize --format json`): the joint whose cam was optimized (`"hip"` or `"knee"`), notes,
@@ -25,21 +26,21 @@ pub fn optimize_json<'a>(
 }
 
 /// The optimizer's JSON report ([`optimize_json`]). Typed, so that every number in it reaches the guard
-/// on non-finite numbers ([`crate::output::finite`]); its fields in alphabetical order, as the JSON has
+/// on non-finite numbers ([`crate::io::output::finite`]); its fields in alphabetical order, as the JSON has
 /// always listed them.
 #[derive(Debug, serde::Serialize)]
 pub struct OptimizeJson<'a> {
     /// Problem evaluations over all candidate rollers.
     pub evaluations_all_rollers: usize,
     /// The joint whose cam was optimized.
-    pub joint: crate::design::Joint,
+    pub joint: crate::core::legs::Joint,
     /// Notes.
     pub notes: &'a [String],
     /// The outcome for the chosen roller.
     pub outcome: &'a OptimizeOutcome,
     /// The drive parts chosen (`gaitcam optimize` only).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub parts: Option<&'a Vec<crate::drive::parts::PartChoice>>,
+    pub parts: Option<&'a Vec<crate::stages::drive::parts::PartChoice>>,
     /// The full re-check of the optimized design.
     pub recheck: &'a Recheck,
     /// Every candidate roller.
@@ -65,9 +66,9 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
         .collect();
     // Which cam, where the design has two (a hip-only design's report reads as it always did).
     let cam = match (o.spec.joint, optimized.design.knee_cam.is_some()) {
-        (crate::design::Joint::Knee, _) => " the knee cam (the hip cam held)",
-        (crate::design::Joint::Hip, true) => " the hip cam (the knee cam held)",
-        (crate::design::Joint::Hip, false) => "",
+        (crate::core::legs::Joint::Knee, _) => " the knee cam (the hip cam held)",
+        (crate::core::legs::Joint::Hip, true) => " the hip cam (the knee cam held)",
+        (crate::core::legs::Joint::Hip, false) => "",
     };
     t.push_str(&format!(
         "optimize{cam}: minimise {} over {} (seed {}, {}, {} in the global phase)\n",
@@ -146,7 +147,7 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
             "no cam".to_string()
         }
     };
-    for term in Term::ALL {
+    for term in ObjectiveTerm::ALL {
         let a = o.start.objective_terms.iter().find(|x| x.term == term);
         let b = o.optimum.objective_terms.iter().find(|x| x.term == term);
         if let (Some(a), Some(b)) = (a, b) {
@@ -218,13 +219,13 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
             .constraints
             .iter()
             .find(|x| x.group == c.group)
-            .map(|x| crate::report::signed_g(x.worst_g))
+            .map(|x| crate::render::html::signed_g(x.worst_g))
             .unwrap_or_else(|| "-".into());
         t.push_str(&format!(
             "  {:<24} {:>12} {:>12}   {}{}\n",
             c.group.to_string(),
             a,
-            crate::report::signed_g(c.worst_g),
+            crate::render::html::signed_g(c.worst_g),
             if c.satisfied { "ok" } else { "VIOLATED" },
             if c.active {
                 ", active (limits the design)"
@@ -287,7 +288,7 @@ impl ObjectiveChange {
 /// be made (the reason instead), and the full re-check. `file` is the optimized design's file name.
 pub fn optimize_summary(optimized: &Optimized, full: &Recheck, file: &str) -> Vec<String> {
     let outcome = &optimized.outcome;
-    let show3 = |v: f64, unit: &str| crate::units::display_si(v, unit, 3);
+    let show3 = |v: f64, unit: &str| crate::core::units::display_si(v, unit, 3);
     let keys = outcome
         .spec
         .terms
@@ -316,7 +317,7 @@ pub fn optimize_summary(optimized: &Optimized, full: &Recheck, file: &str) -> Ve
     }
     // Each term from the start to the optimum (a weighted objective's terms one by one), then the
     // change of the objective itself.
-    let value = |c: &super::CandidateReport, term: Term| {
+    let value = |c: &super::CandidateReport, term: ObjectiveTerm| {
         c.objective_terms
             .iter()
             .find(|x| x.term == term)
@@ -537,14 +538,14 @@ fn recheck_text(full: &Recheck) -> String {
 
 /// A value in its display unit, four significant digits.
 fn show(v: f64, unit: &str) -> String {
-    crate::units::display_si(v, unit, 4)
+    crate::core::units::display_si(v, unit, 4)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::Analysis;
     use crate::design::{load_design, DesignSource};
+    use crate::stages::analysis::Analysis;
 
     /// The run's summary line gives no figure of a cam that cannot be made, at either end: the reason
     /// instead, and no change of the objective against it.

@@ -1,11 +1,12 @@
 //! The optimizer's design variables and how a vector of them changes the cam settings.
 
 use super::evaluate::Candidate;
-use crate::cam::CamSettings;
-use crate::kinematics::{Real, SliderCrank};
+use crate::core::scalar::Real;
+use crate::math::kinematics::SliderCrank;
+use crate::stages::cam::CamSettings;
 use serde::Serialize;
 
-pub use crate::design::DesignVariable as Variable;
+use crate::design::DesignVariable;
 
 /// Reading and writing a variable in a settings set, SI.
 pub trait VariableAccess {
@@ -15,7 +16,7 @@ pub trait VariableAccess {
     fn set(self, s: &mut CamSettings, v: f64);
 }
 
-impl VariableAccess for Variable {
+impl VariableAccess for DesignVariable {
     fn get(self, s: &CamSettings) -> f64 {
         let (mut linkage, mut offset) = (s.linkage, s.crank_offset_rad);
         *self.slot(&mut linkage, &mut offset)
@@ -26,7 +27,7 @@ impl VariableAccess for Variable {
     }
 }
 
-impl Variable {
+impl DesignVariable {
     /// The field of a linkage and crank offset (in any scalar) that the variable is: the one place
     /// that maps variables to fields.
     fn slot<'a, T>(
@@ -35,11 +36,11 @@ impl Variable {
         crank_offset_rad: &'a mut T,
     ) -> &'a mut T {
         match self {
-            Variable::R1 => &mut linkage.r1_m,
-            Variable::R3 => &mut linkage.r3_m,
-            Variable::R4 => &mut linkage.r4_m,
-            Variable::GuideOffset => &mut linkage.guide_offset_m,
-            Variable::CrankOffset => crank_offset_rad,
+            DesignVariable::R1 => &mut linkage.r1_m,
+            DesignVariable::R3 => &mut linkage.r3_m,
+            DesignVariable::R4 => &mut linkage.r4_m,
+            DesignVariable::GuideOffset => &mut linkage.guide_offset_m,
+            DesignVariable::CrankOffset => crank_offset_rad,
         }
     }
 
@@ -53,7 +54,7 @@ impl Variable {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Bounded {
     /// The variable.
-    pub variable: Variable,
+    pub variable: DesignVariable,
     /// Lower bound, SI.
     pub lower: f64,
     /// Upper bound, SI.

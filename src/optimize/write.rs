@@ -8,9 +8,9 @@ use super::joint;
 use super::roller::RollerTrial;
 use super::variables::VariableAccess;
 use super::OptimizeOutcome;
+use crate::core::units::{from_si, Dimension};
 use crate::design::Override;
-use crate::drive::parts::{PartChoice, PartRole};
-use crate::units::{from_si, Dimension};
+use crate::stages::drive::parts::{PartChoice, PartRole};
 
 /// Why the design file could not be rewritten.
 #[derive(Debug, thiserror::Error)]
@@ -145,7 +145,7 @@ pub fn optimized_design_text(
             v.decor_mut().set_suffix(comment);
         }
         set(&mut doc, &format!("{cam}.roller-diameter"), item)?;
-        if outcome.spec.joint == crate::design::Joint::Hip {
+        if outcome.spec.joint == crate::core::legs::Joint::Hip {
             set(
                 &mut doc,
                 "hip-cam.follower",
@@ -177,8 +177,8 @@ pub fn optimized_design_text(
     set(&mut doc, "name", toml_edit::value(name))?;
     // The knee cam's variables by their section (`knee-cam.r1`); the hip cam's as they always were.
     let of_cam = |key: &str| match outcome.spec.joint {
-        crate::design::Joint::Hip => key.to_string(),
-        crate::design::Joint::Knee => format!("{cam}.{key}"),
+        crate::core::legs::Joint::Hip => key.to_string(),
+        crate::core::legs::Joint::Knee => format!("{cam}.{key}"),
     };
     let chosen: Vec<String> = outcome
         .spec
@@ -305,7 +305,7 @@ pub fn relocate_paths(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::units::parse_si;
+    use crate::core::units::parse_si;
 
     /// Every number the writer can produce reads back through the loader's parser, to the value, with
     /// its sign: a subnormal r4 was written as "0.000000000 in".

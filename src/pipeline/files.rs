@@ -1,16 +1,18 @@
 //! The files of a run, stage by stage, as named byte buffers.
 
 use super::{OutputFile, RunError};
-use crate::analysis::KneeCams;
-use crate::cam::{cam_charts, points_csv, CamReport, CamStage, KneeCamReport};
-use crate::design::{Design, Joint};
-use crate::drive::DriveStage;
-use crate::plot::render_svg;
-use crate::trajectory::{fit_csv, hip_chart, FitSummary, HipTrajectories, Leg};
+use crate::core::legs::Joint;
+use crate::core::legs::Leg;
+use crate::design::Design;
+use crate::io::plot::render_svg;
+use crate::stages::analysis::KneeCams;
+use crate::stages::cam::{cam_charts, points_csv, CamReport, CamStage, KneeCamReport};
+use crate::stages::drive::DriveStage;
+use crate::stages::trajectory::{fit_csv, hip_chart, FitSummary, HipTrajectories};
 
-/// `value` as a JSON file, refused when a number in it is not finite ([`crate::output::finite`]).
+/// `value` as a JSON file, refused when a number in it is not finite ([`crate::io::output::finite`]).
 pub(super) fn json<T: serde::Serialize>(what: &str, value: &T) -> Result<Vec<u8>, RunError> {
-    let mut s = crate::output::json_document(what, value)?;
+    let mut s = crate::io::output::json_document(what, value)?;
     s.push('\n');
     Ok(s.into_bytes())
 }
@@ -201,7 +203,7 @@ pub(super) fn drive_files(
 /// design or the optimized design fails a check.
 pub(super) fn optimize_files(
     design: &Design,
-    analysis: &crate::analysis::Analysis,
+    analysis: &crate::stages::analysis::Analysis,
     source: &crate::design::DesignSource,
     overrides: &[crate::design::Override],
     out_dir: &std::path::Path,
@@ -228,7 +230,7 @@ pub(super) fn optimize_files(
     });
     out.push(OutputFile {
         name: "optimize_convergence.svg".into(),
-        bytes: crate::plot::render_svg_stack(&crate::optimize::report::history_charts(
+        bytes: crate::io::plot::render_svg_stack(&crate::optimize::report::history_charts(
             outcome,
             &design.name,
         ))?

@@ -2,7 +2,7 @@
 //! files it writes.
 //!
 //! All results are computed first and written afterwards as one folder, swapped in whole
-//! ([`crate::output::replace_folder`]): a run that fails or is killed part-way leaves the previous run's
+//! ([`crate::io::output::replace_folder`]): a run that fails or is killed part-way leaves the previous run's
 //! complete folder, and a run never leaves a file of an earlier run beside its own. Progress is reported
 //! through a callback; the library never prints.
 
@@ -10,16 +10,16 @@ mod files;
 pub mod studies;
 mod text;
 
-pub use crate::output::OutputFile;
+pub use crate::io::output::OutputFile;
 pub use text::run_text;
 
-use crate::analysis::{Analysis, AnalysisError, LoadStage};
-use crate::cam::CamStage;
 use crate::design::Design;
-use crate::output::{
+use crate::io::output::{
     check_folder_target, check_replaceable, refuse_inputs_inside, replace_folder, WriteError,
 };
-use crate::trajectory::HipTrajectories;
+use crate::stages::analysis::{Analysis, AnalysisError, LoadStage};
+use crate::stages::cam::CamStage;
+use crate::stages::trajectory::HipTrajectories;
 use std::path::{Path, PathBuf};
 
 /// Why a run stopped with an error (bad input or internal failure; exit code 2).
@@ -27,16 +27,16 @@ use std::path::{Path, PathBuf};
 pub enum RunError {
     /// The gait data could not be fitted.
     #[error("gait stage: {0}")]
-    Gait(#[from] crate::gait::GaitError),
+    Gait(#[from] crate::math::gait::GaitError),
     /// The walking model could not be built.
     #[error("walking dynamics: {0}")]
-    Dynamics(#[from] crate::dynamics::DynamicsError),
+    Dynamics(#[from] crate::math::dynamics::DynamicsError),
     /// The strength checks could not run (bad input).
     #[error("strength checks: {0}")]
-    Strength(#[from] crate::strength::StrengthError),
+    Strength(#[from] crate::math::strength::StrengthError),
     /// A chart could not be drawn.
     #[error(transparent)]
-    Plot(#[from] crate::plot::PlotError),
+    Plot(#[from] crate::io::plot::PlotError),
     /// The optimizer could not run.
     #[error(transparent)]
     Optimize(#[from] crate::optimize::OptimizeError),
@@ -51,10 +51,10 @@ pub enum RunError {
     Write(#[from] WriteError),
     /// The report could not be rendered (a bug).
     #[error(transparent)]
-    Report(#[from] crate::report::ReportError),
+    Report(#[from] crate::render::html::ReportError),
     /// A JSON document or CSV table would carry a non-finite number (a bug upstream).
     #[error(transparent)]
-    NonFinite(#[from] crate::output::NonFinite),
+    NonFinite(#[from] crate::io::output::NonFinite),
     /// Serialisation failed (a bug).
     #[error("internal error serialising {what}: {reason}")]
     Serialize {
@@ -65,11 +65,11 @@ pub enum RunError {
     },
 }
 
-impl From<crate::output::JsonError> for RunError {
-    fn from(e: crate::output::JsonError) -> Self {
+impl From<crate::io::output::JsonError> for RunError {
+    fn from(e: crate::io::output::JsonError) -> Self {
         match e {
-            crate::output::JsonError::NonFinite(e) => RunError::NonFinite(e),
-            crate::output::JsonError::Serialize { document, source } => RunError::Serialize {
+            crate::io::output::JsonError::NonFinite(e) => RunError::NonFinite(e),
+            crate::io::output::JsonError::Serialize { document, source } => RunError::Serialize {
                 what: document,
                 reason: source.to_string(),
             },
@@ -115,8 +115,8 @@ pub struct RunReport {
 
 /// Runs every stage on `design` and writes the results as the folder `out_dir`, replacing a previous
 /// run's folder there whole. Refused before any work: a folder that is not exactly a gaitcam run folder
-/// (a file of the user's, a changed file: [`crate::output::check_replaceable`]), and a folder that
-/// holds the design file or a file it reads ([`crate::output::refuse_inputs_inside`]).
+/// (a file of the user's, a changed file: [`crate::io::output::check_replaceable`]), and a folder that
+/// holds the design file or a file it reads ([`crate::io::output::refuse_inputs_inside`]).
 ///
 /// `source` and `overrides` are the design file and the `--set` overrides, from which the optimized
 /// design file is written.
@@ -142,19 +142,19 @@ pub fn run(
     // The PGO's walk: the one the loads came from, else (a load-case override) walked here.
     progress("walking dynamics");
     let dynamics = match &analysis.loads {
-        LoadStage::Simulated { walk, .. } => crate::dynamics::Outcome::Walked(walk.clone()),
+        LoadStage::Simulated { walk, .. } => crate::math::dynamics::Outcome::Walked(walk.clone()),
         LoadStage::NotWalking { divergence, .. } => {
-            crate::dynamics::Outcome::NotWalking(divergence.clone())
+            crate::math::dynamics::Outcome::NotWalking(divergence.clone())
         }
         LoadStage::Stated(_) | LoadStage::NotRun => {
             let mut d = design.clone();
             d.dynamics.variant = d.dynamics.pgo_variant;
-            crate::dynamics::simulate(&d)?
+            crate::math::dynamics::simulate(&d)?
         }
     };
     let variant = design.dynamics.pgo_variant.name();
     match &dynamics {
-        crate::dynamics::Outcome::Walked(sim) => {
+        crate::math::dynamics::Outcome::Walked(sim) => {
             let f = &sim.figures;
             summaries.push(format!(
                 "walking dynamics (the {variant} PGO): peak vertical ground force {:.1} N, stance {:.1} %, simulated step length at heel strike {:.1} mm, stride {}, slip {:.1} mm per stance, vertical force {:.3} body weights RMS from Winter's",
@@ -162,25 +162,25 @@ pub fn run(
                 f.stride_length_m.map_or("not evaluated".to_string(), |s| format!("{:.1} mm", 1e3 * s)),
                 1e3 * f.slip_per_stance_m, f.vertical_force_rms_vs_winter_bw
             ));
-            crate::output::check_json(
+            crate::io::output::check_json(
                 "dynamics/dynamics.json",
-                &crate::dynamics::report::json(&design.name, sim),
+                &crate::math::dynamics::report::json(&design.name, sim),
             )?;
-            for (name, bytes) in crate::dynamics::report::files(&design.name, sim)? {
+            for (name, bytes) in crate::math::dynamics::report::files(&design.name, sim)? {
                 outputs.push(OutputFile {
                     name: format!("dynamics/{name}"),
                     bytes,
                 });
             }
         }
-        crate::dynamics::Outcome::NotWalking(d) => {
+        crate::math::dynamics::Outcome::NotWalking(d) => {
             any_check_failed = true;
             summaries.push(format!(
                 "walking dynamics (the {variant} PGO): DOES NOT WALK: {d}"
             ));
         }
     }
-    summaries.extend(crate::analysis::loads::load_summary(&analysis));
+    summaries.extend(crate::stages::analysis::loads::load_summary(&analysis));
 
     // A PGO that does not walk gives no loads: the design cannot be sized, an infeasible design.
     let mut complete = !matches!(analysis.loads, LoadStage::NotWalking { .. });
@@ -201,7 +201,7 @@ pub fn run(
             if let Some(drive) = &analysis.drive {
                 any_check_failed |= !drive.all_pass;
                 files::drive_files(drive, &mut outputs, &mut summaries)?;
-                bore_diameter_m = crate::drive::bore_diameter_m(design, drive);
+                bore_diameter_m = crate::stages::drive::bore_diameter_m(design, drive);
             }
             progress("drawing the cams");
             let options = crate::export::ExportOptions {
@@ -239,7 +239,7 @@ pub fn run(
             any_check_failed = true;
             complete = false;
             summaries.push(format!("cam synthesis: INFEASIBLE: {infeasible}"));
-            let diag = crate::cam::infeasible_report(&design.name, infeasible);
+            let diag = crate::stages::cam::infeasible_report(&design.name, infeasible);
             outputs.push(OutputFile {
                 name: "cam.json".into(),
                 bytes: files::json("cam.json", &diag)?,
@@ -272,7 +272,7 @@ pub fn run(
     let source_name = Path::new(&source.name)
         .file_name()
         .map_or_else(|| source.name.clone(), |n| n.to_string_lossy().into_owned());
-    let view = crate::report::ReportView::new(&crate::report::ReportInput {
+    let view = crate::render::html::ReportView::new(&crate::render::html::ReportInput {
         design,
         source_name: &source_name,
         analysis: &analysis,
@@ -284,16 +284,16 @@ pub fn run(
         files: &outputs,
         stage_summaries: &summaries,
     });
-    let html = crate::report::render(&view)?;
+    let html = crate::render::html::render(&view)?;
     outputs.push(OutputFile {
-        name: crate::report::REPORT_FILE.into(),
+        name: crate::render::html::REPORT_FILE.into(),
         bytes: html.into_bytes(),
     });
 
     progress("writing files");
     // The boundary: no table leaves with a non-finite cell (the JSON documents were checked as made).
     for file in outputs.iter().filter(|f| f.name.ends_with(".csv")) {
-        crate::output::check_csv(&file.name, &String::from_utf8_lossy(&file.bytes))?;
+        crate::io::output::check_csv(&file.name, &String::from_utf8_lossy(&file.bytes))?;
     }
     let about = format!("design {}, hash {}", design.name, design.content_hash);
     let written = replace_folder(out_dir, &outputs, &about)?;
@@ -325,9 +325,12 @@ mod tests {
         let source = DesignSource::builtin();
         let design = load_design(&source, &[]).unwrap();
         let dir = tempfile::tempdir().unwrap();
-        let before = crate::cam::legs_synthesized_on_this_thread();
+        let before = crate::stages::cam::legs_synthesized_on_this_thread();
         let report = run(&design, &source, &[], &dir.path().join("out"), &mut |_| {}).unwrap();
         assert!(report.complete);
-        assert_eq!(crate::cam::legs_synthesized_on_this_thread() - before, 4);
+        assert_eq!(
+            crate::stages::cam::legs_synthesized_on_this_thread() - before,
+            4
+        );
     }
 }

@@ -8,18 +8,18 @@
 
 use super::files::json;
 use super::OutputFile;
-use crate::analysis::Analysis;
-use crate::cam::CamSettings;
+use crate::core::units::display;
 use crate::design::Design;
+use crate::io::plot::render_svg;
 use crate::optimize::pareto::{pareto_chart, pareto_of, ParetoPoint};
 use crate::optimize::roller::Optimized;
 use crate::optimize::{OptimizeSpec, Status};
-use crate::plot::render_svg;
+use crate::stages::analysis::Analysis;
+use crate::stages::cam::CamSettings;
 use crate::study::StudyVariable;
 use crate::study::{
     step_length_study, step_length_svg, JointCams, StepLengthSettings, StepLengthStudy,
 };
-use crate::units::display;
 
 /// Designs on a run's Pareto front, each a whole optimization (`gaitcam optimize --pareto N` draws
 /// more): 5 keep the run's added time near 2 s (docs/performance.md).
@@ -33,7 +33,9 @@ pub const RUN_STEP_LENGTH_VARIABLE: StudyVariable = StudyVariable::R4;
 /// and the design itself, m.
 pub const RUN_STEP_LENGTH_OFFSETS_M: [f64; 5] = [-0.005, -0.002, 0.0, 0.002, 0.005];
 
-pub use crate::report::studies::{PARETO_JSON, PARETO_SVG, STEP_LENGTH_JSON, STEP_LENGTH_SVG};
+pub use crate::render::html::studies::{
+    PARETO_JSON, PARETO_SVG, STEP_LENGTH_JSON, STEP_LENGTH_SVG,
+};
 
 /// What a run's studies made, or why each could not be made.
 #[derive(Debug, Clone)]
@@ -155,7 +157,7 @@ fn step_length_files(
         variable: RUN_STEP_LENGTH_VARIABLE,
         offsets_m: RUN_STEP_LENGTH_OFFSETS_M.to_vec(),
         toe_off_fraction: design.gait.toe_off_fraction,
-        joint: crate::design::Joint::Hip,
+        joint: crate::core::legs::Joint::Hip,
     };
     let study = step_length_study(design, hip, knee, &settings).map_err(|e| e.to_string())?;
     let svg = step_length_svg(&study).map_err(|e| e.to_string())?;

@@ -28,9 +28,9 @@ use std::f64::consts::{PI, TAU};
 use rustfft::num_complex::Complex;
 use rustfft::FftPlanner;
 
-use crate::cam::CamLeg;
-use crate::tolerance;
-use crate::units::{to_si, Dimension};
+use crate::core::tolerance;
+use crate::core::units::{to_si, Dimension};
+use crate::stages::cam::CamLeg;
 
 /// Why samples cannot make a cam profile (bad input).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -415,7 +415,7 @@ impl CamProfile {
                 Err(ProfileError::CellOutOfRange {
                     line,
                     column: name.to_string(),
-                    text: crate::units::excerpt(record.get(col).unwrap_or("")),
+                    text: crate::core::units::excerpt(record.get(col).unwrap_or("")),
                     allowed: if si.is_finite() {
                         allowed
                     } else {

@@ -1,10 +1,10 @@
-//! SVG plots of the studies (`crate::plot`): the step-length study's hip (and knee) curves, raw and
+//! SVG plots of the studies (`crate::io::plot`): the step-length study's hip (and knee) curves, raw and
 //! aligned, one series per offset; a four-bar drive against its target.
 
 use super::four_bar_drive::DriveComparison;
 use super::step_length::{LegResult, StepLengthStudy, StepLengthVariant};
-use crate::plot::{render_svg_stack, Chart, PlotError, Series};
-use crate::trajectory::Leg;
+use crate::core::legs::Leg;
+use crate::io::plot::{render_svg_stack, Chart, PlotError, Series};
 
 /// The step-length study's curves: for each leg, the raw and the aligned hip angle over the stride, one
 /// series per solved offset and the design's curve dashed; four charts stacked in one SVG. A zero

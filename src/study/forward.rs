@@ -21,11 +21,11 @@ use std::f64::consts::TAU;
 use serde::Serialize;
 
 use super::cam_profile::CamProfile;
-use crate::kinematics::{
+use crate::core::tolerance;
+use crate::math::kinematics::{
     wrap_angle_rad, AssemblyFailure, CrankBranch, ForwardFailure, ForwardGuess, GeometryError,
     LoopFailure, NewtonSettings, SliderCrank,
 };
-use crate::tolerance;
 
 /// The guide a cam was made for: where its heel-strike mark is and along which line r2 is measured.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -419,10 +419,10 @@ impl ForwardReport {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::Branch;
+    use crate::math::kinematics::Branch;
     use std::f64::consts::PI;
 
-    const IN: f64 = crate::units::INCH_M;
+    const IN: f64 = crate::core::units::INCH_M;
 
     fn reference() -> SliderCrank {
         SliderCrank {

@@ -17,11 +17,11 @@ use std::f64::consts::TAU;
 use serde::Serialize;
 
 use super::StudyError;
-use crate::kinematics::{
+use crate::core::tolerance;
+use crate::math::kinematics::{
     golden_section_min, wrap_angle_rad, AssemblyFailure, FourBar, FourBarPose, GrashofClass,
 };
-use crate::tolerance;
-use crate::trajectory::LegTrajectory;
+use crate::stages::trajectory::LegTrajectory;
 
 /// Phases tried by the fit's scan over one revolution (0.5 deg apart): fine enough that the best scan
 /// interval holds the global least-squares phase of any drive whose error is smooth in the phase.
@@ -328,7 +328,7 @@ pub fn fit_phase(drive: &FourBarDrive, target: &FourBarTarget) -> Result<FourBar
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::FourBarBranch;
+    use crate::math::kinematics::FourBarBranch;
 
     /// A crank-rocker (Grashof, crank shortest): 100, 25, 90, 60 mm.
     fn drive() -> FourBarDrive {

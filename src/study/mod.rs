@@ -43,8 +43,8 @@ pub use text::{
     step_length_csv, step_length_text,
 };
 
-use crate::kinematics::{AssemblyFailure, GeometryError};
-use crate::trajectory::Leg;
+use crate::core::legs::Leg;
+use crate::math::kinematics::{AssemblyFailure, GeometryError};
 
 /// Bad input to a study (exit 2 from the CLI); outcomes such as "no assembly" are values in the reports.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -96,15 +96,15 @@ pub enum StudyError {
     NoKneeCam,
     /// The walking model's body (the thigh length of the knee-flexed step length) cannot be built.
     #[error("knee-flexed step length: {0}")]
-    Body(crate::dynamics::body::BodyError),
+    Body(crate::math::dynamics::body::BodyError),
 }
 
 /// A JSON value of one joint's figures with its names saying the joint: every object key with the word
 /// `hip` (`hip_min_deg`, `aligned_hip_at_toe_off_deg`) gets the joint's name instead (`knee_min_deg`).
 /// The hip's own values are returned unchanged, so hip outputs keep their names.
-pub fn joint_named(value: serde_json::Value, joint: crate::design::Joint) -> serde_json::Value {
+pub fn joint_named(value: serde_json::Value, joint: crate::core::legs::Joint) -> serde_json::Value {
     use serde_json::Value;
-    if joint == crate::design::Joint::Hip {
+    if joint == crate::core::legs::Joint::Hip {
         return value;
     }
     let key = |k: String| {

@@ -4,7 +4,7 @@
 //!
 //! **Events.** The data leg's heel strike (`[gait] data-leg`, the study's left) is t = 0; the other leg's
 //! is half a stride later, exactly where its series is the data leg's series at heel strike
-//! ([`crate::trajectory::LegTrajectory::heel_strike_fraction`]): t_L = -dt mod 1 for a design whose left leg is
+//! ([`crate::stages::trajectory::LegTrajectory::heel_strike_fraction`]): t_L = -dt mod 1 for a design whose left leg is
 //! the right one shifted by dt (`phase-shift`), t_L = -s / N mod 1 for the study's circular shift of s of
 //! N samples (`sample-shift`; 26/51 = 0.5098 for the thesis design). Toe-off is at t_HS + f_TO, with
 //! f_TO the stance fraction (default `WINTER_TOE_OFF_FRACTION`).
@@ -37,11 +37,13 @@ use serde::Serialize;
 use super::cam_profile::CamProfile;
 use super::forward::{design_crank_branch, CamGuide, ForwardCurve, ForwardProblem, ForwardStop};
 use super::StudyError;
-use crate::cam::{stride_fractions, CamLeg, CamSettings, CamStage};
-use crate::design::{Design, Joint};
-use crate::dynamics::body::{hanavan_body, Body};
-use crate::kinematics::{CrankBranch, NewtonSettings, SliderCrank};
-use crate::trajectory::{JointTrajectories, Leg, LegTrajectory};
+use crate::core::legs::Joint;
+use crate::core::legs::Leg;
+use crate::design::Design;
+use crate::math::dynamics::body::{hanavan_body, Body};
+use crate::math::kinematics::{CrankBranch, NewtonSettings, SliderCrank};
+use crate::stages::cam::{stride_fractions, CamLeg, CamSettings, CamStage};
+use crate::stages::trajectory::{JointTrajectories, LegTrajectory};
 
 /// Toe-off of natural-cadence walking at 62 % of the stride (stance phase about 60 to 62 %, Winter,
 /// *The Biomechanics and Motor Control of Human Gait*, 1991). Default of `StepLengthSettings`.
@@ -864,7 +866,7 @@ fn solve_leg(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::Branch;
+    use crate::math::kinematics::Branch;
 
     fn link() -> SliderCrank {
         SliderCrank {

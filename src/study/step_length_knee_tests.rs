@@ -4,8 +4,8 @@
 //! knee design's study against the same design without its knee cam.
 
 use super::*;
-use crate::analysis::{Analysis, Scope};
 use crate::design::{load_design, DesignSource};
+use crate::stages::analysis::{Analysis, Scope};
 
 /// The forward solve of an unchanged linkage returns the fit to this, in radians (issue 17).
 const ROUND_TRIP_RAD: f64 = 1e-9;
@@ -14,7 +14,11 @@ fn knee_design() -> Design {
     let src = DesignSource {
         name: "knee_release.toml".into(),
         base_dir: ".".into(),
-        text: include_str!("../../designs/knee_release.toml").into(),
+        text: include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/designs/knee_release.toml"
+        ))
+        .into(),
     };
     load_design(&src, &[]).unwrap()
 }
@@ -119,7 +123,7 @@ fn unchanged_knee_linkage_reproduces_the_knee_fit() {
     assert_eq!(k.thigh_length_m, body.thigh.length_m);
     // 15.1 in at the table's 1.755 m stature (data/hanavan_50th_percentile_male.csv).
     assert!(
-        (k.thigh_length_m - 15.1 * crate::units::INCH_M * d.dynamics.stature_m / 1.755).abs()
+        (k.thigh_length_m - 15.1 * crate::core::units::INCH_M * d.dynamics.stature_m / 1.755).abs()
             < 1e-12
     );
     assert_eq!(k.below_knee_length_m, s.leg_length_m - k.thigh_length_m);
@@ -171,8 +175,8 @@ fn unchanged_knee_linkage_reproduces_the_knee_fit() {
     );
 }
 
-fn knee_trajectories_of(d: &Design) -> crate::trajectory::JointTrajectories {
-    crate::trajectory::knee_trajectories(d).unwrap()
+fn knee_trajectories_of(d: &Design) -> crate::stages::trajectory::JointTrajectories {
+    crate::stages::trajectory::knee_trajectories(d).unwrap()
 }
 
 /// A changed knee crank r4: the hips are the design's (their linkage kept), the knee curves move, each
@@ -199,7 +203,8 @@ fn changed_knee_crank_moves_the_knee_curve_and_the_step_length() {
     let knee_settings = CamSettings::knee(&d).unwrap();
     assert_eq!(s.design_value_m, knee_settings.linkage.r4_m);
     let knee_cams =
-        crate::cam::run_cam_stage(&knee_settings, &knee_trajectories_of(&d), &Leg::BOTH).unwrap();
+        crate::stages::cam::run_cam_stage(&knee_settings, &knee_trajectories_of(&d), &Leg::BOTH)
+            .unwrap();
     let zero = &s.variants[1];
     let flexed = |v: &StepLengthVariant| {
         v.knee

@@ -3,9 +3,9 @@
 use super::{
     DriveComparison, ForwardReport, FourBarDrive, HipFigures, KneeStepLength, StepLengthStudy,
 };
-use crate::design::Joint;
-use crate::kinematics::SliderCrank;
-use crate::trajectory::Leg;
+use crate::core::legs::Joint;
+use crate::core::legs::Leg;
+use crate::math::kinematics::SliderCrank;
 
 /// A step-length study for people: the design's figures, then one row per offset (or its failures).
 pub fn step_length_text(s: &StepLengthStudy) -> String {
@@ -264,7 +264,7 @@ pub fn forward_text(
         report.hip_min_deg,
         report.hip_max_deg,
         report.hip_range_deg,
-        crate::units::display_si(report.max_deviation_from_design_rad, "rad", 4),
+        crate::core::units::display_si(report.max_deviation_from_design_rad, "rad", 4),
         100.0 * report.max_deviation_at_stride_fraction,
         report.newton_iterations_max
     )

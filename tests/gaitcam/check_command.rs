@@ -98,7 +98,7 @@ fn cam_check_and_export_follow_one_exit_code_rule() {
 /// to hold the 2200 N test load is its own check with its own text, and the running and starting torques
 /// stay what they are: less friction never shows more driving torque. Hand figures: holding
 /// 42.87 x eta_b 0.688764 / 20 = 1.4764 N*m; starting 10.5 / (20 x 0.761920) = 0.68905 N*m; running at the
-/// sliding speed's friction 0.0235, 0.6856 N*m (src/strength/operating.rs).
+/// sliding speed's friction 0.0235, 0.6856 N*m (src/math/strength/operating.rs).
 #[test]
 fn holding_torque_is_not_reported_as_running_torque() {
     let run = |f: &str| {

@@ -10,15 +10,16 @@
 //! otherwise that part is skipped with a note.
 
 use crate::common::*;
-use gaitcam::analysis::Analysis;
-use gaitcam::cam::{run_cam_stage, CamSettings};
+use gaitcam::core::legs::Leg;
 use gaitcam::design::{load_design, DesignSource};
 use gaitcam::export::drawing::{Entity, Layer};
 use gaitcam::export::{
     dxf_entity_counts, file_stem, marked_cam_drawing, ContourForm, DrawingChecks, DrawingUnits,
     ExportOptions, KeyStandard,
 };
-use gaitcam::trajectory::{hip_trajectories, Leg};
+use gaitcam::stages::analysis::Analysis;
+use gaitcam::stages::cam::{run_cam_stage, CamSettings};
+use gaitcam::stages::trajectory::hip_trajectories;
 use std::path::Path;
 use std::process::Command;
 
@@ -51,7 +52,7 @@ fn expectations(units: DrawingUnits, form: ContourForm) -> serde_json::Value {
     let analysis = Analysis::full(&design).unwrap();
     let traj = &analysis.trajectories;
     let stage = analysis.feasible_cams().unwrap();
-    let bore = gaitcam::drive::bore_diameter_m(&design, analysis.drive.as_ref().unwrap());
+    let bore = gaitcam::stages::drive::bore_diameter_m(&design, analysis.drive.as_ref().unwrap());
     let options = ExportOptions {
         units,
         contour: form,

@@ -2,14 +2,15 @@
 //! section 6 and the four-bar drive comparison.
 
 use crate::common::*;
-use gaitcam::cam::{stride_fractions, synthesize_cam, CamSettings};
+use gaitcam::core::legs::Leg;
 use gaitcam::design::{load_design, Design, DesignSource};
-use gaitcam::kinematics::{FourBar, FourBarBranch};
+use gaitcam::math::kinematics::{FourBar, FourBarBranch};
+use gaitcam::stages::cam::{stride_fractions, synthesize_cam, CamSettings};
+use gaitcam::stages::trajectory::hip_trajectories;
 use gaitcam::study::{
     design_crank_branch, fit_phase, CamGuide, CamProfile, CrankDirection, ForwardProblem,
     FourBarDrive, FourBarTarget,
 };
-use gaitcam::trajectory::{hip_trajectories, Leg};
 use serde_json::Value;
 
 /// The round trip synthesize -> forward solve must return theta4 to this, in radians (issue 3, item 3).

@@ -25,7 +25,7 @@ pub(super) fn elastic_subproblem(
     let mut in_set = vec![false; lin.g.len()];
     let mut working: Vec<usize> = Vec::new();
     for &i in candidates {
-        if lin.g[i] >= -crate::tolerance::QP_WORKING_SET_MARGIN {
+        if lin.g[i] >= -crate::core::tolerance::QP_WORKING_SET_MARGIN {
             in_set[i] = true;
             working.push(i);
         }
@@ -36,7 +36,7 @@ pub(super) fn elastic_subproblem(
             .iter()
             .filter(|&&i| !in_set[i])
             .map(|&i| (lin.g[i] + lin.jac.row(i).transpose().dot(&step.d), i))
-            .filter(|(v, _)| *v > crate::tolerance::QP_TOLERANCE)
+            .filter(|(v, _)| *v > crate::core::tolerance::QP_TOLERANCE)
             .collect();
         if violated.is_empty() {
             return Some(step);
@@ -97,7 +97,7 @@ fn subproblem_on(model: &QpModel, box_: &StepBox, kept: &[usize]) -> Option<QpSt
     let pm = p_trip.into_csc(nv, nv);
     let am = a_trip.into_csc(rows, nv);
     let cones = [NonnegativeConeT(rows)];
-    let tol = crate::tolerance::QP_TOLERANCE;
+    let tol = crate::core::tolerance::QP_TOLERANCE;
     let settings = DefaultSettings {
         verbose: false,
         tol_gap_abs: tol,

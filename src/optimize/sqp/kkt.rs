@@ -34,8 +34,8 @@ pub(super) fn stationarity(
     let r = lagrangian_gradient(lin, lambda);
     let mut worst = 0.0f64;
     for j in 0..x.len() {
-        let at_lo = x[j] <= lo[j] + crate::tolerance::BOUND_ACTIVE;
-        let at_hi = x[j] >= hi[j] - crate::tolerance::BOUND_ACTIVE;
+        let at_lo = x[j] <= lo[j] + crate::core::tolerance::BOUND_ACTIVE;
+        let at_hi = x[j] >= hi[j] - crate::core::tolerance::BOUND_ACTIVE;
         let v = if (at_lo && r[j] > 0.0) || (at_hi && r[j] < 0.0) {
             0.0
         } else {
@@ -64,7 +64,7 @@ impl Kkt {
         self.infeasibility <= settings.feasibility_tol
             && ((self.stationarity <= settings.stationarity_tol
                 && self.complementarity <= settings.stationarity_tol)
-                || step_norm <= crate::tolerance::STEP_NEGLIGIBLE)
+                || step_norm <= crate::core::tolerance::STEP_NEGLIGIBLE)
     }
 }
 

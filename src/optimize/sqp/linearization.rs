@@ -100,7 +100,7 @@ pub(super) fn lagrangian_hessian<P: SmoothProblem>(
         if linear[j] {
             continue;
         }
-        let step = crate::tolerance::HESSIAN_STEP_RELATIVE * (1.0 + x[j].abs());
+        let step = crate::core::tolerance::HESSIAN_STEP_RELATIVE * (1.0 + x[j].abs());
         let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
         xp[j] = x[j] + step;
         xm[j] = x[j] - step;
@@ -117,7 +117,7 @@ pub(super) fn lagrangian_hessian<P: SmoothProblem>(
     let top = eig.eigenvalues.amax().max(1.0);
     let clipped = eig
         .eigenvalues
-        .map(|v| v.max(crate::tolerance::HESSIAN_EIGEN_MIN * top));
+        .map(|v| v.max(crate::core::tolerance::HESSIAN_EIGEN_MIN * top));
     let b = &eig.eigenvectors * DMatrix::from_diagonal(&clipped) * eig.eigenvectors.transpose();
     Some((b, evals))
 }

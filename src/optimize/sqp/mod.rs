@@ -295,7 +295,7 @@ impl<'a, P: SmoothProblem> Sqp<'a, P> {
             // Nothing left to gain at round-off level: a KKT point of the subproblem.
             self.record(k, kkt.infeasibility, kkt.stationarity);
             return Some(
-                if kkt.stationarity <= crate::tolerance::KKT_STATIONARITY_ROUNDOFF {
+                if kkt.stationarity <= crate::core::tolerance::KKT_STATIONARITY_ROUNDOFF {
                     SqpStop::Converged
                 } else {
                     SqpStop::StepTooSmall
@@ -305,7 +305,7 @@ impl<'a, P: SmoothProblem> Sqp<'a, P> {
         let (xt, ratio) = self.trial(&step.d, &merit);
         self.update_trust_region(xt, ratio, step_norm);
         self.record(k, max_violation(&self.lin.g), kkt.stationarity);
-        (self.radius < crate::tolerance::STEP_NEGLIGIBLE).then_some(SqpStop::StepTooSmall)
+        (self.radius < crate::core::tolerance::STEP_NEGLIGIBLE).then_some(SqpStop::StepTooSmall)
     }
 
     /// Updates the Hessian model B: by BFGS after an accepted step, or by finite differences when the

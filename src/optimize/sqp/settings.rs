@@ -63,9 +63,9 @@ impl Default for SqpSettings {
     fn default() -> Self {
         SqpSettings {
             max_iterations: 200,
-            stationarity_tol: crate::tolerance::KKT_STATIONARITY,
-            feasibility_tol: crate::tolerance::KKT_FEASIBILITY,
-            fd_step: crate::tolerance::FD_STEP_RELATIVE,
+            stationarity_tol: crate::core::tolerance::KKT_STATIONARITY,
+            feasibility_tol: crate::core::tolerance::KKT_FEASIBILITY,
+            fd_step: crate::core::tolerance::FD_STEP_RELATIVE,
             initial_radius: 0.1,
             max_radius: 1.0,
             radius_grow: 2.0,
@@ -77,7 +77,7 @@ impl Default for SqpSettings {
             initial_penalty: 10.0,
             penalty_increase: 10.0,
             penalty_margin: 2.0,
-            max_penalty: crate::tolerance::PENALTY_MAX,
+            max_penalty: crate::core::tolerance::PENALTY_MAX,
             hessian: HessianModel::Bfgs,
         }
     }

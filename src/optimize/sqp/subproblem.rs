@@ -178,9 +178,9 @@ fn strictly_convex_qp(
     let scale = (0..n).map(|j| b[(j, j)].abs()).fold(1.0f64, f64::max);
     for j in 0..n {
         if (0..n).all(|c| b[(j, c)] == 0.0) {
-            let width = (upper[j] - lower[j]).max(crate::tolerance::STEP_NEGLIGIBLE);
+            let width = (upper[j] - lower[j]).max(crate::core::tolerance::STEP_NEGLIGIBLE);
             let gj = grad[j].abs().max(f64::EPSILON * scale);
-            h[(j, j)] = gj / (crate::tolerance::QP_LINEAR_REACH * width);
+            h[(j, j)] = gj / (crate::core::tolerance::QP_LINEAR_REACH * width);
         }
     }
     let c: Vec<f64> = g.iter().map(|v| -v).collect();
@@ -190,7 +190,7 @@ fn strictly_convex_qp(
         lower,
         upper,
     };
-    solve_dual_qp(&h, grad, &cons, crate::tolerance::QP_TOLERANCE, hint).ok()
+    solve_dual_qp(&h, grad, &cons, crate::core::tolerance::QP_TOLERANCE, hint).ok()
 }
 
 impl<P: SmoothProblem> Sqp<'_, P> {
@@ -220,7 +220,7 @@ impl<P: SmoothProblem> Sqp<'_, P> {
         let mut step = self.subproblem_at(&self.lin.g)?;
         // The elastic slacks may only absorb linearisations that cannot be satisfied: when the point is
         // feasible and the subproblem still pays for slack, the penalty is too small.
-        while step.slack > crate::tolerance::KKT_FEASIBILITY
+        while step.slack > crate::core::tolerance::KKT_FEASIBILITY
             && max_violation(&self.lin.g) <= settings.feasibility_tol
             && self.nu < settings.max_penalty
         {

@@ -20,7 +20,8 @@ pub(super) struct MeritModel {
 impl MeritModel {
     /// The predicted decrease is at round-off level of phi: nothing left to gain.
     pub(super) fn negligible(&self) -> bool {
-        self.predicted <= crate::tolerance::PREDICTED_DECREASE_NEGLIGIBLE * (1.0 + self.phi.abs())
+        self.predicted
+            <= crate::core::tolerance::PREDICTED_DECREASE_NEGLIGIBLE * (1.0 + self.phi.abs())
     }
 }
 

@@ -27,7 +27,7 @@ use std::f64::consts::TAU;
 use serde::Serialize;
 
 use crate::design::ManufacturingTolerances;
-use crate::kinematics::{AssemblyFailure, CrankBranch, NewtonSettings, SliderCrank};
+use crate::math::kinematics::{AssemblyFailure, CrankBranch, NewtonSettings, SliderCrank};
 use crate::study::cam_profile::CamProfile;
 use crate::study::step_length::StudyVariable;
 

@@ -1,8 +1,8 @@
-//! SVG plots of the tolerance study (`crate::plot`): the histogram of the peak hip error, and the
+//! SVG plots of the tolerance study (`crate::io::plot`): the histogram of the peak hip error, and the
 //! hip-curve band over the stride against the nominal.
 
 use super::study::ToleranceStudy;
-use crate::plot::{render_svg, render_svg_stack, Chart, PlotError, Series};
+use crate::io::plot::{render_svg, render_svg_stack, Chart, PlotError, Series};
 
 /// The histogram of the peak |hip error| per sample, drawn as its outline (a step line), with the
 /// 95 % quantile and the worst case marked.

@@ -9,7 +9,7 @@ use serde::Serialize;
 use super::as_built::{Deviations, Feature, LegCam, Pose, FEATURES};
 use super::monte_carlo::{curve_error, heel_strike_error, CurveError};
 use crate::design::ManufacturingTolerances;
-use crate::kinematics::SliderCrank;
+use crate::math::kinematics::SliderCrank;
 
 /// Every corner's deviations: bit i of the corner number is the sign of the i-th toleranced feature
 /// (0: -T, 1: +T), in the order of `Feature::ALL`.

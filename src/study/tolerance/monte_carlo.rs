@@ -12,9 +12,9 @@ use rand::{Rng, SeedableRng};
 use serde::Serialize;
 
 use super::as_built::{AsBuilt, AsBuiltStop, Deviations, Feature, LegCam, Pose, FEATURES};
+use crate::core::legs::Leg;
 use crate::design::ManufacturingTolerances;
-use crate::kinematics::{wrap_angle_rad, SliderCrank};
-use crate::trajectory::Leg;
+use crate::math::kinematics::{wrap_angle_rad, SliderCrank};
 
 /// The generator of sample `index` of a study seeded with `seed`.
 pub fn sample_rng(seed: u64, index: usize) -> StdRng {

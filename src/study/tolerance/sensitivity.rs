@@ -7,9 +7,9 @@ use serde::Serialize;
 use super::as_built::{loop_sensitivity_rad_per_m, Feature, LegCam, Pose, FEATURES};
 use super::monte_carlo::curve_error;
 use super::statistics::peak_abs as peak;
+use crate::core::tolerance::TOLERANCE_STUDY_FD_STEP_M;
 use crate::design::ManufacturingTolerances;
-use crate::kinematics::SliderCrank;
-use crate::tolerance::TOLERANCE_STUDY_FD_STEP_M;
+use crate::math::kinematics::SliderCrank;
 
 /// The sensitivity of the hip angle to one feature.
 #[derive(Debug, Clone, PartialEq, Serialize)]

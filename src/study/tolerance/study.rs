@@ -13,14 +13,15 @@ use super::sensitivity::{
     linear_worst_case_rad, loop_sensitivities, rank_sensitivities, Sensitivity,
 };
 use super::statistics::{quantile_sorted, Histogram, Quantiles};
-use crate::cam::{stride_fractions, CamLeg, CamSettings};
+use crate::core::legs::Leg;
 use crate::design::{Design, TOLERANCE_KEYS};
-use crate::kinematics::wrap_angle_rad;
+use crate::math::kinematics::wrap_angle_rad;
+use crate::stages::cam::{stride_fractions, CamLeg, CamSettings};
+use crate::stages::trajectory::HipTrajectories;
 use crate::study::cam_profile::CamProfile;
 use crate::study::forward::design_crank_branch;
 use crate::study::step_length::kinematic_step_length_m;
 use crate::study::StudyError;
-use crate::trajectory::{HipTrajectories, Leg};
 
 /// The most Monte Carlo samples (`--samples`): the band keeps every sample's error at every stride
 /// fraction, 8 bytes x samples x stride fractions (100 000 x 360: 290 MB).

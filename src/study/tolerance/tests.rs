@@ -3,9 +3,9 @@
 
 use super::as_built::{loop_sensitivity_rad_per_m, AsBuilt, Feature, FEATURES};
 use super::study::{tolerance_study, ToleranceSettings, ToleranceStudy};
-use crate::analysis::{Analysis, Scope};
+use crate::core::legs::Leg;
 use crate::design::{load_design, Design, DesignSource, Override, TOLERANCE_KEYS};
-use crate::trajectory::Leg;
+use crate::stages::analysis::{Analysis, Scope};
 
 /// The built-in design with `[tolerances]` set: (key, value with unit), every other key at 0 mm when
 /// `others_zero`.
@@ -108,7 +108,7 @@ fn linearized_loop_matches_finite_differences_for_every_feature() {
         profile: crate::study::CamProfile::from_cam_leg(cam).unwrap(),
         design_offset_m: link.guide_offset_m,
         branch: crate::study::design_crank_branch(&link, cam.points[0].theta4_rad).unwrap(),
-        newton: crate::kinematics::NewtonSettings::default(),
+        newton: crate::math::kinematics::NewtonSettings::default(),
     };
     let pose = lc
         .pose(&AsBuilt::new(&link, &[0.0; FEATURES]), 0.3)

@@ -1,0 +1,8 @@
+//! Files in and out: bounded reads of regular input files, atomic writes and run folders swapped in whole,
+//! and the SVG charts (plotters) the stages draw.
+//!
+//! `io` imports only `core`.
+
+pub mod input;
+pub mod output;
+pub mod plot;
