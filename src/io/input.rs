@@ -38,7 +38,7 @@ pub enum ReadError {
 /// read itself stops one byte past the limit, so a file that grows while being read is refused too.
 pub fn read_text_limited(path: &Path, limit_bytes: u64) -> Result<String, ReadError> {
     // `metadata` follows symbolic links: a link to a regular file is read.
-    let check = |m: &std::fs::Metadata| match crate::io::output::non_regular_kind(m.file_type()) {
+    let check = |m: &std::fs::Metadata| match non_regular_kind(m.file_type()) {
         Some(kind) => Err(ReadError::NotRegular { kind }),
         None if m.len() > limit_bytes => Err(ReadError::TooLarge { limit_bytes }),
         None => Ok(()),
@@ -57,6 +57,34 @@ pub fn read_text_limited(path: &Path, limit_bytes: u64) -> Result<String, ReadEr
 /// [`read_text_limited`] with [`INPUT_MAX_BYTES`].
 pub fn read_text(path: &Path) -> Result<String, ReadError> {
     read_text_limited(path, INPUT_MAX_BYTES)
+}
+
+/// What a file that is not a regular file is, in words ("a symbolic link", "a device", "a FIFO", "a
+/// socket", "a folder"); `None` for a regular file.
+pub fn non_regular_kind(file_type: std::fs::FileType) -> Option<&'static str> {
+    if file_type.is_file() {
+        return None;
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if file_type.is_char_device() || file_type.is_block_device() {
+            return Some("a device");
+        }
+        if file_type.is_fifo() {
+            return Some("a FIFO");
+        }
+        if file_type.is_socket() {
+            return Some("a socket");
+        }
+    }
+    Some(if file_type.is_symlink() {
+        "a symbolic link"
+    } else if file_type.is_dir() {
+        "a folder"
+    } else {
+        "not a regular file"
+    })
 }
 
 #[cfg(test)]

@@ -219,13 +219,13 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
             .constraints
             .iter()
             .find(|x| x.group == c.group)
-            .map(|x| crate::render::html::signed_g(x.worst_g))
+            .map(|x| crate::core::units::decimal::signed_g(x.worst_g))
             .unwrap_or_else(|| "-".into());
         t.push_str(&format!(
             "  {:<24} {:>12} {:>12}   {}{}\n",
             c.group.to_string(),
             a,
-            crate::render::html::signed_g(c.worst_g),
+            crate::core::units::decimal::signed_g(c.worst_g),
             if c.satisfied { "ok" } else { "VIOLATED" },
             if c.active {
                 ", active (limits the design)"

@@ -31,6 +31,20 @@ pub fn fixed(value: f64, decimals: u32) -> String {
     }
 }
 
+/// A scaled constraint value with its sign and 4 decimals: "0.0000" when it rounds to zero (an active
+/// constraint), never "-0.0000"; "-" when not evaluated (a linkage that does not assemble).
+pub fn signed_g(g: f64) -> String {
+    if !g.is_finite() {
+        return "-".into();
+    }
+    let text = format!("{g:+.4}");
+    if text[1..].chars().all(|c| c == '0' || c == '.') {
+        "0.0000".into()
+    } else {
+        text
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -61,5 +75,15 @@ mod tests {
             assert_eq!((back * 1e4).round() as i64, k, "{text}");
             assert_eq!(text.split('.').nth(1).unwrap().len(), 4);
         }
+    }
+
+    /// Issue 25 item 12: an active constraint's g of -1e-9 was shown as "-0.0000".
+    #[test]
+    fn a_scaled_constraint_that_rounds_to_zero_has_no_sign() {
+        assert_eq!(signed_g(-1e-9), "0.0000");
+        assert_eq!(signed_g(1e-9), "0.0000");
+        assert_eq!(signed_g(-0.13534), "-0.1353");
+        assert_eq!(signed_g(0.13934), "+0.1393");
+        assert_eq!(signed_g(f64::INFINITY), "-");
     }
 }

@@ -2,36 +2,9 @@
 //! (tempfile), then renamed over the target.
 
 use super::WriteError;
+use crate::io::input::non_regular_kind;
 use std::io::Write;
 use std::path::Path;
-
-/// What a file that is not a regular file is, in words ("a symbolic link", "a device", "a FIFO", "a
-/// socket", "a folder"); `None` for a regular file.
-pub fn non_regular_kind(file_type: std::fs::FileType) -> Option<&'static str> {
-    if file_type.is_file() {
-        return None;
-    }
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::FileTypeExt;
-        if file_type.is_char_device() || file_type.is_block_device() {
-            return Some("a device");
-        }
-        if file_type.is_fifo() {
-            return Some("a FIFO");
-        }
-        if file_type.is_socket() {
-            return Some("a socket");
-        }
-    }
-    Some(if file_type.is_symlink() {
-        "a symbolic link"
-    } else if file_type.is_dir() {
-        "a folder"
-    } else {
-        "not a regular file"
-    })
-}
 
 /// Checks that `path` may be written: it does not exist, or it is a regular file (not a symbolic link,
 /// even a dangling one, nor a device, FIFO, socket or folder) and `overwrite` is true. Reads metadata

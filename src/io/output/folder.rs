@@ -105,7 +105,7 @@ pub fn check_folder_target(path: &Path) -> Result<(), WriteError> {
         }),
         Ok(m) => Err(WriteError::NotRegular {
             path: path.to_path_buf(),
-            kind: super::non_regular_kind(m.file_type()).unwrap_or("not a folder"),
+            kind: crate::io::input::non_regular_kind(m.file_type()).unwrap_or("not a folder"),
         }),
     }
 }

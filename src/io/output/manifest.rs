@@ -157,7 +157,7 @@ pub(super) fn read_marker(dir: &Path) -> Result<Option<String>, WriteError> {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
         Err(e) => Err(WriteError::io(&path)(e)),
         Ok(m) if !m.file_type().is_file() => Err(refuse(Foreign::NotRegular(
-            super::non_regular_kind(m.file_type()).unwrap_or("not a regular file"),
+            crate::io::input::non_regular_kind(m.file_type()).unwrap_or("not a regular file"),
         ))),
         Ok(_) => crate::io::input::read_text_limited(&path, MANIFEST_MAX_BYTES)
             .map(Some)
@@ -243,7 +243,7 @@ pub(super) fn foreign_entry(
             } else {
                 None
             }
-        } else if let Some(kind) = super::non_regular_kind(file_type) {
+        } else if let Some(kind) = crate::io::input::non_regular_kind(file_type) {
             Some(Foreign::NotRegular(kind))
         } else {
             match manifest.files.get(&rel) {

@@ -18,7 +18,7 @@ mod folder;
 mod manifest;
 
 pub use error::{Foreign, WriteError};
-pub use file::{check_target, non_regular_kind, write_atomic};
+pub use file::{check_target, write_atomic};
 pub use finite::{check_csv, check_json, json_document, JsonError, NonFinite};
 pub use folder::{
     check_folder_target, check_replaceable, refuse_inputs_inside, replace_folder, OutputFile,

@@ -13,7 +13,6 @@ mod hints;
 pub mod studies;
 pub mod verdict;
 mod view;
-pub use view::signed_g;
 
 pub use hints::what_to_change;
 pub use view::{CheckLine, ReportView, StudyView};

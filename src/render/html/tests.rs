@@ -150,14 +150,3 @@ fn assumed_checks_of_the_builtin_design_come_from_the_catalogs() {
         .gearmotor("brushless 200 W + planetary 50:1 (representative)");
     assert!(motor.is_some_and(|g| !g.assumed.is_empty()));
 }
-
-/// Issue 25 item 12: an active constraint's g of -1e-9 was shown as "-0.0000".
-#[test]
-fn a_scaled_constraint_that_rounds_to_zero_has_no_sign() {
-    use super::view::signed_g;
-    assert_eq!(signed_g(-1e-9), "0.0000");
-    assert_eq!(signed_g(1e-9), "0.0000");
-    assert_eq!(signed_g(-0.13534), "-0.1353");
-    assert_eq!(signed_g(0.13934), "+0.1393");
-    assert_eq!(signed_g(f64::INFINITY), "-");
-}

@@ -4,6 +4,7 @@
 use super::{what_to_change, ReportInput};
 use crate::core::check::{Check, Sense};
 use crate::core::legs::Leg;
+use crate::core::units::decimal::signed_g;
 use crate::core::units::{display, DisplayUnit};
 use crate::io::output::OutputFile;
 use crate::math::dynamics::Outcome;
@@ -687,19 +688,5 @@ fn optimizer_view(o: &Optimized, recheck: &Recheck) -> OptimizerView {
         rollers,
         notes: o.notes.clone(),
         recheck,
-    }
-}
-
-/// A scaled constraint value with its sign and 4 decimals: "0.0000" when it rounds to zero (an active
-/// constraint), never "-0.0000"; "-" when not evaluated (a linkage that does not assemble).
-pub fn signed_g(g: f64) -> String {
-    if !g.is_finite() {
-        return "-".into();
-    }
-    let text = format!("{g:+.4}");
-    if text[1..].chars().all(|c| c == '0' || c == '.') {
-        "0.0000".into()
-    } else {
-        text
     }
 }
