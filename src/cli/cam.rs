@@ -7,8 +7,10 @@ use clap::{Args, ValueEnum};
 use gaitcam::core::legs::Leg;
 use gaitcam::design::{load_design, DesignSource, Override};
 use gaitcam::io::output::{check_replaceable, refuse_inputs_inside, replace_folder, OutputFile};
+use gaitcam::render::charts::cam::cam_charts;
+use gaitcam::render::text::cam::report_text;
 use gaitcam::stages::analysis::{Analysis, Scope};
-use gaitcam::stages::cam::{cam_charts, infeasible_report, points_csv, report_text};
+use gaitcam::stages::cam::{infeasible_report, points_csv};
 use std::path::PathBuf;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -12,8 +12,9 @@ use gaitcam::math::gait::{
     joint_column, FitMethod, GaitTable, HarmonicSelection, PeriodConvention, StrideSampling,
     BEZIER_RESAMPLE_POINTS,
 };
+use gaitcam::render::text::trajectory::fit_text;
 use gaitcam::stages::trajectory::{
-    fit_chart, fit_csv, fit_text, key_point_series, run_fit, FitRequest, FitSummary,
+    fit_chart, fit_csv, key_point_series, run_fit, FitRequest, FitSummary,
 };
 use std::path::PathBuf;
 

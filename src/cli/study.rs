@@ -20,14 +20,22 @@ use gaitcam::design::{Design, Override};
 use gaitcam::io::output::check_json;
 use gaitcam::io::output::write_atomic;
 use gaitcam::math::kinematics::{FourBar, FourBarBranch};
+use gaitcam::render::charts::study::four_bar_svg;
+use gaitcam::render::charts::study::step_length_svg;
+use gaitcam::render::text::study::forward_csv;
+use gaitcam::render::text::study::forward_text;
+use gaitcam::render::text::study::four_bar_csv;
+use gaitcam::render::text::study::four_bar_text;
+use gaitcam::render::text::study::serde_name;
+use gaitcam::render::text::study::step_length_csv;
+use gaitcam::render::text::study::step_length_text;
 use gaitcam::stages::analysis::{Analysis, Scope};
 use gaitcam::stages::cam::{stride_fractions, CamSettings, CamStage};
 use gaitcam::stages::trajectory::{hip_trajectories, knee_trajectories, JointTrajectories};
 use gaitcam::study::{
-    design_crank_branch, fit_phase, forward_csv, forward_text, four_bar_csv, four_bar_svg,
-    four_bar_text, joint_named, serde_name, step_length_csv, step_length_study, step_length_svg,
-    step_length_text, CamGuide, CamProfile, CrankDirection, ForwardProblem, ForwardReport,
-    FourBarDrive, FourBarTarget, JointCams, StepLengthSettings, StudyVariable,
+    design_crank_branch, fit_phase, joint_named, step_length_study, CamGuide, CamProfile,
+    CrankDirection, ForwardProblem, ForwardReport, FourBarDrive, FourBarTarget, JointCams,
+    StepLengthSettings, StudyVariable,
 };
 use std::path::{Path, PathBuf};
 

@@ -10,11 +10,12 @@ use clap::{Args, ValueEnum};
 use gaitcam::core::legs::Leg;
 use gaitcam::design::Override;
 use gaitcam::io::output::write_atomic;
+use gaitcam::render::charts::tolerance::tolerance_band_svg;
+use gaitcam::render::charts::tolerance::tolerance_histogram_svg;
+use gaitcam::render::text::tolerance::tolerance_csv;
+use gaitcam::render::text::tolerance::tolerance_text;
 use gaitcam::stages::analysis::{Analysis, Scope};
-use gaitcam::study::tolerance::{
-    tolerance_band_svg, tolerance_csv, tolerance_histogram_svg, tolerance_study, tolerance_text,
-    ToleranceSettings,
-};
+use gaitcam::study::tolerance::{tolerance_study, ToleranceSettings};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -5,8 +5,9 @@ use crate::core::legs::Joint;
 use crate::core::legs::Leg;
 use crate::design::Design;
 use crate::io::plot::render_svg;
+use crate::render::charts::cam::cam_charts;
 use crate::stages::analysis::KneeCams;
-use crate::stages::cam::{cam_charts, points_csv, CamReport, CamStage, KneeCamReport};
+use crate::stages::cam::{points_csv, CamReport, CamStage, KneeCamReport};
 use crate::stages::drive::DriveStage;
 use crate::stages::trajectory::{fit_csv, hip_chart, FitSummary, HipTrajectories};
 

@@ -14,12 +14,11 @@ use crate::io::plot::render_svg;
 use crate::optimize::pareto::{pareto_chart, pareto_of, ParetoPoint};
 use crate::optimize::roller::Optimized;
 use crate::optimize::{OptimizeSpec, Status};
+use crate::render::charts::study::step_length_svg;
 use crate::stages::analysis::Analysis;
 use crate::stages::cam::CamSettings;
 use crate::study::StudyVariable;
-use crate::study::{
-    step_length_study, step_length_svg, JointCams, StepLengthSettings, StepLengthStudy,
-};
+use crate::study::{step_length_study, JointCams, StepLengthSettings, StepLengthStudy};
 
 /// Designs on a run's Pareto front, each a whole optimization (`gaitcam optimize --pareto N` draws
 /// more): 5 keep the run's added time near 2 s (docs/performance.md).

@@ -1,5 +1,9 @@
-//! What people read: the run's engineering report (`html`: report.html).
+//! What people read, made from the values the layers below return: text for the terminal, CSV tables,
+//! SVG charts and the run's engineering report (report.html). Nothing here computes an engineering
+//! figure or decides a check: a renderer formats what it is given.
 //!
-//! `render` imports every layer below `jobs`; nothing imports it but `jobs` and the binary.
+//! `render` imports every layer below it; nothing imports it but `pipeline` (the jobs) and the binary.
 
+pub mod charts;
 pub mod html;
+pub mod text;

@@ -8,7 +8,7 @@
 //!   knee's linkage changed by a list of offsets, both legs forward-solved, hip (and knee) figures and
 //!   the kinematic step length, knee locked (and knee flexed, for a design with a knee cam).
 //! - `four_bar_drive`: the older prototype's four-bar hip drive against a design's target trajectory.
-//! - `charts`: SVG plots of both.
+//! - their text, CSV and SVG plots: `render::text::study`, `render::charts::study`.
 //! - `tolerance`: the tolerance study, a seeded Monte Carlo, worst-case corners and sensitivities of
 //!   the as-built machine (manufacturing tolerances of links, pivots, cam, roller and guide).
 //!
@@ -16,15 +16,12 @@
 //! of the knee-flexed step length); nothing depends on it but the CLI and the pipeline.
 
 pub mod cam_profile;
-pub mod charts;
 pub mod forward;
 pub mod four_bar_drive;
 pub mod step_length;
-mod text;
 pub mod tolerance;
 
 pub use cam_profile::{CamProfile, ProfileError};
-pub use charts::{four_bar_svg, step_length_svg};
 pub use forward::{
     design_crank_branch, CamGuide, ForwardCurve, ForwardPoint, ForwardProblem, ForwardReport,
     ForwardSample, ForwardStop,
@@ -37,10 +34,6 @@ pub use step_length::{
     CurvePoint, DesignLeg, HipFigures, JointCams, KneeStepLength, KneeVariant, LegResult,
     StepLengthSettings, StepLengthStudy, StepLengthVariant, StudyVariable, VariantFailure,
     WINTER_TOE_OFF_FRACTION,
-};
-pub use text::{
-    forward_csv, forward_text, four_bar_csv, four_bar_text, linkage_text, serde_name,
-    step_length_csv, step_length_text,
 };
 
 use crate::core::legs::Leg;

@@ -8,13 +8,12 @@
 //! - `intersection`: self-intersection of a closed polyline (a groove flank).
 //! - `checks`: the kinematic checks against the design's limits.
 //! - `pair`: are the two legs' cams one profile turned by half a revolution?
-//! - `summary`, `charts`: the JSON contract and the SVG plots.
+//! - `summary`: the JSON contract (its text and SVG plots: `render::text::cam`, `render::charts::cam`).
 //! - `cause`: why a cam cannot be made, in a few words ([`Infeasible::cause`]).
 //!
 //! Equations: `docs/theory.md`.
 
 mod cause;
-mod charts;
 pub mod checks;
 pub mod geometry;
 pub mod intersection;
@@ -22,9 +21,7 @@ pub mod pair;
 pub mod stage;
 pub mod summary;
 pub mod synthesis;
-mod text;
 
-pub use charts::cam_charts;
 pub use checks::{kinematic_checks, FlankDefect};
 pub use pair::{compare_legs, LegComparison};
 pub use stage::{legs_synthesized_on_this_thread, points_csv, run_cam_stage, CamStage};
@@ -32,7 +29,6 @@ pub use summary::{
     infeasible_report, CamLegSummary, CamReport, InfeasibleReport, KneeCamReport, PointSummary,
 };
 pub use synthesis::{point_at, stride_fractions, synthesize_points, CamPoint, Infeasible};
-pub use text::{leg_text, report_text};
 
 use crate::core::check::Check;
 use crate::core::legs::Joint;

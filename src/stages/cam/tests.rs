@@ -257,7 +257,7 @@ fn the_transmission_angle_chart_marks_the_minimum() {
     let traj = hip_trajectories(&d).unwrap();
     for leg in [Leg::Left, Leg::Right] {
         let cam = synthesize_cam(&s, traj.leg(leg)).unwrap();
-        let charts = super::cam_charts("t", &s, &cam, 0.62).unwrap();
+        let charts = crate::render::charts::cam::cam_charts("t", &s, &cam, 0.62).unwrap();
         let ta = &charts
             .iter()
             .find(|(n, _)| *n == format!("cam_transmission_angle_{}.svg", leg.name()))
@@ -283,7 +283,7 @@ fn the_transmission_angle_chart_marks_the_minimum() {
 /// maximum, a band's whichever end is broken farther, a magnitude's the largest |y|.
 #[test]
 fn the_worst_point_is_taken_against_each_limit() {
-    use super::charts::{worst_point, Limit};
+    use crate::render::charts::cam::{worst_point, Limit};
     let curve = [
         (0.0, 35.0),
         (1.0, 39.0),
@@ -316,7 +316,7 @@ fn angle_charts_mark_the_violation_its_peak_and_the_gait_events() {
     let s = CamSettings::from_design(&d);
     let traj = hip_trajectories(&d).unwrap();
     let cam = synthesize_cam(&s, traj.leg(Leg::Right)).unwrap();
-    let charts = super::cam_charts("t", &s, &cam, 0.62).unwrap();
+    let charts = crate::render::charts::cam::cam_charts("t", &s, &cam, 0.62).unwrap();
     let svg = |name: &str| {
         charts
             .iter()
@@ -350,7 +350,7 @@ fn angle_charts_mark_the_violation_its_peak_and_the_gait_events() {
     let loose = design("thesis", &["limits.pressure-angle-max=\"60 deg\""]);
     let s = CamSettings::from_design(&loose);
     let cam = synthesize_cam(&s, hip_trajectories(&loose).unwrap().leg(Leg::Right)).unwrap();
-    let charts = super::cam_charts("t", &s, &cam, 0.62).unwrap();
+    let charts = crate::render::charts::cam::cam_charts("t", &s, &cam, 0.62).unwrap();
     let pa = &charts
         .iter()
         .find(|(n, _)| n == "cam_pressure_angle_right.svg")

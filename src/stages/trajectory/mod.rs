@@ -10,11 +10,9 @@
 
 mod request;
 mod summary;
-mod text;
 
 pub use request::{run_fit, FitOutcome, FitRequest};
 pub use summary::{fit_chart, fit_csv, hip_chart, key_point_series, FitSummary, TermJson};
-pub use text::fit_text;
 
 use crate::core::legs::Leg;
 use crate::design::{Design, OppositeLeg};

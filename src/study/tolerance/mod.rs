@@ -7,22 +7,20 @@
 //! - `corners`: the worst-case corners (all 2^k).
 //! - `sensitivity`: the ranking of the tolerances, checked by central differences.
 //! - `statistics`: quantiles and the histogram.
-//! - `study`: the study itself and its report; `text`, `charts`: text, CSV and SVG.
+//! - `study`: the study itself and its report (its text, CSV and SVG: `render::text::tolerance`,
+//!   `render::charts::tolerance`).
 
 pub mod as_built;
-pub mod charts;
 pub mod corners;
 pub mod monte_carlo;
 pub mod sensitivity;
 pub mod statistics;
 pub mod study;
-pub mod text;
 
 #[cfg(test)]
 mod tests;
 
 pub use as_built::{AsBuilt, AsBuiltStop, Deviations, Feature, LegCam, Pose};
-pub use charts::{tolerance_band_svg, tolerance_histogram_svg};
 pub use monte_carlo::Draws;
 pub use sensitivity::Sensitivity;
 pub use statistics::{Histogram, Quantiles};
@@ -30,4 +28,3 @@ pub use study::{
     tolerance_study, BandPoint, SampleFigures, SampleRow, ToleranceSettings, ToleranceStudy,
     WorstCase, MAX_TOLERANCE_SAMPLES,
 };
-pub use text::{tolerance_csv, tolerance_text};

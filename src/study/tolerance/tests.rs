@@ -135,7 +135,10 @@ fn same_seed_same_bytes_and_any_thread_count_the_same_result() {
     assert_eq!(one, two);
     let json = |s: &ToleranceStudy| serde_json::to_string(s).unwrap();
     assert_eq!(json(&one), json(&in_pool(3)));
-    assert_eq!(super::tolerance_csv(&one), super::tolerance_csv(&two));
+    assert_eq!(
+        crate::render::text::tolerance::tolerance_csv(&one),
+        crate::render::text::tolerance::tolerance_csv(&two)
+    );
     assert_ne!(json(&one), json(&study(&d, 300, 43)));
 }
 

@@ -1,8 +1,8 @@
 //! The tolerance study for people (text) and per sample (CSV).
 
-use super::as_built::Feature;
-use super::statistics::Quantiles;
-use super::study::ToleranceStudy;
+use crate::study::tolerance::as_built::Feature;
+use crate::study::tolerance::statistics::Quantiles;
+use crate::study::tolerance::study::ToleranceStudy;
 
 /// One quantile row: name, unit, min, 5, 50, 95, 99 %, max, mean.
 fn quantile_row(name: &str, unit: &str, q: &Quantiles, scale: f64, decimals: usize) -> String {

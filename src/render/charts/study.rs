@@ -1,10 +1,10 @@
 //! SVG plots of the studies (`crate::io::plot`): the step-length study's hip (and knee) curves, raw and
 //! aligned, one series per offset; a four-bar drive against its target.
 
-use super::four_bar_drive::DriveComparison;
-use super::step_length::{LegResult, StepLengthStudy, StepLengthVariant};
 use crate::core::legs::Leg;
 use crate::io::plot::{render_svg_stack, Chart, PlotError, Series};
+use crate::study::four_bar_drive::DriveComparison;
+use crate::study::step_length::{LegResult, StepLengthStudy, StepLengthVariant};
 
 /// The step-length study's curves: for each leg, the raw and the aligned hip angle over the stride, one
 /// series per solved offset and the design's curve dashed; four charts stacked in one SVG. A zero
@@ -86,7 +86,7 @@ fn curve(l: &LegResult, aligned: bool) -> Vec<(f64, f64)> {
 
 /// A four-bar drive against its target: hip angles, and the error, stacked.
 pub fn four_bar_svg(design_name: &str, cmp: &DriveComparison) -> Result<String, PlotError> {
-    let pts = |f: fn(&super::DriveSample) -> f64| {
+    let pts = |f: fn(&crate::study::DriveSample) -> f64| {
         cmp.samples
             .iter()
             .map(|s| (100.0 * s.stride_fraction, f(s)))

@@ -1,7 +1,7 @@
 //! SVG charts of one leg's cam: profile, r2, pressure angle, transmission angle and SVAJ.
 
-use super::{CamLeg, CamSettings};
 use crate::io::plot::{render_svg, render_svg_stack, Chart, PlotError, Series};
+use crate::stages::cam::{CamLeg, CamSettings};
 
 fn chart(title: String, x: &str, y: &str, series: Vec<Series>) -> Chart {
     Chart {
@@ -33,7 +33,7 @@ pub fn cam_charts(
     let mut out = Vec::new();
 
     // Profile: pitch curve, both flanks, the heel-strike mark and the bore centre, closed curves.
-    let closed = |f: &dyn Fn(&super::CamPoint) -> (f64, f64)| {
+    let closed = |f: &dyn Fn(&crate::stages::cam::CamPoint) -> (f64, f64)| {
         let mut v: Vec<(f64, f64)> = pts.iter().map(f).collect();
         if let Some(&first) = v.first() {
             v.push(first);
@@ -73,7 +73,7 @@ pub fn cam_charts(
         render_svg(&profile)?,
     ));
 
-    let deg = |p: &super::CamPoint| {
+    let deg = |p: &crate::stages::cam::CamPoint| {
         p.cam_angle_rad.to_degrees() - settings.zero_mark_cam_angle_rad().to_degrees()
     };
     let x_label = "cam rotation from t = 0 (deg)";
@@ -158,7 +158,7 @@ pub fn cam_charts(
     // leg's): the samples in the order of that time.
     let from_heel_strike = svaj_order(cam, settings.stride_period_s);
     let time_label = format!("time from the {leg} heel strike (s)");
-    let panel = |name: &str, unit: &str, f: &dyn Fn(&super::CamPoint) -> f64| {
+    let panel = |name: &str, unit: &str, f: &dyn Fn(&crate::stages::cam::CamPoint) -> f64| {
         chart(
             format!("{design_name}: {subject}, follower {name}"),
             &time_label,
@@ -184,7 +184,7 @@ pub fn cam_charts(
         format!("{prefix}cam_svaj_{leg}.svg"),
         render_svg_stack(&svaj)?,
     ));
-    let panel_phi = |name: &str, unit: &str, f: &dyn Fn(&super::CamPoint) -> f64| {
+    let panel_phi = |name: &str, unit: &str, f: &dyn Fn(&crate::stages::cam::CamPoint) -> f64| {
         chart(
             format!("{design_name}: {subject}, follower {name} per cam angle"),
             x_label,
@@ -361,6 +361,7 @@ mod tests {
     use super::*;
     use crate::core::legs::Leg;
     use crate::design::{load_design, DesignSource};
+    use crate::stages::cam::*;
     use crate::stages::cam::{synthesize_cam, CamLegSummary};
     use crate::stages::trajectory::hip_trajectories;
 

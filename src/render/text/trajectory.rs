@@ -1,7 +1,7 @@
 //! A fit summary for people.
 
-use super::FitSummary;
 use crate::math::gait::FitMethod;
+use crate::stages::trajectory::FitSummary;
 
 /// A fit for people: the series' form, the mean and each harmonic term, and the fit's errors.
 pub fn fit_text(s: &FitSummary) -> String {

@@ -1,8 +1,8 @@
 //! SVG plots of the tolerance study (`crate::io::plot`): the histogram of the peak hip error, and the
 //! hip-curve band over the stride against the nominal.
 
-use super::study::ToleranceStudy;
 use crate::io::plot::{render_svg, render_svg_stack, Chart, PlotError, Series};
+use crate::study::tolerance::study::ToleranceStudy;
 
 /// The histogram of the peak |hip error| per sample, drawn as its outline (a step line), with the
 /// 95 % quantile and the worst case marked.
@@ -44,13 +44,13 @@ pub fn tolerance_histogram_svg(s: &ToleranceStudy) -> Result<String, PlotError> 
 /// The hip-curve band: nominal, 5-95 % and min-max of the samples, the corners' envelope; above it the
 /// same band as error from the nominal.
 pub fn tolerance_band_svg(s: &ToleranceStudy) -> Result<String, PlotError> {
-    let pts = |f: fn(&super::BandPoint) -> f64| -> Vec<(f64, f64)> {
+    let pts = |f: fn(&crate::study::tolerance::BandPoint) -> f64| -> Vec<(f64, f64)> {
         s.band
             .iter()
             .map(|b| (100.0 * b.stride_fraction, f(b)))
             .collect()
     };
-    let err = |f: fn(&super::BandPoint) -> f64| -> Vec<(f64, f64)> {
+    let err = |f: fn(&crate::study::tolerance::BandPoint) -> f64| -> Vec<(f64, f64)> {
         s.band
             .iter()
             .map(|b| (100.0 * b.stride_fraction, f(b) - b.hip_nominal_deg))

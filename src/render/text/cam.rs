@@ -1,8 +1,8 @@
 //! The `gaitcam cam` report for people.
 
-use super::{CamLegSummary, CamReport, KneeCamReport};
 use crate::core::check::check_table_text;
 use crate::core::legs::Joint;
+use crate::stages::cam::{CamLegSummary, CamReport, KneeCamReport};
 
 /// The whole `gaitcam cam` report for people: each leg's figures and checks, then the comparison of the
 /// legs' cams.

@@ -1,11 +1,11 @@
 //! The studies for people (text) and as tables (CSV).
 
-use super::{
-    DriveComparison, ForwardReport, FourBarDrive, HipFigures, KneeStepLength, StepLengthStudy,
-};
 use crate::core::legs::Joint;
 use crate::core::legs::Leg;
 use crate::math::kinematics::SliderCrank;
+use crate::study::{
+    DriveComparison, ForwardReport, FourBarDrive, HipFigures, KneeStepLength, StepLengthStudy,
+};
 
 /// A step-length study for people: the design's figures, then one row per offset (or its failures).
 pub fn step_length_text(s: &StepLengthStudy) -> String {
