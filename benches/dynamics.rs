@@ -4,7 +4,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use gaitcam::design::{load_design, DesignSource};
 use gaitcam::math::dynamics::integrate::semi_implicit;
-use gaitcam::math::dynamics::walking_model;
+use gaitcam::stages::walk::walking_model;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {

@@ -13,7 +13,7 @@
 //! design                           design file: parse, validate, resolve to SI
 //! trajectory                       both legs' hip (knee, ankle) trajectories from a design
 //! forceplate                       force-plate recordings to vertical and friction force
-//! dynamics::simulate               a design walked: the loads upstream of the mechanism
+//! walk                             a design walked (stages/walk/): the loads upstream of the mechanism
 //! cam                              cam synthesis, groove geometry, kinematic checks
 //! drive                            strength and drive checks of a design's cams, drive parts
 //! analysis                         one design analysed once: trajectories, loads, cams, checks

@@ -6,7 +6,8 @@ use clap::Args;
 use gaitcam::design::{load_design, DesignSource, Override};
 use gaitcam::io::output::{check_replaceable, refuse_inputs_inside, replace_folder, OutputFile};
 use gaitcam::math::dynamics::settings::Variant;
-use gaitcam::math::dynamics::{report, simulate, Outcome as Walk};
+use gaitcam::math::dynamics::{report, Outcome as Walk};
+use gaitcam::stages::walk::simulate;
 use std::path::PathBuf;
 
 /// A variant's name as `Variant::name` spells it.

@@ -6,9 +6,9 @@ use clap::{Args, ValueEnum};
 use gaitcam::design::Override;
 use gaitcam::io::output::write_atomic;
 use gaitcam::io::plot::render_svg;
-use gaitcam::math::dynamics::charts::variants_chart;
-use gaitcam::math::dynamics::variants::compare;
-use gaitcam::math::dynamics::variants_text::{release_text, variants_text};
+use gaitcam::stages::walk::variants::compare;
+use gaitcam::stages::walk::variants_chart::variants_chart;
+use gaitcam::stages::walk::variants_text::{release_text, variants_text};
 use std::path::PathBuf;
 
 /// Output format of the comparison.
@@ -119,7 +119,7 @@ pub fn run_release(
     };
     printer.progress("walking every release timing");
     let swing = 1.0 - design.gait.toe_off_fraction;
-    let rows = gaitcam::math::dynamics::variants::release_sweep(
+    let rows = gaitcam::stages::walk::variants::release_sweep(
         &design,
         variant,
         &args.starts,

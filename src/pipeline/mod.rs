@@ -149,7 +149,7 @@ pub fn run(
         LoadStage::Stated(_) | LoadStage::NotRun => {
             let mut d = design.clone();
             d.dynamics.variant = d.dynamics.pgo_variant;
-            crate::math::dynamics::simulate(&d)?
+            crate::stages::walk::simulate(&d)?
         }
     };
     let variant = design.dynamics.pgo_variant.name();

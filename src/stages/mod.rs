@@ -1,5 +1,5 @@
 //! The stages of the data flow, each from a checked `Design`: the legs' trajectories, the cams, the drive's
-//! strength checks, and one design analysed once (`analysis`).
+//! strength checks, the design walked (`walk`: its loads), and one design analysed once (`analysis`).
 //!
 //! `stages` imports `core`, `io`, `math` and `design`; never `study`, `optimize` or anything above them.
 
@@ -7,3 +7,4 @@ pub mod analysis;
 pub mod cam;
 pub mod drive;
 pub mod trajectory;
+pub mod walk;

@@ -1,7 +1,7 @@
 //! Loads as vocabulary: what the mechanism must carry over one stride, and where those figures came
 //! from. Below `strength` and `optimize`, which read loads only through [`LoadHistory`].
 //!
-//! Two sources fill it: the walking dynamics of the design's PGO (`dynamics::loads`, one history per leg:
+//! Two sources fill it: the walking dynamics of the design's PGO (`stages::walk::loads`, one history per leg:
 //! the engine's hip joint moment at its output samples over the last simulated stride, the peak hip
 //! power and the peak ground force on that foot), or the design file's `[load-case]` when it is given as an
 //! override (a peak hip moment applied at every phase, an envelope, or a hip-moment curve from a CSV file;

@@ -8,8 +8,9 @@ use super::motion::LegSeries;
 use super::settings::{ContactPoint, DynamicsSettings, FrictionLaw, Sole};
 use super::*;
 use crate::core::units::STANDARD_GRAVITY_M_PER_S2 as G;
-use crate::design::{load_design, DesignSource};
+use crate::design::{load_design, Design, DesignSource};
 use crate::math::gait::FourierSeries;
+use crate::stages::walk::{simulate, walking_model};
 
 fn design(name: &str) -> Design {
     let text = match name {

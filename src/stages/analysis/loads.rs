@@ -7,8 +7,9 @@ use crate::core::check::Check;
 use crate::core::legs::Joint;
 use crate::core::loads::{LegLoads, LoadHistory};
 use crate::design::{Design, LoadCase};
-use crate::math::dynamics::{simulate, DynamicsError, NotWalking, Outcome, Simulation};
+use crate::math::dynamics::{DynamicsError, NotWalking, Outcome, Simulation};
 use crate::stages::trajectory::HipTrajectories;
+use crate::stages::walk::simulate;
 
 /// The loads of an analysis, and the walk they came from.
 #[derive(Debug, Clone)]
@@ -47,7 +48,7 @@ impl LoadStage {
         let variant = d.dynamics.variant.name();
         Ok(match simulate(&d)? {
             Outcome::Walked(walk) => {
-                let [a, b] = crate::math::dynamics::loads::load_histories(&walk);
+                let [a, b] = crate::stages::walk::loads::load_histories(&walk);
                 let names = walk.model.leg_names;
                 LoadStage::Simulated {
                     loads: LegLoads::from_pairs([(names[0], a), (names[1], b)]),
@@ -72,7 +73,7 @@ impl LoadStage {
                 Some(LegLoads::from_pairs([("right", h.clone()), ("left", h)]))
             }
             LoadStage::Simulated { walk, .. } => {
-                let [a, b] = crate::math::dynamics::loads::joint_load_histories(walk, Joint::Knee);
+                let [a, b] = crate::stages::walk::loads::joint_load_histories(walk, Joint::Knee);
                 let names = walk.model.leg_names;
                 Some(LegLoads::from_pairs([(names[0], a), (names[1], b)]))
             }

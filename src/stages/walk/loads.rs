@@ -10,9 +10,10 @@
 //! cam's clock t = (time - (n - 1) T) / T (both legs' series take the same argument). The first strides
 //! settle the walk from its start; the last one is the steady state the drive is sized for.
 
-use super::Simulation;
 use crate::core::legs::Joint;
 use crate::core::loads::{HipMoment, LoadHistory, LoadSource, MomentSample};
+use crate::math::dynamics::inverse::Sample;
+use crate::math::dynamics::Simulation;
 
 /// The hip's loads of both legs, in the order of the model's `leg_names`, from the last simulated stride.
 pub fn load_histories(sim: &Simulation) -> [LoadHistory; 2] {
@@ -32,7 +33,7 @@ pub fn joint_load_histories(sim: &Simulation, joint: Joint) -> [LoadHistory; 2] 
     let to = from + stride;
     // A sample counts when its stride fraction lies in [0, 1) to within the time grid's rounding.
     let eps = 1e-9;
-    let last: Vec<(f64, &super::inverse::Sample)> = sim
+    let last: Vec<(f64, &Sample)> = sim
         .samples
         .iter()
         .map(|s| ((s.t_s - from) / stride, s))
@@ -47,9 +48,8 @@ pub fn joint_load_histories(sim: &Simulation, joint: Joint) -> [LoadHistory; 2] 
                 hip_moment_n_m: s.legs[l].moments_n_m[j],
             })
             .collect();
-        let peak = |g: &dyn Fn(&super::inverse::Sample) -> f64| {
-            last.iter().map(|(_, s)| g(s).abs()).fold(0.0, f64::max)
-        };
+        let peak =
+            |g: &dyn Fn(&Sample) -> f64| last.iter().map(|(_, s)| g(s).abs()).fold(0.0, f64::max);
         LoadHistory {
             source: LoadSource::Simulated {
                 variant: sim.model.variant.name(),
@@ -70,7 +70,8 @@ pub fn joint_load_histories(sim: &Simulation, joint: Joint) -> [LoadHistory; 2] 
 mod tests {
     use super::*;
     use crate::design::{load_design, DesignSource};
-    use crate::math::dynamics::{settings::Variant, simulate, Outcome};
+    use crate::math::dynamics::{settings::Variant, Outcome};
+    use crate::stages::walk::simulate;
 
     fn foot_release_walk() -> Simulation {
         let mut d = load_design(&DesignSource::builtin(), &[]).unwrap();

@@ -2,9 +2,12 @@
 //! step and stride, hip loads, swing clearance, the standing posture each variant's gait allows, and the
 //! walking energy.
 
-use super::settings::Variant;
-use super::{simulate, DynamicsError, Outcome};
+use super::{simulate, walking_model};
 use crate::design::Design;
+use crate::math::dynamics::figures::{min_swing_clearance_m, JointFigures};
+use crate::math::dynamics::model::WalkingModel;
+use crate::math::dynamics::settings::Variant;
+use crate::math::dynamics::{DynamicsError, Outcome};
 use serde::Serialize;
 
 /// A phase counts as a standing posture when every joint is within this angle of zero, deg (the study's
@@ -96,7 +99,7 @@ pub fn compare(design: &Design) -> Result<Vec<VariantRow>, DynamicsError> {
     for v in Variant::ALL {
         let mut d = design.clone();
         d.dynamics.variant = v;
-        let model = super::walking_model(&d)?;
+        let model = walking_model(&d)?;
         let standing = standing_posture(&model);
         let nan = f64::NAN;
         let row = match simulate(&d)? {
@@ -124,7 +127,7 @@ pub fn compare(design: &Design) -> Result<Vec<VariantRow>, DynamicsError> {
             Outcome::Walked(sim) => {
                 let f = &sim.figures;
                 let hips: Vec<_> = sim.joints.iter().filter(|j| j.joint == "hip").collect();
-                let mean = |g: &dyn Fn(&super::figures::JointFigures) -> f64| {
+                let mean = |g: &dyn Fn(&JointFigures) -> f64| {
                     hips.iter().map(|j| g(j)).sum::<f64>() / hips.len().max(1) as f64
                 };
                 VariantRow {
@@ -142,7 +145,7 @@ pub fn compare(design: &Design) -> Result<Vec<VariantRow>, DynamicsError> {
                     hip_moment_mean_abs_n_m: mean(&|j| j.moment_mean_abs_n_m),
                     hip_power_peak_w: hips.iter().map(|j| j.power_peak_w).fold(0.0, f64::max),
                     hip_power_mean_abs_w: mean(&|j| j.power_mean_abs_w),
-                    min_swing_clearance_m: super::figures::min_swing_clearance_m(&sim),
+                    min_swing_clearance_m: min_swing_clearance_m(&sim),
                     scuffs: f.scuffs,
                     scuff_peak_force_n: f.scuff_peak_force_n,
                     mechanical_cost_of_transport_j_per_kg_m: f.mean_mechanical_power_w
@@ -157,7 +160,7 @@ pub fn compare(design: &Design) -> Result<Vec<VariantRow>, DynamicsError> {
 }
 
 /// The phase where the largest |joint angle| of both legs is least (locked joints count as zero).
-pub fn standing_posture(model: &super::model::WalkingModel) -> StandingPosture {
+pub fn standing_posture(model: &WalkingModel) -> StandingPosture {
     let n = 1000;
     let (mut best_f, mut best) = (0.0, f64::INFINITY);
     for i in 0..n {
@@ -256,7 +259,7 @@ pub fn release_sweep(
                 Outcome::NotWalking(div) => row.outcome = Some(div.to_string()),
                 Outcome::Walked(sim) => {
                     let f = &sim.figures;
-                    row.min_swing_clearance_m = super::figures::min_swing_clearance_m(&sim);
+                    row.min_swing_clearance_m = min_swing_clearance_m(&sim);
                     row.scuffs = f.scuffs;
                     row.scuff_peak_force_n = f.scuff_peak_force_n;
                     row.peak_vertical_force_n = f.peak_vertical_force_n;
