@@ -19,15 +19,17 @@ use gaitcam::core::units::{parse_si, Dimension};
 use gaitcam::design::{Design, Override};
 use gaitcam::io::output::check_json;
 use gaitcam::io::output::write_atomic;
-use gaitcam::math::kinematics::{FourBar, FourBarBranch};
+use gaitcam::math::kinematics::{
+    design_crank_branch, CamGuide, CamProfile, ForwardProblem, FourBar, FourBarBranch,
+};
 use gaitcam::stages::analysis::{Analysis, Scope};
 use gaitcam::stages::cam::{stride_fractions, CamSettings, CamStage};
 use gaitcam::stages::trajectory::{hip_trajectories, knee_trajectories, JointTrajectories};
 use gaitcam::study::{
-    design_crank_branch, fit_phase, forward_csv, forward_text, four_bar_csv, four_bar_svg,
-    four_bar_text, joint_named, serde_name, step_length_csv, step_length_study, step_length_svg,
-    step_length_text, CamGuide, CamProfile, CrankDirection, ForwardProblem, ForwardReport,
-    FourBarDrive, FourBarTarget, JointCams, StepLengthSettings, StudyVariable,
+    fit_phase, forward_csv, forward_text, four_bar_csv, four_bar_svg, four_bar_text, joint_named,
+    serde_name, step_length_csv, step_length_study, step_length_svg, step_length_text,
+    CrankDirection, ForwardReport, FourBarDrive, FourBarTarget, JointCams, StepLengthSettings,
+    StudyVariable,
 };
 use std::path::{Path, PathBuf};
 

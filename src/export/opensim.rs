@@ -7,7 +7,7 @@
 //! period, `[gait] stride-period`).
 //!
 //! - **Hip** (`hip_flexion_r`, `hip_flexion_l`): each leg's synthesized cam driven through the design's
-//!   own linkage and solved forward ([`crate::study::ForwardProblem`]: the roller at cam angle
+//!   own linkage and solved forward ([`crate::math::kinematics::ForwardProblem`]: the roller at cam angle
 //!   psi = 2 pi t, then the loop for theta4), hip flexion = theta4 - crank offset, in degrees. This is the
 //!   motion the cam makes, independent of the series it was made from (they agree to the loop's
 //!   residual: the round-trip test).
@@ -26,9 +26,10 @@ use crate::core::loads::LegLoads;
 use crate::core::tolerance;
 use crate::design::Design;
 use crate::math::gait::storage::Storage;
+use crate::math::kinematics::{design_crank_branch, CamGuide, ForwardProblem};
 use crate::stages::cam::{stride_fractions, CamSettings, CamStage};
 use crate::stages::trajectory::{joint_trajectories, HipTrajectories};
-use crate::study::{design_crank_branch, CamGuide, CamProfile, ForwardProblem};
+use crate::study::cam_leg_profile;
 
 /// File name of the joint motion.
 pub const MOTION_FILE: &str = "device_motion.mot";
@@ -68,7 +69,7 @@ fn forward_hip_deg(
     let cam = stage
         .leg(leg)
         .ok_or_else(|| motion("no cam synthesized for this leg".into()))?;
-    let profile = CamProfile::from_cam_leg(cam).map_err(|e| motion(e.to_string()))?;
+    let profile = cam_leg_profile(cam).map_err(|e| motion(e.to_string()))?;
     let linkage = settings.linkage;
     let branch = design_crank_branch(&linkage, settings.theta4_jet(traj.leg(leg), 0.0)[0])
         .map_err(|e| motion(e.to_string()))?;

@@ -1,9 +1,8 @@
 //! Studies of a given cam and of other drives: what a design does when something about it changes.
 //!
-//! - `cam_profile`: a cam as a periodic function r2(psi) of the cam-frame angle, from a synthesized cam
-//!   or a CSV table, with Fourier interpolation between the samples.
-//! - `forward`: the loop solved the other way, cam known: the hip curve theta4(t) a cam produces with a
-//!   possibly changed linkage (brief section 6).
+//! - `forward`: a synthesized cam as a profile (`math::kinematics::CamProfile`) and the report of
+//!   `gaitcam study forward`, the hip curve a cam produces with a possibly changed linkage (brief
+//!   section 6; the solve is `math::kinematics::cam_forward`) against the design's.
 //! - `step_length`: the step-length study, one link length or pivot coordinate of the hip's or the
 //!   knee's linkage changed by a list of offsets, both legs forward-solved, hip (and knee) figures and
 //!   the kinematic step length, knee locked (and knee flexed, for a design with a knee cam).
@@ -15,7 +14,6 @@
 //! Depends on `kinematics`, `design`, `trajectory`, `cam`, `plot` and `dynamics::body` (the thigh length
 //! of the knee-flexed step length); nothing depends on it but the CLI and the pipeline.
 
-pub mod cam_profile;
 pub mod charts;
 pub mod forward;
 pub mod four_bar_drive;
@@ -23,12 +21,8 @@ pub mod step_length;
 mod text;
 pub mod tolerance;
 
-pub use cam_profile::{CamProfile, ProfileError};
 pub use charts::{four_bar_svg, step_length_svg};
-pub use forward::{
-    design_crank_branch, CamGuide, ForwardCurve, ForwardPoint, ForwardProblem, ForwardReport,
-    ForwardSample, ForwardStop,
-};
+pub use forward::{cam_leg_profile, ForwardPoint, ForwardReport};
 pub use four_bar_drive::{
     fit_phase, CrankDirection, DriveComparison, DriveSample, DriveStop, FourBarDrive, FourBarTarget,
 };
@@ -44,7 +38,7 @@ pub use text::{
 };
 
 use crate::core::legs::Leg;
-use crate::math::kinematics::{AssemblyFailure, GeometryError};
+use crate::math::kinematics::{AssemblyFailure, GeometryError, ProfileError};
 
 /// Bad input to a study (exit 2 from the CLI); outcomes such as "no assembly" are values in the reports.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -34,14 +34,16 @@ use std::str::FromStr;
 use nalgebra::Vector2;
 use serde::Serialize;
 
-use super::cam_profile::CamProfile;
-use super::forward::{design_crank_branch, CamGuide, ForwardCurve, ForwardProblem, ForwardStop};
+use super::forward::cam_leg_profile;
 use super::StudyError;
 use crate::core::legs::Joint;
 use crate::core::legs::Leg;
 use crate::design::Design;
 use crate::math::dynamics::body::{hanavan_body, Body};
-use crate::math::kinematics::{CrankBranch, NewtonSettings, SliderCrank};
+use crate::math::kinematics::{
+    design_crank_branch, CamGuide, CamProfile, CrankBranch, ForwardCurve, ForwardProblem,
+    ForwardStop, NewtonSettings, SliderCrank,
+};
 use crate::stages::cam::{stride_fractions, CamLeg, CamSettings, CamStage};
 use crate::stages::trajectory::{JointTrajectories, LegTrajectory};
 
@@ -572,7 +574,7 @@ impl<'a> JointContext<'a> {
                 });
             }
             let leg_traj = traj.leg(leg);
-            let profile = CamProfile::from_cam_leg(cam).map_err(|e| StudyError::Profile(leg, e))?;
+            let profile = cam_leg_profile(cam).map_err(|e| StudyError::Profile(leg, e))?;
             let branch = design_crank_branch(&s.linkage, s.theta4_jet(leg_traj, 0.0)[0])
                 .map_err(|e| StudyError::DesignPose(leg, e))?;
             let heel_strike = leg_traj.heel_strike_fraction;

@@ -4,13 +4,12 @@
 use crate::common::*;
 use gaitcam::core::legs::Leg;
 use gaitcam::design::{load_design, Design, DesignSource};
-use gaitcam::math::kinematics::{FourBar, FourBarBranch};
+use gaitcam::math::kinematics::{
+    design_crank_branch, CamGuide, CamProfile, ForwardProblem, FourBar, FourBarBranch,
+};
 use gaitcam::stages::cam::{stride_fractions, synthesize_cam, CamSettings};
 use gaitcam::stages::trajectory::hip_trajectories;
-use gaitcam::study::{
-    design_crank_branch, fit_phase, CamGuide, CamProfile, CrankDirection, ForwardProblem,
-    FourBarDrive, FourBarTarget,
-};
+use gaitcam::study::{cam_leg_profile, fit_phase, CrankDirection, FourBarDrive, FourBarTarget};
 use serde_json::Value;
 
 /// The round trip synthesize -> forward solve must return theta4 to this, in radians (issue 3, item 3).
@@ -39,9 +38,7 @@ fn synthesize_then_forward_solve_returns_theta4_at_the_samples() {
     for leg in Leg::BOTH {
         let cam = synthesize_cam(&settings, traj.leg(leg)).unwrap();
         // Export r2 through the profile's table and read it back, as a user would.
-        let table = CamProfile::from_cam_leg(&cam)
-            .unwrap()
-            .to_csv(link.theta2_rad);
+        let table = cam_leg_profile(&cam).unwrap().to_csv(link.theta2_rad);
         let profile = CamProfile::from_csv(&table, link.theta2_rad).unwrap();
         let branch =
             design_crank_branch(&link, settings.theta4_jet(traj.leg(leg), 0.0)[0]).unwrap();

@@ -30,7 +30,6 @@ use rustfft::FftPlanner;
 
 use crate::core::tolerance;
 use crate::core::units::{to_si, Dimension};
-use crate::stages::cam::CamLeg;
 
 /// Why samples cannot make a cam profile (bad input).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -347,13 +346,6 @@ impl CamProfile {
             }
         }
         Self::from_uniform(psi_rad[0], r2_m[..n].to_vec())
-    }
-
-    /// The profile of a synthesized cam: psi_k = 2 pi t_k at its stride fractions, r2 from Newton.
-    pub fn from_cam_leg(cam: &CamLeg) -> Result<Self, ProfileError> {
-        let psi: Vec<f64> = cam.points.iter().map(|p| TAU * p.stride_fraction).collect();
-        let r2: Vec<f64> = cam.points.iter().map(|p| p.r2_m).collect();
-        Self::from_samples(&psi, &r2)
     }
 
     /// A profile from a CSV table with a cam angle column `cam_angle_deg` (or `cam_angle_rad`) and a

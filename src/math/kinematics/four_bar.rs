@@ -14,7 +14,8 @@ use nalgebra::{Matrix2, Vector2};
 use serde::Serialize;
 
 use super::error::{check_length, AssemblyFailure, GeometryError, LoopFailure};
-use super::newton::{solve_2x2, NewtonSettings};
+use super::newton::NewtonSettings;
+use super::on_branch::newton_on_branch;
 use super::{check_dyad, chord_m, cross, transmission_angle_rad, wrap_angle_rad};
 use crate::core::tolerance;
 
@@ -316,18 +317,18 @@ impl FourBar {
     /// Residual a2 e^{i theta2} + a3 e^{i theta3} - a4 e^{i theta4} - a1, Jacobian with respect to
     /// (theta3, theta4): [[-a3 sin theta3, a4 sin theta4], [a3 cos theta3, -a4 cos theta4]]. After
     /// convergence the pose is compared with the closed form of the four-bar's branch (the larger of the
-    /// coupler and rocker chords, against `tolerance::BRANCH_MATCH_M`); otherwise `OffBranch`.
+    /// coupler and rocker chords, against `tolerance::BRANCH_MATCH_M`); otherwise `OffBranch`
+    /// (`on_branch::newton_on_branch`).
     pub fn solve_newton(
         &self,
         theta2_rad: f64,
         guess: FourBarGuess,
         settings: &NewtonSettings,
     ) -> Result<FourBarSolution, LoopFailure<FourBarBranch>> {
-        let expected = self
-            .closed_form(theta2_rad)
-            .map_err(LoopFailure::NoAssembly)?;
         let (a3, a4) = (self.a3_m, self.a4_m);
-        let sol = solve_2x2(
+        let sol = newton_on_branch(
+            self.branch,
+            |b| self.closed_form_on(theta2_rad, b),
             |x| self.loop_residual_m(theta2_rad, x[0], x[1]),
             |x| {
                 let (s3, c3) = x[0].sin_cos();
@@ -336,28 +337,11 @@ impl FourBar {
             },
             Vector2::new(guess.theta3_rad, guess.theta4_rad),
             settings,
-        )
-        .map_err(LoopFailure::Newton)?;
+            |x, p: &FourBarPose| {
+                chord_m(a3, x[0], p.theta3_rad).max(chord_m(a4, x[1], p.theta4_rad))
+            },
+        )?;
         let (theta3, theta4) = (sol.x[0], sol.x[1]);
-        let distance_to = |p: &FourBarPose| {
-            chord_m(a3, theta3, p.theta3_rad).max(chord_m(a4, theta4, p.theta4_rad))
-        };
-        let distance = distance_to(&expected);
-        if distance > tolerance::BRANCH_MATCH_M {
-            let found = self
-                .closed_form_on(theta2_rad, self.branch.other())
-                .ok()
-                .and_then(|o| {
-                    (distance_to(&o) <= tolerance::BRANCH_MATCH_M).then_some(self.branch.other())
-                });
-            return Err(LoopFailure::OffBranch {
-                expected: self.branch,
-                found,
-                distance_m: distance,
-                iterations: sol.iterations,
-                residual_m: sol.residual_norm,
-            });
-        }
         Ok(FourBarSolution {
             pose: FourBarPose {
                 theta2_rad,

@@ -3,17 +3,28 @@
 //! - `slider_crank`: the hip cam's loop (roller follower A on a straight guide, coupler AB, crank HB fixed
 //!   to the leg), solved for the cam (theta4 given: r2, theta3 and their derivatives) and the other way for
 //!   a given cam (r2 given: theta3, theta4), with explicit assembly branches.
+//! - `cam_profile`: a cam as a periodic function r2(psi) of the cam-frame angle (Fourier interpolation of
+//!   its samples, or of a CSV table); `cam_forward`: the slider crank driven by a given cam through a
+//!   possibly changed linkage, the hip curve theta4(t) it produces (brief section 6).
 //! - `four_bar`: the older prototype's four-bar hip drive (Freudenstein's equation, Grashof class).
-//! - `newton`: the 2x2 Newton driver both use; `error`: the outcomes that are not a pose.
+//! - `newton`: the 2x2 Newton driver both use; `on_branch`: Newton on a loop, then the branch check
+//!   (every loop solved from a guess); `error`: the outcomes that are not a pose.
 //!
 //! All quantities are SI (metres, radians); angles are measured counter-clockwise from the x axis of the
-//! ground frame. This module depends only on `crate::core::tolerance`.
+//! ground frame. This module depends only on `crate::core` (tolerances, units, scalars).
 
+pub mod cam_forward;
+pub mod cam_profile;
 pub mod error;
 pub mod four_bar;
 pub mod newton;
+pub mod on_branch;
 pub mod slider_crank;
 
+pub use cam_forward::{
+    design_crank_branch, CamGuide, ForwardCurve, ForwardProblem, ForwardSample, ForwardStop,
+};
+pub use cam_profile::{CamProfile, ProfileError};
 pub use error::{AssemblyFailure, ForwardFailure, GeometryError, LoopFailure, SynthesisFailure};
 pub use four_bar::{
     FourBar, FourBarBranch, FourBarGuess, FourBarPose, FourBarSolution, GrashofClass,

@@ -27,8 +27,9 @@ use std::f64::consts::TAU;
 use serde::Serialize;
 
 use crate::design::ManufacturingTolerances;
-use crate::math::kinematics::{AssemblyFailure, CrankBranch, NewtonSettings, SliderCrank};
-use crate::study::cam_profile::CamProfile;
+use crate::math::kinematics::{
+    AssemblyFailure, CamProfile, CrankBranch, NewtonSettings, SliderCrank,
+};
 use crate::study::step_length::StudyVariable;
 
 /// A manufactured dimension the study varies (the guide clearance is a play, see `backlash`).

@@ -15,11 +15,10 @@ use super::sensitivity::{
 use super::statistics::{quantile_sorted, Histogram, Quantiles};
 use crate::core::legs::Leg;
 use crate::design::{Design, TOLERANCE_KEYS};
-use crate::math::kinematics::wrap_angle_rad;
+use crate::math::kinematics::{design_crank_branch, wrap_angle_rad};
 use crate::stages::cam::{stride_fractions, CamLeg, CamSettings};
 use crate::stages::trajectory::HipTrajectories;
-use crate::study::cam_profile::CamProfile;
-use crate::study::forward::design_crank_branch;
+use crate::study::forward::cam_leg_profile;
 use crate::study::step_length::kinematic_step_length_m;
 use crate::study::StudyError;
 
@@ -241,7 +240,7 @@ pub fn tolerance_study(
                 expected: leg,
                 found: leg.other(),
             })?;
-        let profile = CamProfile::from_cam_leg(cam).map_err(|e| StudyError::Profile(leg, e))?;
+        let profile = cam_leg_profile(cam).map_err(|e| StudyError::Profile(leg, e))?;
         let branch = design_crank_branch(&linkage, cs.theta4_jet(traj.leg(leg), 0.0)[0])
             .map_err(|e| StudyError::DesignPose(leg, e))?;
         Ok(LegMachine {

@@ -105,9 +105,10 @@ fn linearized_loop_matches_finite_differences_for_every_feature() {
     let a = Analysis::of(&d, &Scope::cams(&[Leg::Right])).unwrap();
     let cam = a.cams.as_ref().unwrap().leg(Leg::Right).unwrap();
     let lc = super::LegCam {
-        profile: crate::study::CamProfile::from_cam_leg(cam).unwrap(),
+        profile: crate::study::cam_leg_profile(cam).unwrap(),
         design_offset_m: link.guide_offset_m,
-        branch: crate::study::design_crank_branch(&link, cam.points[0].theta4_rad).unwrap(),
+        branch: crate::math::kinematics::design_crank_branch(&link, cam.points[0].theta4_rad)
+            .unwrap(),
         newton: crate::math::kinematics::NewtonSettings::default(),
     };
     let pose = lc

@@ -5,9 +5,9 @@ use nalgebra::{Matrix2, Vector2};
 use serde::Serialize;
 
 use super::{CrankBranch, LoopPose, SliderCrank};
-use crate::core::tolerance;
 use crate::math::kinematics::error::{AssemblyFailure, ForwardFailure, LoopFailure};
-use crate::math::kinematics::newton::{solve_2x2, NewtonSettings};
+use crate::math::kinematics::newton::NewtonSettings;
+use crate::math::kinematics::on_branch::newton_on_branch;
 use crate::math::kinematics::{chord_m, close_dyad, cross, wrap_angle_rad};
 
 /// A forward pose (r2 given): coupler and crank angles.
@@ -82,7 +82,8 @@ impl SliderCrank {
         chord_m(self.r3_m, a.0, b.0).max(chord_m(self.r4_m, a.1, b.1))
     }
 
-    /// Newton on the loop for (theta3, theta4), then the branch check. Returns the angles as iterated.
+    /// Newton on the loop for (theta3, theta4), then the branch check (`on_branch::newton_on_branch`).
+    /// Returns the angles as iterated.
     fn forward_newton_raw(
         &self,
         r2_m: f64,
@@ -90,11 +91,10 @@ impl SliderCrank {
         branch: CrankBranch,
         settings: &NewtonSettings,
     ) -> Result<ForwardSolution, LoopFailure<CrankBranch>> {
-        let expected = self
-            .forward_closed_form(r2_m, branch)
-            .map_err(LoopFailure::NoAssembly)?;
         let (r3, r4) = (self.r3_m, self.r4_m);
-        let sol = solve_2x2(
+        let sol = newton_on_branch(
+            branch,
+            |b| self.forward_closed_form(r2_m, b),
             |x| self.loop_residual_m(r2_m, x[0], x[1]),
             |x| {
                 let (s3, c3) = x[0].sin_cos();
@@ -103,30 +103,11 @@ impl SliderCrank {
             },
             Vector2::new(guess.theta3_rad, guess.theta4_rad),
             settings,
-        )
-        .map_err(LoopFailure::Newton)?;
-        let x = (sol.x[0], sol.x[1]);
-        let distance = self.forward_distance_m(x, (expected.theta3_rad, expected.theta4_rad));
-        if distance > tolerance::BRANCH_MATCH_M {
-            let found = self
-                .forward_closed_form(r2_m, branch.other())
-                .ok()
-                .and_then(|o| {
-                    (self.forward_distance_m(x, (o.theta3_rad, o.theta4_rad))
-                        <= tolerance::BRANCH_MATCH_M)
-                        .then_some(branch.other())
-                });
-            return Err(LoopFailure::OffBranch {
-                expected: branch,
-                found,
-                distance_m: distance,
-                iterations: sol.iterations,
-                residual_m: sol.residual_norm,
-            });
-        }
+            |x, p| self.forward_distance_m((x[0], x[1]), (p.theta3_rad, p.theta4_rad)),
+        )?;
         Ok(ForwardSolution {
-            theta3_rad: x.0,
-            theta4_rad: x.1,
+            theta3_rad: sol.x[0],
+            theta4_rad: sol.x[1],
             iterations: sol.iterations,
             residual_m: sol.residual_norm,
         })

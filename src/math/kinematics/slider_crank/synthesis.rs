@@ -7,9 +7,9 @@ use nalgebra::{Matrix2, Vector2};
 use serde::Serialize;
 
 use super::{Branch, SliderCrank, SynthesisCycle};
-use crate::core::tolerance;
 use crate::math::kinematics::error::{LoopFailure, SynthesisFailure};
-use crate::math::kinematics::newton::{solve_2x2, NewtonSettings};
+use crate::math::kinematics::newton::NewtonSettings;
+use crate::math::kinematics::on_branch::newton_on_branch;
 use crate::math::kinematics::{chord_m, wrap_angle_rad};
 
 /// Starting point of a synthesis Newton iteration.
@@ -49,46 +49,28 @@ impl SliderCrank {
             .max(chord_m(self.r3_m, theta3_a, theta3_b))
     }
 
-    /// Newton on the loop for (r2, theta3), then the branch check. Returns theta3 as iterated (unwrapped).
+    /// Newton on the loop for (r2, theta3), then the branch check (`on_branch::newton_on_branch`).
+    /// Returns theta3 as iterated (unwrapped).
     pub(super) fn synthesis_newton(
         &self,
         theta4_rad: f64,
         guess: SynthesisGuess,
         settings: &NewtonSettings,
     ) -> Result<LoopSolution, LoopFailure<Branch>> {
-        // The closed form first: it names the failed assembly condition, Newton could only fail to converge.
-        let expected = self
-            .closed_form(theta4_rad)
-            .map_err(LoopFailure::NoAssembly)?;
         let (c2, s2) = (self.theta2_rad.cos(), self.theta2_rad.sin());
         let r3 = self.r3_m;
-        let sol = solve_2x2(
+        let sol = newton_on_branch(
+            self.branch,
+            |b| self.closed_form_on(theta4_rad, b),
             |x| self.loop_residual_m(x[0], x[1], theta4_rad),
             |x| Matrix2::new(c2, -r3 * x[1].sin(), s2, r3 * x[1].cos()),
             Vector2::new(guess.r2_m, guess.theta3_rad),
             settings,
-        )
-        .map_err(LoopFailure::Newton)?;
-        let (r2, theta3) = (sol.x[0], sol.x[1]);
-        let distance = self.synthesis_distance_m(r2, theta3, expected.r2_m, expected.theta3_rad);
-        if distance > tolerance::BRANCH_MATCH_M {
-            let other = self.closed_form_on(theta4_rad, self.branch.other());
-            let found = other.ok().and_then(|o| {
-                (self.synthesis_distance_m(r2, theta3, o.r2_m, o.theta3_rad)
-                    <= tolerance::BRANCH_MATCH_M)
-                    .then_some(self.branch.other())
-            });
-            return Err(LoopFailure::OffBranch {
-                expected: self.branch,
-                found,
-                distance_m: distance,
-                iterations: sol.iterations,
-                residual_m: sol.residual_norm,
-            });
-        }
+            |x, p| self.synthesis_distance_m(x[0], x[1], p.r2_m, p.theta3_rad),
+        )?;
         Ok(LoopSolution {
-            r2_m: r2,
-            theta3_rad: theta3,
+            r2_m: sol.x[0],
+            theta3_rad: sol.x[1],
             iterations: sol.iterations,
             residual_m: sol.residual_norm,
         })
