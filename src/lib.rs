@@ -10,7 +10,7 @@
 //! math       gait fits (rustfft, clarabel), linkage kinematics (nalgebra), strength formulas, the
 //!            walking dynamics' engine, force-plate recordings
 //! design     design file: parse, validate, resolve to SI
-//! stages     a design's trajectories, cams and drive checks; one design analysed once
+//! stages     a design's trajectories, the PGO walked (its loads), cams and drive checks; one analysis
 //! study      a given cam with changed links: step length, four-bar drive, tolerances
 //! optimize   link lengths: the cam problem, roller choice, Pareto, the optimized design
 //! export     manufacturing drawings: DXF, SVG, CSV of the cams; interchange files

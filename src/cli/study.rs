@@ -19,7 +19,9 @@ use gaitcam::core::units::{parse_si, Dimension};
 use gaitcam::design::{Design, Override};
 use gaitcam::io::output::check_json;
 use gaitcam::io::output::write_atomic;
-use gaitcam::math::kinematics::{FourBar, FourBarBranch};
+use gaitcam::math::kinematics::{
+    design_crank_branch, CamGuide, CamProfile, ForwardProblem, FourBar, FourBarBranch,
+};
 use gaitcam::render::charts::study::four_bar_svg;
 use gaitcam::render::charts::study::step_length_svg;
 use gaitcam::render::text::study::forward_csv;
@@ -33,9 +35,8 @@ use gaitcam::stages::analysis::{Analysis, Scope};
 use gaitcam::stages::cam::{stride_fractions, CamSettings, CamStage};
 use gaitcam::stages::trajectory::{hip_trajectories, knee_trajectories, JointTrajectories};
 use gaitcam::study::{
-    design_crank_branch, fit_phase, joint_named, step_length_study, CamGuide, CamProfile,
-    CrankDirection, ForwardProblem, ForwardReport, FourBarDrive, FourBarTarget, JointCams,
-    StepLengthSettings, StudyVariable,
+    fit_phase, joint_named, step_length_study, CrankDirection, ForwardReport, FourBarDrive,
+    FourBarTarget, JointCams, StepLengthSettings, StudyVariable,
 };
 use std::path::{Path, PathBuf};
 
