@@ -30,10 +30,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     1e3 * hi
                 );
             }
-            for (leg, kind, check) in analysis.check_rows()? {
+            // Every check under its key: whose (leg, joint) and what kind.
+            for row in analysis.checks() {
+                let check = &row.check;
                 if !check.pass {
                     println!(
-                        "  FAILS ({leg} leg, {kind}): {} = {} against {}",
+                        "  FAILS ({}, {}): {} = {} against {}",
+                        row.key.owner,
+                        row.key.kind.name(),
                         check.id,
                         display(check.value, &check.unit),
                         display(check.limit, &check.unit)

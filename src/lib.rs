@@ -28,7 +28,7 @@
 //! // The library without the command line (examples/analyse_design.rs has more).
 //! let design = gaitcam::design::load_design(&gaitcam::design::DesignSource::builtin(), &[])?;
 //! let analysis = gaitcam::stages::analysis::Analysis::full(&design)?;
-//! let failed = analysis.check_rows()?.into_iter().filter(|(_, _, c)| !c.pass).count();
+//! let failed = analysis.checks().iter().filter(|r| !r.check.pass).count();
 //! println!("{}: {failed} checks fail", design.name);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```

@@ -3,6 +3,7 @@
 use super::{load, Failure, Outcome, ReportFormat as Format};
 use crate::cli::printer::Printer;
 use clap::Args;
+use gaitcam::core::check::CheckKind;
 use gaitcam::design::Override;
 use gaitcam::stages::analysis::Analysis;
 use gaitcam::stages::drive::drive_text;
@@ -24,8 +25,8 @@ pub struct CheckArgs {
 pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
     let design = load(args.design.as_deref(), set)?;
     let analysis = Analysis::full(&design)?;
-    let (cams, stage) = match (&analysis.cams, &analysis.drive) {
-        (Ok(c), Some(d)) => (c, d),
+    let stage = match (&analysis.cams, &analysis.drive) {
+        (Ok(_), Some(d)) => d,
         (Err(e), _) => {
             printer.error(&format!("infeasible design: {e}"));
             return Ok(Outcome::CheckFailed);
@@ -57,19 +58,20 @@ pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outc
         }
         _ => false,
     };
-    let kinematics_pass = cams.all_pass() && analysis.knee.as_ref().is_none_or(|k| k.all_pass());
+    // The analysis' rows (`Analysis::checks`), as the report and the re-check read them.
+    let rows = analysis.checks();
+    let failed = |kind: Option<CheckKind>| {
+        rows.iter()
+            .any(|r| !r.check.pass && kind.is_none_or(|k| r.key.kind == k))
+    };
+    let kinematics_pass = !knee_infeasible && !failed(Some(CheckKind::Kinematic));
     match args.format {
         Format::Json => printer.json("the strength report", stage)?,
         Format::Text => printer.result(&drive_text(stage, kinematics_pass)),
     }
-    let not_evaluated = stage
-        .legs
-        .values()
-        .chain(stage.knee.values())
-        .any(|r| !r.not_evaluated.is_empty());
+    let not_evaluated = !analysis.not_evaluated().is_empty();
     Ok(
-        if !(stage.all_pass && kinematics_pass) || knee_infeasible || (args.strict && not_evaluated)
-        {
+        if failed(None) || knee_infeasible || (args.strict && not_evaluated) {
             Outcome::CheckFailed
         } else {
             Outcome::Ok

@@ -96,6 +96,9 @@ impl Real for f64 {
     }
 }
 
+/// A point or vector in the plane, in f64 (metres, newtons, m/s, ...: the unit is the field's).
+pub type V2 = Vector2<f64>;
+
 /// |v| of a 2-vector in any scalar: sqrt(v_x^2 + v_y^2) (for `f64` the same arithmetic as nalgebra's
 /// `norm`, 0 + x^2 + y^2, so the same bits).
 #[inline]

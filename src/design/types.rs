@@ -339,27 +339,27 @@ pub struct LoadCase {
 impl LoadCase {
     /// The load case as the load history the strength checks and the optimizer read.
     pub fn load_history(&self) -> crate::core::loads::LoadHistory {
-        use crate::core::loads::{HipMoment, LoadHistory, LoadSource};
+        use crate::core::loads::{JointMoment, LoadHistory, LoadSource};
         let (source, hip_moment) =
             match (&self.hip_moment_curve, self.hip_moment_samples.is_empty()) {
                 (Some(file), false) => (
                     LoadSource::LoadCaseCurve { file: file.clone() },
-                    HipMoment::Curve {
+                    JointMoment::Curve {
                         samples: self.hip_moment_samples.clone(),
                     },
                 ),
                 _ => (
                     LoadSource::LoadCaseEnvelope,
-                    HipMoment::Envelope {
+                    JointMoment::Envelope {
                         peak_n_m: self.hip_moment_peak_n_m,
                     },
                 ),
             };
         LoadHistory {
             source,
-            hip_moment,
+            moment: hip_moment,
             follower_force_peak_n: Some(self.follower_force_peak_n),
-            hip_power_peak_w: self.hip_power_peak_w,
+            power_peak_w: self.hip_power_peak_w,
             ground_force_peak_n: self.ground_force_peak_n,
         }
     }
@@ -370,14 +370,14 @@ impl LoadCase {
     /// `knee-moment-peak` at every phase (an envelope), when it states one. No follower force or power:
     /// the study's figures are the hip's.
     pub fn knee_load_history(&self) -> Option<crate::core::loads::LoadHistory> {
-        use crate::core::loads::{HipMoment, LoadHistory, LoadSource};
+        use crate::core::loads::{JointMoment, LoadHistory, LoadSource};
         Some(LoadHistory {
             source: LoadSource::LoadCaseKneeEnvelope,
-            hip_moment: HipMoment::Envelope {
+            moment: JointMoment::Envelope {
                 peak_n_m: self.knee_moment_peak_n_m?,
             },
             follower_force_peak_n: None,
-            hip_power_peak_w: None,
+            power_peak_w: None,
             ground_force_peak_n: self.ground_force_peak_n,
         })
     }

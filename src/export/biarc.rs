@@ -24,12 +24,9 @@
 //! `TOLERANCE_SHARE`, a margin for the maximum falling between samples) is halved, until it fits or the
 //! interval is shorter than `MIN_INTERVAL` (then the fit fails with the place and the deviation).
 
+use crate::core::scalar::V2;
 use crate::core::tolerance;
-use nalgebra::Vector2;
 use std::f64::consts::TAU;
-
-/// A point or vector in the plane.
-pub type V2 = Vector2<f64>;
 
 /// Deviation is measured at this many points inside each interval.
 const DEVIATION_SAMPLES: usize = 24;

@@ -3,12 +3,12 @@
 //! Everything else is the drawing of [`super::sheet`] (the keyed bore, also an LWPOLYLINE, keeps its
 //! arcs as bulges); the title block's fit line names the chords and their tolerance.
 
-use super::biarc::V2;
 use super::chords::{chord_closed, ChordPolyline};
 use super::drawing::{Drawing, Entity, Layer};
 use super::profile::Curve;
 use super::sheet::{tolerance_text, CamSheet};
 use super::{DrawingUnits, ExportError};
+use crate::core::scalar::V2;
 use crate::stages::cam::CamSettings;
 use crate::stages::trajectory::LegTrajectory;
 

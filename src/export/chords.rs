@@ -15,7 +15,8 @@
 //! fits. Every vertex lies on the exact curve; the test suite re-measures every chord densely against the
 //! full tolerance.
 
-use super::biarc::{FitFailure, Segment, V2};
+use super::biarc::{FitFailure, Segment};
+use crate::core::scalar::V2;
 
 /// The sagitta is measured at this many points inside each chord's parameter interval.
 const SAGITTA_SAMPLES: usize = 24;

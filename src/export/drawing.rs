@@ -3,8 +3,9 @@
 //! from the side the synthesis looks at it (never mirrored). The DXF and SVG writers translate it
 //! entity for entity, so both files carry the same geometry.
 
-use super::biarc::{Segment, V2};
+use super::biarc::Segment;
 use super::DrawingUnits;
+use crate::core::scalar::V2;
 use serde::Serialize;
 
 /// The drawing's layers. Names are upper case, with no spaces, as CAD/CAM layer filters expect.

@@ -15,6 +15,7 @@ use super::biarc::Segment;
 use super::drawing::{Drawing, Entity, Layer, LinePattern};
 use super::{ContourForm, DrawingUnits, ExportError};
 use crate::core::legs::Leg;
+use crate::core::scalar::V2;
 use dxf::entities::{self as de, EntityType};
 use dxf::enums::{AcadVersion, Units};
 use dxf::tables::{Layer as DxfLayer, LineType};
@@ -323,7 +324,7 @@ fn fix_header(
     Ok(())
 }
 
-fn point(v: super::biarc::V2) -> Point {
+fn point(v: V2) -> Point {
     Point::new(v[0], v[1], 0.0)
 }
 

@@ -3,12 +3,12 @@
 //! steps, normals perpendicular to the tangent and pointing into the groove), the SolidWorks curves
 //! against the synthesis' points, and the device motion read back as gait data and fitted again.
 
-use super::biarc::V2;
 use super::chord_dxf::{chord_curves, distance_to_polyline};
 use super::profile::Curve;
 use super::tests::reference;
 use super::*;
 use crate::core::legs::Leg;
+use crate::core::scalar::V2;
 use crate::math::gait::{fit_least_squares, GaitTable, PeriodConvention};
 
 /// Every chord's sagitta against the exact curve, measured at 20 000 points of the exact curve (each

@@ -6,18 +6,18 @@
 //! angle, ...), for the strength checks of the cam part itself when they were evaluated (the follower, the
 //! contact on the flanks, the cam shaft: [`crate::math::strength::CAM_PART_CHECKS`]), and for the bore it is
 //! drawn with against the cam shaft's least diameter. The checks come from the analysis' rows
-//! ([`Analysis::owned_rows`]), the same rows `gaitcam check` and `run` report; a passing cam's drawing
+//! ([`Analysis::checks`]), the same rows `gaitcam check` and `run` report; a passing cam's drawing
 //! carries no mark and is unchanged.
 
-use super::biarc::V2;
 use super::drawing::{Drawing, Entity, Layer};
 use super::DrawingUnits;
-use crate::core::check::{Check, Sense};
+use crate::core::check::{Check, CheckKind, CheckOwner, Sense};
 use crate::core::legs::Joint;
 use crate::core::legs::Leg;
+use crate::core::scalar::V2;
 use crate::core::units::DisplayUnit;
 use crate::math::strength::is_cam_part_check;
-use crate::stages::analysis::{Analysis, LoadStage, RowOwner};
+use crate::stages::analysis::{Analysis, LoadStage};
 
 /// The heading of the mark.
 pub const NOT_FOR_MANUFACTURE: &str = "NOT FOR MANUFACTURE";
@@ -67,25 +67,28 @@ pub struct DrawingChecks {
 impl DrawingChecks {
     /// The checks of every cam of `analysis` (hip cams, then knee cams), from its check rows.
     pub fn of(analysis: &Analysis) -> Self {
-        let rows = analysis.owned_rows();
+        let rows = analysis.checks();
         let stages = std::iter::once(analysis.cams.as_ref().ok())
             .chain(analysis.knee.as_ref().map(|k| k.cams.as_ref().ok()))
             .flatten();
         let mut cams = Vec::new();
         for stage in stages {
             for cam in &stage.legs {
-                let owner = RowOwner::Cam(cam.joint, cam.leg);
+                let owner = CheckOwner::cam(cam.leg, cam.joint);
                 let failed = rows
                     .iter()
-                    .filter(|(o, kind, c)| {
-                        *o == owner && !c.pass && (*kind == "kinematic" || is_cam_part_check(&c.id))
+                    .filter(|r| {
+                        r.key.owner == owner
+                            && !r.check.pass
+                            && (r.key.kind == CheckKind::Kinematic
+                                || is_cam_part_check(&r.check.id))
                     })
-                    .map(|(_, _, c)| c.clone())
+                    .map(|r| r.check.clone())
                     .collect();
-                let report = analysis.drive.as_ref().and_then(|d| match cam.joint {
-                    Joint::Hip => d.leg(cam.leg),
-                    Joint::Knee => d.knee.get(cam.leg.name()),
-                });
+                let report = analysis
+                    .drive
+                    .as_ref()
+                    .and_then(|d| d.reports(cam.joint).get(cam.leg));
                 let not_evaluated = match report {
                     Some(_) => Vec::new(),
                     None => vec![format!(

@@ -17,7 +17,7 @@
 //!   series in normal walking and stands on the footplate (0) in every orthosis variant. Signs as in the
 //!   design's data (Winter: knee flexion and ankle dorsiflexion positive).
 //! - **Hip moment** (`hip_flexion_<data leg>_moment`, N*m, flexion positive): the design's load history
-//!   as the strength checks read it ([`crate::core::loads::HipMoment::moment_at_n_m`]), on the data leg's
+//!   as the strength checks read it ([`crate::core::loads::JointMoment::moment_at_n_m`]), on the data leg's
 //!   stride fraction. An envelope load case writes its peak at every row and says so on the name line.
 
 use super::ExportError;
@@ -153,8 +153,8 @@ pub fn device_hip_moment_sto(design: &Design, settings: &CamSettings, loads: &Le
     for leg in [Leg::Right, Leg::Left] {
         let h = loads.of(leg);
         labels.push(format!("hip_flexion_{}_moment", side(leg)));
-        columns.push(ts.iter().map(|&t| h.hip_moment.moment_at_n_m(t)).collect());
-        let envelope = if h.hip_moment.is_envelope() {
+        columns.push(ts.iter().map(|&t| h.moment.moment_at_n_m(t)).collect());
+        let envelope = if h.moment.is_envelope() {
             " (an envelope: the peak at every phase, signs unknown)"
         } else {
             ""

@@ -7,9 +7,10 @@
 //! true offset of the pitch curve, so where its regularity factor 1 -+ kappa rho is positive (no cusp,
 //! which the cam checks report) its tangent is T as well.
 
-use super::biarc::{fit_closed, max_joint_angle_rad, CurveSample, FitFailure, Segment, V2};
+use super::biarc::{fit_closed, max_joint_angle_rad, CurveSample, FitFailure, Segment};
 use super::ExportError;
 use crate::core::legs::Leg;
+use crate::core::scalar::V2;
 use crate::core::tolerance;
 use crate::stages::cam::{point_at, CamPoint, CamSettings};
 use crate::stages::trajectory::LegTrajectory;

@@ -7,11 +7,12 @@
 //! runs counter-clockwise, and the cam then turns clockwise relative to the ground (brief section 3: the
 //! roller's polar angle in the cam frame is phi = theta2 + 2 pi t while the cam turns the other way).
 
-use super::biarc::{Segment, V2};
+use super::biarc::Segment;
 use super::drawing::{text_width, Drawing, Entity, Layer};
 use super::keyway::{keyway_for_bore, KeyStandard, Keyway};
 use super::profile::{fit_curve, Curve, FittedCurve};
 use super::{DrawingUnits, ExportError, ExportOptions};
+use crate::core::scalar::V2;
 use crate::design::Design;
 use crate::stages::cam::{point_at, CamLeg, CamPoint, CamSettings};
 use crate::stages::trajectory::LegTrajectory;

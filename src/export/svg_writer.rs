@@ -6,8 +6,9 @@
 //! Coordinates are formatted by gaitcam (fixed decimals: 0.1 um in mm, 0.01 um in inches) rather than
 //! through the crate's f32 numbers, so the file keeps the drawing's precision.
 
-use super::biarc::{Segment, V2};
+use super::biarc::Segment;
 use super::drawing::{Drawing, Entity, Layer, LinePattern};
+use crate::core::scalar::V2;
 use std::f64::consts::PI;
 use std::fmt::Write;
 use svg::node::element::{Circle, Group, Line, Path, Polygon, Text as TextElement, Title};

@@ -4,10 +4,11 @@
 //! flank (20 000 points of the exact curve to the chain, and 200 points of every piece to the exact
 //! curve), the tangent jump at every joint, and the drawn direction of rotation against the synthesis.
 
-use super::biarc::{Segment, V2};
+use super::biarc::Segment;
 use super::drawing::{Entity, Layer};
 use super::*;
 use crate::core::legs::Leg;
+use crate::core::scalar::V2;
 use crate::design::{load_design, Design, DesignSource};
 use crate::stages::cam::{run_cam_stage, CamSettings, CamStage};
 use crate::stages::trajectory::{hip_trajectories, HipTrajectories};

@@ -26,14 +26,14 @@
 //! |kappa| <= 1 / ((k + 1) rho_f).
 
 use super::samples::Samples;
-use crate::core::loads::{HipMoment, LegLoads};
+use crate::core::legs::LegMap;
+use crate::core::loads::{JointMoment, LegLoads};
 use crate::core::scalar::Real;
 use crate::design::ObjectiveTerm;
 use crate::math::kinematics::{transmission_angle_rad, SliderCrank};
 use crate::stages::cam::geometry::{pitch_jet_at, pressure_angle_rad};
 use crate::stages::cam::CamSettings;
 use serde::Serialize;
-use std::collections::BTreeMap;
 use std::f64::consts::TAU;
 
 /// Which rule a constraint row belongs to. Each is named (in JSON and text) by the id of the check
@@ -132,9 +132,11 @@ impl Group {
 pub struct LoadLimits {
     /// Least r2, m (shaft radius + hub wall + roller radius + clearance).
     pub r2_min_m: Option<f64>,
-    /// Each leg's hip moment over the stride (the analysis' load history: the walking dynamics' curve,
-    /// or the load case's envelope or curve), by leg name. A leg without one carries no moment.
-    pub hip_moment: BTreeMap<&'static str, HipMoment>,
+    /// Each leg's moment at the cam's joint over the stride (the analysis' load history: the walking
+    /// dynamics' curve, or the load case's envelope or curve; the knee's for a knee cam), by leg. A leg
+    /// without one carries no moment.
+    #[serde(rename = "hip_moment")]
+    pub moments: LegMap<JointMoment>,
     /// Allowed follower normal force (rating / safety factor), N.
     pub follower_force_allow_n: Option<f64>,
     /// The Hertz contact limit, when the roller's width and an allowable pressure are known.
@@ -151,11 +153,11 @@ pub struct ContactLimit {
 }
 
 impl LoadLimits {
-    /// Every leg's hip moment from the loads `loads`.
+    /// Every leg's joint moment from the loads `loads`.
     pub fn with_loads(mut self, loads: &LegLoads) -> Self {
-        self.hip_moment = loads
+        self.moments = loads
             .iter()
-            .map(|(leg, h)| (leg, h.hip_moment.clone()))
+            .map(|(leg, h)| (leg, h.moment.clone()))
             .collect();
         self
     }

@@ -14,12 +14,10 @@ use super::OptimizeError;
 use crate::core::legs::Joint;
 use crate::core::loads::LegLoads;
 use crate::design::Design;
-use crate::math::strength::{FollowerCatalog, FollowerEntry, StrengthReport};
+use crate::math::strength::{FollowerCatalog, FollowerEntry};
 use crate::stages::analysis::Analysis;
 use crate::stages::cam::CamSettings;
-use crate::stages::drive::DriveStage;
 use crate::stages::trajectory::JointTrajectories;
-use std::collections::BTreeMap;
 
 /// The error of a knee optimization on a design without a `[knee-cam]`.
 fn no_knee_cam() -> OptimizeError {
@@ -53,17 +51,6 @@ pub fn loads(start: &Analysis, joint: Joint) -> Option<&LegLoads> {
     match joint {
         Joint::Hip => start.loads.loads(),
         Joint::Knee => start.knee.as_ref()?.loads.as_ref(),
-    }
-}
-
-/// The strength reports of the cams of `joint`, by leg: the hip cams' or the knee cams'.
-pub fn strength_reports(
-    drive: &DriveStage,
-    joint: Joint,
-) -> &BTreeMap<&'static str, StrengthReport> {
-    match joint {
-        Joint::Hip => &drive.legs,
-        Joint::Knee => &drive.knee,
     }
 }
 

@@ -54,12 +54,8 @@ fn the_knee_problem_reads_the_knee_cam_its_trajectories_and_its_checks() {
     for leg in Leg::BOTH {
         let h = knee_loads.of(leg);
         let name = leg.name();
-        assert_eq!(
-            json(&limits.hip_moment[name]),
-            json(&h.hip_moment),
-            "{name}"
-        );
-        assert!(h.hip_moment.peak_n_m() != hip_loads.of(leg).hip_moment.peak_n_m());
+        assert_eq!(json(&limits.moments[leg]), json(&h.moment), "{name}");
+        assert!(h.moment.peak_n_m() != hip_loads.of(leg).moment.peak_n_m());
     }
     let traj = joint::trajectories(&a, Joint::Knee).unwrap();
     let (p, _) = build_problem(&d, &spec, &limits, traj).unwrap();
@@ -71,7 +67,7 @@ fn the_knee_problem_reads_the_knee_cam_its_trajectories_and_its_checks() {
         .collect();
     assert_eq!(p.samples.legs.len(), 2);
     for (ls, leg) in p.samples.legs.iter().zip([Leg::Right, Leg::Left]) {
-        assert_eq!(ls.leg, leg.name());
+        assert_eq!(ls.leg, leg);
         let got: Vec<f64> = ls.points.iter().map(|pt| pt.t).collect();
         assert_eq!(got, ts);
         for pt in &ls.points {
@@ -156,9 +152,10 @@ fn the_knee_optimum_meets_every_knee_constraint_at_a_kkt_point() {
         assert!((got - want).abs() <= 1e-9 * want.abs(), "{:?}", b.variable);
     }
     // The re-check ran every check of both cams; a failure it reports is a check of either.
-    let rows = Analysis::full(&written).unwrap().check_rows().unwrap();
-    assert!(rows.iter().any(|(l, _, _)| l == "left knee"));
-    assert_eq!(full.passes, rows.iter().all(|(_, _, c)| c.pass));
+    let rows = Analysis::full(&written).unwrap().checks();
+    let left_knee = crate::core::check::CheckOwner::cam(Leg::Left, Joint::Knee);
+    assert!(rows.iter().any(|r| r.key.owner == left_knee));
+    assert_eq!(full.passes, rows.iter().all(|r| r.check.pass));
 }
 
 /// A design without a `[knee-cam]` has no knee problem: the specification and the optimizer say so by

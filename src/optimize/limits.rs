@@ -9,11 +9,11 @@
 //! For the knee cam (`--joint knee`) the same limits come from the knee cams' own strength checks (rows
 //! "<leg> knee" of `gaitcam check`: their shaft, follower and contact under the knee moment), and the
 //! moment the cam delivers is each leg's knee moment (the walk's, or the load case's
-//! `knee-moment-peak`), carried in [`LoadLimits::hip_moment`] as the moment at the cam's joint.
+//! `knee-moment-peak`), carried in [`LoadLimits::moments`] as the moment at the cam's joint.
 
 use super::joint;
 use super::{ContactLimit, LoadLimits};
-use crate::core::legs::Joint;
+use crate::core::legs::{Joint, Leg};
 use crate::design::Design;
 use crate::math::strength::FollowerSelection;
 use crate::stages::analysis::Analysis;
@@ -24,9 +24,12 @@ pub const LOAD_NOTE: &str = "loads, ";
 /// The follower selection of the starting design's strength checks of the cams of `joint` (`None` when
 /// its cams cannot be synthesized).
 pub fn starting_selection(start: &Analysis, joint: Joint) -> Option<FollowerSelection> {
-    joint::strength_reports(start.drive.as_ref()?, joint)
-        .values()
-        .map(|r| r.follower.selection.clone())
+    start
+        .drive
+        .as_ref()?
+        .reports(joint)
+        .iter_in(Leg::BY_NAME)
+        .map(|(_, r)| r.follower.selection.clone())
         .max_by(|a, b| a.required_capacity_n.total_cmp(&b.required_capacity_n))
 }
 
@@ -42,25 +45,26 @@ pub fn limits_of(design: &Design, start: &Analysis, joint: Joint) -> (LoadLimits
     let mut notes = Vec::new();
     let loads = joint::loads(start, joint);
     let simulated_force_n = loads.and_then(|l| {
-        l.iter()
+        l.iter_in(Leg::BY_NAME)
             .filter_map(|(_, h)| h.follower_force_peak_n)
             .reduce(f64::max)
     });
     if let Some(loads) = loads {
         limits = limits.with_loads(loads);
-        for (leg, h) in loads.iter() {
+        for (leg, h) in loads.iter_in(Leg::BY_NAME) {
             notes.push(format!(
-                "{LOAD_NOTE}{leg} leg: {} moment from {} (peak {:.1} N*m), plus the linkage's inertia",
+                "{LOAD_NOTE}{} leg: {} moment from {} (peak {:.1} N*m), plus the linkage's inertia",
+                leg.name(),
                 joint.name(),
                 h.source,
-                h.hip_moment.peak_n_m(),
+                h.moment.peak_n_m(),
             ));
         }
     }
     let reports = start
         .drive
         .as_ref()
-        .map(|d| joint::strength_reports(d, joint))
+        .map(|d| d.reports(joint))
         .filter(|r| !r.is_empty());
     match reports {
         None => notes.push(format!(
@@ -79,7 +83,7 @@ pub fn limits_of(design: &Design, start: &Analysis, joint: Joint) -> (LoadLimits
                     1e3 * r2
                 ));
             }
-            if let Some(r) = reports.values().next() {
+            if let Some((_, r)) = reports.iter_in(Leg::BY_NAME).next() {
             let contact = &r.contact;
             // Materials and the follower safety factor are `[hip-cam]`'s for either cam (the knee cam's
             // strength checks read them there: `drive::strength_input`).
@@ -223,7 +227,7 @@ mod tests {
         .unwrap();
         let d = load_design(&source, &[]).unwrap();
         let a = Analysis::full(&d).unwrap();
-        let r = a.drive.as_ref().unwrap().legs.values().next().unwrap();
+        let r = &a.drive.as_ref().unwrap().legs[Leg::Left];
         assert!(r.not_evaluated.iter().any(|n| n.id == "follower.capacity"));
         let best = r
             .follower

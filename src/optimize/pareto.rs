@@ -68,8 +68,8 @@ pub struct PointRecheck {
 /// One failing check of a point of a front.
 #[derive(Debug, Clone, Serialize)]
 pub struct PointFailure {
-    /// Leg (`left`, `right`, `both`, `left knee`, ...).
-    pub leg: String,
+    /// Whose check (serialised as its label: `left`, `right`, `both`, `left knee`, ...).
+    pub leg: crate::core::check::CheckOwner,
     /// The check's id.
     pub id: String,
     /// The starting design fails it with the same value: the optimizer's variables do not reach it.
@@ -141,7 +141,7 @@ pub fn pareto_of(
                 .failures
                 .into_iter()
                 .map(|f| PointFailure {
-                    leg: f.leg,
+                    leg: f.key.owner,
                     id: f.check.id,
                     unchanged_from_start: f.unchanged_from_start,
                 })

@@ -3,18 +3,18 @@
 //! starting design shows with the same value is marked *unchanged*: it does not depend on the
 //! optimizer's variables (the foot-release motor, say), so no choice of them can mend it.
 
-use crate::core::check::Check;
+use crate::core::check::{Check, CheckKey, CheckRow};
 use crate::design::Design;
-use crate::stages::analysis::{Analysis, CheckRow};
+use crate::stages::analysis::Analysis;
 use serde::Serialize;
 
 /// One failing check of the optimized design.
 #[derive(Debug, Clone, Serialize)]
 pub struct RecheckFailure {
-    /// Leg (`left`, `right`).
-    pub leg: String,
-    /// `kinematic` (module cam) or `strength` (module strength).
-    pub kind: &'static str,
+    /// Whose check and what kind (serialised as `leg`: `left`, `right knee`, `both`; and `kind`:
+    /// `kinematic` or `strength`).
+    #[serde(flatten)]
+    pub key: CheckKey,
     /// The check.
     pub check: Check,
     /// The starting design fails it with the same value: not changed by the optimizer's variables.
@@ -42,11 +42,14 @@ fn all_checks(
     a: Result<Analysis, crate::stages::analysis::AnalysisError>,
 ) -> Result<Vec<CheckRow>, (String, String)> {
     let a = a.map_err(|e| (e.to_string(), e.to_string()))?;
-    let cause = super::joint::cams_not_made(&a, crate::core::legs::Joint::Hip).or_else(|| {
-        super::joint::cams_not_made(&a, crate::core::legs::Joint::Knee)
-            .map(|c| format!("knee cam: {c}"))
-    });
-    a.check_rows().map_err(|e| (e.clone(), cause.unwrap_or(e)))
+    if let Some(e) = a.cams_not_made() {
+        let cause = super::joint::cams_not_made(&a, crate::core::legs::Joint::Hip).or_else(|| {
+            super::joint::cams_not_made(&a, crate::core::legs::Joint::Knee)
+                .map(|c| format!("knee cam: {c}"))
+        });
+        return Err((e.clone(), cause.unwrap_or(e)));
+    }
+    Ok(a.checks())
 }
 
 /// Checks `optimized` in full and compares its failures with the starting design's analysis `start`.
@@ -81,23 +84,25 @@ fn recheck_of(start: &Analysis, rows: Result<Vec<CheckRow>, (String, String)>) -
             }
         }
     };
-    let before = start.check_rows().unwrap_or_default();
+    // The start's rows, when its cams could be made (else no failure is the start's).
+    let before = match start.cams_not_made() {
+        None => start.checks(),
+        Some(_) => Vec::new(),
+    };
     let failures: Vec<RecheckFailure> = rows
         .into_iter()
-        .filter(|(_, _, c)| !c.pass)
-        .map(|(leg, kind, check)| {
-            let unchanged_from_start = before.iter().any(|(l, _, b)| {
-                *l == leg
-                    && b.id == check.id
-                    && !b.pass
-                    && (b.value - check.value).abs()
+        .filter(|r| !r.check.pass)
+        .map(|row| {
+            let unchanged_from_start = before.iter().any(|b| {
+                b.same_check(&row)
+                    && !b.check.pass
+                    && (b.check.value - row.check.value).abs()
                         <= crate::core::tolerance::UNCHANGED_RELATIVE
-                            * check.value.abs().max(f64::MIN_POSITIVE)
+                            * row.check.value.abs().max(f64::MIN_POSITIVE)
             });
             RecheckFailure {
-                leg,
-                kind,
-                check,
+                key: row.key,
+                check: row.check,
                 unchanged_from_start,
             }
         })
@@ -189,6 +194,42 @@ mod tests {
                 }
                 _ => {}
             }
+        }
+    }
+
+    /// Issue 26: the re-check enumerated the rows under (leg name, id) strings. It reads the analysis'
+    /// rows (`Analysis::checks`): a design re-checked against itself fails exactly its failing rows,
+    /// under the same keys, in the same order, every one unchanged; on a knee design too.
+    #[test]
+    fn the_recheck_reads_the_analysis_rows() {
+        let knee = DesignSource {
+            name: "knee_release.toml".into(),
+            base_dir: ".".into(),
+            text: include_str!(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/designs/knee_release.toml"
+            ))
+            .into(),
+        };
+        for source in [DesignSource::builtin(), knee] {
+            let design = load_design(&source, &[]).unwrap();
+            let analysis = Analysis::full(&design).unwrap();
+            let again = recheck(&analysis, &design);
+            let failing: Vec<(CheckKey, String)> = analysis
+                .checks()
+                .into_iter()
+                .filter(|r| !r.check.pass)
+                .map(|r| (r.key, r.check.id))
+                .collect();
+            let got: Vec<(CheckKey, String)> = again
+                .failures
+                .iter()
+                .map(|f| (f.key, f.check.id.clone()))
+                .collect();
+            assert!(!failing.is_empty());
+            assert_eq!(got, failing);
+            assert!(again.failures.iter().all(|f| f.unchanged_from_start));
+            assert_eq!(again.passes, analysis.all_pass());
         }
     }
 }

@@ -5,7 +5,7 @@
 //! the series and the curve give at each call.
 
 use super::evaluate::LoadLimits;
-use crate::core::loads::HipMomentAt;
+use crate::core::loads::JointMomentAt;
 use crate::stages::trajectory::LegTrajectory;
 use std::f64::consts::TAU;
 
@@ -19,14 +19,14 @@ pub struct SamplePoint {
     /// (sin, cos) of the cam's rotation 2 pi t.
     pub rotation: (f64, f64),
     /// The leg's hip load at t; `None` for a leg that carries none.
-    pub load: Option<HipMomentAt>,
+    pub load: Option<JointMomentAt>,
 }
 
 /// One leg's samples.
 #[derive(Debug, Clone)]
 pub struct LegSamples {
-    /// The leg's name ("left", "right").
-    pub leg: &'static str,
+    /// The leg.
+    pub leg: crate::core::legs::Leg,
     /// The samples in order of t.
     pub points: Vec<SamplePoint>,
 }
@@ -45,8 +45,8 @@ impl Samples {
             legs: legs
                 .iter()
                 .map(|traj| {
-                    let leg = traj.leg.name();
-                    let load = limits.hip_moment.get(leg);
+                    let leg = traj.leg;
+                    let load = limits.moments.get(leg);
                     LegSamples {
                         leg,
                         points: ts
@@ -107,7 +107,7 @@ mod tests {
         let s = Samples::new(&legs, &ts, &limits);
         assert_eq!(s.len(), 200);
         for (ls, traj) in s.legs.iter().zip(legs) {
-            let m = &limits.hip_moment[ls.leg];
+            let m = &limits.moments[ls.leg];
             for (p, &t) in ls.points.iter().zip(&ts) {
                 assert_eq!(p.hip_rad, traj.theta4(t));
                 assert_eq!(p.rotation, (TAU * t).sin_cos());

@@ -512,17 +512,17 @@ fn recheck_text(full: &Recheck) -> String {
             continue;
         }
         seen.push(&f.check.id);
-        let legs: Vec<&str> = full
+        let legs: Vec<String> = full
             .failures
             .iter()
             .filter(|g| g.check.id == f.check.id)
-            .map(|g| g.leg.as_str())
+            .map(|g| g.key.owner.label())
             .collect();
         let c = &f.check;
         t.push_str(&format!(
             "  {} ({} check, {}): {} against the limit {}{}\n",
             c.id,
-            f.kind,
+            f.key.kind.name(),
             legs.join(" and "),
             show(c.value, &c.unit),
             show(c.limit, &c.unit),

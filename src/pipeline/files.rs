@@ -1,6 +1,7 @@
 //! The files of a run, stage by stage, as named byte buffers.
 
 use super::{OutputFile, RunError};
+use crate::core::check::CheckOwner;
 use crate::core::legs::Joint;
 use crate::core::legs::Leg;
 use crate::design::Design;
@@ -161,7 +162,8 @@ fn joint_cam_files(
     Ok(())
 }
 
-/// `strength.json` and a summary line per leg (then per knee cam, as "<leg> knee").
+/// `strength.json` and a summary line per hip cam (by its rows' label, "left"), then per knee cam ("left
+/// knee").
 pub(super) fn drive_files(
     stage: &DriveStage,
     out: &mut Vec<OutputFile>,
@@ -171,9 +173,11 @@ pub(super) fn drive_files(
         name: "strength.json".into(),
         bytes: json("strength.json", stage)?,
     });
-    let hips = stage.legs.iter().map(|(leg, r)| (format!("{leg} leg"), r));
-    let knees = stage.knee.iter().map(|(leg, r)| (format!("{leg} knee"), r));
-    for (leg, r) in hips.chain(knees) {
+    let owners = [Joint::Hip, Joint::Knee].into_iter().flat_map(|joint| {
+        let reports = stage.reports(joint).iter_in(Leg::BY_NAME);
+        reports.map(move |(leg, r)| (CheckOwner::cam(leg, joint), r))
+    });
+    for (leg, r) in owners {
         let failed: Vec<String> = r
             .checks
             .iter()

@@ -187,8 +187,9 @@ pub fn run(
     let mut drawings_error = None;
     match &analysis.cams {
         Ok(stage) => {
-            any_check_failed |= !stage.all_pass();
-            any_check_failed |= analysis.knee.as_ref().is_some_and(|k| !k.all_pass());
+            // Every row of the analysis' checks (`Analysis::checks`), the knee cams' and the strength
+            // checks' included.
+            any_check_failed |= !analysis.all_pass();
             files::cam_files(
                 design,
                 stage,
@@ -199,7 +200,6 @@ pub fn run(
             let mut bore_diameter_m = crate::export::ExportOptions::default().bore_diameter_m;
             // A full analysis of cams that could be made always has its strength checks.
             if let Some(drive) = &analysis.drive {
-                any_check_failed |= !drive.all_pass;
                 files::drive_files(drive, &mut outputs, &mut summaries)?;
                 bore_diameter_m = crate::stages::drive::bore_diameter_m(design, drive);
             }

@@ -189,6 +189,8 @@ fn run_writes_the_knee_cam_files() {
         .as_array()
         .is_some_and(|c| !c.is_empty()));
     assert!(r.stdout.contains("strength, left knee:"), "{}", r.stdout);
+    // The hip cam's summary under its rows' label (issue 26: it was "left leg", the rows' "left").
+    assert!(r.stdout.contains("strength, left:"), "{}", r.stdout);
     // The optimizer says it kept the knee cams.
     let opt: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("optimize.json")).unwrap()).unwrap();

@@ -11,8 +11,10 @@
 //! A check that a method cannot evaluate (outside its validity range, data missing) is not a `Check` but a
 //! [`NotEvaluated`] with the reason, so that "not checked" never reads as "passed".
 
+mod row;
 mod text;
 
+pub use row::{CheckKey, CheckKind, CheckOwner, CheckRow};
 pub use text::{check_table_text, location_text};
 
 use serde::Serialize;

@@ -7,13 +7,18 @@
 //! override (a peak hip moment applied at every phase, an envelope, or a hip-moment curve from a CSV file;
 //! the study's simulated peak follower force, hip power and ground force).
 //!
-//! Conventions: the hip moment M is the moment the drive applies to the leg about the hip pivot,
-//! counter-clockwise positive (the sense of theta4 = hip flexion, `strength::load_path`); stride
-//! fractions t in [0, 1] are the cam's clock (the argument of the leg's hip series, the same for both
-//! legs), so a history is read at the same t as the cam's states.
+//! Conventions: the joint moment M ([`JointMoment`]) is the moment the drive applies to the leg about
+//! the cam's joint (the hip pivot for the hip cam, the knee for a knee cam), counter-clockwise positive
+//! (the sense of theta4 = the joint's flexion, `strength::load_path`); stride fractions t in [0, 1] are
+//! the cam's clock (the argument of the leg's series, the same for both legs), so a history is read at
+//! the same t as the cam's states.
+//!
+//! The Rust names are the joint's (`moment`, `power_peak_w`, `moment_n_m`); the JSON names stay those
+//! of the hip cam, the first the files had (`hip_moment`, `hip_power_peak_w`, `hip_moment_n_m`).
 
 use serde::Serialize;
 
+use crate::core::legs::{Leg, LegMap};
 use crate::core::tolerance;
 
 /// Bad load data (a field out of range, a malformed hip-moment CSV).
@@ -158,14 +163,16 @@ pub struct LoadHistory {
     /// Where the figures came from.
     pub source: LoadSource,
     /// The moment at the cam's joint over the stride (a peak at every phase, or a curve): the hip's for
-    /// the hip cam; a knee cam's history holds the knee moment here (conjugate to knee flexion, the sense
-    /// of its theta4), and its `source` names the joint.
-    pub hip_moment: HipMoment,
+    /// the hip cam, the knee's (conjugate to knee flexion, the sense of its theta4) for a knee cam; its
+    /// `source` names the joint.
+    #[serde(rename = "hip_moment")]
+    pub moment: JointMoment,
     /// Peak cam-follower contact force of a simulation of the whole mechanism, in N, when the source
     /// gives one (the study's 7245 N): checked beside the force the load path derives from the hip moment.
     pub follower_force_peak_n: Option<f64>,
-    /// Peak hip power, in W, when the source gives one.
-    pub hip_power_peak_w: Option<f64>,
+    /// Peak power at the cam's joint (the hip's, or a knee cam's knee), in W, when the source gives one.
+    #[serde(rename = "hip_power_peak_w")]
+    pub power_peak_w: Option<f64>,
     /// Peak vertical ground force on one foot, in N.
     pub ground_force_peak_n: f64,
 }
@@ -173,55 +180,61 @@ pub struct LoadHistory {
 impl LoadHistory {
     /// Checks every figure; errors name the field.
     pub fn validate(&self) -> Result<(), LoadError> {
-        self.hip_moment.validate()?;
+        self.moment.validate()?;
         if let Some(f) = self.follower_force_peak_n {
             positive("follower_force_simulated_n", f)?;
         }
-        if let Some(p) = self.hip_power_peak_w {
+        if let Some(p) = self.power_peak_w {
             positive("hip_power_peak_w", p)?;
         }
         finite("ground_force_peak_n", self.ground_force_peak_n)
     }
 }
 
-/// The loads of both legs, by leg name ("right", "left").
+/// The loads of both legs: one history per leg, always both (serialised as a [`LegMap`], keyed by the
+/// legs' names).
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct LegLoads(pub std::collections::BTreeMap<&'static str, LoadHistory>);
+pub struct LegLoads(LegMap<LoadHistory>);
 
 impl LegLoads {
-    /// The loads of the named legs.
-    pub fn from_pairs(pairs: [(&'static str, LoadHistory); 2]) -> Self {
-        LegLoads(pairs.into_iter().collect())
+    /// The loads of `first` and of the other leg: `histories[0]` is `first`'s, `histories[1]` the other's.
+    pub fn of_first_and_other(first: Leg, histories: [LoadHistory; 2]) -> Self {
+        let [a, b] = histories;
+        LegLoads([(first, a), (first.other(), b)].into_iter().collect())
     }
 
     /// The loads of one leg.
-    pub fn of(&self, leg: crate::core::legs::Leg) -> &LoadHistory {
-        self.0
-            .get(leg.name())
-            .expect("a history for each leg (from_pairs)")
+    pub fn of(&self, leg: Leg) -> &LoadHistory {
+        &self.0[leg]
     }
 
-    /// Both legs' histories, by leg name.
-    pub fn iter(&self) -> impl Iterator<Item = (&'static str, &LoadHistory)> {
-        self.0.iter().map(|(k, v)| (*k, v))
+    /// Both legs' histories, in [`Leg::BOTH`] order.
+    pub fn iter(&self) -> impl Iterator<Item = (Leg, &LoadHistory)> + '_ {
+        self.0.iter()
+    }
+
+    /// Both legs' histories, in the order `order` ([`Leg::BY_NAME`]: the JSON's, and today's texts').
+    pub fn iter_in(&self, order: [Leg; 2]) -> impl Iterator<Item = (Leg, &LoadHistory)> + '_ {
+        self.0.iter_in(order)
     }
 }
 
-/// One sample of a hip-moment curve.
+/// One sample of a joint-moment curve (a hip-moment curve of the hip cam, the knee's of a knee cam).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MomentSample {
     /// Stride fraction in [0, 1].
     pub stride_fraction: f64,
-    /// Hip moment M (drive on leg, sense of theta4), in N*m.
-    pub hip_moment_n_m: f64,
+    /// The joint moment M (drive on leg, sense of theta4), in N*m.
+    #[serde(rename = "hip_moment_n_m")]
+    pub moment_n_m: f64,
 }
 
-/// A hip load at one stride fraction ([`HipMoment::at`]).
+/// A joint moment at one stride fraction ([`JointMoment::at`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum HipMomentAt {
+pub enum JointMomentAt {
     /// An envelope's |M| = `peak_n_m` (sign unknown), N*m.
     Envelope {
-        /// Peak hip moment, N*m.
+        /// Peak joint moment, N*m.
         peak_n_m: f64,
     },
     /// A curve's M(t), N*m.
@@ -231,13 +244,14 @@ pub enum HipMomentAt {
     },
 }
 
-/// The hip load: a peak applied at every phase, or a curve over the stride.
+/// The moment at a cam's joint over the stride (the hip's, or a knee cam's knee): a peak applied at every
+/// phase, or a curve.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "kebab-case")]
-pub enum HipMoment {
+pub enum JointMoment {
     /// |M| = `peak_n_m` at every phase (an envelope: signs and flanks unknown).
     Envelope {
-        /// Peak hip moment, in N*m (> 0).
+        /// Peak joint moment, in N*m (> 0).
         peak_n_m: f64,
     },
     /// M(t) by periodic linear interpolation of the samples (stride fractions increasing in [0, 1]).
@@ -247,7 +261,7 @@ pub enum HipMoment {
     },
 }
 
-impl HipMoment {
+impl JointMoment {
     /// Checks the load.
     pub fn validate(&self) -> Result<(), LoadError> {
         match self {
@@ -262,7 +276,7 @@ impl HipMoment {
                 for (i, s) in samples.iter().enumerate() {
                     finite(
                         &format!("hip_load.samples[{i}].hip_moment_n_m"),
-                        s.hip_moment_n_m,
+                        s.moment_n_m,
                     )?;
                     let t = s.stride_fraction;
                     if !(0.0..=1.0).contains(&t) {
@@ -297,7 +311,7 @@ impl HipMoment {
                     .iter()
                     .map(|s| MomentSample {
                         stride_fraction: (s.stride_fraction + phase).rem_euclid(1.0),
-                        hip_moment_n_m: s.hip_moment_n_m,
+                        moment_n_m: s.moment_n_m,
                     })
                     .collect();
                 moved.sort_by(|a, b| a.stride_fraction.total_cmp(&b.stride_fraction));
@@ -310,12 +324,12 @@ impl HipMoment {
     }
 
     /// The load at stride fraction t: the envelope's peak, or the curve's value there.
-    pub fn at(&self, t: f64) -> HipMomentAt {
+    pub fn at(&self, t: f64) -> JointMomentAt {
         match self {
-            Self::Envelope { peak_n_m } => HipMomentAt::Envelope {
+            Self::Envelope { peak_n_m } => JointMomentAt::Envelope {
                 peak_n_m: *peak_n_m,
             },
-            Self::Curve { .. } => HipMomentAt::Moment {
+            Self::Curve { .. } => JointMomentAt::Moment {
                 moment_n_m: self.moment_at_n_m(t),
             },
         }
@@ -345,16 +359,16 @@ impl HipMoment {
                         } else {
                             t
                         };
-                        return lerp(tt, t0, last.hip_moment_n_m, t1, first.hip_moment_n_m);
+                        return lerp(tt, t0, last.moment_n_m, t1, first.moment_n_m);
                     }
                     Some(k) => (samples[k - 1], samples[k]),
                 };
                 lerp(
                     t,
                     lo.stride_fraction,
-                    lo.hip_moment_n_m,
+                    lo.moment_n_m,
                     hi.stride_fraction,
-                    hi.hip_moment_n_m,
+                    hi.moment_n_m,
                 )
             }
         }
@@ -366,7 +380,7 @@ impl HipMoment {
             Self::Envelope { peak_n_m } => *peak_n_m,
             Self::Curve { samples } => samples
                 .iter()
-                .map(|s| s.hip_moment_n_m.abs())
+                .map(|s| s.moment_n_m.abs())
                 .fold(0.0, f64::max),
         }
     }
@@ -436,10 +450,10 @@ pub fn parse_hip_moment_csv(text: &str) -> Result<Vec<MomentSample>, LoadError> 
         }
         samples.push(MomentSample {
             stride_fraction,
-            hip_moment_n_m,
+            moment_n_m: hip_moment_n_m,
         });
     }
-    HipMoment::Curve {
+    JointMoment::Curve {
         samples: samples.clone(),
     }
     .validate()
@@ -455,19 +469,19 @@ mod tests {
 
     #[test]
     fn curve_interpolates_periodically() {
-        let load = HipMoment::Curve {
+        let load = JointMoment::Curve {
             samples: vec![
                 MomentSample {
                     stride_fraction: 0.1,
-                    hip_moment_n_m: 10.0,
+                    moment_n_m: 10.0,
                 },
                 MomentSample {
                     stride_fraction: 0.5,
-                    hip_moment_n_m: -30.0,
+                    moment_n_m: -30.0,
                 },
                 MomentSample {
                     stride_fraction: 0.9,
-                    hip_moment_n_m: 50.0,
+                    moment_n_m: 50.0,
                 },
             ],
         };
@@ -485,18 +499,18 @@ mod tests {
     /// one sample there; an envelope is unchanged.
     #[test]
     fn a_shifted_curve_is_the_curve_later() {
-        let load = HipMoment::Curve {
+        let load = JointMoment::Curve {
             samples: [(0.0, 4.0), (0.3, -2.0), (0.7, 6.0), (1.0, 4.0)]
                 .map(|(t, m)| MomentSample {
                     stride_fraction: t,
-                    hip_moment_n_m: m,
+                    moment_n_m: m,
                 })
                 .to_vec(),
         };
         let phase = 0.45;
         let later = load.shifted(phase);
         later.validate().unwrap();
-        let HipMoment::Curve { samples } = &later else {
+        let JointMoment::Curve { samples } = &later else {
             panic!("a curve");
         };
         assert_eq!(samples.len(), 3);
@@ -505,7 +519,7 @@ mod tests {
             let expected = load.moment_at_n_m(t - phase);
             assert!((later.moment_at_n_m(t) - expected).abs() < 1e-12, "t = {t}");
         }
-        let envelope = HipMoment::Envelope { peak_n_m: 77.5 };
+        let envelope = JointMoment::Envelope { peak_n_m: 77.5 };
         assert_eq!(envelope.shifted(phase), envelope);
     }
 
@@ -514,7 +528,7 @@ mod tests {
         let s =
             parse_hip_moment_csv("stride_fraction,hip_moment_n_m\n0,1.5\n0.5,-2\n1,1.5\n").unwrap();
         assert_eq!(s.len(), 3);
-        assert_eq!(s[1].hip_moment_n_m, -2.0);
+        assert_eq!(s[1].moment_n_m, -2.0);
         let e = parse_hip_moment_csv("t,moment\n0,1\n").unwrap_err();
         assert!(matches!(e, LoadError::MomentCsv { line: 1, .. }), "{e}");
         let e = parse_hip_moment_csv("stride_fraction,hip_moment_n_m\n0,1\n0.5,abc\n").unwrap_err();

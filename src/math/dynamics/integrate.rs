@@ -15,8 +15,9 @@
 
 use super::contact::{friction, friction_step, normal_force};
 use super::model::{HipState, WalkingModel};
-use super::motion::{leg_contacts_and_mass_acceleration, Angle, JointAngles, LegSeries, V2};
+use super::motion::{leg_contacts_and_mass_acceleration, Angle, JointAngles, LegSeries};
 use super::settings::{DynamicsSettings, Integrator};
+use crate::core::scalar::V2;
 use crate::math::gait::series::turn_phasors;
 use serde::Serialize;
 

@@ -14,7 +14,8 @@
 //! Upper body (no rotation, CoM y_u above the hip): balance torque = sum M_h + y_u sum F_h,x.
 
 use super::model::{HipState, PointForce, WalkingModel};
-use super::motion::{LegPose, V2};
+use super::motion::LegPose;
+use crate::core::scalar::V2;
 use crate::core::units::STANDARD_GRAVITY_M_PER_S2;
 
 fn cross(a: V2, b: V2) -> f64 {

@@ -12,7 +12,7 @@
 
 use super::Simulation;
 use crate::core::legs::Joint;
-use crate::core::loads::{HipMoment, LoadHistory, LoadSource, MomentSample};
+use crate::core::loads::{JointMoment, LoadHistory, LoadSource, MomentSample};
 
 /// The hip's loads of both legs, in the order of the model's `leg_names`, from the last simulated stride.
 pub fn load_histories(sim: &Simulation) -> [LoadHistory; 2] {
@@ -44,7 +44,7 @@ pub fn joint_load_histories(sim: &Simulation, joint: Joint) -> [LoadHistory; 2] 
             .iter()
             .map(|(f, s)| MomentSample {
                 stride_fraction: *f,
-                hip_moment_n_m: s.legs[l].moments_n_m[j],
+                moment_n_m: s.legs[l].moments_n_m[j],
             })
             .collect();
         let peak = |g: &dyn Fn(&super::inverse::Sample) -> f64| {
@@ -58,9 +58,9 @@ pub fn joint_load_histories(sim: &Simulation, joint: Joint) -> [LoadHistory; 2] 
                 from_s: from,
                 to_s: to,
             },
-            hip_moment: HipMoment::Curve { samples },
+            moment: JointMoment::Curve { samples },
             follower_force_peak_n: None,
-            hip_power_peak_w: Some(peak(&|s| s.legs[l].powers_w[j])).filter(|p| *p > 0.0),
+            power_peak_w: Some(peak(&|s| s.legs[l].powers_w[j])).filter(|p| *p > 0.0),
             ground_force_peak_n: peak(&|s| s.legs[l].ground_force_n.y),
         }
     })
@@ -91,7 +91,7 @@ mod tests {
         let from = 4.0 * stride;
         for (l, h) in histories.iter().enumerate() {
             h.validate().unwrap();
-            let HipMoment::Curve { samples } = &h.hip_moment else {
+            let JointMoment::Curve { samples } = &h.moment else {
                 panic!("a curve");
             };
             // Every output sample of the last stride, once: 2 ms over 1.1 s.
@@ -103,27 +103,23 @@ mod tests {
             assert_eq!(samples.len(), expected.len());
             assert!(samples.len() >= 500);
             for (m, s) in samples.iter().zip(&expected) {
-                assert_eq!(m.hip_moment_n_m, s.legs[l].moments_n_m[0]);
+                assert_eq!(m.moment_n_m, s.legs[l].moments_n_m[0]);
                 assert!((m.stride_fraction - (s.t_s - from) / stride).abs() < 1e-12);
                 // At a sample, the curve returns the sample.
-                let back = h.hip_moment.moment_at_n_m(m.stride_fraction);
+                let back = h.moment.moment_at_n_m(m.stride_fraction);
                 assert!((back - s.legs[l].moments_n_m[0]).abs() < 1e-9);
             }
             let peak_power = expected
                 .iter()
                 .map(|s| s.legs[l].powers_w[0].abs())
                 .fold(0.0, f64::max);
-            assert_eq!(h.hip_power_peak_w, Some(peak_power));
+            assert_eq!(h.power_peak_w, Some(peak_power));
             let LoadSource::Simulated { variant, leg, .. } = h.source else {
                 panic!("simulated");
             };
             assert_eq!((variant, leg), ("foot-release", sim.model.leg_names[l]));
             // A straight-legged PGO: the hip moment is hundreds of N*m (docs/dynamics.md).
-            assert!(
-                h.hip_moment.peak_n_m() > 200.0,
-                "{}",
-                h.hip_moment.peak_n_m()
-            );
+            assert!(h.moment.peak_n_m() > 200.0, "{}", h.moment.peak_n_m());
             assert!(h.ground_force_peak_n > 700.0);
         }
     }

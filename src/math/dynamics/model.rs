@@ -10,8 +10,9 @@
 
 use super::body::Body;
 use super::contact::{friction, normal_force};
-use super::motion::{leg_pose, sole_points, Kinematic, LegPose, LegSeries, SoleShift, V2};
+use super::motion::{leg_pose, sole_points, Kinematic, LegPose, LegSeries, SoleShift};
 use super::settings::{FrictionLaw, Orthosis, Sole, Variant};
+use crate::core::scalar::V2;
 use crate::core::units::STANDARD_GRAVITY_M_PER_S2;
 use serde::Serialize;
 

@@ -12,12 +12,9 @@
 
 use super::body::Body;
 use super::settings::Sole;
+use crate::core::scalar::V2;
 use crate::math::gait::FourierSeries;
-use nalgebra::Vector2;
 use serde::Serialize;
-
-/// A planar vector.
-pub type V2 = Vector2<f64>;
 
 /// Position, velocity and acceleration of a point (relative to the hip), m, m/s, m/s^2.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -13,7 +13,7 @@ use super::motor::{self, MotorDemand, MotorPoint};
 use super::report::WormGearReport;
 use super::worm::{check_worm, WormDemand};
 use super::StrengthInput;
-use crate::core::loads::{HipMoment, LoadHistory};
+use crate::core::loads::{JointMoment, LoadHistory};
 
 /// A peak value and where it occurs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -76,12 +76,12 @@ pub(super) fn peak_by(phases: &[PhaseLoads], value: impl Fn(&PhaseLoads) -> f64)
 
 fn load_basis(loads: &LoadHistory) -> String {
     let joint = loads.source.joint();
-    let how = match &loads.hip_moment {
-        HipMoment::Envelope { peak_n_m } => format!(
+    let how = match &loads.moment {
+        JointMoment::Envelope { peak_n_m } => format!(
             "{joint} moment envelope: |M| = {peak_n_m} N*m applied at every phase (no {joint}-moment curve given); \
              forces, torques and powers are upper bounds, both groove flanks are checked at every phase"
         ),
-        HipMoment::Curve { samples } => format!("{joint}-moment curve of {} samples, linear between samples", samples.len()),
+        JointMoment::Curve { samples } => format!("{joint}-moment curve of {} samples, linear between samples", samples.len()),
     };
     format!("loads from {}; {how}", loads.source)
 }
@@ -100,7 +100,7 @@ pub fn check_hip_drive(
 ) -> (HipDriveReport, CheckList, BTreeMap<String, WormGearReport>) {
     let mut list = CheckList::default();
     let mut worm_gears = BTreeMap::new();
-    let envelope = input.loads.hip_moment.is_envelope();
+    let envelope = input.loads.moment.is_envelope();
     let basis = load_basis(&input.loads);
     let cam_torque = peak_by(phases, |p| p.cam_torque_n_m);
     let shaft_torque = peak_by(shaft_phases, |p| p.cam_torque_n_m);
@@ -177,7 +177,7 @@ pub fn check_hip_drive(
     let report = HipDriveReport {
         envelope,
         load_basis: basis,
-        hip_moment_peak_n_m: input.loads.hip_moment.peak_n_m(),
+        hip_moment_peak_n_m: input.loads.moment.peak_n_m(),
         linkage_inertia_moment_peak_n_m: peak_by(phases, |p| p.linkage_inertia_moment_n_m),
         coupler_force_peak_n: peak_by(phases, |p| p.coupler_force_n),
         normal_force_peak_n: peak_by(phases, |p| p.normal_force_n),

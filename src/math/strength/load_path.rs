@@ -33,13 +33,13 @@
 //!    roller's reaction: T = N (A x n_c). Virtual work: T omega = M dtheta4/dt at every phase, because
 //!    n_c is perpendicular to v_rel (tested to `tolerance::RELATIVE` on states built from the closed form).
 //!
-//! Given only a peak moment (`HipMoment::Envelope`), |M| = peak is applied at every phase; the loads are then
+//! Given only a peak moment (`JointMoment::Envelope`), |M| = peak is applied at every phase; the loads are then
 //! computed with M = +peak and reported as magnitudes, and both flanks are checked at every phase.
 
 use serde::Serialize;
 
 use super::error::StrengthError;
-use crate::core::loads::{HipMoment, HipMomentAt};
+use crate::core::loads::{JointMoment, JointMomentAt};
 use crate::core::tolerance;
 
 /// The mechanism state at one phase, from the cam synthesis (see the module doc for the conventions).
@@ -268,7 +268,7 @@ pub fn validate_states(states: &[DriveState]) -> Result<(), StrengthError> {
 /// The moment the cam must deliver at the hip at stride fraction `t`: the leg's load plus the linkage's
 /// inertia moment `inertia_n_m`. An envelope (signs unknown) bounds it by peak + |inertia|.
 pub fn drive_moment_n_m<T: crate::core::scalar::Real>(
-    load: &HipMoment,
+    load: &JointMoment,
     t: f64,
     inertia_n_m: T,
 ) -> T {
@@ -277,10 +277,10 @@ pub fn drive_moment_n_m<T: crate::core::scalar::Real>(
 
 /// `drive_moment_n_m` from the load at the stride fraction, read already (the optimizer reads each
 /// sample's load once for every candidate).
-pub fn drive_moment_at_n_m<T: crate::core::scalar::Real>(load: HipMomentAt, inertia_n_m: T) -> T {
+pub fn drive_moment_at_n_m<T: crate::core::scalar::Real>(load: JointMomentAt, inertia_n_m: T) -> T {
     match load {
-        HipMomentAt::Envelope { peak_n_m } => inertia_n_m.abs() + peak_n_m,
-        HipMomentAt::Moment { moment_n_m } => inertia_n_m + moment_n_m,
+        JointMomentAt::Envelope { peak_n_m } => inertia_n_m.abs() + peak_n_m,
+        JointMomentAt::Moment { moment_n_m } => inertia_n_m + moment_n_m,
     }
 }
 
@@ -289,7 +289,7 @@ pub fn drive_moment_at_n_m<T: crate::core::scalar::Real>(load: HipMomentAt, iner
 pub fn hip_drive_loads(
     states: &[DriveState],
     linkage: &HipLinkage,
-    load: &HipMoment,
+    load: &JointMoment,
 ) -> Result<Vec<PhaseLoads>, StrengthError> {
     states
         .iter()

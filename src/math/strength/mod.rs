@@ -144,10 +144,10 @@ pub fn check_strength(
 ) -> Result<StrengthReport, StrengthError> {
     input.validate()?;
     validate_states(states)?;
-    let phases = hip_drive_loads(states, &input.hip_linkage, &input.loads.hip_moment)?;
+    let phases = hip_drive_loads(states, &input.hip_linkage, &input.loads.moment)?;
     let fractions: Vec<f64> = phases.iter().map(|p| p.stride_fraction).collect();
     let weights = cycle_weights(&fractions);
-    let envelope = input.loads.hip_moment.is_envelope();
+    let envelope = input.loads.moment.is_envelope();
     let mut list = CheckList::default();
     let mut worm_gears = BTreeMap::new();
 

@@ -13,7 +13,7 @@ use serde::Serialize;
 
 use super::hip_drive::{peak_by, Peak};
 use super::load_path::PhaseLoads;
-use crate::core::loads::{HipMoment, MomentSample};
+use crate::core::loads::{JointMoment, MomentSample};
 
 /// The other cams on a cam's shaft, and whether this cam's checks include the shaft's drive.
 #[derive(Debug, Clone, PartialEq)]
@@ -42,7 +42,7 @@ pub struct OtherCams {
     /// Which cams, in words ("the right knee cam").
     pub names: String,
     /// Their torque at their phases (periodic, linear between).
-    torque: HipMoment,
+    torque: JointMoment,
     /// True when it comes from an envelope load (magnitudes only).
     pub envelope: bool,
 }
@@ -52,12 +52,12 @@ impl OtherCams {
     pub fn from_phases(names: impl Into<String>, phases: &[PhaseLoads], envelope: bool) -> Self {
         OtherCams {
             names: names.into(),
-            torque: HipMoment::Curve {
+            torque: JointMoment::Curve {
                 samples: phases
                     .iter()
                     .map(|p| MomentSample {
                         stride_fraction: p.stride_fraction,
-                        hip_moment_n_m: p.cam_torque_n_m,
+                        moment_n_m: p.cam_torque_n_m,
                     })
                     .collect(),
             },

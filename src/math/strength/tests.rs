@@ -7,7 +7,9 @@
 use std::f64::consts::{PI, TAU};
 
 use super::*;
-use crate::core::loads::{parse_hip_moment_csv, HipMoment, LoadHistory, LoadSource, MomentSample};
+use crate::core::loads::{
+    parse_hip_moment_csv, JointMoment, LoadHistory, LoadSource, MomentSample,
+};
 use crate::core::tolerance;
 use crate::math::kinematics::{Branch, SliderCrank};
 
@@ -150,9 +152,9 @@ pub(crate) fn reference_input() -> StrengthInput {
         },
         loads: LoadHistory {
             source: LoadSource::LoadCaseEnvelope,
-            hip_moment: HipMoment::Envelope { peak_n_m: 77.5 },
+            moment: JointMoment::Envelope { peak_n_m: 77.5 },
             follower_force_peak_n: Some(7245.0),
-            hip_power_peak_w: None,
+            power_peak_w: None,
             ground_force_peak_n: 1000.0,
         },
         cam_material: Material {
@@ -226,7 +228,7 @@ fn study_step_motor() -> crate::math::strength::StepMotor {
     .clone()
 }
 
-fn power_scale(states: &[DriveState], moment: &HipMoment) -> f64 {
+fn power_scale(states: &[DriveState], moment: &JointMoment) -> f64 {
     let w_max = states
         .iter()
         .map(|s| s.dtheta4_dt_rad_s.abs())
@@ -257,10 +259,10 @@ fn virtual_work_on_an_offset_mechanism_with_a_moment_curve() {
         .iter()
         .map(|s| MomentSample {
             stride_fraction: s.stride_fraction,
-            hip_moment_n_m: 40.0 * (TAU * s.stride_fraction + 0.3).sin() + 12.0,
+            moment_n_m: 40.0 * (TAU * s.stride_fraction + 0.3).sin() + 12.0,
         })
         .collect();
-    let load = HipMoment::Curve {
+    let load = JointMoment::Curve {
         samples: samples.clone(),
     };
     let link = HipLinkage {
@@ -272,7 +274,7 @@ fn virtual_work_on_an_offset_mechanism_with_a_moment_curve() {
     let mut both_flanks = (false, false);
     for ((p, s), m) in phases.iter().zip(&states).zip(&samples) {
         // At a sample the interpolated moment is the sample's, to round-off.
-        assert!((p.hip_moment_n_m - m.hip_moment_n_m).abs() <= tolerance::RELATIVE * 52.0);
+        assert!((p.hip_moment_n_m - m.moment_n_m).abs() <= tolerance::RELATIVE * 52.0);
         let lhs = p.cam_torque_n_m * s.cam_speed_rad_s;
         let rhs = p.hip_moment_n_m * s.dtheta4_dt_rad_s;
         assert!(
@@ -307,7 +309,7 @@ fn virtual_work_on_an_offset_mechanism_with_a_moment_curve() {
 fn virtual_work_and_pressure_angle_on_the_reference_mechanism() {
     let sc = reference_linkage();
     let states = states_from_closed_form(&sc, &reference_theta4(), 1.1, 100);
-    let load = HipMoment::Envelope { peak_n_m: 77.5 };
+    let load = JointMoment::Envelope { peak_n_m: 77.5 };
     let link = HipLinkage {
         crank_length_m: sc.r4_m,
         guide_offset_m: 0.0,
@@ -471,7 +473,7 @@ fn strict_exit_code_follows_the_checks() {
     let mut input = reference_input();
     input.foot_release = None;
     input.loads.follower_force_peak_n = None;
-    input.loads.hip_moment = HipMoment::Envelope { peak_n_m: 0.5 };
+    input.loads.moment = JointMoment::Envelope { peak_n_m: 0.5 };
     input.follower.roller_diameter_m = 0.016;
     let states = states_from_closed_form(&reference_linkage(), &reference_theta4(), 1.1, 100);
     let report = check_strength(&input, &states).unwrap();
@@ -604,7 +606,7 @@ fn moment_curve_from_csv_through_the_whole_check() {
         csv.push_str(&format!("{t},{}\n", 77.5 * (TAU * t).sin()));
     }
     let mut input = reference_input();
-    input.loads.hip_moment = HipMoment::Curve {
+    input.loads.moment = JointMoment::Curve {
         samples: parse_hip_moment_csv(&csv).unwrap(),
     };
     let states = states_from_closed_form(&reference_linkage(), &reference_theta4(), 1.1, 100);

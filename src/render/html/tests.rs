@@ -57,10 +57,10 @@ fn the_report_of_the_builtin_design_lists_every_failed_check_first() {
     })
     .unwrap();
     let first_screen = &html[..html.find("<section").unwrap()];
-    let rows = analysis.check_rows().unwrap();
-    let failed: Vec<_> = rows.iter().filter(|(_, _, c)| !c.pass).collect();
+    let rows = analysis.checks();
+    let failed: Vec<_> = rows.iter().map(|r| &r.check).filter(|c| !c.pass).collect();
     assert!(!failed.is_empty());
-    for (_, _, c) in failed {
+    for c in failed {
         assert!(
             first_screen.contains(&format!("<code>{}</code>", c.id)),
             "{} missing",
@@ -129,11 +129,12 @@ fn the_assumed_flag_is_the_checks_field() {
 fn assumed_checks_of_the_builtin_design_come_from_the_catalogs() {
     let design = crate::design::load_design(&crate::design::DesignSource::builtin(), &[]).unwrap();
     let analysis = Analysis::full(&design).unwrap();
-    let rows = analysis.check_rows().unwrap();
+    let rows = analysis.checks();
     let flagged: Vec<&str> = rows
         .iter()
-        .filter(|(_, _, c)| !c.assumed.is_empty())
-        .map(|(_, _, c)| c.id.as_str())
+        .map(|r| &r.check)
+        .filter(|c| !c.assumed.is_empty())
+        .map(|c| c.id.as_str())
         .collect();
     assert!(
         flagged.iter().any(|id| id.starts_with("motor.hip.")),
@@ -160,4 +161,51 @@ fn a_scaled_constraint_that_rounds_to_zero_has_no_sign() {
     assert_eq!(signed_g(-0.13534), "-0.1353");
     assert_eq!(signed_g(0.13934), "+0.1393");
     assert_eq!(signed_g(f64::INFINITY), "-");
+}
+
+/// Issue 26: the report's check table was a fourth enumeration of the rows. It is the analysis' rows
+/// (`Analysis::checks`), in their order and under their labels, on a hip design and a knee design; the
+/// not-evaluated table likewise (`Analysis::not_evaluated`).
+#[test]
+fn the_report_lists_the_analysis_rows() {
+    for analysis in crate::stages::analysis::tests::hip_and_knee_analyses() {
+        let design =
+            crate::design::load_design(&crate::design::DesignSource::builtin(), &[]).unwrap();
+        let view = ReportView::new(&ReportInput {
+            design: &design,
+            source_name: "built-in",
+            analysis: &analysis,
+            dynamics: None,
+            optimizer: None,
+            pareto: None,
+            step_length: None,
+            drawings_error: None,
+            files: &[],
+            stage_summaries: &[],
+        });
+        let shown: Vec<(String, String, String)> = view
+            .checks
+            .iter()
+            .map(|l| (l.leg.clone(), l.kind.clone(), l.id.clone()))
+            .collect();
+        let rows: Vec<(String, String, String)> = analysis
+            .checks()
+            .iter()
+            .map(|r| {
+                (
+                    r.key.owner.label(),
+                    r.key.kind.name().to_string(),
+                    r.check.id.clone(),
+                )
+            })
+            .collect();
+        assert_eq!(shown, rows);
+        assert!(shown.iter().any(|(l, _, _)| l == "left"));
+        let skipped: Vec<[String; 3]> = analysis
+            .not_evaluated()
+            .into_iter()
+            .map(|(k, n)| [k.owner.label(), n.id.clone(), n.reason.clone()])
+            .collect();
+        assert_eq!(view.not_evaluated, skipped);
+    }
 }

@@ -2,7 +2,7 @@
 //! unit (one unit per quantity kind, [`crate::core::units::DisplayUnit`]).
 
 use super::{what_to_change, ReportInput};
-use crate::core::check::{Check, Sense};
+use crate::core::check::{Check, CheckRow, Sense};
 use crate::core::legs::Leg;
 use crate::core::units::{display, DisplayUnit};
 use crate::io::output::OutputFile;
@@ -139,6 +139,11 @@ pub struct CheckLine {
 }
 
 impl CheckLine {
+    /// One row of the analysis' checks (`Analysis::checks`).
+    pub fn of_row(row: &CheckRow) -> Self {
+        Self::new(&row.key.owner.label(), row.key.kind.name(), &row.check)
+    }
+
     /// A check of `leg` from `kind` ("kinematic" or "strength").
     pub fn new(leg: &str, kind: &str, c: &Check) -> Self {
         let u = DisplayUnit::of(&c.unit);
@@ -271,55 +276,18 @@ impl ReportView {
                 format!("step-length study NOT MADE: {e}"),
             ));
         }
-        let mut checks = Vec::new();
-        let mut not_evaluated = Vec::new();
-        if let Ok(stage) = &a.cams {
-            for leg in &stage.legs {
-                checks.extend(
-                    leg.checks
-                        .iter()
-                        .map(|c| CheckLine::new(leg.leg.name(), "kinematic", c)),
-                );
-            }
-        }
-        // The knee cams' kinematic checks, as "<leg> knee" (cam.json's knee_cam).
-        if let Some(Ok(stage)) = a.knee.as_ref().map(|k| &k.cams) {
-            for leg in &stage.legs {
-                let label = format!("{} knee", leg.leg.name());
-                checks.extend(
-                    leg.checks
-                        .iter()
-                        .map(|c| CheckLine::new(&label, "kinematic", c)),
-                );
-            }
-        }
         if let Some(Err(e)) = a.knee.as_ref().map(|k| &k.cams) {
             cause.get_or_insert_with(|| super::verdict::no_cam_headline("knee", e));
             not_made.push(("knee cams", format!("knee cam synthesis: {e}")));
         }
-        if let Some(c) = a.loads.walking_check() {
-            checks.push(CheckLine::new("both", "strength", &c));
-        }
-        if let Some(drive) = &a.drive {
-            checks.extend(
-                drive
-                    .loads
-                    .checks
-                    .iter()
-                    .map(|c| CheckLine::new("both", "strength", c)),
-            );
-            // The hip cams' by leg, then the knee cams' as "<leg> knee" (strength.json's knee).
-            let hips = drive.legs.iter().map(|(leg, r)| (leg.to_string(), r));
-            let knees = drive.knee.iter().map(|(leg, r)| (format!("{leg} knee"), r));
-            for (leg, r) in hips.chain(knees) {
-                checks.extend(r.checks.iter().map(|c| CheckLine::new(&leg, "strength", c)));
-                not_evaluated.extend(
-                    r.not_evaluated
-                        .iter()
-                        .map(|n| [leg.clone(), n.id.clone(), n.reason.clone()]),
-                );
-            }
-        }
+        // The analysis' one enumeration of its checks: the rows `check`, `run`'s files and the re-check
+        // read.
+        let checks: Vec<CheckLine> = a.checks().iter().map(CheckLine::of_row).collect();
+        let not_evaluated: Vec<[String; 3]> = a
+            .not_evaluated()
+            .into_iter()
+            .map(|(key, n)| [key.owner.label(), n.id.clone(), n.reason.clone()])
+            .collect();
         let failed: Vec<CheckLine> = checks.iter().filter(|c| !c.pass).cloned().collect();
         let mut files: Vec<String> = input.files.iter().map(|f| f.name.clone()).collect();
         files.push(super::REPORT_FILE.to_string());

@@ -56,13 +56,14 @@ impl KneeCams {
 
 #[cfg(test)]
 mod tests {
-    use crate::core::legs::Leg;
+    use crate::core::check::CheckKey;
+    use crate::core::legs::{Joint, Leg};
     use crate::design::{load_design, DesignSource};
     use crate::stages::analysis::{Analysis, Scope};
 
     /// The knee cams run in the same analysis as the hip's, for the scope's legs, and their kinematic
-    /// checks are rows of `check_rows` named "<leg> knee" (what `run`'s re-check of the optimized design
-    /// reads); a hip-only design has none.
+    /// checks are rows of `Analysis::checks` owned by the knee cam, labelled "<leg> knee" (what `run`'s
+    /// re-check of the optimized design reads); a hip-only design has none.
     #[test]
     fn the_analysis_carries_the_knee_cams_and_their_check_rows() {
         let src = DesignSource {
@@ -79,13 +80,16 @@ mod tests {
         let knee = a.knee.as_ref().unwrap();
         let stage = knee.cams.as_ref().unwrap();
         assert_eq!(stage.legs.len(), 1);
-        let rows = a.check_rows().unwrap();
-        let knee_rows = rows.iter().filter(|(l, _, _)| l == "left knee").count();
+        let rows = a.checks();
+        let knee = CheckKey::kinematic(Leg::Left, Joint::Knee);
+        let knee_rows = rows.iter().filter(|r| r.key == knee).count();
         assert_eq!(knee_rows, stage.legs[0].checks.len());
+        assert_eq!(knee.owner.label(), "left knee");
         assert!(a.all_pass());
         let hip_only = load_design(&DesignSource::builtin(), &[]).unwrap();
         let h = Analysis::of(&hip_only, &Scope::cams(&[Leg::Left])).unwrap();
         assert!(h.knee.is_none());
-        assert!(h.check_rows().unwrap().iter().all(|(l, _, _)| l == "left"));
+        let left = CheckKey::kinematic(Leg::Left, Joint::Hip);
+        assert!(h.checks().iter().all(|r| r.key == left));
     }
 }

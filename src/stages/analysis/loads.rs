@@ -4,7 +4,7 @@
 //! loads and checked for consistency, but no check reads it.
 
 use crate::core::check::Check;
-use crate::core::legs::Joint;
+use crate::core::legs::{Joint, Leg};
 use crate::core::loads::{LegLoads, LoadHistory};
 use crate::design::{Design, LoadCase};
 use crate::math::dynamics::{simulate, DynamicsError, NotWalking, Outcome, Simulation};
@@ -47,10 +47,9 @@ impl LoadStage {
         let variant = d.dynamics.variant.name();
         Ok(match simulate(&d)? {
             Outcome::Walked(walk) => {
-                let [a, b] = crate::math::dynamics::loads::load_histories(&walk);
-                let names = walk.model.leg_names;
+                let histories = crate::math::dynamics::loads::load_histories(&walk);
                 LoadStage::Simulated {
-                    loads: LegLoads::from_pairs([(names[0], a), (names[1], b)]),
+                    loads: walk_loads(&walk, histories),
                     walk,
                 }
             }
@@ -69,12 +68,12 @@ impl LoadStage {
         match self {
             LoadStage::Stated(_) => {
                 let h = design.load_override()?.knee_load_history()?;
-                Some(LegLoads::from_pairs([("right", h.clone()), ("left", h)]))
+                Some(LegLoads::of_first_and_other(Leg::Right, [h.clone(), h]))
             }
             LoadStage::Simulated { walk, .. } => {
-                let [a, b] = crate::math::dynamics::loads::joint_load_histories(walk, Joint::Knee);
-                let names = walk.model.leg_names;
-                Some(LegLoads::from_pairs([(names[0], a), (names[1], b)]))
+                let histories =
+                    crate::math::dynamics::loads::joint_load_histories(walk, Joint::Knee);
+                Some(walk_loads(walk, histories))
             }
             _ => None,
         }
@@ -131,16 +130,23 @@ impl LoadStage {
     }
 }
 
+/// A walk's histories by leg: they come in the order of its model's `leg_names`, the first its data leg.
+fn walk_loads(walk: &Simulation, histories: [LoadHistory; 2]) -> LegLoads {
+    let first = Leg::from_name(walk.model.leg_names[0])
+        .expect("the walking model names its legs by Leg::name (dynamics::simulate)");
+    LegLoads::of_first_and_other(first, histories)
+}
+
 /// The load case's history for both legs. A curve is given in the data leg's cycle (0 at its heel
 /// strike); the opposite leg reads it shifted to its own heel strike.
 fn stated_loads(lc: &LoadCase, trajectories: &HipTrajectories) -> LegLoads {
     let given = lc.load_history();
     let mut opposite: LoadHistory = given.clone();
-    opposite.hip_moment = given
-        .hip_moment
+    opposite.moment = given
+        .moment
         .shifted(trajectories.opposite.heel_strike_fraction);
     let order = trajectories.data_order();
-    LegLoads::from_pairs([(order[0].name(), given), (order[1].name(), opposite)])
+    LegLoads::of_first_and_other(order[0], [given, opposite])
 }
 
 /// The checks and notes of a design's load case beside the loads the checks read. A stated peak power
@@ -171,12 +177,12 @@ pub fn load_case_checks(
         notes.push(format!(
             "stated against simulated: peak hip moment {:.1} vs {:.1} N*m, ground force {:.0} vs {:.0} N{}",
             lc.hip_moment_peak_n_m,
-            peak(&|h| h.hip_moment.peak_n_m()),
+            peak(&|h| h.moment.peak_n_m()),
             lc.ground_force_peak_n,
             peak(&|h| h.ground_force_peak_n),
             lc.hip_power_peak_w.map_or(String::new(), |p| format!(
                 ", hip power {p:.1} vs {:.1} W",
-                peak(&|h| h.hip_power_peak_w.unwrap_or(0.0))
+                peak(&|h| h.power_peak_w.unwrap_or(0.0))
             ))
         ));
     }
@@ -196,7 +202,7 @@ pub fn knee_compare_note(
     loads.walk()?;
     let peak = simulated
         .iter()
-        .map(|(_, h)| h.hip_moment.peak_n_m())
+        .map(|(_, h)| h.moment.peak_n_m())
         .fold(0.0, f64::max);
     Some(format!(
         "stated against simulated: peak knee moment {stated:.1} vs {peak:.1} N*m"
@@ -238,7 +244,7 @@ pub fn achievable_power_w(
         .iter()
         .map(|&leg| {
             let traj = trajectories.leg(leg);
-            let moment = &legs.of(leg).hip_moment;
+            let moment = &legs.of(leg).moment;
             let period = stride_period_s;
             (0..n)
                 .map(|i| {
@@ -258,8 +264,8 @@ pub fn release_test_force_check(design: &Design, loads: &LoadStage) -> Option<Ch
     let walk = loads.walk()?;
     let simulated = loads.loads()?;
     let (leg, peak) = simulated
-        .iter()
-        .map(|(leg, h)| (leg, h.ground_force_peak_n))
+        .iter_in(Leg::BY_NAME)
+        .map(|(leg, h)| (leg.name(), h.ground_force_peak_n))
         .max_by(|a, b| a.1.total_cmp(&b.1))?;
     Some(
         Check::at_most("foot_release.test_force", peak, release.test_ground_force_n, "N")
@@ -277,8 +283,8 @@ fn moment_line(label: &str, h: &LoadHistory) -> String {
     format!(
         "loads, {label}: {}: peak {joint} moment {:.1} N*m{}",
         h.source,
-        h.hip_moment.peak_n_m(),
-        h.hip_power_peak_w
+        h.moment.peak_n_m(),
+        h.power_peak_w
             .map_or(String::new(), |p| format!(", peak {joint} power {p:.1} W")),
     )
 }
@@ -297,10 +303,10 @@ pub fn load_summary(analysis: &super::Analysis) -> Vec<String> {
             "loads: NONE: the {variant} PGO does not walk ({divergence}); no strength or drive check was run"
         )),
         LoadStage::Stated(l) | LoadStage::Simulated { loads: l, .. } => {
-            for (leg, h) in l.iter() {
+            for (leg, h) in l.iter_in(Leg::BY_NAME) {
                 lines.push(format!(
                     "{}, peak ground force {:.0} N{}",
-                    moment_line(&format!("{leg} leg"), h),
+                    moment_line(&format!("{} leg", leg.name()), h),
                     h.ground_force_peak_n,
                     h.follower_force_peak_n.map_or(String::new(), |f| format!(
                         ", stated follower force {f:.0} N"
@@ -310,8 +316,8 @@ pub fn load_summary(analysis: &super::Analysis) -> Vec<String> {
         }
     }
     if let Some(l) = analysis.knee.as_ref().and_then(|k| k.loads.as_ref()) {
-        for (leg, h) in l.iter() {
-            lines.push(moment_line(&format!("{leg} knee"), h));
+        for (leg, h) in l.iter_in(Leg::BY_NAME) {
+            lines.push(moment_line(&format!("{} knee", leg.name()), h));
         }
     }
     lines.extend(analysis.load_notes.iter().map(|n| format!("loads: {n}")));

@@ -23,9 +23,8 @@ pub mod loads;
 pub use knee::KneeCams;
 pub use loads::LoadStage;
 
-use crate::core::check::Check;
-use crate::core::legs::Joint;
-use crate::core::legs::Leg;
+use crate::core::check::{CheckKey, CheckRow, NotEvaluated};
+use crate::core::legs::{Joint, Leg};
 use crate::design::Design;
 use crate::stages::cam::{run_cam_stage, CamSettings, CamStage, Infeasible};
 use crate::stages::drive::{run_drive_checks, DriveStage, KneeDrive};
@@ -109,9 +108,6 @@ pub struct Analysis {
     pub drive: Option<DriveStage>,
 }
 
-/// One row of every check of an analysis: (leg, "kinematic" or "strength", the check).
-pub type CheckRow = (String, &'static str, Check);
-
 impl Analysis {
     /// Analyses `design` as far as `scope` says.
     pub fn of(design: &Design, scope: &Scope) -> Result<Self, AnalysisError> {
@@ -192,91 +188,82 @@ impl Analysis {
         self.cams.as_ref().ok()
     }
 
-    /// True when the cams could be made, every kinematic check passes and (when run) every strength
-    /// and drive check passes.
+    /// True when the cams (and the knee cams) could be made and every check of [`Self::checks`] passes:
+    /// every kinematic check, and (when run) every strength and drive check and the walk's.
     pub fn all_pass(&self) -> bool {
-        self.feasible_cams().is_some_and(CamStage::all_pass)
-            && self.knee.as_ref().is_none_or(KneeCams::all_pass)
-            && self.drive.as_ref().is_none_or(|d| d.all_pass)
-            && self.loads.walking_check().is_none()
+        self.cams_not_made().is_none() && self.checks().iter().all(|r| r.check.pass)
     }
 
-    /// Every check, kinematic (the hip cams', then the knee cams' as "<leg> knee") then strength (the hip
-    /// cams' by leg, then the knee cams' as "<leg> knee"); `Err` with the reason when the cams cannot be made.
-    pub fn check_rows(&self) -> Result<Vec<CheckRow>, String> {
-        self.cams.as_ref().map_err(|e| e.to_string())?;
-        if let Some(knee) = &self.knee {
-            knee.cams.as_ref().map_err(|e| format!("knee cam: {e}"))?;
+    /// Why the cams cannot be made (the hip cams', else "knee cam: " and the knee cams'), or `None` when
+    /// they can: then [`Self::checks`] holds every check of the design.
+    pub fn cams_not_made(&self) -> Option<String> {
+        if let Err(e) = &self.cams {
+            return Some(e.to_string());
         }
-        Ok(self
-            .owned_rows()
-            .into_iter()
-            .map(|(owner, kind, c)| (owner.label(), kind, c))
-            .collect())
+        match self.knee.as_ref().map(|k| &k.cams) {
+            Some(Err(e)) => Some(format!("knee cam: {e}")),
+            _ => None,
+        }
     }
 
-    /// The rows of [`Self::check_rows`], each with the cam it belongs to (or the design as a whole), in the
-    /// same order; the rows of a cam stage that cannot be made are absent instead of an error.
-    pub fn owned_rows(&self) -> Vec<(RowOwner, &'static str, Check)> {
+    /// Every check of the analysis, each under its key: the one enumeration that `check`, `run`, the
+    /// report, the drawings' marks and the optimizer's re-check read. In this order: the kinematic checks
+    /// of the hip cams, then of the knee cams, leg by leg as synthesized; the design's (its walk, its load
+    /// case); then the strength checks of the hip cams, then of the knee cams, leg by leg in the order of
+    /// `strength.json` ([`Leg::BY_NAME`]). The rows of cams that cannot be made are absent
+    /// ([`Self::cams_not_made`] says why).
+    pub fn checks(&self) -> Vec<CheckRow> {
         let mut rows = Vec::new();
-        let stages = std::iter::once(self.cams.as_ref().ok())
-            .chain(self.knee.as_ref().map(|k| k.cams.as_ref().ok()))
-            .flatten();
-        for stage in stages {
-            for leg in &stage.legs {
-                let owner = RowOwner::Cam(leg.joint, leg.leg);
-                rows.extend(leg.checks.iter().map(|c| (owner, "kinematic", c.clone())));
+        for stage in self.cam_stages() {
+            for cam in &stage.legs {
+                let key = CheckKey::kinematic(cam.leg, cam.joint);
+                rows.extend(cam.checks.iter().map(|c| CheckRow::new(key, c.clone())));
             }
         }
         if let Some(c) = self.loads.walking_check() {
-            rows.push((RowOwner::Design, "strength", c));
+            rows.push(CheckRow::new(CheckKey::design(), c));
         }
         if let Some(drive) = &self.drive {
-            rows.extend(
-                drive
-                    .loads
-                    .checks
-                    .iter()
-                    .map(|c| (RowOwner::Design, "strength", c.clone())),
-            );
-            for (joint, reports) in [(Joint::Hip, &drive.legs), (Joint::Knee, &drive.knee)] {
-                for (leg, r) in reports {
-                    let owner = Leg::BOTH
-                        .into_iter()
-                        .find(|l| l.name() == *leg)
-                        .map_or(RowOwner::Design, |l| RowOwner::Cam(joint, l));
-                    rows.extend(r.checks.iter().map(|c| (owner, "strength", c.clone())));
+            let design = drive.loads.checks.iter();
+            rows.extend(design.map(|c| CheckRow::new(CheckKey::design(), c.clone())));
+            for joint in [Joint::Hip, Joint::Knee] {
+                for (leg, r) in drive.reports(joint).iter_in(Leg::BY_NAME) {
+                    let key = CheckKey::strength(leg, joint);
+                    rows.extend(r.checks.iter().map(|c| CheckRow::new(key, c.clone())));
                 }
             }
         }
         rows
     }
-}
 
-/// Whose a check row is: one cam's (a joint's cam on one leg: its kinematic checks and its strength
-/// report's) or the design's as a whole (its walk, its load case).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RowOwner {
-    /// The cam of this joint on this leg.
-    Cam(Joint, Leg),
-    /// The design as a whole.
-    Design,
-}
-
-impl RowOwner {
-    /// The row's leg column: "right", "right knee" (a knee cam's), "both" (the design's).
-    pub fn label(self) -> String {
-        match self {
-            RowOwner::Cam(Joint::Hip, leg) => leg.name().to_string(),
-            RowOwner::Cam(joint, leg) => format!("{} {}", leg.name(), joint.name()),
-            RowOwner::Design => "both".to_string(),
+    /// The checks that could not be evaluated, each under the key its check would have had, in the order
+    /// of the strength rows of [`Self::checks`].
+    pub fn not_evaluated(&self) -> Vec<(CheckKey, &NotEvaluated)> {
+        let Some(drive) = &self.drive else {
+            return Vec::new();
+        };
+        let mut out = Vec::new();
+        for joint in [Joint::Hip, Joint::Knee] {
+            for (leg, r) in drive.reports(joint).iter_in(Leg::BY_NAME) {
+                let key = CheckKey::strength(leg, joint);
+                out.extend(r.not_evaluated.iter().map(|n| (key, n)));
+            }
         }
+        out
+    }
+
+    /// The cam stages that could be made: the hip cams', then the knee cams'.
+    fn cam_stages(&self) -> impl Iterator<Item = &CamStage> + '_ {
+        std::iter::once(self.cams.as_ref().ok())
+            .chain(self.knee.as_ref().map(|k| k.cams.as_ref().ok()))
+            .flatten()
     }
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+    use crate::core::check::Check;
     use crate::design::{load_design, DesignSource};
 
     #[test]
@@ -295,7 +282,8 @@ mod tests {
         let drive = full.drive.as_ref().unwrap();
         assert_eq!(drive.legs.len(), 2);
         // The rows are the cams' checks and the strength checks, nothing dropped.
-        let rows = full.check_rows().unwrap();
+        assert!(full.cams_not_made().is_none());
+        let rows = full.checks();
         let kinematic: usize = full
             .feasible_cams()
             .unwrap()
@@ -311,6 +299,84 @@ mod tests {
         );
     }
 
+    /// The built-in design and the knee-release design (hip and knee cams), analysed in full.
+    pub(crate) fn hip_and_knee_analyses() -> Vec<Analysis> {
+        let knee = DesignSource {
+            name: "knee_release.toml".into(),
+            base_dir: ".".into(),
+            text: include_str!(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/designs/knee_release.toml"
+            ))
+            .into(),
+        };
+        [DesignSource::builtin(), knee]
+            .iter()
+            .map(|s| Analysis::full(&load_design(s, &[]).unwrap()).unwrap())
+            .collect()
+    }
+
+    /// Issue 26: the check rows were enumerated four times (check, run, the report, the re-check) under
+    /// tuple and string keys. `Analysis::checks` is the one enumeration: every row's key and id is its
+    /// own, every check of every source is a row (the cams' kinematic checks, the walk's and load case's,
+    /// every strength report's) under the key of its cam, and the labels are the goldens' ("right",
+    /// "left knee", "both").
+    #[test]
+    fn every_check_row_has_its_own_key() {
+        for a in hip_and_knee_analyses() {
+            let rows = a.checks();
+            let mut seen = std::collections::HashSet::new();
+            for r in &rows {
+                assert!(seen.insert((r.key, r.check.id.clone())), "{r:?} twice");
+            }
+            let drive = a.drive.as_ref().unwrap();
+            for stage in a.cam_stages() {
+                for cam in &stage.legs {
+                    let key = CheckKey::kinematic(cam.leg, cam.joint);
+                    let got: Vec<&str> = rows
+                        .iter()
+                        .filter(|r| r.key == key)
+                        .map(|r| r.check.id.as_str())
+                        .collect();
+                    let want: Vec<&str> = cam.checks.iter().map(|c| c.id.as_str()).collect();
+                    assert_eq!(got, want, "{key:?}");
+                }
+            }
+            for joint in [Joint::Hip, Joint::Knee] {
+                for (leg, r) in drive.reports(joint).iter() {
+                    let key = CheckKey::strength(leg, joint);
+                    let got = rows.iter().filter(|r| r.key == key).count();
+                    assert_eq!(got, r.checks.len(), "{key:?}");
+                }
+            }
+            let design = rows.iter().filter(|r| r.key == CheckKey::design()).count();
+            assert_eq!(design, drive.loads.checks.len());
+            let labels: std::collections::BTreeSet<String> =
+                rows.iter().map(|r| r.key.owner.label()).collect();
+            let want: &[&str] = if a.knee.is_some() {
+                &["both", "left", "left knee", "right", "right knee"]
+            } else {
+                &["both", "left", "right"]
+            };
+            let design_rows = labels.contains("both");
+            let labels: Vec<&str> = labels.iter().map(String::as_str).collect();
+            let want: Vec<&str> = want
+                .iter()
+                .copied()
+                .filter(|l| *l != "both" || design_rows)
+                .collect();
+            assert_eq!(labels, want);
+            assert_eq!(a.all_pass(), rows.iter().all(|r| r.check.pass));
+            let skipped: usize = drive
+                .legs
+                .values()
+                .chain(drive.knee.values())
+                .map(|r| r.not_evaluated.len())
+                .sum();
+            assert_eq!(a.not_evaluated().len(), skipped);
+        }
+    }
+
     #[test]
     fn an_infeasible_design_is_an_outcome() {
         // A coupler far too short for the loop to close.
@@ -321,7 +387,7 @@ mod tests {
         .unwrap();
         let a = Analysis::full(&d).unwrap();
         assert!(a.cams.is_err() && a.drive.is_none() && !a.all_pass());
-        assert!(a.check_rows().is_err());
+        assert!(a.cams_not_made().is_some() && a.checks().is_empty());
     }
 
     /// Swapping the simulated loads for the design's load case (`use = "override"`) changes the checks
@@ -356,11 +422,10 @@ mod tests {
             .iter()
             .any(|p| id.starts_with(p))
         };
-        let by_key = |a: &Analysis| -> std::collections::BTreeMap<(String, String), Check> {
-            a.check_rows()
-                .unwrap()
+        let by_key = |a: &Analysis| -> std::collections::HashMap<(CheckKey, String), Check> {
+            a.checks()
                 .into_iter()
-                .map(|(leg, _, c)| ((leg, c.id.clone()), c))
+                .map(|r| ((r.key, r.check.id.clone()), r.check))
                 .collect()
         };
         let (a, b) = (by_key(&simulated), by_key(&stated));
@@ -381,7 +446,7 @@ mod tests {
         assert!(changed >= 10, "{changed}");
         // The load case that overrides is checked for its power; the one kept to compare is noted.
         let power = b
-            .get(&("both".to_string(), "load_case.power".to_string()))
+            .get(&(CheckKey::design(), "load_case.power".to_string()))
             .unwrap();
         assert!(
             !power.pass && (power.value - 486.8).abs() < 1e-9,

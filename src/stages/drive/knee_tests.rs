@@ -51,7 +51,7 @@ fn the_knee_follower_force_does_the_knee_moments_work() {
     let stage = a.drive.as_ref().unwrap();
     assert_eq!(stage.knee.len(), 2);
     for cam in &cams.legs {
-        let r = &stage.knee[cam.leg.name()];
+        let r = &stage.knee[cam.leg];
         let history = loads.of(cam.leg);
         assert_eq!(history.source.joint(), "knee");
         let states = drive_states(cam, &cams.settings);
@@ -59,7 +59,7 @@ fn the_knee_follower_force_does_the_knee_moments_work() {
         let mut largest = 0.0f64;
         for (ph, st) in r.hip_drive.phases.iter().zip(&states) {
             let m = drive_moment_n_m(
-                &history.hip_moment,
+                &history.moment,
                 st.stride_fraction,
                 st.linkage_inertia_moment_n_m,
             );
@@ -86,7 +86,7 @@ fn the_knee_follower_force_does_the_knee_moments_work() {
     for (l, name) in walk.model.leg_names.iter().enumerate() {
         let leg = Leg::BOTH.into_iter().find(|g| g.name() == *name).unwrap();
         let traj = knee.trajectories.leg(leg);
-        let moment = &loads.of(leg).hip_moment;
+        let moment = &loads.of(leg).moment;
         let mut compared = 0;
         for s in walk
             .samples
@@ -121,8 +121,8 @@ fn the_shared_shaft_carries_both_cams_torques() {
     for leg in Leg::BOTH {
         let hip = stage.leg(leg).unwrap();
         let (m_hip, m_knee) = (
-            &a.loads.loads().unwrap().of(leg).hip_moment,
-            &knee.loads.as_ref().unwrap().of(leg).hip_moment,
+            &a.loads.loads().unwrap().of(leg).moment,
+            &knee.loads.as_ref().unwrap().of(leg).moment,
         );
         let mut peak = 0.0f64;
         let mut peak_power = 0.0f64;
@@ -146,7 +146,7 @@ fn the_shared_shaft_carries_both_cams_torques() {
         assert!(close(hip.shaft.torque_peak_n_m, peak));
         // More than either cam alone.
         assert!(peak > hip.hip_drive.cam_torque_peak_n_m.value);
-        let k = &stage.knee[leg.name()];
+        let k = &stage.knee[leg];
         let ks = k.hip_drive.shared_shaft.as_ref().unwrap();
         assert!(!ks.drive_checked_here);
         assert!(close(ks.shaft_torque_peak_n_m.value, peak));
@@ -216,8 +216,8 @@ fn an_overriding_load_case_states_the_knee_moment() {
     let knee = a.knee.as_ref().unwrap();
     let cams = knee.cams.as_ref().unwrap();
     for cam in &cams.legs {
-        let r = &stage.knee[cam.leg.name()];
-        assert!(stage.loads.knee_sources[cam.leg.name()].contains("assumed"));
+        let r = &stage.knee[cam.leg];
+        assert!(stage.loads.knee_sources[cam.leg].contains("assumed"));
         assert_eq!(r.hip_drive.hip_moment_peak_n_m, 40.0);
         let states = drive_states(cam, &cams.settings);
         let closed_form = states
@@ -260,7 +260,7 @@ fn a_compared_knee_moment_is_noted_against_the_walks() {
         .and_then(|k| k.loads.as_ref())
         .unwrap()
         .iter()
-        .map(|(_, h)| h.hip_moment.peak_n_m())
+        .map(|(_, h)| h.moment.peak_n_m())
         .fold(0.0, f64::max);
     assert!(peak > 40.0);
     let note = format!("stated against simulated: peak knee moment 40.0 vs {peak:.1} N*m");

@@ -11,8 +11,7 @@ mod text;
 
 pub use text::drive_text;
 
-use crate::core::legs::Joint;
-use crate::core::legs::Leg;
+use crate::core::legs::{Joint, Leg, LegMap};
 use crate::core::loads::{LegLoads, LoadHistory};
 use crate::design::Design;
 use crate::math::strength::load_path::hip_drive_loads;
@@ -124,12 +123,13 @@ pub struct DriveStage {
     /// True when every check of every leg passes.
     pub all_pass: bool,
     /// Per leg.
-    pub legs: BTreeMap<&'static str, StrengthReport>,
+    pub legs: LegMap<StrengthReport>,
     /// Per leg, the knee cam's checks (a design with a `[knee-cam]`): its follower, contact and shaft
     /// under the knee moment, its drive carried by the hip cam's (left out of the JSON otherwise).
-    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
-    pub knee: BTreeMap<&'static str, StrengthReport>,
-    /// The worm gears (the right leg's report; the foot release does not depend on the leg).
+    #[serde(skip_serializing_if = "LegMap::is_empty")]
+    pub knee: LegMap<StrengthReport>,
+    /// The worm gears (the first leg's report in the JSON's order, the left's; the foot release does not
+    /// depend on the leg).
     pub worm_gears: BTreeMap<String, crate::math::strength::WormGearReport>,
     /// For every drive part that fails its checks (or that the design does not name), the smallest
     /// adequate catalog part (module `parts`).
@@ -142,10 +142,10 @@ pub struct DriveStage {
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct LoadReport {
     /// Per leg: the source of its loads, in words.
-    pub sources: BTreeMap<&'static str, String>,
+    pub sources: LegMap<String>,
     /// Per leg: the source of its knee cam's loads, in words (left out of the JSON without knee cams).
-    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
-    pub knee_sources: BTreeMap<&'static str, String>,
+    #[serde(skip_serializing_if = "LegMap::is_empty")]
+    pub knee_sources: LegMap<String>,
     /// Checks of the loads themselves (a load case's power against its moment), counted in `all_pass`.
     pub checks: Vec<crate::core::check::Check>,
     /// What the design's load case says beside the loads the checks read.
@@ -155,7 +155,15 @@ pub struct LoadReport {
 impl DriveStage {
     /// The report of one leg.
     pub fn leg(&self, leg: Leg) -> Option<&StrengthReport> {
-        self.legs.get(leg.name())
+        self.legs.get(leg)
+    }
+
+    /// The strength reports of the cams of `joint`, by leg: the hip cams' or the knee cams'.
+    pub fn reports(&self, joint: Joint) -> &LegMap<StrengthReport> {
+        match joint {
+            Joint::Hip => &self.legs,
+            Joint::Knee => &self.knee,
+        }
     }
 }
 
@@ -192,13 +200,13 @@ pub fn run_drive_checks(
     loads: &LegLoads,
     knee: Option<KneeDrive>,
 ) -> Result<DriveStage, StrengthError> {
-    let mut legs = BTreeMap::new();
-    let mut knees = BTreeMap::new();
-    let mut sources = BTreeMap::new();
-    let mut knee_sources = BTreeMap::new();
+    let mut legs = LegMap::new();
+    let mut knees = LegMap::new();
+    let mut sources = LegMap::new();
+    let mut knee_sources = LegMap::new();
     for cam in &cams.legs {
         let history = loads.of(cam.leg);
-        sources.insert(cam.leg.name(), history.source.to_string());
+        sources.insert(cam.leg, history.source.to_string());
         let mut input = strength_input(d, &cams.settings, history.clone());
         let states = drive_states(cam, &cams.settings);
         let knee_cam = knee.and_then(|k| {
@@ -207,12 +215,12 @@ pub fn run_drive_checks(
         });
         if let Some((k, knee_cam)) = knee_cam {
             let knee_history = k.loads.of(cam.leg);
-            knee_sources.insert(cam.leg.name(), knee_history.source.to_string());
+            knee_sources.insert(cam.leg, knee_history.source.to_string());
             let mut knee_input = strength_input(d, &k.cams.settings, knee_history.clone());
             let knee_states = drive_states(knee_cam, &k.cams.settings);
             let on_shaft = |input: &StrengthInput, states: &[DriveState], name: String| {
-                hip_drive_loads(states, &input.hip_linkage, &input.loads.hip_moment)
-                    .map(|p| OtherCams::from_phases(name, &p, input.loads.hip_moment.is_envelope()))
+                hip_drive_loads(states, &input.hip_linkage, &input.loads.moment)
+                    .map(|p| OtherCams::from_phases(name, &p, input.loads.moment.is_envelope()))
             };
             let leg = cam.leg.name();
             input.shared_shaft.other_cams = Some(on_shaft(
@@ -222,21 +230,22 @@ pub fn run_drive_checks(
             )?);
             knee_input.shared_shaft.other_cams =
                 Some(on_shaft(&input, &states, format!("the {leg} hip cam"))?);
-            knees.insert(leg, check_strength(&knee_input, &knee_states)?);
+            knees.insert(cam.leg, check_strength(&knee_input, &knee_states)?);
         }
-        legs.insert(cam.leg.name(), check_strength(&input, &states)?);
+        legs.insert(cam.leg, check_strength(&input, &states)?);
     }
     let worm_gears = legs
-        .values()
+        .iter_in(Leg::BY_NAME)
         .next()
-        .map(|r| r.worm_gears.clone())
+        .map(|(_, r)| r.worm_gears.clone())
         .unwrap_or_default();
-    let reports: Vec<&StrengthReport> = legs.values().collect();
+    let reports: Vec<&StrengthReport> = legs.iter_in(Leg::BY_NAME).map(|(_, r)| r).collect();
     let parts = parts::parts_for_report(d, &reports)?;
     catalog_hip_motor(d, &parts, &mut legs);
+    let all_pass = legs.values().chain(knees.values()).all(|r| r.all_pass);
     Ok(DriveStage {
         design: d.name.clone(),
-        all_pass: legs.values().chain(knees.values()).all(|r| r.all_pass),
+        all_pass,
         legs,
         knee: knees,
         worm_gears,
@@ -265,11 +274,7 @@ impl DriveStage {
 
 /// Where the design names no hip motor, the checks of the catalog's smallest adequate gearmotor take the
 /// place of "not evaluated".
-fn catalog_hip_motor(
-    d: &Design,
-    parts: &[parts::PartChoice],
-    legs: &mut BTreeMap<&'static str, StrengthReport>,
-) {
+fn catalog_hip_motor(d: &Design, parts: &[parts::PartChoice], legs: &mut LegMap<StrengthReport>) {
     if d.hip_cam.gearmotor.is_some() || d.hip_cam.motor.is_some() {
         return;
     }
@@ -327,7 +332,7 @@ mod tests {
                 assert!(r.hip_drive.phases.len() >= 100);
                 for (ph, st) in r.hip_drive.phases.iter().zip(&states) {
                     let m = crate::math::strength::load_path::drive_moment_n_m(
-                        &history.hip_moment,
+                        &history.moment,
                         st.stride_fraction,
                         st.linkage_inertia_moment_n_m,
                     );
@@ -353,6 +358,22 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Issue 26: `gaitcam check`'s text called a hip cam's checks "left leg" where the check rows, the
+    /// report's table and the re-check (the goldens' `leg`) call them "left"; a knee cam's were "left
+    /// knee" in both. One label now, the rows' (`CheckOwner::label`).
+    #[test]
+    fn the_strength_text_labels_a_cam_as_its_rows_do() {
+        let d = load_design(&DesignSource::builtin(), &[]).unwrap();
+        let a = crate::stages::analysis::Analysis::full(&d).unwrap();
+        let t = drive_text(a.drive.as_ref().unwrap(), true);
+        for leg in Leg::BOTH {
+            let label = crate::core::check::CheckOwner::cam(leg, Joint::Hip).label();
+            let heading = format!("{label}: strength and drive checks");
+            assert!(t.lines().any(|l| l.starts_with(&heading)), "{heading}\n{t}");
+        }
+        assert!(!t.contains("leg: strength and drive checks"), "{t}");
     }
 
     /// The closed sampling's repeated t = 1 sample is dropped.

@@ -313,7 +313,8 @@ pub fn parts_for_report(
 /// The report's text for the drive stage's foot-release operating cases and part choices.
 pub fn parts_text(s: &super::DriveStage) -> String {
     let mut t = String::new();
-    if let Some(f) = s.legs.values().next().and_then(|r| r.foot_release.as_ref()) {
+    let first = s.legs.iter_in(crate::core::legs::Leg::BY_NAME).next();
+    if let Some(f) = first.and_then(|(_, r)| r.foot_release.as_ref()) {
         if let (Some(c), Some(st)) = (&f.operating, &f.step) {
             t.push_str(&format!(
                 "foot release: running {:.3} N*m at the worm ({:.0} rpm, V_s {:.2} m/s, f {:.4}, eta {:.3}); starting {:.3} N*m (f {:.3}, eta {:.3}); holding {} ; {:.0} full steps for the stroke, peak {:.0} steps/s, worm acceleration {:.0} rad/s^2\n",

@@ -1,11 +1,13 @@
 //! The strength and drive checks for people.
 
 use super::DriveStage;
-use crate::core::check::{check_table_text, location_text};
+use crate::core::check::{check_table_text, location_text, CheckOwner};
+use crate::core::legs::{Joint, Leg};
 use crate::math::strength::shaft::DiameterSource;
 use crate::math::strength::StrengthReport;
 
-/// One cam's strength checks for people (`label` "right leg" or "right knee", `joint` "hip" or "knee"):
+/// One cam's strength checks for people (`label` the rows' owner, "right" or "right knee"; `joint`
+/// "hip" or "knee"):
 /// its drive's load-path peaks, the shaft's torque when cams share it, the roller follower, the cam shaft
 /// and the check table.
 fn cam_text(t: &mut String, label: &str, joint: &str, r: &StrengthReport) {
@@ -82,11 +84,11 @@ fn cam_text(t: &mut String, label: &str, joint: &str, r: &StrengthReport) {
 /// (`kinematics_pass`: whether every kinematic check of the cams passes).
 pub fn drive_text(s: &DriveStage, kinematics_pass: bool) -> String {
     let mut t = String::new();
-    for (leg, r) in &s.legs {
-        cam_text(&mut t, &format!("{leg} leg"), "hip", r);
-    }
-    for (leg, r) in &s.knee {
-        cam_text(&mut t, &format!("{leg} knee"), "knee", r);
+    for joint in [Joint::Hip, Joint::Knee] {
+        for (leg, r) in s.reports(joint).iter_in(Leg::BY_NAME) {
+            let owner = CheckOwner::cam(leg, joint).label();
+            cam_text(&mut t, &owner, joint.name(), r);
+        }
     }
     for (name, w) in &s.worm_gears {
         t.push_str(&format!(
