@@ -11,6 +11,7 @@ use super::validate::MAX_CAM_SAMPLES;
 use crate::core::sampling::Sampling;
 use crate::core::units::Dimension::*;
 use crate::math::kinematics::Branch;
+use crate::math::strength::FollowerSpec;
 use toml::Table;
 
 /// Reads the linkage, roller and sampling fields of a cam section (`[hip-cam]` or `[knee-cam]`):
@@ -18,7 +19,6 @@ use toml::Table;
 /// `roller-diameter`, `rim-width`, `[links]`, `sampling`, `first-guess-r2`, `first-guess-theta3`.
 /// Defaults are documented in `docs/design-file.md`.
 pub(super) fn cam_geometry(c: &Section, p: &mut Problems) -> CamGeometrySpec {
-    let in_m = crate::core::units::INCH_M;
     let linkage = CamLinkageSpec {
         // `run` holds about 25 KB a sample (its files about 5 KB a sample) and its optimizer's time grows
         // with them: 100 000 samples (0.0036 deg of cam angle) need about 2.5 GB; 1 000 000 needed 17 GB.
@@ -39,9 +39,15 @@ pub(super) fn cam_geometry(c: &Section, p: &mut Problems) -> CamGeometrySpec {
             .unwrap_or(Branch::Outward),
         crank_offset_rad: c.quantity("crank-offset", Angle, Some(0.0), p),
     };
-    let roller_diameter_m = c.positive("roller-diameter", Length, Some(0.6 * in_m), p);
+    let roller_diameter_m = c.positive(
+        "roller-diameter",
+        Length,
+        Some(FollowerSpec::default().roller_diameter_m),
+        p,
+    );
+    let d = CamSynthesisSpec::default();
     let synthesis = CamSynthesisSpec {
-        rim_width_m: c.positive("rim-width", Length, Some(0.005), p),
+        rim_width_m: c.positive("rim-width", Length, Some(d.rim_width_m), p),
         link_bars: sf::link_bars(c, p),
         sampling: c
             .choice(
@@ -50,15 +56,15 @@ pub(super) fn cam_geometry(c: &Section, p: &mut Problems) -> CamGeometrySpec {
                     ("periodic", Sampling::Periodic),
                     ("closed", Sampling::Closed),
                 ],
-                Some(Sampling::Periodic),
+                Some(d.sampling),
                 p,
             )
-            .unwrap_or(Sampling::Periodic),
-        first_guess_r2_m: c.positive("first-guess-r2", Length, Some(in_m), p),
+            .unwrap_or(d.sampling),
+        first_guess_r2_m: c.positive("first-guess-r2", Length, Some(d.first_guess_r2_m), p),
         first_guess_theta3_rad: c.quantity(
             "first-guess-theta3",
             Angle,
-            Some(150f64.to_radians()),
+            Some(d.first_guess_theta3_rad),
             p,
         ),
     };
@@ -100,7 +106,8 @@ fn drive_spec(c: &Section, p: &mut Problems) -> CamDrive {
     let s = c
         .section("drive", false, p)
         .unwrap_or_else(|| Section::absent(&c.path_of("drive"), &empty));
-    let ratio = s.number("ratio", Some(1.0), p);
+    let d = CamDrive::default();
+    let ratio = s.number("ratio", Some(d.ratio), p);
     // A cam profile is one function of its angle: a knee cam turning r times a stride repeats its motion
     // r times a revolution, which only a knee curve of period 1/r could do; one turning once in k strides
     // would need the synthesis over k strides. Neither is implemented: the ratio must be 1.
@@ -110,7 +117,7 @@ fn drive_spec(c: &Section, p: &mut Problems) -> CamDrive {
             format!("only 1 (the knee cam turns with the hip cam's shaft, one revolution a stride) is implemented, got {ratio}"),
         );
     }
-    let phase_rad = s.quantity("phase", Angle, Some(0.0), p);
+    let phase_rad = s.quantity("phase", Angle, Some(d.phase_rad), p);
     s.finish(p);
     CamDrive { ratio, phase_rad }
 }

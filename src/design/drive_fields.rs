@@ -1,96 +1,14 @@
-//! The design-file fields of the drive train: the motor and worm-set catalogs (`[strength] motor-catalog`,
-//! `worm-catalog`), and the parts a design names from them: `[foot-release] motor = "<model>"` or a
+//! The design-file fields of the drive train: the parts a design names from the motor and worm-set
+//! catalogs (`catalog_fields`): `[foot-release] motor = "<model>"` or a
 //! `[foot-release.motor]` table of the design's own figures, `[foot-release] worm = "<designation>"` or a
 //! `[foot-release.worm]` table, `[hip-cam] motor = "<gearmotor model>"` or a `[hip-cam.motor]` table.
 
+use super::catalog_fields::DriveCatalogs;
 use super::problems::Problems;
 use super::reader::Section;
 use crate::core::units::Dimension::*;
-use crate::math::strength::motor_catalog::{Gearmotor, MotorCatalog};
-use crate::math::strength::worm_catalog::WormSetCatalog;
+use crate::io::catalog::motors::Gearmotor;
 use crate::math::strength::{StepMotor, WormGeometry};
-
-/// The built-in motor catalog (`designs/catalogs/motors.toml`).
-pub const BUILTIN_MOTORS: &str = include_str!(concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/designs/catalogs/motors.toml"
-));
-/// The built-in worm-set catalog (`designs/catalogs/worm_sets.toml`).
-pub const BUILTIN_WORM_SETS: &str = include_str!(concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/designs/catalogs/worm_sets.toml"
-));
-
-/// The drive catalogs a design uses.
-#[derive(Debug, Clone, Default)]
-pub struct DriveCatalogs {
-    /// Motors.
-    pub motors: MotorCatalog,
-    /// Worm sets.
-    pub worm_sets: WormSetCatalog,
-    /// Where the motors came from.
-    pub motor_source: String,
-    /// Where the worm sets came from.
-    pub worm_source: String,
-}
-
-fn read_or_builtin<T>(
-    s: &Section,
-    key: &str,
-    builtin: (&str, &str),
-    base_dir: &std::path::Path,
-    parse: impl Fn(&str) -> Result<T, crate::math::strength::StrengthError>,
-    p: &mut Problems,
-) -> (T, String) {
-    let fallback = || parse(builtin.1).expect("built-in catalog parses");
-    if !s.has(key) {
-        return (fallback(), format!("built-in {}", builtin.0));
-    }
-    let rel = s.string(key, None, p);
-    let path = base_dir.join(&rel);
-    // The same bounded, regular-file-only reader as every other input (a FIFO blocked, /dev/zero
-    // read without bound).
-    match crate::io::input::read_text(&path).map(|t| parse(&t)) {
-        Ok(Ok(c)) => (c, path.display().to_string()),
-        Ok(Err(e)) => {
-            p.push(s.path_of(key), format!("{}: {e}", path.display()));
-            (fallback(), rel)
-        }
-        Err(e) => {
-            p.push(
-                s.path_of(key),
-                format!("cannot read \"{}\": {e}", path.display()),
-            );
-            (fallback(), rel)
-        }
-    }
-}
-
-/// The motor and worm-set catalogs of `[strength]` (paths relative to the design file) or the built-in ones.
-pub fn drive_catalogs(s: &Section, base_dir: &std::path::Path, p: &mut Problems) -> DriveCatalogs {
-    let (motors, ms) = read_or_builtin(
-        s,
-        "motor-catalog",
-        ("designs/catalogs/motors.toml", BUILTIN_MOTORS),
-        base_dir,
-        MotorCatalog::from_toml_str,
-        p,
-    );
-    let (worm_sets, ws) = read_or_builtin(
-        s,
-        "worm-catalog",
-        ("designs/catalogs/worm_sets.toml", BUILTIN_WORM_SETS),
-        base_dir,
-        WormSetCatalog::from_toml_str,
-        p,
-    );
-    DriveCatalogs {
-        motors,
-        worm_sets,
-        motor_source: ms,
-        worm_source: ws,
-    }
-}
 
 /// A `[foot-release.motor]` table: the design's own step motor figures (`model`, `rated-torque` = holding
 /// torque, `step-angle` default 1.8 deg). No pull-out curve and no rotor inertia: the checks at speed are
@@ -140,7 +58,7 @@ pub fn foot_release_motor(
 ) -> (StepMotor, Option<String>) {
     if let Some(name) = f.str_value("motor") {
         return match c.motors.step_motor(name) {
-            Some(m) => (m.clone(), Some(name.to_string())),
+            Some(m) => (StepMotor::from(m), Some(name.to_string())),
             None => {
                 let known = c
                     .motors
@@ -149,7 +67,7 @@ pub fn foot_release_motor(
                     .map(|m| m.model.as_str())
                     .collect();
                 unknown(p, f.path_of("motor"), "step motor", name, known);
-                (c.motors.step_motors[0].clone(), None)
+                (StepMotor::from(&c.motors.step_motors[0]), None)
             }
         };
     }
@@ -168,16 +86,16 @@ pub fn foot_release_worm(
 ) -> (WormGeometry, Option<String>) {
     if let Some(name) = f.str_value("worm") {
         return match c.worm_sets.set_named(name) {
-            Some(e) => (e.set.clone(), Some(name.to_string())),
+            Some(e) => (WormGeometry::from(e), Some(name.to_string())),
             None => {
                 let known = c
                     .worm_sets
                     .sets
                     .iter()
-                    .map(|s| s.set.designation.as_str())
+                    .map(|s| s.designation.as_str())
                     .collect();
                 unknown(p, f.path_of("worm"), "worm-set", name, known);
-                (c.worm_sets.sets[0].set.clone(), None)
+                (WormGeometry::from(&c.worm_sets.sets[0]), None)
             }
         };
     }

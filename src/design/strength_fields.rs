@@ -5,18 +5,13 @@ use super::problems::Problems;
 use super::reader::Section;
 use super::types::HipCamSpec;
 use crate::core::units::Dimension::*;
+use crate::io::catalog::rollers::FollowerCatalog;
 use crate::math::strength::shaft;
 use crate::math::strength::{
-    FollowerCatalog, FootReleaseGeometry, Material, Motor, MotorKind, ShaftSpec, ShaftSupports,
-    WheelMaterial, WormGeometry,
+    FootReleaseGeometry, Material, Motor, MotorKind, ShaftSpec, ShaftSupports, WheelMaterial,
+    WormGeometry,
 };
 use toml::Table;
-
-/// The built-in roller follower catalog (`designs/catalogs/rollers.toml`).
-pub const BUILTIN_CATALOG: &str = include_str!(concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/designs/catalogs/rollers.toml"
-));
 
 fn optional(
     s: &Section,
@@ -65,40 +60,9 @@ pub fn material(parent: &Section, key: &str, defaults: Material, p: &mut Problem
     out
 }
 
-/// Case-carburised AISI 8620 at 58 HRC (Shigley, Table A-5: E = 207 GPa, nu = 0.292): a usual roller-cam
-/// material; the default when a design names none.
-pub fn default_cam_material() -> Material {
-    Material {
-        name: "AISI 8620 carburised, case 58 HRC (default)".into(),
-        youngs_modulus_pa: 207e9,
-        poisson: 0.292,
-        hardness_hrc: Some(58.0),
-        yield_strength_pa: None,
-        ultimate_strength_pa: None,
-        endurance_limit_pa: None,
-        allowable_contact_stress_pa: None,
-    }
-}
-
-/// AISI 1045 cold drawn (Shigley, Table A-20: S_y = 530 MPa, S_ut = 630 MPa); endurance limit 230 MPa =
-/// 0.5 S_ut x k_a 0.817 (machined) x k_b 0.895 (d about 21 mm).
-pub fn default_shaft_material() -> Material {
-    Material {
-        name: "AISI 1045 cold drawn (default)".into(),
-        youngs_modulus_pa: 207e9,
-        poisson: 0.292,
-        hardness_hrc: None,
-        yield_strength_pa: Some(530e6),
-        ultimate_strength_pa: Some(630e6),
-        endurance_limit_pa: Some(230e6),
-        allowable_contact_stress_pa: None,
-    }
-}
-
 /// The `[hip-cam.shaft]` section.
 /// Reads `[hip-cam.links]`: the bars of the coupler and the crank and the follower's moving mass, for
-/// the linkage's inertia at the hip. Defaults (assumed, the study gives none): steel bars 1/2 in wide and
-/// 1/4 in thick, a 0.1 kg follower (a 15 to 20 mm stud roller with its slide block).
+/// the linkage's inertia at the hip. Defaults: `LinkBars::default()`.
 pub fn link_bars(cam: &Section, p: &mut Problems) -> crate::math::kinematics::LinkBars {
     let empty = Table::new();
     let s = cam
@@ -115,16 +79,12 @@ pub fn link_bars(cam: &Section, p: &mut Problems) -> crate::math::kinematics::Li
         }
         v
     };
+    let d = crate::math::kinematics::LinkBars::default();
     let bars = crate::math::kinematics::LinkBars {
-        width_m: s.positive("width", Length, Some(0.5 * crate::core::units::INCH_M), p),
-        thickness_m: s.positive(
-            "thickness",
-            Length,
-            Some(0.25 * crate::core::units::INCH_M),
-            p,
-        ),
-        density_kg_per_m3: non_negative("density", Density, 7850.0, p),
-        follower_mass_kg: non_negative("follower-mass", Mass, 0.1, p),
+        width_m: s.positive("width", Length, Some(d.width_m), p),
+        thickness_m: s.positive("thickness", Length, Some(d.thickness_m), p),
+        density_kg_per_m3: non_negative("density", Density, d.density_kg_per_m3, p),
+        follower_mass_kg: non_negative("follower-mass", Mass, d.follower_mass_kg, p),
     };
     s.finish(p);
     bars
@@ -135,12 +95,10 @@ pub fn shaft(cam: &Section, p: &mut Problems) -> ShaftSpec {
     let s = cam
         .section("shaft", false, p)
         .unwrap_or_else(|| Section::absent(&cam.path_of("shaft"), &empty));
-    let material = material(&s, "material", default_shaft_material(), p);
+    let d = ShaftSpec::default();
+    let material = material(&s, "material", d.material, p);
     let supports = match s.section("supports", false, p) {
-        None => ShaftSupports::Between {
-            span_m: 0.05,
-            cam_position_m: 0.025,
-        },
+        None => d.supports,
         Some(t) => {
             #[derive(Clone, Copy)]
             enum K {
@@ -158,7 +116,7 @@ pub fn shaft(cam: &Section, p: &mut Problems) -> ShaftSpec {
                     overhang_m: t.positive("overhang", Length, None, p),
                 },
                 _ => {
-                    let span_m = t.positive("span", Length, Some(0.05), p);
+                    let span_m = t.positive("span", Length, Some(shaft::DEFAULT_SPAN_M), p);
                     let cam_position_m = t.positive("cam-position", Length, Some(0.5 * span_m), p);
                     if cam_position_m >= span_m {
                         p.push(t.path_of("cam-position"), format!("must lie between the bearings (< span {span_m} m), got {cam_position_m} m"));
@@ -176,11 +134,19 @@ pub fn shaft(cam: &Section, p: &mut Problems) -> ShaftSpec {
     let spec = ShaftSpec {
         material,
         supports,
-        safety_factor: s.number("safety-factor", Some(shaft::DEFAULT_SAFETY_FACTOR), p),
-        bending_stress_concentration: s.number("keyseat-kf", Some(shaft::KEYSEAT_KF), p),
-        torsion_stress_concentration: s.number("keyseat-kfs", Some(shaft::KEYSEAT_KFS), p),
-        hub_wall_m: s.positive("hub-wall", Length, Some(shaft::DEFAULT_HUB_WALL_M), p),
-        clearance_m: s.positive("clearance", Length, Some(shaft::DEFAULT_CLEARANCE_M), p),
+        safety_factor: s.number("safety-factor", Some(d.safety_factor), p),
+        bending_stress_concentration: s.number(
+            "keyseat-kf",
+            Some(d.bending_stress_concentration),
+            p,
+        ),
+        torsion_stress_concentration: s.number(
+            "keyseat-kfs",
+            Some(d.torsion_stress_concentration),
+            p,
+        ),
+        hub_wall_m: s.positive("hub-wall", Length, Some(d.hub_wall_m), p),
+        clearance_m: s.positive("clearance", Length, Some(d.clearance_m), p),
         diameter_m: optional(&s, "diameter", Length, p),
     };
     s.finish(p);
@@ -288,55 +254,6 @@ pub fn foot_release_geometry(
         stroke_m,
         plate_stack_m,
     }
-}
-
-/// The roller catalog: `[strength] catalog` (a path relative to the design file) or the built-in one;
-/// with the drive catalogs (`drive_fields`).
-pub fn catalog(
-    root: &Section,
-    base_dir: &std::path::Path,
-    p: &mut Problems,
-) -> (String, FollowerCatalog, super::drive_fields::DriveCatalogs) {
-    let empty = Table::new();
-    let s = root
-        .section("strength", false, p)
-        .unwrap_or_else(|| Section::absent(&root.path_of("strength"), &empty));
-    let out = if s.has("catalog") {
-        let rel = s.string("catalog", None, p);
-        let path = base_dir.join(&rel);
-        match crate::io::input::read_text(&path) {
-            Ok(text) => match FollowerCatalog::from_toml_str(&text) {
-                Ok(c) => (path.display().to_string(), c),
-                Err(e) => {
-                    p.push("strength.catalog", format!("{}: {e}", path.display()));
-                    (
-                        rel,
-                        FollowerCatalog::from_toml_str(BUILTIN_CATALOG)
-                            .expect("built-in catalog parses"),
-                    )
-                }
-            },
-            Err(e) => {
-                p.push(
-                    "strength.catalog",
-                    format!("cannot read \"{}\": {e}", path.display()),
-                );
-                (
-                    rel,
-                    FollowerCatalog::from_toml_str(BUILTIN_CATALOG)
-                        .expect("built-in catalog parses"),
-                )
-            }
-        }
-    } else {
-        (
-            "built-in designs/catalogs/rollers.toml".to_string(),
-            FollowerCatalog::from_toml_str(BUILTIN_CATALOG).expect("built-in catalog parses"),
-        )
-    };
-    let drive = super::drive_fields::drive_catalogs(&s, base_dir, p);
-    s.finish(p);
-    (out.0, out.1, drive)
 }
 
 /// Resolves `[hip-cam] follower`, a catalog designation: the roller diameter (and, unless given, the

@@ -2,13 +2,14 @@
 
 use crate::core::legs::Leg;
 use crate::core::sampling::Sampling;
+use crate::io::catalog::motors::{Gearmotor, MotorCatalog};
+use crate::io::catalog::rollers::FollowerCatalog;
+use crate::io::catalog::worm_sets::WormSetCatalog;
 use crate::math::gait::FitMethod;
 use crate::math::gait::{GaitTable, HarmonicSelection, PeriodConvention};
 use crate::math::kinematics::{Branch, SliderCrank};
-use crate::math::strength::motor_catalog::{Gearmotor, MotorCatalog};
-use crate::math::strength::worm_catalog::WormSetCatalog;
 use crate::math::strength::{
-    FollowerCatalog, FootReleaseGeometry, Material, Motor, ShaftSpec, StepMotor, WormGeometry,
+    FootReleaseGeometry, Material, Motor, ShaftSpec, StepMotor, WormGeometry,
 };
 use serde::Serialize;
 

@@ -1,6 +1,7 @@
 //! Validation: the raw TOML table becomes a checked [`Design`] or a list of every problem.
 
-use super::drive_fields::DriveCatalogs;
+use super::catalog_fields::DriveCatalogs;
+use super::defaults::DEFAULT_VARIABLE_KEYS;
 use super::problems::{DesignError, Problems};
 use super::reader::Section;
 use super::strength_fields as sf;
@@ -12,15 +13,12 @@ use crate::math::gait::FitMethod;
 use crate::math::gait::{
     GaitTable, HarmonicSelection, PeriodConvention, StrideSampling, BEZIER_RESAMPLE_POINTS,
 };
+use crate::math::strength::{FollowerSpec, Material};
 use sha2::{Digest, Sha256};
 use toml::Table;
 
 /// The most synthesis samples per stride (`hip-cam.samples`): see its check for the memory it takes.
 pub const MAX_CAM_SAMPLES: i64 = 100_000;
-
-/// Low-discrepancy starts of the multi-start global phase besides the starting design, by default
-/// (docs/optimize.md: enough for the reference design to reach the same optimum from every seed).
-pub const DEFAULT_STARTS: i64 = 8;
 
 /// The most particle-swarm evaluations (particles x iterations) per roller candidate; the default is
 /// 24 x 40 = 960. 1e9 was accepted before.
@@ -60,7 +58,8 @@ pub(super) fn validate(table: &Table, source: &DesignSource) -> Result<Design, D
 
     let gait = gait_spec(&root, source, &mut p);
     let body = body_spec(&root, &mut p);
-    let (catalog_source, catalog, drive) = sf::catalog(&root, &source.base_dir, &mut p);
+    let (catalog_source, catalog, drive) =
+        super::catalog_fields::catalog(&root, &source.base_dir, &mut p);
     let (hip_cam, diameter_given) = hip_cam_spec(&root, &drive, &mut p);
     let limits = limits_spec(&root, &mut p);
     let knee_cam = super::cam_fields::knee_cam_spec(&root, &limits, &mut p);
@@ -429,6 +428,7 @@ fn hip_cam_spec(root: &Section, drive: &DriveCatalogs, p: &mut Problems) -> (Hip
         .section("hip-cam", true, p)
         .unwrap_or_else(|| Section::absent(&root.path_of("hip-cam"), &empty));
     let g = super::cam_fields::cam_geometry(&c, p);
+    let d = FollowerSpec::default();
     let spec = HipCamSpec {
         linkage: g.linkage,
         follower: c.has("follower").then(|| c.string("follower", None, p)),
@@ -436,18 +436,9 @@ fn hip_cam_spec(root: &Section, drive: &DriveCatalogs, p: &mut Problems) -> (Hip
         roller_width_m: c
             .has("roller-width")
             .then(|| c.positive("roller-width", Length, None, p)),
-        follower_safety_factor: c.number(
-            "follower-safety-factor",
-            Some(crate::math::strength::follower::DEFAULT_SAFETY_FACTOR),
-            p,
-        ),
-        cam_material: sf::material(&c, "cam-material", sf::default_cam_material(), p),
-        roller_material: sf::material(
-            &c,
-            "roller-material",
-            crate::math::strength::Material::bearing_steel(),
-            p,
-        ),
+        follower_safety_factor: c.number("follower-safety-factor", Some(d.safety_factor), p),
+        cam_material: sf::material(&c, "cam-material", Material::default_cam(), p),
+        roller_material: sf::material(&c, "roller-material", d.roller_material, p),
         shaft: sf::shaft(&c, p),
         reducer: c.section("reducer", false, p).map(|w| sf::worm(&w, p)),
         motor: match c.str_value("motor") {
@@ -522,16 +513,17 @@ fn solver_spec(root: &Section, p: &mut Problems) -> SolverSpec {
     let s = root
         .section("solver", false, p)
         .unwrap_or_else(|| Section::absent(&root.path_of("solver"), &empty));
+    let d = SolverSpec::default();
     let spec = SolverSpec {
         residual_tolerance_m: s.positive(
             "residual-tolerance",
             Length,
-            Some(crate::core::tolerance::LOOP_RESIDUAL_M),
+            Some(d.residual_tolerance_m),
             p,
         ),
         max_iterations: s.integer(
             "max-iterations",
-            Some(crate::core::tolerance::LOOP_MAX_ITERATIONS as i64),
+            Some(i64::from(d.max_iterations)),
             1..=10_000,
             p,
         ) as u32,
@@ -694,9 +686,10 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
     let o = root
         .section("optimize", false, p)
         .unwrap_or_else(|| Section::absent(&root.path_of("optimize"), &empty));
+    let d = OptimizeSettings::default();
     let names: Vec<String> = match o.string_list("variables", p) {
         Some(v) => v,
-        None => vec!["r1".into(), "r3".into(), "r4".into()],
+        None => DEFAULT_VARIABLE_KEYS.map(String::from).to_vec(),
     };
     let mut variables = Vec::new();
     let mut choose_roller = false;
@@ -814,9 +807,10 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
     } else {
         let options: Vec<(&str, ObjectiveTerm)> =
             ObjectiveTerm::ALL.iter().map(|t| (t.key(), *t)).collect();
+        let default_term = d.objective[0].0;
         let term = o
-            .choice("objective", &options, Some(ObjectiveTerm::CamSize), p)
-            .unwrap_or(ObjectiveTerm::CamSize);
+            .choice("objective", &options, Some(default_term), p)
+            .unwrap_or(default_term);
         objective.push((term, 1.0));
     }
     if choose_roller && variables.is_empty() {
@@ -832,7 +826,7 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
         choose_worm_set: drive_parts.iter().any(|n| n == "worm-set"),
         choose_hip_motor: drive_parts.iter().any(|n| n == "hip-motor"),
         objective,
-        seed: o.integer("seed", Some(7), 0..=i64::MAX, p) as u64,
+        seed: o.integer("seed", Some(d.seed as i64), 0..=i64::MAX, p) as u64,
         global: o
             .choice(
                 "global",
@@ -840,13 +834,13 @@ fn optimize_spec(root: &Section, cam: &HipCamSpec, p: &mut Problems) -> Optimize
                     (GlobalMethod::Multistart.key(), GlobalMethod::Multistart),
                     (GlobalMethod::Swarm.key(), GlobalMethod::Swarm),
                 ],
-                Some(GlobalMethod::Multistart),
+                Some(d.global),
                 p,
             )
-            .unwrap_or(GlobalMethod::Multistart),
-        starts: o.integer("starts", Some(DEFAULT_STARTS), 0..=1000, p) as usize,
-        particles: o.integer("particles", Some(24), 2..=10_000, p) as usize,
-        iterations: o.integer("iterations", Some(40), 1..=100_000, p) as u64,
+            .unwrap_or(d.global),
+        starts: o.integer("starts", Some(d.starts as i64), 0..=1000, p) as usize,
+        particles: o.integer("particles", Some(d.particles as i64), 2..=10_000, p) as usize,
+        iterations: o.integer("iterations", Some(d.iterations as i64), 1..=100_000, p) as u64,
     };
     let budget = settings.particles as u64 * settings.iterations;
     if budget > MAX_SWARM_EVALUATIONS {

@@ -27,7 +27,7 @@ use super::{
 };
 use crate::core::legs::Joint;
 use crate::design::Design;
-use crate::math::strength::FollowerEntry;
+use crate::io::catalog::rollers::FollowerEntry;
 use crate::stages::analysis::Analysis;
 use rayon::prelude::*;
 use serde::Serialize;

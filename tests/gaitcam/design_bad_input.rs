@@ -582,3 +582,44 @@ fn a_name_whose_optimized_design_would_not_fit_is_refused() {
     );
     assert!(r.stderr.contains("_optimized"), "{}", r.stderr);
 }
+
+/// Issue 26: the catalogs are read by serde with a unit-aware quantity (`io::catalog`). A design whose
+/// roller catalog has a width in newtons is refused at `strength.catalog` with the file, the row, the
+/// field and the value; a motor catalog with an unknown key names it.
+#[test]
+fn a_bad_catalog_row_is_named_by_file_row_field_and_value() {
+    let rollers = std::fs::read_to_string(repo().join("designs/catalogs/rollers.toml")).unwrap();
+    assert_eq!(rollers.matches("roller-width = \"9 mm\"").count(), 1);
+    let (dir, path) = temp_file(
+        "d.toml",
+        &format!(
+            "{}\n[strength]\ncatalog = \"bad_rollers.toml\"\nmotor-catalog = \"bad_motors.toml\"\n",
+            thesis_text()
+        ),
+    );
+    std::fs::write(
+        dir.path().join("bad_rollers.toml"),
+        rollers.replace("roller-width = \"9 mm\"", "roller-width = \"9 N\""),
+    )
+    .unwrap();
+    let motors = std::fs::read_to_string(repo().join("designs/catalogs/motors.toml")).unwrap();
+    std::fs::write(
+        dir.path().join("bad_motors.toml"),
+        motors.replacen(
+            "holding-torque = \"80 oz*in\"",
+            "holding-torque = \"80 oz*in\"\ncolour = \"red\"",
+            1,
+        ),
+    )
+    .unwrap();
+    let r = gaitcam(&["validate", path.to_str().unwrap()]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    for f in [
+        "strength.catalog",
+        "bad_rollers.toml: roller catalog, follower[0] \"IKO CF 5 WBUUR/SG\", field `roller-width`: \"9 N\" is a force, expected a length",
+        "strength.motor-catalog",
+        "motor catalog, step-motor[0] \"AM23-150-2\", field `colour`: unknown field `colour`",
+    ] {
+        assert!(r.stderr.contains(f), "expected {f:?} in:\n{}", r.stderr);
+    }
+}

@@ -21,18 +21,6 @@ pub enum StrengthError {
         /// What is wrong.
         message: String,
     },
-    /// A catalog entry (or the catalog file) is malformed.
-    #[error("{catalog} catalog, {entry}, field `{field}`: {message}")]
-    Catalog {
-        /// Which catalog: `roller`, `motor` or `worm-set`.
-        catalog: &'static str,
-        /// The entry (`follower[3] "IKO CF 6 WBUUR/SG"`) or table (`track-factor-tables.rbc`).
-        entry: String,
-        /// The field.
-        field: String,
-        /// What is wrong.
-        message: String,
-    },
     /// The loads are malformed (a hip-moment curve, a peak out of range).
     #[error(transparent)]
     Loads(#[from] crate::core::loads::LoadError),

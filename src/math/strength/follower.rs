@@ -1,5 +1,5 @@
 //! Roller (cam) followers: the selection of the smallest adequate follower from the catalog
-//! (`follower_catalog`), its rating life, and the follower's part of the strength checks.
+//! (`io::catalog::rollers`), its rating life, and the follower's part of the strength checks.
 //!
 //! **Selection.** The follower must carry F_design x SF, where F_design is the larger of the load path's
 //! peak normal force and the load case's simulated follower force. An entry's capacity is
@@ -16,10 +16,10 @@ use serde::Serialize;
 
 use super::check::{Check, CheckList, Location};
 use super::error::{positive, positive_opt, StrengthError};
-pub use super::follower_catalog::{FollowerCatalog, FollowerEntry, OuterRing, TrackFactorTable};
+use super::input::StrengthInput;
 use super::load_path::PhaseLoads;
-use super::material::Material;
-use super::StrengthInput;
+use super::material::{interpolate_clamped_above, Material};
+use crate::io::catalog::rollers::{FollowerCatalog, FollowerEntry, OuterRing, TrackFactorTable};
 
 /// Load-life exponent of roller bearings (ISO 281).
 pub const ROLLER_LIFE_EXPONENT: f64 = 10.0 / 3.0;
@@ -45,6 +45,20 @@ pub struct FollowerSpec {
     pub safety_factor: f64,
     /// Required L10 life, in hours of walking. Default: none (life reported, not checked).
     pub required_life_h: Option<f64>,
+}
+
+impl Default for FollowerSpec {
+    /// The study's 0.6 in roller, its width from the catalog, bearing steel, SF 2.0, no life required.
+    fn default() -> Self {
+        Self {
+            designation: None,
+            roller_diameter_m: 0.6 * crate::core::units::INCH_M,
+            roller_width_m: None,
+            roller_material: Material::bearing_steel(),
+            safety_factor: DEFAULT_SAFETY_FACTOR,
+            required_life_h: None,
+        }
+    }
 }
 
 impl FollowerSpec {
@@ -126,6 +140,18 @@ impl FollowerSelection {
     }
 }
 
+/// The track-capacity factor k at `hrc` by linear interpolation in the catalog's table; the last value
+/// above the table (conservative, k increases with hardness); `None` below it.
+pub fn track_factor_at(table: &TrackFactorTable, hrc: f64) -> Option<f64> {
+    let rows: Vec<(f64, f64)> = table
+        .hardness_hrc
+        .iter()
+        .copied()
+        .zip(table.factor.iter().copied())
+        .collect();
+    interpolate_clamped_above(&rows, hrc)
+}
+
 /// Rates one entry on a cam of hardness `cam_hrc` (see the module doc).
 pub fn rate_entry(
     catalog: &FollowerCatalog,
@@ -135,11 +161,9 @@ pub fn rate_entry(
 ) -> CandidateRating {
     let table = &catalog.track_factor_tables[&e.track_factor_table];
     let track = cam_hrc.map(|h| {
-        let reference = table.factor_at(e.track_hardness_hrc).unwrap_or(1.0);
+        let reference = track_factor_at(table, e.track_hardness_hrc).unwrap_or(1.0);
         // Below the table the factor is unknown: rate the track as carrying nothing (not adequate).
-        table
-            .factor_at(h)
-            .map_or(0.0, |k| e.track_capacity_n * k / reference)
+        track_factor_at(table, h).map_or(0.0, |k| e.track_capacity_n * k / reference)
     });
     let mut capacity = e.static_rating_n;
     let mut limited_by = CapacityLimit::StaticRating;
@@ -483,46 +507,6 @@ pub fn check_follower(
 mod tests {
     use super::*;
 
-    const SMALL: &str = r#"
-schema-version = 1
-[track-factor-tables.rbc]
-source = "RBC Table 1"
-hardness-hrc = [26, 40, 58]
-factor = [0.45, 1.0, 2.78]
-
-[[follower]]
-designation = "A"
-manufacturer = "X"
-outer-ring = "cylindrical"
-roller-diameter = "0.75 in"
-roller-width = "0.5 in"
-stud-diameter = "0.375 in"
-dynamic-rating = "1000 lbf"
-static-rating = "8000 N"
-track-capacity = "5000 N"
-track-hardness-hrc = 40
-track-factor-table = "rbc"
-source = "test"
-assumed = true
-note = "made up for the test"
-
-[[follower]]
-designation = "B"
-manufacturer = "X"
-outer-ring = "crowned"
-roller-diameter = "16 mm"
-roller-width = "11 mm"
-stud-diameter = "6 mm"
-dynamic-rating = "3660 N"
-static-rating = "3650 N"
-max-static-load = "1950 N"
-track-capacity = "1040 N"
-track-hardness-hrc = 40
-track-factor-table = "rbc"
-source = "test"
-assumed = false
-"#;
-
     fn cam(hrc: Option<f64>) -> Material {
         Material {
             name: "cam".into(),
@@ -536,56 +520,15 @@ assumed = false
         }
     }
 
+    /// RBC's table (26, 40, 58 HRC -> 0.45, 1, 2.78): at 49 HRC, 1 + (9 / 18) 1.78 = 1.89; above the table
+    /// its last value; below it none.
     #[test]
-    fn reads_units_and_tables() {
-        let c = FollowerCatalog::from_toml_str(SMALL).unwrap();
-        assert_eq!(c.followers.len(), 2);
-        let a = &c.followers[0];
-        assert!((a.roller_diameter_m - 0.01905).abs() < 1e-15);
-        assert!((a.dynamic_rating_n - 4_448.221_615_260_5).abs() < 1e-9);
-        assert_eq!(c.followers[1].max_static_load_n, Some(1950.0));
-        assert!((c.track_factor_tables["rbc"].factor_at(49.0).unwrap() - 1.89).abs() < 1e-12);
-        assert_eq!(c.entry_with_diameter(0.016).unwrap().designation, "B");
-        assert!(c.entry_with_diameter(0.01524).is_none());
-        assert_eq!(c.nearest_diameter(0.01524).designation, "B");
-    }
-
-    #[test]
-    fn errors_name_entry_and_field() {
-        let bad = SMALL.replace("roller-width = \"11 mm\"", "roller-widht = \"11 mm\"");
-        let e = FollowerCatalog::from_toml_str(&bad)
-            .unwrap_err()
-            .to_string();
-        assert!(
-            e.contains("follower[1] \"B\"") && e.contains("roller-widht") && e.contains("unknown"),
-            "{e}"
-        );
-        let bad = SMALL.replace("static-rating = \"8000 N\"", "static-rating = \"8000 mm\"");
-        let e = FollowerCatalog::from_toml_str(&bad)
-            .unwrap_err()
-            .to_string();
-        assert!(
-            e.contains("follower[0] \"A\"") && e.contains("static-rating") && e.contains("force"),
-            "{e}"
-        );
-        let bad = SMALL.replace("static-rating = \"8000 N\"", "static-rating = 8000");
-        let e = FollowerCatalog::from_toml_str(&bad)
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("with its unit"), "{e}");
-        let bad = SMALL.replace("note = \"made up for the test\"", "");
-        let e = FollowerCatalog::from_toml_str(&bad)
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("assumed entry must say"), "{e}");
-        let bad = SMALL.replace(
-            "track-factor-table = \"rbc\"\nsource = \"test\"\nassumed = false",
-            "track-factor-table = \"iko\"\nsource = \"test\"\nassumed = false",
-        );
-        let e = FollowerCatalog::from_toml_str(&bad)
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("no table \"iko\""), "{e}");
+    fn track_factor_interpolates_and_clamps_above() {
+        let c = FollowerCatalog::from_toml_str(crate::io::catalog::rollers::SMALL).unwrap();
+        let t = &c.track_factor_tables["rbc"];
+        assert!((track_factor_at(t, 49.0).unwrap() - 1.89).abs() < 1e-12);
+        assert_eq!(track_factor_at(t, 62.0), Some(2.78));
+        assert_eq!(track_factor_at(t, 20.0), None);
     }
 
     /// 3000 N x SF 2 = 6000 N. On a 58 HRC cam: A: min(C0 8000, 5000 x 2.78) = 8000 (static rating);
@@ -593,7 +536,7 @@ assumed = false
     /// On a 30 HRC cam (k = 0.45 + (0.55)(4/14) = 0.60714): A's track carries 3035.7 N < 6000: none adequate.
     #[test]
     fn selection_scales_track_capacity_with_hardness() {
-        let c = FollowerCatalog::from_toml_str(SMALL).unwrap();
+        let c = FollowerCatalog::from_toml_str(crate::io::catalog::rollers::SMALL).unwrap();
         let s = select_follower(&c, 3000.0, 2.0, &cam(Some(58.0)));
         assert_eq!(s.required_capacity_n, 6000.0);
         assert_eq!(s.candidates[0].capacity_n, 8000.0);

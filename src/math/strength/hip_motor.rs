@@ -18,7 +18,7 @@ use serde::Serialize;
 
 use super::check::{Check, CheckList, Location};
 use super::load_path::PhaseLoads;
-use super::motor_catalog::Gearmotor;
+use crate::io::catalog::motors::Gearmotor;
 
 /// What the cam shaft asks of the hip gearmotor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -74,6 +74,26 @@ pub fn hip_demand(phases: &[PhaseLoads], weights: &[f64], basis: &str) -> HipDem
     }
 }
 
+/// Continuous torque at the gearhead's output, T_c i eta, in N*m.
+pub fn output_continuous_torque_n_m(g: &Gearmotor) -> f64 {
+    g.continuous_torque_n_m * g.gear_ratio * g.gear_efficiency
+}
+
+/// Peak torque at the gearhead's output, T_p i eta, in N*m.
+pub fn output_peak_torque_n_m(g: &Gearmotor) -> f64 {
+    g.peak_torque_n_m * g.gear_ratio * g.gear_efficiency
+}
+
+/// Highest output speed, omega_max / i, in rad/s.
+pub fn output_max_speed_rad_s(g: &Gearmotor) -> f64 {
+    g.max_speed_rad_s / g.gear_ratio
+}
+
+/// Rated power at the output, P eta, in W.
+pub fn output_rated_power_w(g: &Gearmotor) -> f64 {
+    g.rated_power_w * g.gear_efficiency
+}
+
 /// The gearmotor's checks against the demand; ids start with `motor.hip`. `origin` says how the part was
 /// chosen (named by the design, or the catalog's smallest adequate one).
 pub fn check_gearmotor(g: &Gearmotor, d: &HipDemand, origin: &str) -> CheckList {
@@ -96,7 +116,7 @@ pub fn check_gearmotor(g: &Gearmotor, d: &HipDemand, origin: &str) -> CheckList 
         Check::at_most(
             "motor.hip.peak_torque",
             d.torque_peak_n_m,
-            g.output_peak_torque_n_m(),
+            output_peak_torque_n_m(g),
             "N*m",
         )
         .describe(format!(
@@ -113,7 +133,7 @@ pub fn check_gearmotor(g: &Gearmotor, d: &HipDemand, origin: &str) -> CheckList 
         Check::at_most(
             "motor.hip.rms_torque",
             d.torque_rms_n_m,
-            g.output_continuous_torque_n_m(),
+            output_continuous_torque_n_m(g),
             "N*m",
         )
         .describe(format!(
@@ -129,7 +149,7 @@ pub fn check_gearmotor(g: &Gearmotor, d: &HipDemand, origin: &str) -> CheckList 
         Check::at_most(
             "motor.hip.speed",
             d.speed_rad_s,
-            g.output_max_speed_rad_s(),
+            output_max_speed_rad_s(g),
             "rad/s",
         )
         .describe(format!(
@@ -144,7 +164,7 @@ pub fn check_gearmotor(g: &Gearmotor, d: &HipDemand, origin: &str) -> CheckList 
         Check::at_most(
             "motor.hip.mean_power",
             d.power_mean_w,
-            g.output_rated_power_w(),
+            output_rated_power_w(g),
             "W",
         )
         .describe(format!(

@@ -76,6 +76,37 @@ impl Material {
         }
     }
 
+    /// Case-carburised AISI 8620 at 58 HRC (Shigley, Table A-5: E = 207 GPa, nu = 0.292): a usual roller-cam
+    /// material; the default cam material (`hip-cam.cam-material`) when a design names none.
+    pub fn default_cam() -> Self {
+        Self {
+            name: "AISI 8620 carburised, case 58 HRC (default)".into(),
+            youngs_modulus_pa: 207e9,
+            poisson: 0.292,
+            hardness_hrc: Some(58.0),
+            yield_strength_pa: None,
+            ultimate_strength_pa: None,
+            endurance_limit_pa: None,
+            allowable_contact_stress_pa: None,
+        }
+    }
+
+    /// AISI 1045 cold drawn (Shigley, Table A-20: S_y = 530 MPa, S_ut = 630 MPa); endurance limit 230 MPa =
+    /// 0.5 S_ut x k_a 0.817 (machined) x k_b 0.895 (d about 21 mm); the default shaft material
+    /// (`hip-cam.shaft.material`).
+    pub fn default_shaft() -> Self {
+        Self {
+            name: "AISI 1045 cold drawn (default)".into(),
+            youngs_modulus_pa: 207e9,
+            poisson: 0.292,
+            hardness_hrc: None,
+            yield_strength_pa: Some(530e6),
+            ultimate_strength_pa: Some(630e6),
+            endurance_limit_pa: Some(230e6),
+            allowable_contact_stress_pa: None,
+        }
+    }
+
     /// Checks the fields (`field` prefixes the field paths in errors).
     pub fn validate(&self, field: &str) -> Result<(), StrengthError> {
         positive(

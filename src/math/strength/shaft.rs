@@ -68,6 +68,19 @@ pub const DEFAULT_HUB_WALL_M: f64 = 0.003;
 /// Default clearance between the hub and the roller, in m (`hip-cam.shaft.clearance`).
 pub const DEFAULT_CLEARANCE_M: f64 = 0.001;
 
+/// Default bearing span, in m (`hip-cam.shaft.supports.span`); the cam sits midway by default.
+pub const DEFAULT_SPAN_M: f64 = 0.05;
+
+impl Default for ShaftSupports {
+    /// Between two bearings 50 mm apart, the cam midway.
+    fn default() -> Self {
+        Self::Between {
+            span_m: DEFAULT_SPAN_M,
+            cam_position_m: 0.5 * DEFAULT_SPAN_M,
+        }
+    }
+}
+
 /// The cam shaft.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ShaftSpec {
@@ -89,6 +102,24 @@ pub struct ShaftSpec {
     /// The shaft diameter chosen, in m. Default: none (the smallest preferred size that passes is
     /// selected, `shaft_sizes`).
     pub diameter_m: Option<f64>,
+}
+
+impl Default for ShaftSpec {
+    /// The shaft of a design that writes no `[hip-cam.shaft]`: AISI 1045 cold drawn, between bearings
+    /// 50 mm apart, n = 2, end-milled keyseat K_f 2.14 and K_fs 3.0, 3 mm hub wall, 1 mm clearance, the
+    /// diameter selected.
+    fn default() -> Self {
+        Self {
+            material: Material::default_shaft(),
+            supports: ShaftSupports::default(),
+            safety_factor: DEFAULT_SAFETY_FACTOR,
+            bending_stress_concentration: KEYSEAT_KF,
+            torsion_stress_concentration: KEYSEAT_KFS,
+            hub_wall_m: DEFAULT_HUB_WALL_M,
+            clearance_m: DEFAULT_CLEARANCE_M,
+            diameter_m: None,
+        }
+    }
 }
 
 impl ShaftSpec {

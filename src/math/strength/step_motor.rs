@@ -26,6 +26,7 @@ use super::check::{Check, CheckList, Location};
 use super::error::{positive, StrengthError};
 use super::operating::OperatingCases;
 use super::worm::WormGeometry;
+use crate::io::catalog::motors::StepMotorEntry;
 
 /// Default safety factor on the step motor's torque (module doc).
 pub const STEP_MOTOR_SAFETY_FACTOR: f64 = 1.5;
@@ -60,6 +61,30 @@ pub struct StepMotor {
     pub step_angle_rad: f64,
     /// Pull-out torque against full-step rate, rates increasing (empty: unknown).
     pub pull_out: Vec<PullOutPoint>,
+}
+
+impl From<&StepMotorEntry> for StepMotor {
+    /// A catalog step motor (`io::catalog::motors`): its pull-out curve as (rate, torque) points.
+    fn from(e: &StepMotorEntry) -> Self {
+        Self {
+            model: e.model.clone(),
+            source: e.source.clone(),
+            assumed: e.assumed.clone(),
+            holding_torque_n_m: e.holding_torque_n_m,
+            holding_torque_is_lower_bound: e.holding_torque_is_lower_bound,
+            rotor_inertia_kg_m2: e.rotor_inertia_kg_m2,
+            step_angle_rad: e.step_angle_rad,
+            pull_out: e
+                .pull_out_steps_per_s
+                .iter()
+                .zip(&e.pull_out_torque_n_m)
+                .map(|(&step_rate_hz, &torque_n_m)| PullOutPoint {
+                    step_rate_hz,
+                    torque_n_m,
+                })
+                .collect(),
+        }
+    }
 }
 
 impl StepMotor {

@@ -9,6 +9,7 @@ use std::f64::consts::{PI, TAU};
 use super::*;
 use crate::core::loads::{parse_hip_moment_csv, HipMoment, LoadHistory, LoadSource, MomentSample};
 use crate::core::tolerance;
+use crate::io::catalog::rollers::FollowerCatalog;
 use crate::math::kinematics::{Branch, SliderCrank};
 
 const IN: f64 = crate::core::units::INCH_M;
@@ -216,14 +217,14 @@ pub(crate) fn reference_input() -> StrengthInput {
 
 /// The study's step motor from the built-in motor catalog (80 oz*in, a lower bound).
 fn study_step_motor() -> crate::math::strength::StepMotor {
-    crate::math::strength::motor_catalog::MotorCatalog::from_toml_str(include_str!(concat!(
+    crate::io::catalog::motors::MotorCatalog::from_toml_str(include_str!(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/designs/catalogs/motors.toml"
     )))
     .unwrap()
     .step_motor("AM23-150-2")
+    .map(crate::math::strength::StepMotor::from)
     .unwrap()
-    .clone()
 }
 
 fn power_scale(states: &[DriveState], moment: &HipMoment) -> f64 {

@@ -15,6 +15,8 @@
 
 use serde::Serialize;
 
+use crate::io::catalog::worm_sets::WormSetEntry;
+
 use super::check::{Check, CheckList, Location};
 use super::error::{positive, positive_opt, StrengthError};
 use super::report::WormGearReport;
@@ -90,6 +92,27 @@ pub struct WormGeometry {
     pub catalog_output_torque_n_m: Option<f64>,
     /// Worm speed at which the catalog rating holds, in rad/s. Default: none.
     pub catalog_speed_rad_s: Option<f64>,
+}
+
+impl From<&WormSetEntry> for WormGeometry {
+    /// A catalog set (`io::catalog::worm_sets`): its wheel material by name, no S_bw of its own.
+    fn from(e: &WormSetEntry) -> Self {
+        Self {
+            designation: e.designation.clone(),
+            wheel_teeth: e.wheel_teeth,
+            starts: e.starts,
+            wheel_pitch_diameter_m: e.wheel_pitch_diameter_m,
+            worm_pitch_diameter_m: e.worm_pitch_diameter_m,
+            normal_pressure_angle_rad: e.normal_pressure_angle_rad,
+            friction_coefficient: e.friction_coefficient,
+            center_distance_m: e.center_distance_m,
+            face_width_m: e.face_width_m,
+            wheel_material: WheelMaterial::from_name(&e.wheel_material),
+            bending_stress_factor_pa: None,
+            catalog_output_torque_n_m: e.catalog_output_torque_n_m,
+            catalog_speed_rad_s: e.catalog_speed_rad_s,
+        }
+    }
 }
 
 impl WormGeometry {

@@ -17,7 +17,9 @@
 use crate::design::Design;
 use crate::math::strength::foot_release_drive::foot_release_checks;
 use crate::math::strength::hip_motor::HipDemand;
-use crate::math::strength::{FootReleaseInput, StrengthError, StrengthReport, WormGeometry};
+use crate::math::strength::{
+    FootReleaseInput, StepMotor, StrengthError, StrengthReport, WormGeometry,
+};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -124,7 +126,7 @@ fn motor_trials(d: &Design, worm: &WormGeometry) -> Result<Vec<PartTrial>, Stren
         .map(|m| {
             let mut f = base.clone();
             f.worm = worm.clone();
-            f.motor = m.clone();
+            f.motor = StepMotor::from(m);
             let (_, list) = foot_release_checks(&f, d.gait.stride_period_s)?;
             let s = shortfalls(&list, "motor.foot_release", true);
             Ok(PartTrial {
@@ -146,11 +148,11 @@ fn worm_trials(d: &Design) -> Result<Vec<PartTrial>, StrengthError> {
         .par_iter()
         .map(|e| {
             let mut f = base.clone();
-            f.worm = e.set.clone();
+            f.worm = WormGeometry::from(e);
             let (_, list) = foot_release_checks(&f, d.gait.stride_period_s)?;
             let s = shortfalls(&list, "worm.foot_release", false);
             Ok(PartTrial {
-                name: e.set.designation.clone(),
+                name: e.designation.clone(),
                 adequate: s.is_empty(),
                 shortfalls: s,
             })
@@ -180,7 +182,7 @@ fn worm_choice(d: &Design, trials: Vec<PartTrial>, pick: Option<&str>) -> PartCh
         role: PartRole::WormSet,
         catalog: d.worm_catalog_source.clone(),
         in_design: d.foot_release.as_ref().map(|f| f.worm.designation.clone()),
-        smallest_adequate: pick.map(|e| e.set.designation.clone()),
+        smallest_adequate: pick.map(|e| e.designation.clone()),
         source: pick.map(|e| e.source.clone()),
         assumed: pick.map(|e| e.assumed.clone()).unwrap_or_default(),
         trials,
@@ -202,12 +204,12 @@ pub fn foot_release_parts(d: &Design, both: bool) -> Result<Vec<PartChoice>, Str
         ]);
     }
     for t in worms.iter().filter(|t| t.adequate) {
-        let set = &d
-            .worm_catalog
-            .set_named(&t.name)
-            .expect("trial from catalog")
-            .set;
-        let motors = motor_trials(d, set)?;
+        let set = WormGeometry::from(
+            d.worm_catalog
+                .set_named(&t.name)
+                .expect("trial from catalog"),
+        );
+        let motors = motor_trials(d, &set)?;
         if motors.iter().any(|m| m.adequate) {
             let name = t.name.clone();
             return Ok(vec![
@@ -221,8 +223,8 @@ pub fn foot_release_parts(d: &Design, both: bool) -> Result<Vec<PartChoice>, Str
     let set = first
         .as_deref()
         .and_then(|n| d.worm_catalog.set_named(n))
-        .map_or(&f.worm, |e| &e.set);
-    let motors = motor_trials(d, set)?;
+        .map_or_else(|| f.worm.clone(), WormGeometry::from);
+    let motors = motor_trials(d, &set)?;
     Ok(vec![
         worm_choice(d, worms, first.as_deref()),
         motor_choice(d, motors),

@@ -44,6 +44,20 @@ pub struct LinkBars {
     pub follower_mass_kg: f64,
 }
 
+impl Default for LinkBars {
+    /// The links of a design that writes no `[<cam>.links]` (assumed, the study gives none): steel bars
+    /// (7850 kg/m^3, Shigley Table A-5) 1/2 in wide and 1/4 in thick, a 0.1 kg follower (a 15 to 20 mm
+    /// stud roller with its slide block).
+    fn default() -> Self {
+        Self {
+            width_m: 0.5 * crate::core::units::INCH_M,
+            thickness_m: 0.25 * crate::core::units::INCH_M,
+            density_kg_per_m3: 7850.0,
+            follower_mass_kg: 0.1,
+        }
+    }
+}
+
 impl LinkBars {
     /// Mass of a bar of length `length_m`, kg.
     pub fn bar_mass_kg<T: Real>(&self, length_m: T) -> T {

@@ -1,5 +1,5 @@
-//! The worm-set catalog (`designs/catalogs/worm_sets.toml`) and the selection of the smallest stock set
-//! for a self-locking drive.
+//! The selection of the smallest stock worm set for a self-locking drive, from the worm-set catalog
+//! (`io::catalog::worm_sets`).
 //!
 //! **Selection**: in catalog order (smallest centre distance first), the first set that self-locks
 //! strictly (tan(lambda) < f_s, brief sec. 5) and whose momentary overload capacity (Stokes 1992, module
@@ -8,102 +8,8 @@
 
 use serde::Serialize;
 
-use super::catalog_entry::{entries, parse_text, Entry};
-use super::error::StrengthError;
-use super::worm::{WheelMaterial, WormGeometry};
-use crate::core::units::Dimension;
-
-/// One stock worm set.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct WormSetEntry {
-    /// The set (its `designation` is the catalog name).
-    pub set: WormGeometry,
-    /// Where the figures come from.
-    pub source: String,
-    /// Which figures are assumed (empty: all published).
-    pub assumed: Vec<String>,
-}
-
-/// The worm-set catalog.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
-pub struct WormSetCatalog {
-    /// The sets, smallest first.
-    pub sets: Vec<WormSetEntry>,
-}
-
-const KEYS: [&str; 15] = [
-    "designation",
-    "source",
-    "assumed",
-    "wheel-teeth",
-    "starts",
-    "wheel-pitch-diameter",
-    "worm-pitch-diameter",
-    "center-distance",
-    "pressure-angle",
-    "wheel-material",
-    "friction-coefficient",
-    "face-width",
-    "catalog-output-torque",
-    "catalog-speed",
-    "note",
-];
-
-fn parse_set(i: usize, v: &toml::Value) -> Result<WormSetEntry, StrengthError> {
-    let e = Entry::new("worm-set", "worm-set", i, v, "designation", &KEYS)?;
-    let count = |field: &str| -> Result<u32, StrengthError> {
-        match e.number(field)? {
-            Some(x) if x.fract() == 0.0 && x <= 10_000.0 => Ok(x as u32),
-            Some(x) => Err(e.err(field, format!("must be a whole number, got {x}"))),
-            None => Err(e.err(field, "missing".into())),
-        }
-    };
-    let wheel_material = WheelMaterial::from_name(&e.text("wheel-material")?);
-    let set = WormGeometry {
-        designation: e.text("designation")?,
-        wheel_teeth: count("wheel-teeth")?,
-        starts: count("starts")?,
-        wheel_pitch_diameter_m: e.required("wheel-pitch-diameter", Dimension::Length)?,
-        worm_pitch_diameter_m: e.required("worm-pitch-diameter", Dimension::Length)?,
-        normal_pressure_angle_rad: e.required("pressure-angle", Dimension::Angle)?,
-        friction_coefficient: e
-            .number("friction-coefficient")?
-            .ok_or_else(|| e.err("friction-coefficient", "missing".into()))?,
-        center_distance_m: e.quantity("center-distance", Dimension::Length)?,
-        face_width_m: e.quantity("face-width", Dimension::Length)?,
-        wheel_material,
-        bending_stress_factor_pa: None,
-        catalog_output_torque_n_m: e.quantity("catalog-output-torque", Dimension::Torque)?,
-        catalog_speed_rad_s: e.quantity("catalog-speed", Dimension::AngularSpeed)?,
-    };
-    set.validate("worm-set")
-        .map_err(|x| e.err("-", x.to_string()))?;
-    Ok(WormSetEntry {
-        set,
-        source: e.text("source")?,
-        assumed: e.texts("assumed")?,
-    })
-}
-
-impl WormSetCatalog {
-    /// Reads a catalog from TOML text; errors name the entry and the field.
-    pub fn from_toml_str(text: &str) -> Result<Self, StrengthError> {
-        let top = parse_text("worm-set", text)?;
-        let lists = entries("worm-set", &top, &["worm-set"])?;
-        let sets = lists[0]
-            .1
-            .iter()
-            .enumerate()
-            .map(|(i, v)| parse_set(i, v))
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok(Self { sets })
-    }
-
-    /// The set with this designation.
-    pub fn set_named(&self, name: &str) -> Option<&WormSetEntry> {
-        self.sets.iter().find(|s| s.set.designation == name)
-    }
-}
+use super::worm::WormGeometry;
+use crate::io::catalog::worm_sets::WormSetCatalog;
 
 /// One candidate set against the demand.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -135,7 +41,7 @@ pub fn rate_worm_sets(
         .sets
         .iter()
         .map(|e| {
-            let w = &e.set;
+            let w = &WormGeometry::from(e);
             let mut shortfalls = Vec::new();
             if !w.self_locking() {
                 shortfalls.push(format!(
@@ -194,7 +100,7 @@ mod tests {
         let brief = c
             .set_named("stock worm set, ratio 20, 1.625 in centre distance")
             .unwrap();
-        assert!((brief.set.lead_angle_rad().tan() - 0.08).abs() < 1e-12);
+        assert!((WormGeometry::from(brief).lead_angle_rad().tan() - 0.08).abs() < 1e-12);
         let trials = rate_worm_sets(&c, 42.87, 2.0, 10.5);
         assert!(!trials[0].adequate);
         assert!(
@@ -203,11 +109,11 @@ mod tests {
             trials[0]
         );
         let first = trials.iter().find(|t| t.adequate).unwrap();
-        assert_eq!(first.designation, brief.set.designation);
+        assert_eq!(first.designation, brief.designation);
         assert!((first.overload_safety_factor.unwrap() - 104.335 / 42.87).abs() < 1e-3);
         // Strictly: a set with f equal to tan(lambda) does not self-lock.
         let mut edge = c.clone();
-        edge.sets[1].set.friction_coefficient = 0.08;
+        edge.sets[1].friction_coefficient = 0.08;
         assert!(!rate_worm_sets(&edge, 42.87, 2.0, 10.5)[1].adequate);
     }
 }
