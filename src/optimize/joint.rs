@@ -14,7 +14,7 @@ use super::OptimizeError;
 use crate::core::legs::Joint;
 use crate::core::loads::LegLoads;
 use crate::design::Design;
-use crate::math::strength::{FollowerCatalog, FollowerEntry};
+use crate::io::catalog::rollers::{FollowerCatalog, FollowerEntry};
 use crate::stages::analysis::Analysis;
 use crate::stages::cam::CamSettings;
 use crate::stages::trajectory::JointTrajectories;
