@@ -1,5 +1,7 @@
 use super::*;
 use crate::core::check::Check;
+use crate::io::output::OutputFile;
+use crate::stages::analysis::Analysis;
 
 #[test]
 fn a_failed_check_shows_its_value_limit_unit_margin_and_hint() {

@@ -3,6 +3,8 @@
 
 use super::*;
 use crate::core::legs::Joint;
+use crate::core::legs::Leg;
+use crate::design::Design;
 use crate::design::{load_design, DesignSource};
 use crate::math::kinematics::{wrap_angle_rad, ForwardGuess};
 use crate::stages::trajectory::{hip_trajectories, knee_trajectories};

@@ -2,6 +2,8 @@
 //! distances measured on a densely sampled curve, and the closed form.
 
 use super::*;
+use crate::core::legs::Leg;
+use crate::design::Design;
 use crate::design::{load_design, DesignSource};
 use crate::stages::trajectory::hip_trajectories;
 use nalgebra::Vector2;

@@ -167,7 +167,7 @@ pub fn key_point_series(curve: &crate::math::gait::BezierCurve, sign: f64) -> Ve
 /// data each was fitted to.
 pub fn hip_chart(title: &str, traj: &super::HipTrajectories) -> Chart {
     let mut series = Vec::new();
-    for leg in super::Leg::BOTH {
+    for leg in crate::core::legs::Leg::BOTH {
         let l = traj.leg(leg);
         let line = (0..=400)
             .map(|i| i as f64 / 400.0)
