@@ -26,7 +26,7 @@ mod validate;
 pub use builtin::{builtin_design_text, BUILTIN_NAME};
 pub use drive_fields::{BUILTIN_MOTORS, BUILTIN_WORM_SETS};
 pub use key_points::read_key_points;
-pub use overrides::{apply_overrides, Override};
+pub use overrides::{apply_overrides, Override, OverrideError};
 pub use problems::{DesignError, Problem};
 pub use strength_fields::BUILTIN_CATALOG;
 pub use text::design_text;

@@ -58,22 +58,41 @@ impl Override {
     }
 }
 
+/// Why a `--set` option cannot be read (bad input: exit 2). The paths and values are excerpts.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum OverrideError {
+    /// No `=` between the path and the value.
+    #[error("--set expects path=value, got \"{0}\"")]
+    NoEquals(String),
+    /// An empty path, or a path with an empty key (`a..b`).
+    #[error("--set: bad field path \"{0}\"")]
+    BadPath(String),
+    /// More keys than any design field has.
+    #[error("--set: the field path \"{path}\" has {keys} keys; a design field has at most {MAX_SET_PATH_KEYS}")]
+    TooManyKeys {
+        /// The path.
+        path: String,
+        /// Its number of keys.
+        keys: usize,
+    },
+}
+
 impl std::str::FromStr for Override {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = OverrideError;
+    fn from_str(s: &str) -> Result<Self, OverrideError> {
         let (path, value) = s
             .split_once('=')
-            .ok_or_else(|| format!("--set expects path=value, got \"{}\"", excerpt(s)))?;
+            .ok_or_else(|| OverrideError::NoEquals(excerpt(s)))?;
         let path = path.trim();
         if path.is_empty() || path.split('.').any(str::is_empty) {
-            return Err(format!("--set: bad field path \"{}\"", excerpt(path)));
+            return Err(OverrideError::BadPath(excerpt(path)));
         }
         let keys = path.split('.').count();
         if keys > MAX_SET_PATH_KEYS {
-            return Err(format!(
-                "--set: the field path \"{}\" has {keys} keys; a design field has at most {MAX_SET_PATH_KEYS}",
-                excerpt(path)
-            ));
+            return Err(OverrideError::TooManyKeys {
+                path: excerpt(path),
+                keys,
+            });
         }
         Ok(Override {
             path: path.to_string(),
@@ -83,20 +102,35 @@ impl std::str::FromStr for Override {
     }
 }
 
+/// Why an override's path or value cannot be set (a problem of its field, reported with the others).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+enum ValueError {
+    /// More keys than any design field has.
+    #[error("the field path has {0} keys; a design field has at most {MAX_SET_PATH_KEYS}")]
+    TooManyKeys(usize),
+    /// One literal followed by more TOML. Value and key are excerpts.
+    #[error("the value \"{value}\" holds more TOML after its first value (a key \"{key}\"); give one value, or quote it as a string")]
+    MoreToml {
+        /// The value.
+        value: String,
+        /// The first key after it.
+        key: String,
+    },
+}
+
 /// Parses the override's value as a TOML literal, or takes it as a plain string. A value that is one
 /// literal followed by more TOML (`1\nother = 2`) is refused, not cut to its first literal.
-fn parse_value(text: &str) -> Result<Value, String> {
+fn parse_value(text: &str) -> Result<Value, ValueError> {
     let doc = format!("v = {text}");
     match toml::from_str::<Table>(&doc) {
         Ok(mut t) => {
             let v = t.remove("v");
             match (v, t.keys().next()) {
                 (Some(v), None) => Ok(v),
-                (_, Some(extra)) => Err(format!(
-                    "the value \"{}\" holds more TOML after its first value (a key \"{}\"); give one value, or quote it as a string",
-                    excerpt(text),
-                    excerpt(extra)
-                )),
+                (_, Some(extra)) => Err(ValueError::MoreToml {
+                    value: excerpt(text),
+                    key: excerpt(extra),
+                }),
                 (None, None) => Ok(Value::String(text.to_string())),
             }
         }
@@ -111,10 +145,7 @@ pub fn apply_overrides(table: &mut Table, overrides: &[Override]) -> Result<(), 
     for o in overrides {
         let keys: Vec<&str> = o.path.split('.').collect();
         let parsed = if keys.len() > MAX_SET_PATH_KEYS {
-            Err(format!(
-                "the field path has {} keys; a design field has at most {MAX_SET_PATH_KEYS}",
-                keys.len()
-            ))
+            Err(ValueError::TooManyKeys(keys.len()))
         } else {
             parse_value(&o.value)
         };
@@ -204,12 +235,35 @@ mod tests {
     #[test]
     fn deep_paths_are_refused() {
         let deep = format!("{}b", "a.".repeat(10_000));
-        let e = format!("{deep}=1").parse::<Override>().unwrap_err();
+        let e = format!("{deep}=1")
+            .parse::<Override>()
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("has 10001 keys") && e.len() < 200, "{e}");
         let e = applied(&deep, "1").unwrap_err();
         assert!(e[0].message.contains("at most 8"), "{}", e[0].message);
         let limit = ["k"; MAX_SET_PATH_KEYS].join(".");
         assert!(applied(&limit, "1").is_ok());
         assert!(format!("{limit}=1").parse::<Override>().is_ok());
+    }
+
+    /// The `--set` errors were strings; they are typed now, and say what they said.
+    #[test]
+    fn set_errors_are_typed_and_keep_their_text() {
+        let e = "hip-cam.r4".parse::<Override>().unwrap_err();
+        assert_eq!(e, OverrideError::NoEquals("hip-cam.r4".into()));
+        assert_eq!(
+            e.to_string(),
+            "--set expects path=value, got \"hip-cam.r4\""
+        );
+        let e = "hip-cam..r4=1".parse::<Override>().unwrap_err();
+        assert_eq!(e.to_string(), "--set: bad field path \"hip-cam..r4\"");
+        assert_eq!(
+            parse_value("1\nother = 2"),
+            Err(ValueError::MoreToml {
+                value: "1\nother = 2".into(),
+                key: "other".into()
+            })
+        );
     }
 }

@@ -166,9 +166,17 @@ impl fmt::Display for StudyVariable {
     }
 }
 
+/// A study variable's name that is not one (bad input: exit 2).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown study variable \"{name}\"; one of {} (or e)", StudyVariable::ALL.map(StudyVariable::name).join(", "))]
+pub struct UnknownVariable {
+    /// The name given, trimmed and in lower case.
+    pub name: String,
+}
+
 impl FromStr for StudyVariable {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = UnknownVariable;
+    fn from_str(s: &str) -> Result<Self, UnknownVariable> {
         let s = s.trim().to_ascii_lowercase();
         if s == "e" {
             return Ok(Self::GuideOffset);
@@ -176,13 +184,7 @@ impl FromStr for StudyVariable {
         Self::ALL
             .into_iter()
             .find(|v| v.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<&str> = Self::ALL.iter().map(|v| v.name()).collect();
-                format!(
-                    "unknown study variable \"{s}\"; one of {} (or e)",
-                    names.join(", ")
-                )
-            })
+            .ok_or(UnknownVariable { name: s })
     }
 }
 
@@ -898,7 +900,17 @@ mod tests {
             "e".parse::<StudyVariable>().unwrap(),
             StudyVariable::GuideOffset
         );
-        assert!("r2".parse::<StudyVariable>().unwrap_err().contains("hip-x"));
+        let e = " R2 ".parse::<StudyVariable>().unwrap_err();
+        assert_eq!(e, UnknownVariable { name: "r2".into() });
+        assert!(
+            e.to_string()
+                .starts_with("unknown study variable \"r2\"; one of "),
+            "{e}"
+        );
+        assert!(
+            e.to_string().contains("hip-x") && e.to_string().ends_with(" (or e)"),
+            "{e}"
+        );
     }
 
     #[test]

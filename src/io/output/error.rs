@@ -76,7 +76,7 @@ pub enum Foreign {
     NoMarker,
     /// The marker is not a manifest this gaitcam can check.
     #[error("is not a manifest this gaitcam can check ({0})")]
-    BadManifest(String),
+    BadManifest(super::ManifestError),
     /// A file that the folder's manifest does not list.
     #[error("was not written by gaitcam (the folder's manifest does not list it)")]
     Unlisted,

@@ -186,12 +186,23 @@ mod tests {
         assert!(!dir.path().join("nowhere").exists());
     }
 
+    /// Makes a FIFO at `path` (with the `mkfifo` program: no libc binding needed), for tests of targets
+    /// that are not regular files.
+    #[cfg(unix)]
+    fn mkfifo(path: &std::path::Path) {
+        let made = std::process::Command::new("mkfifo")
+            .arg(path)
+            .status()
+            .expect("mkfifo runs");
+        assert!(made.success(), "mkfifo {}", path.display());
+    }
+
     #[cfg(unix)]
     #[test]
     fn fifo_target_refused_without_blocking_or_replacing() {
         let dir = tempfile::tempdir().unwrap();
         let fifo = dir.path().join("pipe.svg");
-        crate::io::output::mkfifo(&fifo);
+        mkfifo(&fifo);
         let e = write_atomic(&fifo, b"svg", true).unwrap_err();
         assert!(
             matches!(e, WriteError::NotRegular { kind: "a FIFO", .. }),

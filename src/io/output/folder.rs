@@ -33,6 +33,11 @@ const RANDOM_CHARS: usize = 6;
 /// longest tag + the random characters): a folder name may be at most 255 bytes minus this.
 pub const FOLDER_NAME_EXTRA_BYTES: usize = 1 + NEW_TAG.len() + RANDOM_CHARS;
 
+/// What `gaitcam export` appends to the design's name for its default output folder
+/// (`outputs/<design-name>-drawings/`, beside the run folder `outputs/<design-name>/`): the design's name
+/// leaves room for it.
+pub const DRAWINGS_FOLDER_SUFFIX: &str = "-drawings";
+
 /// Longest file name of the common file systems (ext4, XFS, APFS, NTFS), in bytes.
 const NAME_MAX_BYTES: usize = 255;
 

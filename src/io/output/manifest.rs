@@ -78,43 +78,87 @@ pub(super) fn is_plain_name(name: &str) -> bool {
             .all(|c| matches!(c, Component::Normal(_)))
 }
 
+/// Why a folder's marker is not a manifest this gaitcam can check.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ManifestError {
+    /// An older gaitcam's manifest, names without checksums.
+    #[error(
+        "an older gaitcam wrote it, without checksums: check the folder and delete it yourself"
+    )]
+    Legacy,
+    /// Not a gaitcam manifest at all.
+    #[error("its first line is not a gaitcam manifest's")]
+    NotManifest,
+    /// A line that is not `<sha256> <bytes> <name>` of a file inside the folder.
+    #[error("line {line}: {problem}")]
+    Line {
+        /// The line number, from 1.
+        line: usize,
+        /// What is wrong with it.
+        problem: LineProblem,
+    },
+    /// The marker could not be read (the reader's message: its I/O error is neither `Clone` nor `Eq`).
+    #[error("{0}")]
+    Unreadable(String),
+}
+
+/// What is wrong with one line of a manifest.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum LineProblem {
+    /// Fewer than three fields.
+    #[error("expected \"<sha256> <bytes> <name>\"")]
+    Fields,
+    /// The size is not a whole number.
+    #[error("the size is not a number")]
+    Size,
+    /// The checksum is not 64 lower-case hex digits.
+    #[error("the SHA-256 is not 64 hex digits")]
+    Sha256,
+    /// A name outside the folder, empty, or with control characters.
+    #[error("the name is not a file inside the folder")]
+    Name,
+    /// A name listed before.
+    #[error("the name is listed twice")]
+    Twice,
+}
+
 /// Parses a manifest's text; the error says what is wrong with it.
-pub(super) fn parse(text: &str) -> Result<Manifest, String> {
+pub(super) fn parse(text: &str) -> Result<Manifest, ManifestError> {
     let mut lines = text.lines();
     let first = lines.next().unwrap_or("");
     if first.starts_with(LEGACY_HEADER) {
-        return Err(
-            "an older gaitcam wrote it, without checksums: check the folder and delete it yourself"
-                .into(),
-        );
+        return Err(ManifestError::Legacy);
     }
     if !first.starts_with(HEADER) {
-        return Err("its first line is not a gaitcam manifest's".into());
+        return Err(ManifestError::NotManifest);
     }
     let mut m = Manifest::default();
     for (i, line) in lines.enumerate() {
         if line.is_empty() || line.starts_with('#') {
             continue;
         }
-        let bad = |what: &str| format!("line {}: {what}", i + 2);
+        let bad = |problem| ManifestError::Line {
+            line: i + 2,
+            problem,
+        };
         let mut parts = line.splitn(3, ' ');
         let (sha, size, name) = match (parts.next(), parts.next(), parts.next()) {
             (Some(s), Some(b), Some(n)) => (s, b, n),
-            _ => return Err(bad("expected \"<sha256> <bytes> <name>\"")),
+            _ => return Err(bad(LineProblem::Fields)),
         };
-        let size: u64 = size.parse().map_err(|_| bad("the size is not a number"))?;
+        let size: u64 = size.parse().map_err(|_| bad(LineProblem::Size))?;
         let is_hex = |b: u8| b.is_ascii_digit() || (b'a'..=b'f').contains(&b);
         if sha.len() != 64 || !sha.bytes().all(is_hex) {
-            return Err(bad("the SHA-256 is not 64 hex digits"));
+            return Err(bad(LineProblem::Sha256));
         }
         if !is_plain_name(name) {
-            return Err(bad("the name is not a file inside the folder"));
+            return Err(bad(LineProblem::Name));
         }
         if m.files
             .insert(name.to_string(), (size, sha.to_string()))
             .is_some()
         {
-            return Err(bad("the name is listed twice"));
+            return Err(bad(LineProblem::Twice));
         }
     }
     Ok(m)
@@ -161,7 +205,11 @@ pub(super) fn read_marker(dir: &Path) -> Result<Option<String>, WriteError> {
         ))),
         Ok(_) => crate::io::input::read_text_limited(&path, MANIFEST_MAX_BYTES)
             .map(Some)
-            .map_err(|e| refuse(Foreign::BadManifest(e.to_string()))),
+            .map_err(|e| {
+                refuse(Foreign::BadManifest(ManifestError::Unreadable(
+                    e.to_string(),
+                )))
+            }),
     }
 }
 
@@ -296,4 +344,30 @@ pub(super) fn remove_listed(dir: &Path, names: &[String]) {
         let _ = std::fs::remove_dir(dir.join(f));
     }
     let _ = std::fs::remove_dir(dir);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The manifest's problems were strings; typed now, each says what it said, with its line.
+    #[test]
+    fn a_bad_manifest_line_is_a_typed_error_naming_the_line() {
+        let text = format!(
+            "{HEADER} (design x)\n# comment\n{} 3 a.json\nnot-a-sha 3 b.json\n",
+            "0".repeat(64)
+        );
+        let e = parse(&text).unwrap_err();
+        assert_eq!(
+            e,
+            ManifestError::Line {
+                line: 4,
+                problem: LineProblem::Sha256
+            }
+        );
+        assert_eq!(e.to_string(), "line 4: the SHA-256 is not 64 hex digits");
+        let e = parse(&format!("{LEGACY_HEADER}\na.json\n")).unwrap_err();
+        assert_eq!(e, ManifestError::Legacy);
+        assert_eq!(parse("hello\n").unwrap_err(), ManifestError::NotManifest);
+    }
 }

@@ -22,24 +22,9 @@ pub use file::{check_target, non_regular_kind, write_atomic};
 pub use finite::{check_csv, check_json, json_document, JsonError, NonFinite};
 pub use folder::{
     check_folder_target, check_replaceable, refuse_inputs_inside, replace_folder, OutputFile,
-    FOLDER_NAME_EXTRA_BYTES, MARKER_FILE,
+    DRAWINGS_FOLDER_SUFFIX, FOLDER_NAME_EXTRA_BYTES, MARKER_FILE,
 };
-
-/// What `gaitcam export` appends to the design's name for its default output folder
-/// (`outputs/<design-name>-drawings/`, beside the run folder `outputs/<design-name>/`): the design's name
-/// leaves room for it.
-pub const DRAWINGS_FOLDER_SUFFIX: &str = "-drawings";
+pub use manifest::{LineProblem, ManifestError};
 
 #[cfg(test)]
 mod folder_tests;
-
-/// Makes a FIFO at `path` (with the `mkfifo` program: no libc binding needed), for tests of targets
-/// that are not regular files.
-#[cfg(all(test, unix))]
-pub(crate) fn mkfifo(path: &std::path::Path) {
-    let made = std::process::Command::new("mkfifo")
-        .arg(path)
-        .status()
-        .expect("mkfifo runs");
-    assert!(made.success(), "mkfifo {}", path.display());
-}

@@ -152,12 +152,26 @@ pub fn normal_force_magnitude_from_n<T: crate::core::scalar::Real>(
         / (crank_length_m * sin_theta3_less_theta4.abs() * cos_pressure_angle)
 }
 
+/// Why the loads at a phase cannot be found: the mechanism is at a singular pose there.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum SingularPose {
+    /// Coupler and crank collinear: theta3 - theta4, rad.
+    #[error("coupler and crank are collinear (theta3 - theta4 = {0:.6} rad): toggle, unbounded coupler force")]
+    Toggle(f64),
+    /// The roller does not move relative to the cam.
+    #[error("the roller does not move relative to the cam (v_rel = 0): no pitch-curve normal")]
+    NoRelativeMotion,
+    /// A pressure angle of 90 deg.
+    #[error("pressure angle of 90 deg: the cam pushes normal to the guide (jammed follower)")]
+    Jammed,
+}
+
 /// The loads at one phase for the hip moment `moment_n_m` (module doc, steps 1 to 3).
 pub fn phase_loads(
     state: &DriveState,
     linkage: &HipLinkage,
     moment_n_m: f64,
-) -> Result<PhaseLoads, String> {
+) -> Result<PhaseLoads, SingularPose> {
     let (s2, c2) = state.theta2_rad.sin_cos();
     let u = [c2, s2];
     let n = [-s2, c2];
@@ -165,10 +179,7 @@ pub fn phase_loads(
     let a = [state.r2_m * u[0] + e * n[0], state.r2_m * u[1] + e * n[1]];
     let sin34 = (state.theta3_rad - state.theta4_rad).sin();
     if sin34.abs() < tolerance::TOGGLE_SIN {
-        return Err(format!(
-            "coupler and crank are collinear (theta3 - theta4 = {:.6} rad): toggle, unbounded coupler force",
-            state.theta3_rad - state.theta4_rad
-        ));
+        return Err(SingularPose::Toggle(state.theta3_rad - state.theta4_rad));
     }
     let p = -moment_n_m / (linkage.crank_length_m * sin34);
     // Relative velocity of A with respect to the cam: v_rel = r2' u - omega k x A.
@@ -179,10 +190,7 @@ pub fn phase_loads(
     ];
     let speed = v_rel[0].hypot(v_rel[1]);
     if speed.is_nan() || speed <= 0.0 {
-        return Err(
-            "the roller does not move relative to the cam (v_rel = 0): no pitch-curve normal"
-                .into(),
-        );
+        return Err(SingularPose::NoRelativeMotion);
     }
     let mut nc = [-v_rel[1] / speed, v_rel[0] / speed];
     if nc[0] * u[0] + nc[1] * u[1] < 0.0 {
@@ -191,9 +199,7 @@ pub fn phase_loads(
     let cos_a = nc[0] * u[0] + nc[1] * u[1];
     let sin_a = -(nc[0] * n[0] + nc[1] * n[1]);
     if cos_a < tolerance::JAM_COS {
-        return Err(
-            "pressure angle of 90 deg: the cam pushes normal to the guide (jammed follower)".into(),
-        );
+        return Err(SingularPose::Jammed);
     }
     let d32 = state.theta3_rad - state.theta2_rad;
     let normal = -p * d32.cos() / cos_a;
@@ -296,10 +302,10 @@ pub fn hip_drive_loads(
         .enumerate()
         .map(|(i, s)| {
             let moment = drive_moment_n_m(load, s.stride_fraction, s.linkage_inertia_moment_n_m);
-            phase_loads(s, linkage, moment).map_err(|message| StrengthError::State {
+            phase_loads(s, linkage, moment).map_err(|pose| StrengthError::State {
                 index: i,
                 stride_fraction: s.stride_fraction,
-                message,
+                message: pose.to_string(),
             })
         })
         .collect()
@@ -436,8 +442,36 @@ mod tests {
             crank_length_m: 0.1,
             guide_offset_m: 0.0,
         };
-        assert!(phase_loads(&state, &link, 1.0)
-            .unwrap_err()
-            .contains("toggle"));
+        let e = phase_loads(&state, &link, 1.0).unwrap_err();
+        assert_eq!(e, SingularPose::Toggle(0.0));
+        assert!(e.to_string().contains("toggle"), "{e}");
+    }
+
+    /// The singular poses were strings; typed now, with the same text.
+    #[test]
+    fn a_roller_at_rest_on_the_cam_is_a_typed_singular_pose() {
+        let state = DriveState {
+            stride_fraction: 0.0,
+            time_s: 0.0,
+            r2_m: 0.05,
+            dr2_dt_m_s: 0.0,
+            theta2_rad: 0.0,
+            theta3_rad: 0.3,
+            theta4_rad: 1.3,
+            dtheta4_dt_rad_s: 0.0,
+            cam_speed_rad_s: 0.0,
+            pitch_curvature_per_m: 0.0,
+            linkage_inertia_moment_n_m: 0.0,
+        };
+        let link = HipLinkage {
+            crank_length_m: 0.1,
+            guide_offset_m: 0.0,
+        };
+        let e = phase_loads(&state, &link, 1.0).unwrap_err();
+        assert_eq!(e, SingularPose::NoRelativeMotion);
+        assert_eq!(
+            e.to_string(),
+            "the roller does not move relative to the cam (v_rel = 0): no pitch-curve normal"
+        );
     }
 }
