@@ -24,6 +24,7 @@
 //! `TOLERANCE_SHARE`, a margin for the maximum falling between samples) is halved, until it fits or the
 //! interval is shorter than `MIN_INTERVAL` (then the fit fails with the place and the deviation).
 
+use super::profile::CurveError;
 use crate::core::tolerance;
 use nalgebra::Vector2;
 use std::f64::consts::TAU;
@@ -263,7 +264,7 @@ pub struct FittedChain {
 }
 
 /// Why a curve could not be fitted.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[derive(Debug, Clone, thiserror::Error)]
 pub enum FitFailure {
     /// The curve is not smooth enough there (a cusp or a tangent reversal).
     #[error("no biarc fits within the tolerance near parameter {at:.6} (deviation {deviation:.3e} after subdivision to {interval:.1e})")]
@@ -287,12 +288,12 @@ pub enum FitFailure {
         /// Curve parameter.
         at: f64,
         /// Why.
-        reason: String,
+        reason: CurveError,
     },
 }
 
 /// A point and unit tangent of the curve at a parameter, or why it cannot be evaluated there.
-pub type CurveSample = Result<(V2, V2), String>;
+pub type CurveSample = Result<(V2, V2), CurveError>;
 
 /// Fits a closed curve `curve(s) -> (point, unit tangent)` over s in [0, 1] (the curve must close:
 /// curve(1) = curve(0)) with a G1 chain of arcs and lines whose distance from the curve stays within

@@ -16,6 +16,7 @@
 //! full tolerance.
 
 use super::biarc::{FitFailure, Segment, V2};
+use super::profile::CurveError;
 
 /// The sagitta is measured at this many points inside each chord's parameter interval.
 const SAGITTA_SAMPLES: usize = 24;
@@ -53,7 +54,7 @@ impl ChordPolyline {
 
 /// Chords of the closed curve `point(s)`, s in [0, 1] (point(1) = point(0)), within `tolerance`.
 pub fn chord_closed(
-    point: &dyn Fn(f64) -> Result<V2, String>,
+    point: &dyn Fn(f64) -> Result<V2, CurveError>,
     tolerance: f64,
 ) -> Result<ChordPolyline, FitFailure> {
     let eval = |s: f64| point(s).map_err(|reason| FitFailure::Evaluation { at: s, reason });
@@ -134,12 +135,33 @@ mod tests {
     fn an_unevaluable_curve_is_reported_with_its_parameter() {
         let bad = |s: f64| {
             if s > 0.5 {
-                Err("cusp".to_string())
+                Err(CurveError::Cusp {
+                    curve: "test curve",
+                    factor: -0.5,
+                })
             } else {
                 Ok(V2::new(s, 0.0))
             }
         };
-        let e = chord_closed(&bad, 1e-3).unwrap_err().to_string();
-        assert!(e.contains("cusp"), "{e}");
+        let e = chord_closed(&bad, 1e-3).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                FitFailure::Evaluation {
+                    reason: CurveError::Cusp { .. },
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
+        let e = e.to_string();
+        assert!(
+            e.starts_with("the curve cannot be evaluated at parameter 0.5"),
+            "{e}"
+        );
+        assert!(
+            e.ends_with(": the test curve has a cusp (undercut): regularity factor -0.5000"),
+            "{e}"
+        );
     }
 }

@@ -52,7 +52,7 @@ pub fn cmm_points(
     let at = |t: f64| -> Result<CmmPoint, FitFailure> {
         let p = point_at(settings, traj, t).map_err(|e| FitFailure::Evaluation {
             at: t,
-            reason: e.to_string(),
+            reason: e.into(),
         })?;
         let q = flank.point_of(&p);
         let n = [(p.pitch_m[0] - q[0]) / rho, (p.pitch_m[1] - q[1]) / rho];

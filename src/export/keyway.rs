@@ -1,4 +1,6 @@
-//! Hub keyways for the cam's bore: width and depth from the standard key for the bore's diameter.
+//! The cam's bore and its hub keyway: the default bore, the key standard of a bore's unit system
+//! ([`KeyStandard::for_bore`]), and the keyway's width and depth from the standard key for the bore's
+//! diameter.
 //!
 //! - **ANSI B17.1-1967 (R2013)**, square parallel keys: key width W = height H by shaft diameter; hub
 //!   keyseat depth H/2 measured at the keyseat's side wall from the bore (the standard's dimension
@@ -10,6 +12,11 @@
 //! DIN P9/JS9) are for the shop's note on the drawing, not part of the geometry.
 
 use serde::Serialize;
+
+/// The bore (cam shaft) diameter drawn when none is given: 0.75 in = 19.05 mm, m. `gaitcam run` and
+/// `gaitcam export` pass the design's shaft diameter, or the strength check's least shaft diameter,
+/// instead ([`crate::stages::drive::bore_diameter_m`]); its standard is then [`KeyStandard::for_bore`].
+pub const DEFAULT_BORE_DIAMETER_M: f64 = 0.75 * IN;
 
 /// Which standard sizes the keyway.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

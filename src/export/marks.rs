@@ -11,13 +11,17 @@
 
 use super::biarc::V2;
 use super::drawing::{Drawing, Entity, Layer};
-use super::DrawingUnits;
+use super::sheet::{cam_drawing, CamSheet};
+use super::{DrawingUnits, ExportError, ExportOptions};
 use crate::core::check::{Check, Sense};
 use crate::core::legs::Joint;
 use crate::core::legs::Leg;
 use crate::core::units::DisplayUnit;
+use crate::design::Design;
 use crate::math::strength::is_cam_part_check;
 use crate::stages::analysis::{Analysis, LoadStage, RowOwner};
+use crate::stages::cam::{CamLeg, CamSettings};
+use crate::stages::trajectory::LegTrajectory;
 
 /// The heading of the mark.
 pub const NOT_FOR_MANUFACTURE: &str = "NOT FOR MANUFACTURE";
@@ -218,6 +222,22 @@ pub fn check_line(c: &Check, units: DrawingUnits) -> String {
         value_text(c.value, &c.unit, units),
         value_text(c.limit, &c.unit, units)
     )
+}
+
+/// One leg's cam drawing ([`cam_drawing`]) with the "NOT FOR MANUFACTURE" note of its verdict under
+/// the title block when the cam fails a check of `checks`, and the verdict.
+pub fn marked_cam_drawing(
+    design: &Design,
+    settings: &CamSettings,
+    traj: &LegTrajectory,
+    cam: &CamLeg,
+    checks: &DrawingChecks,
+    options: &ExportOptions,
+) -> Result<(CamSheet, Verdict), ExportError> {
+    let mut sheet = cam_drawing(design, settings, traj, cam, options)?;
+    let verdict = checks.verdict(cam.joint, cam.leg, options.bore_diameter_m);
+    draw_mark(&mut sheet.drawing, &verdict);
+    Ok((sheet, verdict))
 }
 
 /// Draws the mark of `verdict` under everything already on `d` (the drawing and its title block).

@@ -11,9 +11,25 @@ use super::biarc::{fit_closed, max_joint_angle_rad, CurveSample, FitFailure, Seg
 use super::ExportError;
 use crate::core::legs::Leg;
 use crate::core::tolerance;
-use crate::stages::cam::{point_at, CamPoint, CamSettings};
+use crate::stages::cam::{point_at, CamPoint, CamSettings, Infeasible};
 use crate::stages::trajectory::LegTrajectory;
 use serde::Serialize;
+
+/// Why a cam curve has no point and tangent at a stride fraction.
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum CurveError {
+    /// The cam cannot be synthesized there.
+    #[error(transparent)]
+    Synthesis(#[from] Infeasible),
+    /// A flank with a cusp (an undercut): its regularity factor 1 -+ kappa rho is not positive.
+    #[error("the {curve} has a cusp (undercut): regularity factor {factor:.4}")]
+    Cusp {
+        /// The curve's name ([`Curve::name`]).
+        curve: &'static str,
+        /// Its regularity factor there.
+        factor: f64,
+    },
+}
 
 /// Which curve of the groove.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -60,7 +76,7 @@ impl Curve {
 
     /// The point of this curve and the unit tangent (growing t) at a cam point; the roller radius
     /// `rho_m` recovers the tangent.
-    pub fn point_and_tangent(self, p: &CamPoint, rho_m: f64) -> Result<(V2, V2), String> {
+    pub fn point_and_tangent(self, p: &CamPoint, rho_m: f64) -> Result<(V2, V2), CurveError> {
         let pitch = V2::new(p.pitch_m[0], p.pitch_m[1]);
         let inner = V2::new(p.inner_flank_m[0], p.inner_flank_m[1]);
         let d = (inner - pitch) / rho_m;
@@ -74,17 +90,17 @@ impl Curve {
             ),
         };
         if factor <= 0.0 {
-            return Err(format!(
-                "the {} has a cusp (undercut): regularity factor {factor:.4}",
-                self.name()
-            ));
+            return Err(CurveError::Cusp {
+                curve: self.name(),
+                factor,
+            });
         }
         Ok((point, tangent))
     }
 
     /// The exact curve at stride fraction t, metres.
     pub fn exact(self, settings: &CamSettings, traj: &LegTrajectory, t: f64) -> CurveSample {
-        let p = point_at(settings, traj, t).map_err(|e| e.to_string())?;
+        let p = point_at(settings, traj, t)?;
         self.point_and_tangent(&p, settings.roller_radius_m)
     }
 }

@@ -1,6 +1,7 @@
 //! An export for people.
 
-use super::Export;
+use super::profile::Curve;
+use super::{CurveFit, DrawingUnits, Export, NOT_FOR_MANUFACTURE};
 
 impl Export {
     /// Per leg and curve: arcs, lines, largest deviation from the exact flank and tangent jump.
@@ -20,5 +21,52 @@ impl Export {
             }
         }
         text
+    }
+
+    /// One line for a run's summary: arcs per flank and the largest deviation, per leg.
+    pub fn summary(&self) -> String {
+        let legs: Vec<String> = self
+            .legs
+            .iter()
+            .map(|l| {
+                let flank = |c: Curve| l.curves.iter().find(|f| f.curve == c);
+                let (inner, outer) = (flank(Curve::InnerFlank), flank(Curve::OuterFlank));
+                let pieces = |f: Option<&CurveFit>| f.map_or(0, |f| f.arcs + f.lines);
+                let dev = [inner, outer]
+                    .iter()
+                    .flatten()
+                    .map(|f| f.max_deviation_m)
+                    .fold(0.0, f64::max);
+                format!(
+                    "{} {} + {} arcs, max deviation {:.1} um",
+                    l.label(),
+                    pieces(inner),
+                    pieces(outer),
+                    1e6 * dev
+                )
+            })
+            .collect();
+        let marked: Vec<String> = self
+            .legs
+            .iter()
+            .filter(|l| !l.verdict.passes())
+            .map(|l| {
+                format!(
+                    "{} ({})",
+                    l.label(),
+                    l.verdict.lines(DrawingUnits::Mm).join("; ")
+                )
+            })
+            .collect();
+        let marked = if marked.is_empty() {
+            String::new()
+        } else {
+            format!("; marked {NOT_FOR_MANUFACTURE}: {}", marked.join("; "))
+        };
+        format!(
+            "cam drawings: {} files; {}{marked}",
+            self.files.len(),
+            legs.join("; ")
+        )
     }
 }
