@@ -30,7 +30,7 @@ pub use builtin::{builtin_design_text, BUILTIN_NAME};
 pub use catalog_fields::{BUILTIN_CATALOG, BUILTIN_MOTORS, BUILTIN_WORM_SETS};
 pub use key_points::read_key_points;
 pub use load::{load_design, DesignSource};
-pub use overrides::{apply_overrides, Override};
+pub use overrides::{apply_overrides, Override, OverrideError};
 pub use problems::{DesignError, Problem};
 pub use text::design_text;
 pub use tolerances::{ManufacturingTolerances, MAX_TOLERANCE_M, TOLERANCE_KEYS};
