@@ -408,3 +408,46 @@ fn dynamics_csv_has_no_negative_zero() {
     let t: f64 = first.split(',').next().unwrap().parse().unwrap();
     assert!((t - sim.samples[0].t_s).abs() <= 0.5e-4, "{first}");
 }
+
+/// Issue 26: the engine and the kinematics know nothing of design files, stages or anything above
+/// them. Every non-test line of `src/math/dynamics/` and `src/math/kinematics/` imports only `core`,
+/// `io` and `math` (a file's `#[cfg(test)]` module and its test files may import anything).
+#[test]
+fn the_engine_and_the_kinematics_import_nothing_above_math() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/math");
+    let above = [
+        "design", "stages", "study", "optimize", "export", "render", "pipeline", "jobs", "solve",
+        "cli",
+    ];
+    let mut files = Vec::new();
+    let mut dirs = vec![root.join("dynamics"), root.join("kinematics")];
+    while let Some(dir) = dirs.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                dirs.push(path);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                files.push(path);
+            }
+        }
+    }
+    assert!(files.len() > 20, "{files:?}");
+    let mut found = Vec::new();
+    for path in files {
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        if name == "tests.rs" || name.ends_with("_tests.rs") || name == "test_support.rs" {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let code = text.split("#[cfg(test)]").next().unwrap_or("");
+        for (i, line) in code.lines().enumerate() {
+            if line.trim_start().starts_with("//") {
+                continue;
+            }
+            if above.iter().any(|m| line.contains(&format!("crate::{m}"))) {
+                found.push(format!("{}:{}: {}", path.display(), i + 1, line.trim()));
+            }
+        }
+    }
+    assert!(found.is_empty(), "{found:#?}");
+}
