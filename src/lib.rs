@@ -21,7 +21,7 @@
 //! optimize                         link lengths: multi-start or swarm (argmin) + SQP (dual QP, clarabel)
 //! export                           manufacturing drawings: DXF, SVG, CSV of the cams
 //! report                           the run's engineering report: report.html (minijinja, inline SVG)
-//! pipeline                         the main job: every stage on one design, then all files written
+//! jobs                             one function per command: run (the main job), cam, check, export, ...
 //! ```
 //!
 //! ```no_run
@@ -40,9 +40,9 @@ pub mod core;
 pub mod design;
 pub mod export;
 pub mod io;
+pub mod jobs;
 pub mod math;
 pub mod optimize;
-pub mod pipeline;
 pub mod render;
 pub mod stages;
 pub mod study;

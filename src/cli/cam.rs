@@ -1,14 +1,13 @@
 //! `gaitcam cam DESIGN`: the hip cam of each leg with every kinematic check, and the knee cam of each leg
-//! when the design has a `[knee-cam]`.
+//! when the design has a `[knee-cam]` (`gaitcam::jobs::cam`).
 
-use super::{Failure, Format, Outcome};
+use super::{load_with_source, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
 use gaitcam::core::legs::Leg;
-use gaitcam::design::{load_design, DesignSource, Override};
-use gaitcam::io::output::{check_replaceable, refuse_inputs_inside, replace_folder, OutputFile};
-use gaitcam::stages::analysis::{Analysis, Scope};
-use gaitcam::stages::cam::{cam_charts, infeasible_report, points_csv, report_text};
+use gaitcam::design::Override;
+use gaitcam::jobs::cam::{cam, Cams};
+use gaitcam::stages::cam::report_text;
 use std::path::PathBuf;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -37,100 +36,49 @@ pub struct CamArgs {
     plot: Option<PathBuf>,
 }
 
-pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
+pub fn run(args: &CamArgs, set: &[Override], printer: &Printer) -> anyhow::Result<Outcome> {
     let mut set = set.to_vec();
     if let Some(n) = args.samples {
+        let value = n.to_string();
         set.push(Override::from_option(
             format!("--samples {n}"),
             "hip-cam.samples",
-            n.to_string(),
+            value,
         ));
     }
-    let source = match args.design.as_deref() {
-        Some(p) => DesignSource::from_path(p)?,
-        None => DesignSource::builtin(),
-    };
-    let design = load_design(&source, &set)?;
-    if let Some(dir) = &args.plot {
-        refuse_inputs_inside(dir, &design.input_files(&source))?;
-        check_replaceable(dir)?;
-    }
+    let (design, source) = load_with_source(args.design.as_deref(), &set)?;
     let legs: Vec<Leg> = match args.leg {
         LegChoice::Left => vec![Leg::Left],
         LegChoice::Right => vec![Leg::Right],
         LegChoice::Both => Leg::BOTH.to_vec(),
     };
-    let analysis = Analysis::of(&design, &Scope::cams(&legs))?;
-    let settings = &analysis.cam_settings;
-    let stage = match &analysis.cams {
-        Ok(s) => s,
-        Err(infeasible) => {
+    let made = cam(&design, &source, &legs, args.plot.as_deref())?;
+    let (report, points_csv, plots, passes) = match made {
+        Cams::Infeasible { report, message } => {
             if args.format == Format::Json {
-                printer.json(
-                    "the cam report",
-                    &infeasible_report(&design.name, infeasible),
-                )?;
+                printer.json("the cam report", &report)?;
             }
-            printer.error(&format!("infeasible design: {infeasible}"));
+            printer.error(&message);
             return Ok(Outcome::CheckFailed);
         }
+        Cams::Made {
+            report,
+            points_csv,
+            plots,
+            passes,
+        } => (report, points_csv, plots, passes),
     };
-    // The stages drawn and listed: the hip's, then the knee's when it could be made.
-    let knee_stage = analysis.knee.as_ref().and_then(|k| k.cams.as_ref().ok());
-    let stages: Vec<_> = std::iter::once((settings, stage))
-        .chain(
-            analysis
-                .knee
-                .as_ref()
-                .zip(knee_stage)
-                .map(|(k, s)| (&k.settings, s)),
-        )
-        .collect();
-    let mut charts = Vec::new();
-    if args.plot.is_some() {
-        for (settings, stage) in &stages {
-            for leg in &stage.legs {
-                charts.extend(
-                    cam_charts(&design.name, settings, leg, design.gait.toe_off_fraction)?
-                        .into_iter()
-                        .map(|(name, svg)| OutputFile {
-                            name,
-                            bytes: svg.into_bytes(),
-                        }),
-                );
-            }
-        }
-    }
-    let mut report = stage.report(&design.name);
-    if let Some(knee) = &analysis.knee {
-        report = knee.joined_report(report);
-    }
     match args.format {
         Format::Json => printer.json("the cam report", &report)?,
         Format::Csv => {
-            for (_, stage) in &stages {
-                for leg in &stage.legs {
-                    printer.csv("the cam points", &points_csv(leg))?;
-                }
+            for table in &points_csv {
+                printer.csv("the cam points", table)?;
             }
         }
         Format::Text => printer.result(&report_text(&report)),
     }
-    if let Some(dir) = &args.plot {
-        let about = format!(
-            "gaitcam cam --plot, design {}, hash {}",
-            design.name, design.content_hash
-        );
-        replace_folder(dir, &charts, &about)?;
-        printer.note(&format!(
-            "{} plots written to {}",
-            charts.len(),
-            dir.display()
-        ));
+    if let Some((dir, n)) = plots {
+        printer.note(&format!("{n} plots written to {}", dir.display()));
     }
-    Ok(if analysis.all_pass() {
-        Outcome::Ok
-    } else {
-        Outcome::CheckFailed
-    })
+    Ok(Outcome::of(passes))
 }

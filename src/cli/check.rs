@@ -1,10 +1,10 @@
-//! `gaitcam check DESIGN`: strength and drive checks of both legs.
+//! `gaitcam check DESIGN`: strength and drive checks of both legs (`gaitcam::jobs::check`).
 
-use super::{load, Failure, Outcome, ReportFormat as Format};
+use super::{load, Outcome, ReportFormat as Format};
 use crate::cli::printer::Printer;
 use clap::Args;
 use gaitcam::design::Override;
-use gaitcam::stages::analysis::Analysis;
+use gaitcam::jobs::check::{check, Checked};
 use gaitcam::stages::drive::drive_text;
 use std::path::PathBuf;
 
@@ -21,58 +21,27 @@ pub struct CheckArgs {
     strict: bool,
 }
 
-pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
+pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> anyhow::Result<Outcome> {
     let design = load(args.design.as_deref(), set)?;
-    let analysis = Analysis::full(&design)?;
-    let (cams, stage) = match (&analysis.cams, &analysis.drive) {
-        (Ok(c), Some(d)) => (c, d),
-        (Err(e), _) => {
-            printer.error(&format!("infeasible design: {e}"));
+    let (drive, kinematics_pass, problems, passes, not_evaluated) = match check(&design)? {
+        Checked::NotChecked { message } => {
+            printer.error(&message);
             return Ok(Outcome::CheckFailed);
         }
-        (Ok(_), None) => match analysis.loads.walking_check() {
-            Some(c) => {
-                printer.error(&format!(
-                    "{}: {}",
-                    c.description,
-                    c.note.unwrap_or_default()
-                ));
-                return Ok(Outcome::CheckFailed);
-            }
-            None => {
-                return Err(Failure::message(
-                    "internal error: the strength checks did not run",
-                ))
-            }
-        },
+        Checked::Checked {
+            drive,
+            kinematics_pass,
+            problems,
+            passes,
+            not_evaluated,
+        } => (drive, kinematics_pass, problems, passes, not_evaluated),
     };
-    // The knee cams' kinematic checks count too; knee cams that cannot be made leave the hip's shaft and
-    // drive without their torque, so the run says so and fails.
-    let knee_infeasible = match analysis.knee.as_ref().map(|k| &k.cams) {
-        Some(Err(e)) => {
-            printer.error(&format!(
-                "knee cam: infeasible design: {e}; its strength checks, and its torque on the hip cam's shaft, were not run"
-            ));
-            true
-        }
-        _ => false,
-    };
-    let kinematics_pass = cams.all_pass() && analysis.knee.as_ref().is_none_or(|k| k.all_pass());
-    match args.format {
-        Format::Json => printer.json("the strength report", stage)?,
-        Format::Text => printer.result(&drive_text(stage, kinematics_pass)),
+    for line in &problems {
+        printer.error(line);
     }
-    let not_evaluated = stage
-        .legs
-        .values()
-        .chain(stage.knee.values())
-        .any(|r| !r.not_evaluated.is_empty());
-    Ok(
-        if !(stage.all_pass && kinematics_pass) || knee_infeasible || (args.strict && not_evaluated)
-        {
-            Outcome::CheckFailed
-        } else {
-            Outcome::Ok
-        },
-    )
+    match args.format {
+        Format::Json => printer.json("the strength report", &drive)?,
+        Format::Text => printer.result(&drive_text(&drive, kinematics_pass)),
+    }
+    Ok(Outcome::of(passes && !(args.strict && not_evaluated)))
 }

@@ -1,15 +1,11 @@
 //! `gaitcam forceplate FILE.csv --calibration-file CAL.csv --calibration "130 lbf"`: force-plate recordings
-//! (brief section 8) to vertical and friction force over time.
+//! (brief section 8) to vertical and friction force over time (`gaitcam::jobs::forceplate`).
 
-use super::{Failure, Outcome};
+use super::Outcome;
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
-use gaitcam::core::units::{parse_si, Dimension};
-use gaitcam::io::output::write_atomic;
-use gaitcam::io::plot::render_svg;
-use gaitcam::math::forceplate::{
-    calibration_n_per_v, chart, csv, forces_text, parse_recording, process, ThresholdRule,
-};
+use gaitcam::jobs::forceplate::{forceplate, ForcePlateRequest};
+use gaitcam::math::forceplate::csv;
 use std::path::PathBuf;
 
 /// Output format.
@@ -43,47 +39,20 @@ pub struct ForcePlateArgs {
     plot: Option<PathBuf>,
 }
 
-pub fn run(args: &ForcePlateArgs, printer: &Printer) -> Result<Outcome, Failure> {
-    let weight = parse_si(&args.calibration, Dimension::Force)
-        .map_err(|e| Failure::context("--calibration", e))?;
-    if !(weight > 0.0 && weight.is_finite()) {
-        return Err(Failure::message(format!(
-            "--calibration: must be > 0, got \"{}\"",
-            args.calibration
-        )));
-    }
-    let rule = match &args.clearance_drop {
-        None => ThresholdRule::Noise,
-        Some(text) => {
-            let drop_n = parse_si(text, Dimension::Force)
-                .map_err(|e| Failure::context("--clearance-drop", e))?;
-            if !(drop_n > 0.0 && drop_n.is_finite()) {
-                return Err(Failure::message(format!(
-                    "--clearance-drop: must be a force > 0, got \"{text}\""
-                )));
-            }
-            ThresholdRule::StatedDrop { drop_n }
-        }
-    };
-    let read = |p: &PathBuf, what: &str| -> Result<gaitcam::math::forceplate::Recording, Failure> {
-        let text = gaitcam::io::input::read_text(p).map_err(|e| Failure::context(what, e))?;
-        Ok(parse_recording(&p.display().to_string(), &text)?)
-    };
-    let cal = read(&args.calibration_file, "--calibration-file")?;
-    let rec = read(&args.recording, "recording")?;
-    let c = calibration_n_per_v(&cal, weight)?;
-    let f = process(&rec, c, rule);
-    if let Some(path) = &args.plot {
-        let svg = render_svg(&chart(
-            &format!("force plate: {}", args.recording.display()),
-            &f,
-        ))?;
-        write_atomic(path, svg.as_bytes(), true)?;
+pub fn run(args: &ForcePlateArgs, printer: &Printer) -> anyhow::Result<Outcome> {
+    let processed = forceplate(&ForcePlateRequest {
+        recording: args.recording.clone(),
+        calibration_file: args.calibration_file.clone(),
+        calibration: args.calibration.clone(),
+        clearance_drop: args.clearance_drop.clone(),
+        plot: args.plot.clone(),
+    })?;
+    if let Some(path) = &processed.plot {
         printer.note(&format!("chart written to {}", path.display()));
     }
     match args.format {
-        PlateFormat::Csv => printer.csv("the forces", &csv(&f))?,
-        PlateFormat::Text => printer.result(&forces_text(c, weight, &f)),
+        PlateFormat::Csv => printer.csv("the forces", &csv(&processed.forces))?,
+        PlateFormat::Text => printer.result(&processed.text()),
     }
     Ok(Outcome::Ok)
 }

@@ -1,4 +1,6 @@
-//! Command-line interface: clap definitions, dispatch and exit codes.
+//! Command-line interface: clap definitions, dispatch and exit codes. Each command's file parses its
+//! arguments, calls its job (`gaitcam::jobs`), renders the job's value through the printer and maps it
+//! to an exit code; errors are `anyhow` chains of the library's typed errors (`failure`).
 //!
 //! Exit codes: 0 all good; 1 ran, but a check failed or the design is infeasible; 2 bad input or
 //! internal error. One rule for the checking commands (`cam`, `check`, `optimize`): 1 when any check
@@ -9,22 +11,28 @@
 mod cam;
 mod check;
 mod export;
-mod failure;
+mod export_args;
+pub mod failure;
 mod fit;
 mod forceplate;
 mod optimize;
+mod optimize_progress;
 mod printer;
 mod run;
 mod simulate;
 mod study;
+mod study_choices;
+mod study_forward;
+mod study_four_bar;
 mod study_tolerance;
 mod study_variants;
 mod validate;
 
 use clap::{Parser, Subcommand, ValueEnum};
+use failure::message;
 use gaitcam::design::{load_design, Design, DesignError, DesignSource, Override};
 use printer::Printer;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::ExitCode;
 
 /// Design the cam and linkage drive of a powered gait orthosis.
@@ -52,7 +60,7 @@ enum Command {
     /// Synthesize the hip cam of each leg and run every kinematic check.
     Cam(cam::CamArgs),
     /// Manufacturing drawings (DXF, SVG) and CSV points of each leg's cam.
-    Export(export::ExportArgs),
+    Export(export_args::ExportArgs),
     /// Strength and drive checks: follower, contact stress, shaft, worm gears, motors, foot release.
     Check(check::CheckArgs),
     /// Choose the link lengths: the best design that meets every constraint.
@@ -96,7 +104,16 @@ pub enum Outcome {
     CheckFailed,
 }
 
-pub use failure::Failure;
+impl Outcome {
+    /// `Ok` when `passes`, else `CheckFailed`.
+    pub fn of(passes: bool) -> Self {
+        if passes {
+            Outcome::Ok
+        } else {
+            Outcome::CheckFailed
+        }
+    }
+}
 
 /// Parses arguments, runs the command, maps the result to an exit code.
 pub fn main() -> ExitCode {
@@ -131,10 +148,10 @@ pub fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Run(a) => run::run(a, &cli.set, &printer),
         Command::Validate(a) => validate::run(a, &cli.set, &printer),
-        Command::Forceplate(_) if !cli.set.is_empty() => Err(Failure::message(
+        Command::Forceplate(_) if !cli.set.is_empty() => Err(message(
             "--set: forceplate reads no design file, so there is no field to override",
         )),
-        Command::Fit(_) if !cli.set.is_empty() => Err(Failure::message(
+        Command::Fit(_) if !cli.set.is_empty() => Err(message(
             "--set: fit reads no design file, so there is no field to override; give the fit's own options (--data, --joint, --harmonics, ...)",
         )),
         Command::Fit(a) => fit::run(a, &printer),
@@ -167,14 +184,18 @@ pub fn main() -> ExitCode {
 
 /// Loads a design file (or the built-in reference design) with the global overrides.
 pub fn load(path: Option<&Path>, set: &[Override]) -> Result<Design, DesignError> {
+    Ok(load_with_source(path, set)?.0)
+}
+
+/// Loads a design file (or the built-in reference design) with the global overrides, with its source.
+pub fn load_with_source(
+    path: Option<&Path>,
+    set: &[Override],
+) -> Result<(Design, DesignSource), DesignError> {
     let source = match path {
         Some(p) => DesignSource::from_path(p)?,
         None => DesignSource::builtin(),
     };
-    load_design(&source, set)
-}
-
-/// The default output folder of a design: `outputs/<design-name>/`.
-pub fn default_out_dir(design: &Design) -> PathBuf {
-    PathBuf::from("outputs").join(&design.name)
+    let design = load_design(&source, set)?;
+    Ok((design, source))
 }

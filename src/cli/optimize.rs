@@ -1,20 +1,17 @@
-//! `gaitcam optimize DESIGN [--joint hip|knee]`: choose the link lengths of the hip cam or the knee cam.
+//! `gaitcam optimize DESIGN [--joint hip|knee]`: choose the link lengths of the hip cam or the knee cam
+//! (`gaitcam::jobs::optimize`; the progress bar in `optimize_progress`).
 
-use super::{load, Failure, Format, Outcome};
+use super::failure::message;
+use super::{load_with_source, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
 use gaitcam::core::legs::Joint;
-use gaitcam::design::{DesignSource, DesignVariable, Override};
-use gaitcam::io::output::write_atomic;
-use gaitcam::optimize::recheck::write_and_recheck;
-use gaitcam::optimize::roller::optimize_design;
-use gaitcam::optimize::text::{optimize_json, optimize_text, pareto_text};
-use gaitcam::optimize::write::relocate_paths;
-use gaitcam::optimize::{OptimizeSpec, Progress, Status};
+use gaitcam::design::{DesignVariable, Override};
+use gaitcam::jobs::optimize::{optimize, pareto, Start};
+use gaitcam::optimize::pareto::pareto_csv;
+use gaitcam::optimize::text::{optimize_text, pareto_text};
 use gaitcam::stages::drive::parts::PartRole;
-use std::io::IsTerminal;
 use std::path::PathBuf;
-use std::sync::Arc;
 
 /// The joint whose cam is optimized.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -76,21 +73,19 @@ pub struct OptimizeArgs {
     plot: Option<PathBuf>,
 }
 
-/// The most designs of a Pareto front.
-const MAX_PARETO_POINTS: usize = 100;
-
 pub fn run(
     args: &OptimizeArgs,
     set: &[Override],
     printer: &Printer,
     quiet: bool,
-) -> Result<Outcome, Failure> {
+) -> anyhow::Result<Outcome> {
     let mut set = set.to_vec();
     if let Some(seed) = args.seed {
+        let value = seed.to_string();
         set.push(Override::from_option(
             format!("--seed {seed}"),
             "optimize.seed",
-            seed.to_string(),
+            value,
         ));
     }
     if let Some(v) = &args.variables {
@@ -102,145 +97,54 @@ pub fn run(
         ));
     }
     if let Some(o) = &args.objective {
+        let value = format!("\"{o}\"");
         set.push(Override::from_option(
             format!("--objective {o}"),
             "optimize.objective",
-            format!("\"{o}\""),
+            value,
         ));
     }
     if args.format == Format::Csv && args.pareto.is_none() {
-        return Err(Failure::message(
+        return Err(message(
             "--format csv: only the Pareto front (--pareto N) has a table form; use text or json",
         ));
     }
-    let design = load(args.design.as_deref(), &set)?;
-    let joint: Joint = args.joint.into();
-    if joint == Joint::Knee && design.knee_cam.is_none() {
-        return Err(Failure::message(format!(
-            "--joint knee: design \"{}\" has no [knee-cam] section, so there is no knee cam to optimize (the knee-release variants have one, e.g. designs/knee_release.toml)",
-            design.name
-        )));
-    }
-    // The starting design analysed once: its cams and strength checks give the optimizer's limits, its
-    // roller selection, its drive parts and the re-check's comparison.
-    let start = gaitcam::stages::analysis::Analysis::full(&design)?;
-    let spec = OptimizeSpec::for_joint(&design, joint)?;
+    let (design, source) = load_with_source(args.design.as_deref(), &set)?;
+    let start = Start::of(design, args.joint.into())?;
+    let name = &start.design.name;
     if let Some(n) = args.pareto {
-        // Each point of the front is a whole optimization: 1e9 was accepted before.
-        if !(2..=MAX_PARETO_POINTS).contains(&n) {
-            return Err(Failure::message(format!(
-                "--pareto: needs 2 to {MAX_PARETO_POINTS} designs (each one a whole optimization), got {n}"
-            )));
+        let front = pareto(&start, n, args.plot.as_deref())?;
+        for note in &front.notes {
+            printer.note(note);
         }
-        // The front of the optimizer's design (with the roller among the variables, the roller it
-        // chooses: the roller is not varied along the front) under the limits it honoured, every point
-        // re-checked: the front `gaitcam run` draws (`pareto_of`).
-        let optimized = optimize_design(&design, &start, &spec, Arc::new(|_| {}))?;
-        if let Some(r) = optimized.rollers.iter().find(|r| r.chosen) {
-            printer.note(&format!(
-                "note: the front is drawn for the roller the optimizer chooses, {} ({:.1} mm)",
-                r.designation,
-                1e3 * r.roller_diameter_m
-            ));
-        }
-        for n in &optimized.notes {
-            printer.note(&format!("note: {n}"));
-        }
-        if joint == Joint::Knee {
-            printer.note("note: the front of the knee cam (the hip cam held)");
-        }
-        let front = gaitcam::optimize::pareto::pareto_of(&optimized, &start, &spec, n)?;
-        if let Some(path) = &args.plot {
-            let svg = gaitcam::io::plot::render_svg(&gaitcam::optimize::pareto::pareto_chart(
-                &front,
-                &design.name,
-            ))?;
-            write_atomic(path, svg.as_bytes(), true)?;
+        if let Some(path) = &front.plot {
             printer.note(&format!("Pareto front drawn to {}", path.display()));
         }
         match args.format {
-            Format::Json => printer.json("the Pareto front", &front)?,
-            Format::Csv => printer.csv(
-                "the Pareto front",
-                &gaitcam::optimize::pareto::pareto_csv(&front),
-            )?,
-            Format::Text => printer.result(&pareto_text(&front, &design.name, spec.seed)),
+            Format::Json => printer.json("the Pareto front", &front.points)?,
+            Format::Csv => printer.csv("the Pareto front", &pareto_csv(&front.points))?,
+            Format::Text => printer.result(&pareto_text(&front.points, name, start.spec.seed)),
         }
-        return Ok(if front.iter().all(|p| p.feasible) {
-            Outcome::Ok
-        } else {
-            Outcome::CheckFailed
-        });
+        return Ok(Outcome::of(front.all_feasible()));
     }
-    let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
-        let b = indicatif::ProgressBar::new(if spec.choose_roller {
-            0
-        } else {
-            spec.iterations
-        });
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} {msg}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b.set_prefix(if spec.choose_roller {
-            "rollers"
-        } else {
-            "global search"
-        });
-        b
-    });
-    let bar2 = bar.clone();
-    let progress: Arc<dyn Fn(Progress) + Send + Sync> = Arc::new(move |p| {
-        if let Some(b) = &bar2 {
-            match p {
-                Progress::Global {
-                    iteration,
-                    of,
-                    best_cost,
-                } => {
-                    b.set_length(of);
-                    b.set_position(iteration);
-                    b.set_message(format!("last cost {best_cost:.5}"));
-                }
-                Progress::Local { start } => {
-                    b.set_message(format!("local refinement from start {start} done"))
-                }
-                Progress::Roller { done, of } => {
-                    b.set_length(of as u64);
-                    b.set_position(done as u64);
-                    b.set_message("candidate rollers optimized");
-                }
-            }
-        }
-    });
-    let optimized = optimize_design(&design, &start, &spec, progress)?;
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
-    for n in &optimized.notes {
+    let bar = super::optimize_progress::Bar::new(!quiet, &start.spec);
+    let write = args.write.as_deref().map(|p| (p, args.force));
+    let done = optimize(&start, &source, &set, write, bar.callback());
+    bar.finish();
+    let done = done?;
+    for n in &done.optimized.notes {
         printer.note(&format!("note: {n}"));
     }
-    let outcome = &optimized.outcome;
-    let source = match &args.design {
-        Some(p) => DesignSource::from_path(p)?,
-        None => DesignSource::builtin(),
-    };
-    let (written, full) = write_and_recheck(&design, &start, &source, &set, &optimized)?;
-    if let Some(path) = &args.write {
-        let text = relocate_paths(&written, &source.base_dir, path)?;
-        write_atomic(path, text.as_bytes(), args.force)?;
+    if let Some(path) = &done.written_to {
         printer.note(&format!("optimized design written to {}", path.display()));
     }
     match args.format {
-        Format::Json => printer.json(
-            "the optimizer's report",
-            &optimize_json(&optimized, &full, true),
-        )?,
-        _ => printer.result(&optimize_text(outcome, &optimized, &full)),
+        Format::Json => printer.json("the optimizer's report", &done.report())?,
+        _ => printer.result(&optimize_text(
+            &done.optimized.outcome,
+            &done.optimized,
+            &done.recheck,
+        )),
     }
-    Ok(match outcome.result {
-        Status::Infeasible { .. } => Outcome::CheckFailed,
-        _ if !full.passes => Outcome::CheckFailed,
-        _ => Outcome::Ok,
-    })
+    Ok(Outcome::of(done.passes()))
 }

@@ -50,15 +50,27 @@ impl Printer {
         &self,
         document: &str,
         value: &T,
-    ) -> Result<(), super::Failure> {
+    ) -> anyhow::Result<()> {
         let text = gaitcam::io::output::json_document(document, value)?;
         self.to_stdout(&json_text(&text));
         Ok(())
     }
 
+    /// A JSON document as [`Self::json`] prints it, with the keys of every object in alphabetical order at
+    /// every depth (as the documents of `validate`, `study forward`, `study four-bar`, `study variants`
+    /// and `study release` have always been written); its numbers checked on the typed value.
+    pub fn json_sorted<T: serde::Serialize + ?Sized>(
+        &self,
+        document: &str,
+        value: &T,
+    ) -> anyhow::Result<()> {
+        gaitcam::io::output::check_json(document, value)?;
+        self.json(document, &serde_json::to_value(value)?)
+    }
+
     /// A CSV table as a result, once no cell of it is a non-finite number (else the failure names the
     /// row and column).
-    pub fn csv(&self, document: &str, text: &str) -> Result<(), super::Failure> {
+    pub fn csv(&self, document: &str, text: &str) -> anyhow::Result<()> {
         gaitcam::io::output::check_csv(document, text)?;
         self.result(text);
         Ok(())
@@ -112,8 +124,8 @@ impl Printer {
 
     /// A command failure, always printed on stderr: `error: ...`, then a `  caused by: ...` line for each
     /// cause its message does not already say.
-    pub fn failure(&self, failure: &super::Failure) {
-        let lines = failure.lines();
+    pub fn failure(&self, failure: &anyhow::Error) {
+        let lines = super::failure::lines(failure);
         if let Some((top, causes)) = lines.split_first() {
             self.error(top);
             for cause in causes {

@@ -1,10 +1,10 @@
-//! `gaitcam run [DESIGN] [--out DIR]`: the main job.
+//! `gaitcam run [DESIGN] [--out DIR]`: the main job (`gaitcam::jobs::run`).
 
-use super::{default_out_dir, Failure, Outcome};
+use super::{load_with_source, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
-use gaitcam::design::{load_design, DesignSource, Override};
-use gaitcam::pipeline::run_text;
+use gaitcam::design::Override;
+use gaitcam::jobs::run::{default_out_dir, run_text};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -20,26 +20,18 @@ pub struct RunArgs {
     strict: bool,
 }
 
-pub fn run(args: &RunArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
-    let source = match args.design.as_deref() {
-        Some(p) => DesignSource::from_path(p)?,
-        None => DesignSource::builtin(),
-    };
-    let design = load_design(&source, set)?;
+pub fn run(args: &RunArgs, set: &[Override], printer: &Printer) -> anyhow::Result<Outcome> {
+    let (design, source) = load_with_source(args.design.as_deref(), set)?;
     let out_dir = args.out.clone().unwrap_or_else(|| default_out_dir(&design));
     printer.note(&format!(
         "gaitcam run: design {} (hash {})",
         design.name, design.content_hash
     ));
-    let report = gaitcam::pipeline::run(&design, &source, set, &out_dir, &mut |stage| {
+    let report = gaitcam::jobs::run::run(&design, &source, set, &out_dir, &mut |stage| {
         printer.progress(stage)
     })?;
     printer.result(&run_text(&report));
-    Ok(
-        if !report.complete || (args.strict && report.any_check_failed) {
-            Outcome::CheckFailed
-        } else {
-            Outcome::Ok
-        },
-    )
+    Ok(Outcome::of(
+        report.complete && !(args.strict && report.any_check_failed),
+    ))
 }

@@ -1,25 +1,33 @@
-//! `gaitcam simulate [DESIGN]`: the walking dynamics of a design (normal walking).
+//! `gaitcam simulate [DESIGN]`: the walking dynamics of a design (normal walking): `gaitcam::jobs::simulate`.
 
-use super::{Failure, Format, Outcome};
+use super::{load_with_source, Format, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
-use gaitcam::design::{load_design, DesignSource, Override};
-use gaitcam::io::output::{check_replaceable, refuse_inputs_inside, replace_folder, OutputFile};
+use gaitcam::design::Override;
+use gaitcam::jobs::simulate::{simulate, SimulateRequest, Walk};
+use gaitcam::math::dynamics::report;
 use gaitcam::math::dynamics::settings::Variant;
-use gaitcam::math::dynamics::{report, simulate, Outcome as Walk};
 use std::path::PathBuf;
 
+/// A name `--variant` does not know.
+#[derive(Debug, thiserror::Error)]
+#[error("unknown variant \"{text}\"; expected one of {names}")]
+struct UnknownVariant {
+    text: String,
+    names: String,
+}
+
 /// A variant's name as `Variant::name` spells it.
-fn parse_variant(text: &str) -> Result<Variant, String> {
+fn parse_variant(text: &str) -> Result<Variant, UnknownVariant> {
     Variant::ALL
         .into_iter()
         .find(|v| v.name() == text)
         .ok_or_else(|| {
             let names: Vec<&str> = Variant::ALL.iter().map(|v| v.name()).collect();
-            format!(
-                "unknown variant \"{text}\"; expected one of {}",
-                names.join(", ")
-            )
+            UnknownVariant {
+                text: text.to_string(),
+                names: names.join(", "),
+            }
         })
 }
 
@@ -49,45 +57,27 @@ pub struct SimulateArgs {
     plot: Option<PathBuf>,
 }
 
-pub fn run(args: &SimulateArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
-    let source = match args.design.as_deref() {
-        Some(p) => DesignSource::from_path(p)?,
-        None => DesignSource::builtin(),
+pub fn run(args: &SimulateArgs, set: &[Override], printer: &Printer) -> anyhow::Result<Outcome> {
+    let (design, source) = load_with_source(args.design.as_deref(), set)?;
+    let request = SimulateRequest {
+        variant: args.variant,
+        strides: args.strides.map(|n| n as usize),
+        plot: args.plot.clone(),
     };
-    let mut design = load_design(&source, set)?;
-    if let Some(dir) = &args.plot {
-        refuse_inputs_inside(dir, &design.input_files(&source))?;
-        check_replaceable(dir)?;
-    }
-    if let Some(v) = args.variant {
-        design.dynamics.variant = v;
-    }
-    if let Some(n) = args.strides {
-        design.dynamics.strides = n as usize;
-    }
     printer.progress("walking");
-    let sim = match simulate(&design)? {
-        Walk::Walked(s) => s,
-        Walk::NotWalking(d) => {
-            printer.error(&format!("infeasible design: the PGO does not walk: {d}"));
+    let (name, sim, plot) = match simulate(&design, &source, &request)? {
+        Walk::NotWalking { message } => {
+            printer.error(&message);
             return Ok(Outcome::CheckFailed);
         }
+        Walk::Walked { design, sim, plot } => (design, sim, plot),
     };
-    if let Some(dir) = &args.plot {
-        let files: Vec<OutputFile> = report::files(&design.name, &sim)?
-            .into_iter()
-            .map(|(name, bytes)| OutputFile { name, bytes })
-            .collect();
-        let about = format!(
-            "gaitcam simulate --plot, design {}, hash {}",
-            design.name, design.content_hash
-        );
-        replace_folder(dir, &files, &about)?;
+    if let Some(dir) = plot {
         printer.note(&format!("dynamics files written to {}", dir.display()));
     }
     match args.format {
-        Format::Text => printer.result(&report::text(&design.name, &sim)),
-        Format::Json => printer.json("the walk", &report::json(&design.name, &sim))?,
+        Format::Text => printer.result(&report::text(&name, &sim)),
+        Format::Json => printer.json("the walk", &report::json(&name, &sim))?,
         Format::Csv => printer.csv("the walk", &report::csv(&sim))?,
     }
     Ok(Outcome::Ok)

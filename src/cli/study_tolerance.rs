@@ -1,37 +1,27 @@
 //! `gaitcam study tolerance [DESIGN]`: the design's `[tolerances]` in a seeded Monte Carlo over the
-//! as-built machine, worst-case corners and the ranking of the tolerances (docs/tolerance.md).
+//! as-built machine, worst-case corners and the ranking of the tolerances (docs/tolerance.md; `gaitcam::jobs::study::tolerance`).
 //!
 //! Exit codes: 0 every sample and corner runs; 1 some as-built machine does not assemble (or the cams
 //! cannot be synthesized); 2 bad input.
 
-use super::{load, Failure, Format, Outcome};
+use super::study_choices::LegChoice;
+use super::{load, Format, Outcome};
 use crate::cli::printer::Printer;
-use clap::{Args, ValueEnum};
-use gaitcam::core::legs::Leg;
+use clap::Args;
 use gaitcam::design::Override;
-use gaitcam::io::output::write_atomic;
-use gaitcam::stages::analysis::{Analysis, Scope};
-use gaitcam::study::tolerance::{
-    tolerance_band_svg, tolerance_csv, tolerance_histogram_svg, tolerance_study, tolerance_text,
-    ToleranceSettings,
-};
-use std::path::{Path, PathBuf};
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-enum LegChoice {
-    Right,
-    Left,
-}
+use gaitcam::jobs::study::tolerance::{tolerance, ToleranceRequest, DEFAULT_SAMPLES, DEFAULT_SEED};
+use gaitcam::study::tolerance::{tolerance_csv, tolerance_text};
+use std::path::PathBuf;
 
 #[derive(Debug, Args)]
 pub struct ToleranceArgs {
     /// The design file (TOML, its `[tolerances]` section); without it, the built-in reference design.
     design: Option<PathBuf>,
     /// Monte Carlo samples.
-    #[arg(long, default_value_t = 10_000)]
+    #[arg(long, default_value_t = DEFAULT_SAMPLES)]
     samples: usize,
     /// Seed of the per-sample generators (reported in every output).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = DEFAULT_SEED)]
     seed: u64,
     /// The leg whose hip curve is studied; default: the design's data leg (`gait.data-leg`).
     #[arg(long, value_enum)]
@@ -47,66 +37,33 @@ pub struct ToleranceArgs {
     histogram: Option<PathBuf>,
 }
 
-fn write_svg(path: &Path, svg: &str, what: &str, printer: &Printer) -> Result<(), Failure> {
-    write_atomic(path, svg.as_bytes(), true)?;
-    printer.note(&format!("{what} written to {}", path.display()));
-    Ok(())
-}
-
-pub fn run(args: &ToleranceArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
+pub fn run(args: &ToleranceArgs, set: &[Override], printer: &Printer) -> anyhow::Result<Outcome> {
     let design = load(args.design.as_deref(), set)?;
-    let settings = ToleranceSettings {
+    let request = ToleranceRequest {
         samples: args.samples,
         seed: args.seed,
-        leg: match args.leg {
-            Some(LegChoice::Right) => Leg::Right,
-            Some(LegChoice::Left) => Leg::Left,
-            None => design.gait.data_leg,
-        },
+        leg: args.leg.map(Into::into),
+        band_plot: args.plot.clone(),
+        histogram: args.histogram.clone(),
     };
-    settings.validate()?;
-    let analysis = Analysis::of(&design, &Scope::cams(&Leg::BOTH))?;
-    let Some(stage) = super::study::synthesized_cams(&analysis, printer) else {
-        return Ok(Outcome::CheckFailed);
+    let made = match tolerance(&design, &request, &mut |p| printer.progress(p))? {
+        Ok(m) => m,
+        Err(no_cams) => {
+            printer.error(&no_cams.message);
+            return Ok(Outcome::CheckFailed);
+        }
     };
-    let (Some(right), Some(left)) = (stage.leg(Leg::Right), stage.leg(Leg::Left)) else {
-        return Err(Failure::message(
-            "internal error: the cam stage did not synthesize both legs",
-        ));
-    };
-    printer.progress(&format!("{} as-built machines", settings.samples));
-    let study = tolerance_study(&design, &analysis.trajectories, [right, left], &settings)?;
+    let study = &made.study;
     match args.format {
-        Format::Json => printer.json("the tolerance study", &study)?,
-        Format::Csv => printer.csv("the tolerance study", &tolerance_csv(&study))?,
-        Format::Text => printer.result(&tolerance_text(&study)),
+        Format::Json => printer.json("the tolerance study", study)?,
+        Format::Csv => printer.csv("the tolerance study", &tolerance_csv(study))?,
+        Format::Text => printer.result(&tolerance_text(study)),
     }
-    if let Some(path) = &args.plot {
-        write_svg(path, &tolerance_band_svg(&study)?, "band plot", printer)?;
+    for (what, path) in &made.plots {
+        printer.note(&format!("{what} written to {}", path.display()));
     }
-    if let Some(path) = &args.histogram {
-        write_svg(
-            path,
-            &tolerance_histogram_svg(&study)?,
-            "histogram",
-            printer,
-        )?;
+    for line in &made.problems {
+        printer.error(line);
     }
-    if let Some(f) = &study.first_failure {
-        printer.error(&format!(
-            "{} of {} as-built machines do not run; first: {f}",
-            study.failed_samples, study.samples
-        ));
-    }
-    if study.worst_case.failed_corners > 0 {
-        printer.error(&format!(
-            "{} worst-case corners do not run",
-            study.worst_case.failed_corners
-        ));
-    }
-    Ok(if study.all_solved() {
-        Outcome::Ok
-    } else {
-        Outcome::CheckFailed
-    })
+    Ok(Outcome::of(study.all_solved()))
 }

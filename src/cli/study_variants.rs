@@ -1,14 +1,12 @@
-//! `gaitcam study variants [DESIGN]`: the study's PGO variants walked side by side.
+//! `gaitcam study variants [DESIGN]`: the study's PGO variants walked side by side, and `gaitcam study
+//! release`: the release timing swept (`gaitcam::jobs::study::variants`).
 
-use super::{load, Failure, Outcome};
+use super::{load, Outcome};
 use crate::cli::printer::Printer;
 use clap::{Args, ValueEnum};
 use gaitcam::design::Override;
-use gaitcam::io::output::write_atomic;
-use gaitcam::io::plot::render_svg;
-use gaitcam::math::dynamics::charts::variants_chart;
-use gaitcam::math::dynamics::variants::compare;
-use gaitcam::math::dynamics::variants_text::{release_text, variants_text};
+use gaitcam::jobs::study::variants::{check_timings, release, variants};
+use gaitcam::math::dynamics::settings::Variant;
 use std::path::PathBuf;
 
 /// Output format of the comparison.
@@ -32,31 +30,18 @@ pub struct VariantsArgs {
     plot: Option<PathBuf>,
 }
 
-pub fn run(args: &VariantsArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
+pub fn run(args: &VariantsArgs, set: &[Override], printer: &Printer) -> anyhow::Result<Outcome> {
     let design = load(args.design.as_deref(), set)?;
     printer.progress("walking every variant");
-    let rows = compare(&design)?;
-    if let Some(path) = &args.plot {
-        let chart = variants_chart(&design.name, &rows);
-        write_atomic(path, render_svg(&chart)?.as_bytes(), true)?;
+    let walked = variants(&design, args.plot.as_deref())?;
+    if let Some(path) = &walked.plot {
         printer.note(&format!("chart written to {}", path.display()));
     }
     match args.format {
-        VariantsFormat::Text => printer.result(&variants_text(&rows)),
-        VariantsFormat::Json => {
-            // The typed rows first: `json!` would turn a non-finite number into null.
-            gaitcam::io::output::check_json("the variants study", &rows)?;
-            printer.json(
-                "the variants study",
-                &serde_json::json!({"design": design.name, "variants": rows}),
-            )?
-        }
+        VariantsFormat::Text => printer.result(&walked.text()),
+        VariantsFormat::Json => printer.json_sorted("the variants study", &walked)?,
     }
-    Ok(if rows.iter().any(|r| r.diverged.is_some()) {
-        Outcome::CheckFailed
-    } else {
-        Outcome::Ok
-    })
+    Ok(Outcome::of(walked.all_walk()))
 }
 
 /// A releasing variant.
@@ -94,52 +79,19 @@ pub fn run_release(
     args: &ReleaseArgs,
     set: &[Override],
     printer: &Printer,
-) -> Result<Outcome, Failure> {
-    for (name, list) in [("--starts", &args.starts), ("--durations", &args.durations)] {
-        if let Some(bad) = list.iter().find(|x| {
-            !(x.is_finite() && **x >= 0.0 && **x < 1.0) || (name == "--durations" && **x <= 0.0)
-        }) {
-            return Err(Failure::message(format!(
-                "{name}: every value must be a stride fraction in (0, 1), got {bad}"
-            )));
-        }
-        if list.len() > 50 {
-            return Err(Failure::message(format!(
-                "{name}: at most 50 values, got {}",
-                list.len()
-            )));
-        }
-    }
+) -> anyhow::Result<Outcome> {
+    check_timings("--starts", &args.starts, false)?;
+    check_timings("--durations", &args.durations, true)?;
     let design = load(args.design.as_deref(), set)?;
     let variant = match args.variant {
-        ReleasingVariant::FootRelease => gaitcam::math::dynamics::settings::Variant::FootRelease,
-        ReleasingVariant::FootKneeRelease => {
-            gaitcam::math::dynamics::settings::Variant::FootKneeRelease
-        }
+        ReleasingVariant::FootRelease => Variant::FootRelease,
+        ReleasingVariant::FootKneeRelease => Variant::FootKneeRelease,
     };
     printer.progress("walking every release timing");
-    let swing = 1.0 - design.gait.toe_off_fraction;
-    let rows = gaitcam::math::dynamics::variants::release_sweep(
-        &design,
-        variant,
-        &args.starts,
-        &args.durations,
-        swing,
-    )?;
+    let swept = release(&design, variant, &args.starts, &args.durations)?;
     match args.format {
-        VariantsFormat::Json => {
-            gaitcam::io::output::check_json("the release study", &rows)?;
-            printer.json(
-                "the release study",
-                &serde_json::json!({"design": design.name, "variant": variant.name(), "timings": rows}),
-            )?
-        }
-        VariantsFormat::Text => printer.result(&release_text(
-            &design.name,
-            variant,
-            design.dynamics.orthosis.stroke_m,
-            &rows,
-        )),
+        VariantsFormat::Json => printer.json_sorted("the release study", &swept)?,
+        VariantsFormat::Text => printer.result(&swept.text()),
     }
     Ok(Outcome::Ok)
 }

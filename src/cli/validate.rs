@@ -1,6 +1,6 @@
-//! `gaitcam validate FILE`: check a design and print it resolved in SI units.
+//! `gaitcam validate FILE`: check a design and print it resolved in SI units (`gaitcam::jobs::validate`).
 
-use super::{load, Failure, Outcome, ReportFormat as Format};
+use super::{Outcome, ReportFormat as Format};
 use crate::cli::printer::Printer;
 use clap::Args;
 use gaitcam::design::{design_text, Override};
@@ -15,27 +15,26 @@ pub struct ValidateArgs {
     format: Format,
 }
 
-pub fn run(args: &ValidateArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
-    let design = match load(Some(&args.file), set) {
-        Ok(d) => d,
-        Err(e) => {
-            if args.format == Format::Json {
-                printer.json(
-                    "the validation",
-                    &serde_json::json!({"valid": false, "error": e}),
-                )?;
-            }
-            return Err(e.into());
-        }
+pub fn run(args: &ValidateArgs, set: &[Override], printer: &Printer) -> anyhow::Result<Outcome> {
+    let validation = gaitcam::jobs::validate::validate(&args.file, set);
+    let document = match validation.valid {
+        true => "the resolved design",
+        false => "the validation",
     };
-    match args.format {
-        Format::Json => {
-            gaitcam::io::output::check_json("the resolved design", &design)?;
-            let v = serde_json::json!({"valid": true, "design": design});
-            printer.json("the resolved design", &v)?;
-        }
-        Format::Text => printer.result(&design_text(&design)),
+    if args.format == Format::Json {
+        printer.json_sorted(document, &validation)?;
     }
-    printer.note(&format!("{}: valid", args.file.display()));
-    Ok(Outcome::Ok)
+    match (validation.design, validation.error) {
+        (_, Some(e)) => Err(e.into()),
+        (Some(design), None) => {
+            if args.format == Format::Text {
+                printer.result(&design_text(&design));
+            }
+            printer.note(&format!("{}: valid", args.file.display()));
+            Ok(Outcome::Ok)
+        }
+        (None, None) => Err(super::failure::message(
+            "internal error: no design and no error",
+        )),
+    }
 }

@@ -23,6 +23,7 @@
 //! `docs/export.md`.
 
 pub mod biarc;
+pub mod bore;
 pub mod chord_dxf;
 pub mod chords;
 pub mod cmm;

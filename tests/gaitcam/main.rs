@@ -21,6 +21,7 @@ mod optimize_command;
 mod optimize_knee;
 mod optimizer_truth;
 mod options_refused;
+mod pareto_once;
 mod report_html;
 mod run_command;
 mod run_folder;

@@ -1,9 +1,10 @@
 //! The files of a run, stage by stage, as named byte buffers.
 
-use super::{OutputFile, RunError};
+use super::RunError;
 use crate::core::legs::Joint;
 use crate::core::legs::Leg;
 use crate::design::Design;
+use crate::io::output::OutputFile;
 use crate::io::plot::render_svg;
 use crate::stages::analysis::KneeCams;
 use crate::stages::cam::{cam_charts, points_csv, CamReport, CamStage, KneeCamReport};
@@ -204,6 +205,7 @@ pub(super) fn drive_files(
 pub(super) fn optimize_files(
     design: &Design,
     analysis: &crate::stages::analysis::Analysis,
+    spec: &crate::optimize::OptimizeSpec,
     source: &crate::design::DesignSource,
     overrides: &[crate::design::Override],
     out_dir: &std::path::Path,
@@ -213,9 +215,8 @@ pub(super) fn optimize_files(
     use crate::optimize::recheck::write_and_recheck;
     use crate::optimize::roller::optimize_design;
     use crate::optimize::write::relocate_paths;
-    use crate::optimize::{OptimizeSpec, Status};
-    let spec = OptimizeSpec::from_design(design);
-    let optimized = optimize_design(design, analysis, &spec, std::sync::Arc::new(|_| {}))?;
+    use crate::optimize::Status;
+    let optimized = optimize_design(design, analysis, spec, std::sync::Arc::new(|_| {}))?;
     let outcome = &optimized.outcome;
     let name = format!("{}_optimized", design.name);
     let (text, full) = write_and_recheck(design, analysis, source, overrides, &optimized)?;

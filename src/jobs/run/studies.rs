@@ -1,5 +1,6 @@
 //! The studies of a run, after the optimizer: its Pareto front (cam size against peak follower force, for
-//! the roller the optimizer chose, `optimize::pareto`) and the step-length study of the design's cams
+//! the roller the optimizer chose: `jobs::optimize::pareto_front`, the front of `gaitcam optimize
+//! --pareto`) and the step-length study of the design's cams
 //! (brief section 6, `study::step_length`), each written as JSON and SVG.
 //!
 //! A study that cannot be made is an outcome, not an error: its reason goes to the run's summary and the
@@ -7,13 +8,15 @@
 //! or 2).
 
 use super::files::json;
-use super::OutputFile;
+use super::RunError;
 use crate::core::units::display;
 use crate::design::Design;
+use crate::io::output::OutputFile;
 use crate::io::plot::render_svg;
-use crate::optimize::pareto::{pareto_chart, pareto_of, ParetoPoint};
+use crate::optimize::pareto::{pareto_chart, ParetoPoint};
 use crate::optimize::roller::Optimized;
 use crate::optimize::{OptimizeSpec, Status};
+use crate::render::html::studies::{PARETO_JSON, PARETO_SVG, STEP_LENGTH_JSON, STEP_LENGTH_SVG};
 use crate::stages::analysis::Analysis;
 use crate::stages::cam::CamSettings;
 use crate::study::StudyVariable;
@@ -33,28 +36,51 @@ pub const RUN_STEP_LENGTH_VARIABLE: StudyVariable = StudyVariable::R4;
 /// and the design itself, m.
 pub const RUN_STEP_LENGTH_OFFSETS_M: [f64; 5] = [-0.005, -0.002, 0.0, 0.002, 0.005];
 
-pub use crate::render::html::studies::{
-    PARETO_JSON, PARETO_SVG, STEP_LENGTH_JSON, STEP_LENGTH_SVG,
-};
+/// Why a run's study was not made (an outcome: the run goes on and says so).
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum NotMade {
+    /// The optimizer found no feasible design.
+    #[error("the optimizer found no feasible design to start the front from")]
+    NoFeasibleStart,
+    /// The design's cams cannot be made.
+    #[error("the design's cams cannot be made (the verdict says why)")]
+    NoCams,
+    /// The design's knee cams cannot be made.
+    #[error("the design's knee cams cannot be made (the verdict says why)")]
+    NoKneeCams,
+    /// A leg's cam is missing from the cam stage (a bug).
+    #[error("the cam stage did not synthesize both legs")]
+    LegMissing,
+    /// The study or its files failed.
+    #[error(transparent)]
+    Failed(std::sync::Arc<RunError>),
+}
+
+impl<E: Into<RunError>> From<E> for NotMade {
+    fn from(e: E) -> Self {
+        NotMade::Failed(std::sync::Arc::new(e.into()))
+    }
+}
 
 /// What a run's studies made, or why each could not be made.
 #[derive(Debug, Clone)]
 pub struct Studies {
     /// The Pareto front, or why not.
-    pub pareto: Result<Vec<ParetoPoint>, String>,
+    pub pareto: Result<Vec<ParetoPoint>, NotMade>,
     /// The step-length study, or why not.
-    pub step_length: Result<StepLengthStudy, String>,
+    pub step_length: Result<StepLengthStudy, NotMade>,
 }
 
 /// Runs both studies and adds their files and summary lines.
 pub(super) fn study_files(
     design: &Design,
     analysis: &Analysis,
+    spec: &OptimizeSpec,
     optimized: &Optimized,
     out: &mut Vec<OutputFile>,
     summaries: &mut Vec<String>,
 ) -> Studies {
-    let pareto = pareto_files(design, analysis, optimized, out);
+    let pareto = pareto_files(design, analysis, spec, optimized, out);
     summaries.push(match &pareto {
         Ok(front) => pareto_summary(front, optimized),
         Err(e) => format!("Pareto front: NOT MADE: {e}"),
@@ -71,21 +97,20 @@ pub(super) fn study_files(
 }
 
 /// The front of the optimizer's design (its chosen roller) under the limits its optimization honoured,
-/// every point re-checked (`optimize::pareto::pareto_of`, as `gaitcam optimize --pareto` draws it).
+/// every point re-checked (`jobs::optimize::pareto_front`, as `gaitcam optimize --pareto` draws it).
 fn pareto_files(
     design: &Design,
     analysis: &Analysis,
+    spec: &OptimizeSpec,
     optimized: &Optimized,
     out: &mut Vec<OutputFile>,
-) -> Result<Vec<ParetoPoint>, String> {
+) -> Result<Vec<ParetoPoint>, NotMade> {
     if let Status::Infeasible { .. } = optimized.outcome.result {
-        return Err("the optimizer found no feasible design to start the front from".into());
+        return Err(NotMade::NoFeasibleStart);
     }
-    let spec = OptimizeSpec::from_design(design);
-    let front =
-        pareto_of(optimized, analysis, &spec, RUN_PARETO_POINTS).map_err(|e| e.to_string())?;
-    let svg = render_svg(&pareto_chart(&front, &design.name)).map_err(|e| e.to_string())?;
-    let bytes = json(PARETO_JSON, &front).map_err(|e| e.to_string())?;
+    let front = crate::jobs::optimize::pareto_front(optimized, analysis, spec, RUN_PARETO_POINTS)?;
+    let svg = render_svg(&pareto_chart(&front, &design.name))?;
+    let bytes = json(PARETO_JSON, &front)?;
     out.push(OutputFile {
         name: PARETO_JSON.into(),
         bytes,
@@ -136,20 +161,18 @@ fn step_length_files(
     design: &Design,
     analysis: &Analysis,
     out: &mut Vec<OutputFile>,
-) -> Result<StepLengthStudy, String> {
-    let stage = analysis
-        .cams
-        .as_ref()
-        .map_err(|_| "the design's cams cannot be made (the verdict says why)".to_string())?;
+) -> Result<StepLengthStudy, NotMade> {
+    let stage = analysis.cams.as_ref().map_err(|_| NotMade::NoCams)?;
     let hip_settings = CamSettings::from_design(design);
-    let missing = || "the cam stage did not synthesize both legs".to_string();
-    let hip = JointCams::of(&hip_settings, &analysis.trajectories, stage).ok_or_else(missing)?;
+    let hip =
+        JointCams::of(&hip_settings, &analysis.trajectories, stage).ok_or(NotMade::LegMissing)?;
     let knee = match &analysis.knee {
         Some(k) => {
-            let knee_stage = k.cams.as_ref().map_err(|_| {
-                "the design's knee cams cannot be made (the verdict says why)".to_string()
-            })?;
-            Some(JointCams::of(&k.settings, &k.trajectories, knee_stage).ok_or_else(missing)?)
+            let knee_stage = k.cams.as_ref().map_err(|_| NotMade::NoKneeCams)?;
+            Some(
+                JointCams::of(&k.settings, &k.trajectories, knee_stage)
+                    .ok_or(NotMade::LegMissing)?,
+            )
         }
         None => None,
     };
@@ -159,9 +182,9 @@ fn step_length_files(
         toe_off_fraction: design.gait.toe_off_fraction,
         joint: crate::core::legs::Joint::Hip,
     };
-    let study = step_length_study(design, hip, knee, &settings).map_err(|e| e.to_string())?;
-    let svg = step_length_svg(&study).map_err(|e| e.to_string())?;
-    let bytes = json(STEP_LENGTH_JSON, &study).map_err(|e| e.to_string())?;
+    let study = step_length_study(design, hip, knee, &settings)?;
+    let svg = step_length_svg(&study)?;
+    let bytes = json(STEP_LENGTH_JSON, &study)?;
     out.push(OutputFile {
         name: STEP_LENGTH_JSON.into(),
         bytes,

@@ -1,5 +1,7 @@
 //! The main job (`gaitcam run`): every stage that exists, in data-flow order, on one design, and the
-//! files it writes.
+//! files it writes (moved here from `pipeline/`, issue 26). The drawings' bore and keyway are decided as
+//! `gaitcam export` decides them (`export::bore::drawing_options`), and the Pareto front is that of
+//! `gaitcam optimize --pareto` (`jobs::optimize::pareto_front`, from the same spec and limits).
 //!
 //! All results are computed first and written afterwards as one folder, swapped in whole
 //! ([`crate::io::output::replace_folder`]): a run that fails or is killed part-way leaves the previous run's
@@ -10,12 +12,12 @@ mod files;
 pub mod studies;
 mod text;
 
-pub use crate::io::output::OutputFile;
 pub use text::run_text;
 
 use crate::design::Design;
 use crate::io::output::{
-    check_folder_target, check_replaceable, refuse_inputs_inside, replace_folder, WriteError,
+    check_folder_target, check_replaceable, refuse_inputs_inside, replace_folder, OutputFile,
+    WriteError,
 };
 use crate::stages::analysis::{Analysis, AnalysisError, LoadStage};
 use crate::stages::cam::CamStage;
@@ -34,6 +36,9 @@ pub enum RunError {
     /// The strength checks could not run (bad input).
     #[error("strength checks: {0}")]
     Strength(#[from] crate::math::strength::StrengthError),
+    /// A study's settings were refused (a bug: the run's own).
+    #[error(transparent)]
+    Study(#[from] crate::study::StudyError),
     /// A chart could not be drawn.
     #[error(transparent)]
     Plot(#[from] crate::io::plot::PlotError),
@@ -111,6 +116,11 @@ pub struct RunReport {
     /// FAILED with the cause ("no cam can be made: the linkage does not assemble at 43 % of the stride
     /// (left leg)") or the number of failed checks.
     pub headline: String,
+}
+
+/// The default output folder of a run of `design`: `outputs/<design-name>/`.
+pub fn default_out_dir(design: &Design) -> PathBuf {
+    PathBuf::from("outputs").join(&design.name)
 }
 
 /// Runs every stage on `design` and writes the results as the folder `out_dir`, replacing a previous
@@ -196,30 +206,20 @@ pub fn run(
                 &mut outputs,
                 &mut summaries,
             )?;
-            let mut bore_diameter_m = crate::export::ExportOptions::default().bore_diameter_m;
             // A full analysis of cams that could be made always has its strength checks.
             if let Some(drive) = &analysis.drive {
                 any_check_failed |= !drive.all_pass;
                 files::drive_files(drive, &mut outputs, &mut summaries)?;
-                bore_diameter_m = crate::stages::drive::bore_diameter_m(design, drive);
             }
             progress("drawing the cams");
-            let options = crate::export::ExportOptions {
-                bore_diameter_m,
-                keyway: crate::export::KeyStandard::for_bore(bore_diameter_m),
-                ..Default::default()
-            };
-            let checks = crate::export::DrawingChecks::of(&analysis);
-            match crate::export::export_cams(design, trajectories, stage, &checks, &options)
-                .and_then(|hip| {
-                    crate::export::with_knee_cams(
-                        design,
-                        analysis.knee.as_ref(),
-                        &checks,
-                        &options,
-                        hip,
-                    )
-                }) {
+            let (options, _) = crate::export::bore::drawing_options(
+                design,
+                &analysis,
+                crate::export::ExportOptions::default(),
+                None,
+                None,
+            );
+            match crate::jobs::export::draw_cams(design, &analysis, stage, &options) {
                 Ok(export) => {
                     summaries.push(export.summary());
                     outputs.extend(export.files.into_iter().map(|(name, bytes)| OutputFile {
@@ -248,9 +248,11 @@ pub fn run(
     }
 
     progress("optimizing the link lengths");
+    let spec = crate::optimize::OptimizeSpec::from_design(design);
     let optimizer = files::optimize_files(
         design,
         &analysis,
+        &spec,
         source,
         overrides,
         out_dir,
@@ -263,12 +265,16 @@ pub fn run(
     let studies = studies::study_files(
         design,
         &analysis,
+        &spec,
         &optimizer.optimized,
         &mut outputs,
         &mut summaries,
     );
 
     progress("writing the report");
+    // The report shows a study that was not made by its reason.
+    let pareto = studies.pareto.clone().map_err(|e| e.to_string());
+    let step_length = studies.step_length.clone().map_err(|e| e.to_string());
     let source_name = Path::new(&source.name)
         .file_name()
         .map_or_else(|| source.name.clone(), |n| n.to_string_lossy().into_owned());
@@ -278,8 +284,8 @@ pub fn run(
         analysis: &analysis,
         dynamics: Some(&dynamics),
         optimizer: Some((&optimizer.optimized, &optimizer.recheck)),
-        pareto: Some(&studies.pareto),
-        step_length: Some(&studies.step_length),
+        pareto: Some(&pareto),
+        step_length: Some(&step_length),
         drawings_error: drawings_error.as_deref(),
         files: &outputs,
         stage_summaries: &summaries,
