@@ -15,7 +15,7 @@
 //! optimize   link lengths: the cam problem, roller choice, Pareto, the optimized design
 //! export     manufacturing drawings: DXF, SVG, CSV of the cams; interchange files
 //! render     the run's engineering report: report.html (minijinja, inline SVG)
-//! pipeline   the main job: every stage on one design, then all files written
+//! jobs       one function per command: run (the main job), cam, check, export, optimize, study, ...
 //! ```
 //!
 //! ```no_run
@@ -34,9 +34,9 @@ pub mod core;
 pub mod design;
 pub mod export;
 pub mod io;
+pub mod jobs;
 pub mod math;
 pub mod optimize;
-pub mod pipeline;
 pub mod render;
 pub mod stages;
 pub mod study;

@@ -1,12 +1,11 @@
-//! `gaitcam check DESIGN`: strength and drive checks of both legs.
+//! `gaitcam check DESIGN`: strength and drive checks of both legs (`gaitcam::jobs::check`).
 
-use super::{load, Failure, Outcome, ReportFormat as Format};
+use super::{load, Outcome, ReportFormat as Format};
 use crate::cli::printer::Printer;
 use clap::Args;
-use gaitcam::core::check::CheckKind;
 use gaitcam::design::Override;
-use gaitcam::stages::analysis::Analysis;
-use gaitcam::stages::drive::drive_text;
+use gaitcam::jobs::check::{check, Checked};
+use gaitcam::render::text::drive::drive_text;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -22,59 +21,27 @@ pub struct CheckArgs {
     strict: bool,
 }
 
-pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> Result<Outcome, Failure> {
+pub fn run(args: &CheckArgs, set: &[Override], printer: &Printer) -> anyhow::Result<Outcome> {
     let design = load(args.design.as_deref(), set)?;
-    let analysis = Analysis::full(&design)?;
-    let stage = match (&analysis.cams, &analysis.drive) {
-        (Ok(_), Some(d)) => d,
-        (Err(e), _) => {
-            printer.error(&format!("infeasible design: {e}"));
+    let (drive, kinematics_pass, problems, passes, not_evaluated) = match check(&design)? {
+        Checked::NotChecked { message } => {
+            printer.error(&message);
             return Ok(Outcome::CheckFailed);
         }
-        (Ok(_), None) => match analysis.loads.walking_check() {
-            Some(c) => {
-                printer.error(&format!(
-                    "{}: {}",
-                    c.description,
-                    c.note.unwrap_or_default()
-                ));
-                return Ok(Outcome::CheckFailed);
-            }
-            None => {
-                return Err(Failure::message(
-                    "internal error: the strength checks did not run",
-                ))
-            }
-        },
+        Checked::Checked {
+            drive,
+            kinematics_pass,
+            problems,
+            passes,
+            not_evaluated,
+        } => (drive, kinematics_pass, problems, passes, not_evaluated),
     };
-    // The knee cams' kinematic checks count too; knee cams that cannot be made leave the hip's shaft and
-    // drive without their torque, so the run says so and fails.
-    let knee_infeasible = match analysis.knee.as_ref().map(|k| &k.cams) {
-        Some(Err(e)) => {
-            printer.error(&format!(
-                "knee cam: infeasible design: {e}; its strength checks, and its torque on the hip cam's shaft, were not run"
-            ));
-            true
-        }
-        _ => false,
-    };
-    // The analysis' rows (`Analysis::checks`), as the report and the re-check read them.
-    let rows = analysis.checks();
-    let failed = |kind: Option<CheckKind>| {
-        rows.iter()
-            .any(|r| !r.check.pass && kind.is_none_or(|k| r.key.kind == k))
-    };
-    let kinematics_pass = !knee_infeasible && !failed(Some(CheckKind::Kinematic));
-    match args.format {
-        Format::Json => printer.json("the strength report", stage)?,
-        Format::Text => printer.result(&drive_text(stage, kinematics_pass)),
+    for line in &problems {
+        printer.error(line);
     }
-    let not_evaluated = !analysis.not_evaluated().is_empty();
-    Ok(
-        if failed(None) || knee_infeasible || (args.strict && not_evaluated) {
-            Outcome::CheckFailed
-        } else {
-            Outcome::Ok
-        },
-    )
+    match args.format {
+        Format::Json => printer.json("the strength report", &drive)?,
+        Format::Text => printer.result(&drive_text(&drive, kinematics_pass)),
+    }
+    Ok(Outcome::of(passes && !(args.strict && not_evaluated)))
 }

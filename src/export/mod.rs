@@ -28,6 +28,7 @@
 //! `docs/export.md`.
 
 pub mod biarc;
+pub mod bore;
 mod cam_files;
 pub mod chord_dxf;
 pub mod chords;

@@ -7,9 +7,6 @@
 #[cfg(test)]
 mod knee_tests;
 pub mod parts;
-mod text;
-
-pub use text::drive_text;
 
 use crate::core::legs::{Joint, Leg, LegMap};
 use crate::core::loads::{LegLoads, LoadHistory};
@@ -367,7 +364,7 @@ mod tests {
     fn the_strength_text_labels_a_cam_as_its_rows_do() {
         let d = load_design(&DesignSource::builtin(), &[]).unwrap();
         let a = crate::stages::analysis::Analysis::full(&d).unwrap();
-        let t = drive_text(a.drive.as_ref().unwrap(), true);
+        let t = crate::render::text::drive::drive_text(a.drive.as_ref().unwrap(), true);
         for leg in Leg::BOTH {
             let label = crate::core::check::CheckOwner::cam(leg, Joint::Hip).label();
             let heading = format!("{label}: strength and drive checks");

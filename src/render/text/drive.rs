@@ -1,10 +1,10 @@
 //! The strength and drive checks for people.
 
-use super::DriveStage;
 use crate::core::check::{check_table_text, location_text, CheckOwner};
 use crate::core::legs::{Joint, Leg};
 use crate::math::strength::shaft::DiameterSource;
 use crate::math::strength::StrengthReport;
+use crate::stages::drive::DriveStage;
 
 /// One cam's strength checks for people (`label` the rows' owner, "right" or "right knee"; `joint`
 /// "hip" or "knee"):
@@ -110,7 +110,7 @@ pub fn drive_text(s: &DriveStage, kinematics_pass: bool) -> String {
             ));
         }
     }
-    t.push_str(&super::parts::parts_text(s));
+    t.push_str(&crate::stages::drive::parts::parts_text(s));
     if !s.loads.checks.is_empty() {
         t.push_str("\nthe design's load case\n");
         t.push_str(&check_table_text(&s.loads.checks));
