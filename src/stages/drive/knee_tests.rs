@@ -3,6 +3,8 @@
 //! case's knee moment, and the hip's checks with and without the knee cam.
 
 use super::*;
+use crate::core::legs::Leg;
+use crate::design::Design;
 use crate::design::{load_design, DesignSource};
 use crate::math::strength::load_path::{drive_moment_n_m, normal_force_magnitude_n};
 use crate::stages::analysis::Analysis;
