@@ -122,3 +122,39 @@ pub fn catalog(
     s.finish(p);
     (source, rollers, drive)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{load_design, DesignSource};
+
+    /// A motor catalog with gearmotors only and a design naming a step motor: the design is refused at
+    /// `foot-release.motor` (the reader took the catalog's first step motor as a stand-in and panicked
+    /// on an empty list).
+    #[test]
+    fn a_catalog_without_step_motors_refuses_the_named_one_without_a_panic() {
+        let dir = tempfile::tempdir().unwrap();
+        let gearmotors = super::BUILTIN_MOTORS
+            .split("\n[[")
+            .filter(|part| !part.starts_with("step-motor]]"))
+            .collect::<Vec<_>>()
+            .join("\n[[");
+        std::fs::write(dir.path().join("m.toml"), gearmotors).unwrap();
+        let mut source = DesignSource::builtin();
+        source.base_dir = dir.path().to_path_buf();
+        source
+            .text
+            .push_str("\n[strength]\nmotor-catalog = \"m.toml\"\n");
+        let e = load_design(&source, &[]).unwrap_err();
+        let p = e
+            .problems
+            .iter()
+            .find(|p| p.path == "foot-release.motor")
+            .unwrap_or_else(|| panic!("{e}"));
+        assert!(
+            p.message
+                .starts_with("\"AM23-150-2\" is not in the step motor catalog"),
+            "{}",
+            p.message
+        );
+    }
+}

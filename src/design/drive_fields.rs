@@ -40,6 +40,40 @@ fn step_motor_table(m: &Section, p: &mut Problems) -> StepMotor {
     motor
 }
 
+/// The stand-in for a step motor a catalog without step motors does not have: a refused design's value,
+/// never checked.
+fn no_step_motor(name: &str) -> StepMotor {
+    StepMotor {
+        model: name.to_string(),
+        source: String::new(),
+        assumed: Vec::new(),
+        holding_torque_n_m: f64::NAN,
+        holding_torque_is_lower_bound: false,
+        rotor_inertia_kg_m2: None,
+        step_angle_rad: f64::NAN,
+        pull_out: Vec::new(),
+    }
+}
+
+/// The stand-in for a worm set a catalog without sets does not have (as `no_step_motor`).
+fn no_worm_set(name: &str) -> WormGeometry {
+    WormGeometry {
+        designation: name.to_string(),
+        wheel_teeth: 1,
+        starts: 1,
+        wheel_pitch_diameter_m: f64::NAN,
+        worm_pitch_diameter_m: f64::NAN,
+        normal_pressure_angle_rad: f64::NAN,
+        friction_coefficient: f64::NAN,
+        center_distance_m: None,
+        face_width_m: None,
+        wheel_material: crate::math::strength::WheelMaterial::Other,
+        bending_stress_factor_pa: None,
+        catalog_output_torque_n_m: None,
+        catalog_speed_rad_s: None,
+    }
+}
+
 fn unknown(p: &mut Problems, path: String, kind: &str, name: &str, known: Vec<&str>) {
     p.push(
         path,
@@ -67,7 +101,9 @@ pub fn foot_release_motor(
                     .map(|m| m.model.as_str())
                     .collect();
                 unknown(p, f.path_of("motor"), "step motor", name, known);
-                (StepMotor::from(&c.motors.step_motors[0]), None)
+                // The design is refused; a catalog without step motors stands in no motor at all.
+                let stand_in = c.motors.step_motors.first().map(StepMotor::from);
+                (stand_in.unwrap_or_else(|| no_step_motor(name)), None)
             }
         };
     }
@@ -95,7 +131,9 @@ pub fn foot_release_worm(
                     .map(|s| s.designation.as_str())
                     .collect();
                 unknown(p, f.path_of("worm"), "worm-set", name, known);
-                (WormGeometry::from(&c.worm_sets.sets[0]), None)
+                // The design is refused; a catalog without sets stands in no set at all.
+                let stand_in = c.worm_sets.sets.first().map(WormGeometry::from);
+                (stand_in.unwrap_or_else(|| no_worm_set(name)), None)
             }
         };
     }
