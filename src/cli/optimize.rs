@@ -9,7 +9,7 @@ use gaitcam::core::legs::Joint;
 use gaitcam::design::{DesignVariable, Override};
 use gaitcam::jobs::optimize::{optimize, pareto, Start};
 use gaitcam::optimize::pareto::pareto_csv;
-use gaitcam::optimize::text::{optimize_text, pareto_text};
+use gaitcam::render::text::optimize::{optimize_text, pareto_text};
 use gaitcam::stages::drive::parts::PartRole;
 use std::path::PathBuf;
 

@@ -4,7 +4,8 @@ use super::{load_with_source, Outcome};
 use crate::cli::printer::Printer;
 use clap::Args;
 use gaitcam::design::Override;
-use gaitcam::jobs::run::{default_out_dir, run_text};
+use gaitcam::jobs::run::default_out_dir;
+use gaitcam::jobs::run::text::run_text;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]

@@ -5,8 +5,8 @@ use crate::cli::printer::Printer;
 use clap::Args;
 use gaitcam::design::Override;
 use gaitcam::jobs::simulate::{simulate, SimulateRequest, Walk};
-use gaitcam::math::dynamics::report;
 use gaitcam::math::dynamics::settings::Variant;
+use gaitcam::render::text::walk as report;
 use std::path::PathBuf;
 
 /// A name `--variant` does not know.

@@ -51,7 +51,6 @@ pub mod sldcrv;
 mod svg_writer;
 #[cfg(test)]
 mod tests;
-mod text;
 
 pub use cam_files::{export_cams, export_files, file_stem, joint_file_stem};
 pub use dxf_writer::{dxf_bytes, dxf_entity_counts};

@@ -6,7 +6,8 @@ use crate::io::output::{
     check_replaceable, refuse_inputs_inside, replace_folder, OutputFile, WriteError,
 };
 use crate::math::dynamics::settings::Variant;
-use crate::math::dynamics::{report, DynamicsError, Outcome, Simulation};
+use crate::math::dynamics::{DynamicsError, Outcome, Simulation};
+use crate::render::text::walk as report;
 use crate::stages::walk::simulate as walk;
 use std::path::{Path, PathBuf};
 

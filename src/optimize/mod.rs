@@ -25,7 +25,6 @@ pub mod report;
 pub mod roller;
 pub mod samples;
 pub mod sqp;
-pub mod text;
 pub mod variables;
 pub mod write;
 

@@ -225,7 +225,7 @@ pub(super) fn optimize_files(
     let outcome = &optimized.outcome;
     let name = format!("{}_optimized", design.name);
     let (text, full) = write_and_recheck(design, analysis, source, overrides, &optimized)?;
-    let report = crate::optimize::text::optimize_json(&optimized, &full, false);
+    let report = crate::render::text::optimize::optimize_json(&optimized, &full, false);
     out.push(OutputFile {
         name: "optimize.json".into(),
         bytes: json("optimize.json", &report)?,
@@ -248,7 +248,7 @@ pub(super) fn optimize_files(
         name: file.clone(),
     });
     let infeasible = matches!(outcome.result, Status::Infeasible { .. });
-    summaries.extend(crate::optimize::text::optimize_summary(
+    summaries.extend(crate::render::text::optimize::optimize_summary(
         &optimized, &full, &file,
     ));
     Ok(OptimizerResult {

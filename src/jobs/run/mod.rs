@@ -10,9 +10,6 @@
 
 mod files;
 pub mod studies;
-mod text;
-
-pub use text::run_text;
 
 use crate::design::Design;
 use crate::io::output::{
@@ -174,9 +171,9 @@ pub fn run(
             ));
             crate::io::output::check_json(
                 "dynamics/dynamics.json",
-                &crate::math::dynamics::report::json(&design.name, sim),
+                &crate::render::text::walk::json(&design.name, sim),
             )?;
-            for (name, bytes) in crate::math::dynamics::report::files(&design.name, sim)? {
+            for (name, bytes) in crate::render::text::walk::files(&design.name, sim)? {
                 outputs.push(OutputFile {
                     name: format!("dynamics/{name}"),
                     bytes,
@@ -340,3 +337,4 @@ mod tests {
         );
     }
 }
+pub mod text;

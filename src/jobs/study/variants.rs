@@ -6,9 +6,9 @@ use crate::design::Design;
 use crate::io::output::{check_json, write_atomic};
 use crate::io::plot::render_svg;
 use crate::math::dynamics::settings::Variant;
+use crate::render::charts::variants::variants_chart;
+use crate::render::text::variants::{release_text, variants_text};
 use crate::stages::walk::variants::{compare, release_sweep, ReleaseRow, VariantRow};
-use crate::stages::walk::variants_chart::variants_chart;
-use crate::stages::walk::variants_text::{release_text, variants_text};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 

@@ -15,7 +15,6 @@
 //! and `charts` (SVG). `error`: why a model cannot be built. Nothing here prints.
 
 pub mod body;
-pub mod charts;
 pub mod contact;
 pub mod current_pgo;
 mod error;
@@ -24,7 +23,6 @@ pub mod integrate;
 pub mod inverse;
 pub mod model;
 pub mod motion;
-pub mod report;
 mod run;
 pub mod settings;
 

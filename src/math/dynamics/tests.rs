@@ -340,11 +340,11 @@ fn a_walk_of_three_strides_reports_stride_length_not_evaluated() {
         f.not_evaluated[0].reason
     );
     assert_eq!(f.first_non_finite(), None);
-    let text = report::text("exact", &sim);
+    let text = crate::render::text::walk::text("exact", &sim);
     assert!(!text.contains("NaN"), "{text}");
     assert!(text.contains("simulated stride length"), "{text}");
     assert!(text.contains("not evaluated, because"), "{text}");
-    let json = serde_json::to_value(report::json("exact", &sim)).unwrap();
+    let json = serde_json::to_value(crate::render::text::walk::json("exact", &sim)).unwrap();
     assert!(json["figures"]["stride_length_m"].is_null());
     assert_eq!(
         json["figures"]["not_evaluated"][0]["figure"],
@@ -398,7 +398,7 @@ fn a_walk_without_a_stance_does_not_walk() {
 #[test]
 fn dynamics_csv_has_no_negative_zero() {
     let sim = walked(&design("exact"));
-    let csv = report::csv(&sim);
+    let csv = crate::render::text::walk::csv(&sim);
     let negative_zero = csv
         .split([',', '\n'])
         .filter(|c| c.starts_with('-') && c[1..].chars().all(|ch| ch == '0' || ch == '.'))

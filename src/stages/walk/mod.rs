@@ -9,7 +9,7 @@
 //! - `loads`: one `LoadHistory` per leg from the walk's last stride, for the strength checks and the
 //!   optimizer (docs/dynamics.md, "Loads on the drive");
 //! - `variants`: the study's PGO variants walked side by side, and the release-timing sweep; their text
-//!   (`variants_text`) and chart (`variants_chart`).
+//!   (`render::text::variants`) and chart (`render::charts::variants`).
 //!
 //! `walk` imports `core`, `io`, `math`, `design` and `stages::trajectory`; the loads are computed once,
 //! upstream of the mechanism, and read by `stages::analysis`.
@@ -18,8 +18,6 @@ pub mod loads;
 mod model;
 mod simulate;
 pub mod variants;
-pub mod variants_chart;
-pub mod variants_text;
 
 pub use model::walking_model;
 pub use simulate::simulate;

@@ -1,10 +1,10 @@
 //! The optimizer's results for people (text) and its JSON report.
 
-use super::pareto::ParetoPoint;
-use super::recheck::Recheck;
-use super::roller::{Optimized, RollerTrial};
-use super::{OptimizeOutcome, Status};
 use crate::design::ObjectiveTerm;
+use crate::optimize::pareto::ParetoPoint;
+use crate::optimize::recheck::Recheck;
+use crate::optimize::roller::{Optimized, RollerTrial};
+use crate::optimize::{OptimizeOutcome, Status};
 
 /// The optimizer's JSON report (`optimize.json` of `gaitcam run`; with the drive parts,
 /// `gaitcam optimize --format json`): the joint whose cam was optimized (`"hip"` or `"knee"`), notes,
@@ -92,7 +92,7 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
         o.global_evaluations
     ));
     for n in &optimized.notes {
-        if let Some(line) = n.strip_prefix(super::limits::LOAD_NOTE) {
+        if let Some(line) = n.strip_prefix(crate::optimize::limits::LOAD_NOTE) {
             t.push_str(&format!("loads: {line}\n"));
         }
     }
@@ -116,7 +116,9 @@ pub fn optimize_text(o: &OptimizeOutcome, optimized: &Optimized, full: &Recheck)
     }
     if !optimized.parts.is_empty() {
         t.push_str("\n  drive parts (smallest adequate catalog entry; the link lengths do not change them):\n");
-        t.push_str(&super::drive_parts::parts_summary(&optimized.parts));
+        t.push_str(&crate::optimize::drive_parts::parts_summary(
+            &optimized.parts,
+        ));
     }
     t.push_str(&format!(
         "\n  {:<16} {:>16} {:>16}   bounds\n",
@@ -317,7 +319,7 @@ pub fn optimize_summary(optimized: &Optimized, full: &Recheck, file: &str) -> Ve
     }
     // Each term from the start to the optimum (a weighted objective's terms one by one), then the
     // change of the objective itself.
-    let value = |c: &super::CandidateReport, term: ObjectiveTerm| {
+    let value = |c: &crate::optimize::CandidateReport, term: ObjectiveTerm| {
         c.objective_terms
             .iter()
             .find(|x| x.term == term)
@@ -444,7 +446,7 @@ pub fn pareto_text(front: &[ParetoPoint], design_name: &str, seed: u64) -> Strin
             "  {} of {} feasible{}\n",
             front.iter().filter(|p| p.feasible).count(),
             front.len(),
-            super::pareto::recheck_words(front)
+            crate::optimize::pareto::recheck_words(front)
         ));
     }
     t

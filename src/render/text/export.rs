@@ -1,7 +1,7 @@
 //! An export for people.
 
-use super::profile::Curve;
-use super::{CurveFit, DrawingUnits, Export, NOT_FOR_MANUFACTURE};
+use crate::export::profile::Curve;
+use crate::export::{CurveFit, DrawingUnits, Export, NOT_FOR_MANUFACTURE};
 
 impl Export {
     /// Per leg and curve: arcs, lines, largest deviation from the exact flank and tangent jump.

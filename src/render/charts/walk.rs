@@ -1,10 +1,10 @@
 //! SVG charts of a run: ground forces against Winter's measured curves, the contact timeline, joint moments
 //! and powers, the centre-of-mass path and a stick figure of one stride.
 
-use super::figures::{winter_grf, JOINTS};
-use super::inverse::Sample;
-use super::Simulation;
 use crate::io::plot::{render_svg, Chart, PlotError, Series};
+use crate::math::dynamics::figures::{winter_grf, JOINTS};
+use crate::math::dynamics::inverse::Sample;
+use crate::math::dynamics::Simulation;
 
 /// The samples of the last stride and, per leg, their stride fraction in % of that leg's own cycle.
 fn last_stride(sim: &Simulation) -> Vec<&Sample> {
@@ -73,7 +73,10 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
         ));
     }
     // Contact timeline: stances as thick bars, scuffs as bars below them.
-    let bar = |leg: usize, level: f64, list: &[super::figures::Contact]| -> Vec<(f64, f64)> {
+    let bar = |leg: usize,
+               level: f64,
+               list: &[crate::math::dynamics::figures::Contact]|
+     -> Vec<(f64, f64)> {
         list.iter()
             .filter(|c| c.leg == sim.model.leg_names[leg])
             .flat_map(|c| [(c.start_s, level), (c.end_s, level)])

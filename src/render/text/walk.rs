@@ -2,9 +2,9 @@
 //! CSV (one row per output sample, fixed precision) and the text table with the study's and the measured
 //! figures beside gaitcam's.
 
-use super::figures::{Contact, Figures, JointFigures};
-use super::settings::{ContactPoint, FrictionLaw};
-use super::{FrictionRun, Simulation, StudyWindow};
+use crate::math::dynamics::figures::{Contact, Figures, JointFigures};
+use crate::math::dynamics::settings::{ContactPoint, FrictionLaw};
+use crate::math::dynamics::{FrictionRun, Simulation, StudyWindow};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -32,9 +32,9 @@ pub struct Comparison {
 pub fn comparisons(
     f: &Figures,
     w: &StudyWindow,
-    variant: super::settings::Variant,
+    variant: crate::math::dynamics::settings::Variant,
 ) -> Vec<Comparison> {
-    use super::settings::Variant;
+    use crate::math::dynamics::settings::Variant;
     if variant != Variant::Normal {
         let study = |x: f64| (variant == Variant::FootRelease).then_some(x);
         let row = |quantity, unit, gaitcam: f64, s: Option<f64>| Comparison {
@@ -207,7 +207,7 @@ pub struct DynamicsJson<'a> {
     /// The walking variant.
     pub variant: &'static str,
     /// "semi-implicit" or "radau".
-    pub integrator: super::settings::Integrator,
+    pub integrator: crate::math::dynamics::settings::Integrator,
     /// Fixed step used, s.
     pub step_s: Option<f64>,
     /// Steps taken.
@@ -219,7 +219,7 @@ pub struct DynamicsJson<'a> {
     /// The friction law.
     pub friction: FrictionLaw,
     /// The scaled body.
-    pub body: &'a super::body::Body,
+    pub body: &'a crate::math::dynamics::body::Body,
     /// The body model's leg: hip joint to sole, leg straight, without the footplate (Hanavan segments
     /// scaled to the stature), m. Not the design's `body.leg-length` (the kinematic step length's L).
     pub leg_length_m: f64,
@@ -293,13 +293,13 @@ pub fn csv(sim: &Simulation) -> String {
         );
     }
     for leg in sim.model.leg_names {
-        for j in super::figures::JOINTS {
+        for j in crate::math::dynamics::figures::JOINTS {
             let _ = write!(out, ",{leg}_{j}_deg");
         }
-        for j in super::figures::JOINTS {
+        for j in crate::math::dynamics::figures::JOINTS {
             let _ = write!(out, ",{leg}_{j}_moment_n_m");
         }
-        for j in super::figures::JOINTS {
+        for j in crate::math::dynamics::figures::JOINTS {
             let _ = write!(out, ",{leg}_{j}_power_w");
         }
     }
@@ -359,16 +359,16 @@ pub fn text(design: &str, sim: &Simulation) -> String {
         out,
         "walking dynamics, {design}: {}, {} strides of {:.3} s (first discarded), {} friction, {} integration ({} steps{})",
         match sim.model.variant {
-            super::settings::Variant::Normal => "normal walking".to_string(),
-            super::settings::Variant::CurrentPgo => "the current PGO (four-bar hip, knee cam, one leg at a time; orthosis masses, plate stack and four-bar from the design; assumed unless given)".to_string(),
+            crate::math::dynamics::settings::Variant::Normal => "normal walking".to_string(),
+            crate::math::dynamics::settings::Variant::CurrentPgo => "the current PGO (four-bar hip, knee cam, one leg at a time; orthosis masses, plate stack and four-bar from the design; assumed unless given)".to_string(),
             v => format!("the {} PGO (orthosis masses, plate stack and release from the design; masses assumed unless given)", v.name()),
         },
         sim.settings.strides,
         sim.model.stride_s,
         sim.model.friction.name(),
         match sim.settings.integrator {
-            super::settings::Integrator::SemiImplicit => "semi-implicit",
-            super::settings::Integrator::Radau => "Radau IIA",
+            crate::math::dynamics::settings::Integrator::SemiImplicit => "semi-implicit",
+            crate::math::dynamics::settings::Integrator::Radau => "Radau IIA",
         },
         sim.steps,
         sim.step_s.map(|h| format!(" of {:.3} ms", 1e3 * h)).unwrap_or_default()
@@ -499,7 +499,7 @@ pub fn files(
         ("dynamics.json".to_string(), json_text.into_bytes()),
         ("dynamics.csv".to_string(), csv(sim).into_bytes()),
     ];
-    for (name, svg) in super::charts::charts(design, sim)? {
+    for (name, svg) in crate::render::charts::walk::charts(design, sim)? {
         out.push((name, svg.into_bytes()));
     }
     Ok(out)

@@ -1,7 +1,7 @@
 //! The variants study's chart: the power ratio and the peak hip moment of each variant, as bars.
 
-use super::variants::VariantRow;
 use crate::io::plot::{Chart, Series};
+use crate::stages::walk::variants::VariantRow;
 
 /// A bar chart of the variants: the power ratio and the peak hip moment of each.
 pub fn variants_chart(design_name: &str, rows: &[VariantRow]) -> Chart {

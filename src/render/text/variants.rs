@@ -1,7 +1,7 @@
 //! The variants and release-timing studies for people.
 
-use super::variants::{walking_energy_w_per_kg, ReleaseRow, VariantRow};
 use crate::math::dynamics::settings::Variant;
+use crate::stages::walk::variants::{walking_energy_w_per_kg, ReleaseRow, VariantRow};
 
 /// The variants side by side for people: one row each, the energy of walking, the ranking by power
 /// ratio.
