@@ -13,7 +13,6 @@ use gaitcam::optimize::text::{optimize_text, pareto_text};
 use gaitcam::stages::drive::parts::PartRole;
 use std::path::PathBuf;
 
-/// The joint whose cam is optimized.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum JointArg {
     /// The hip cam (`[hip-cam]`).
