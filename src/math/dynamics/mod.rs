@@ -11,8 +11,9 @@
 //! (prescribed limb kinematics; `current_pgo`: the current PGO's four-bar drive fitted to series) ->
 //! `contact` (normal and friction laws) -> `model` (equations of motion) -> `integrate` (semi-implicit
 //! fixed step; Radau reference) -> `inverse` (joint moments, balance torque, energy) -> `figures` ->
-//! `run` (a model walked and measured: `walk`, `Simulation`, `NotWalking`) -> `report` (JSON, CSV, text)
-//! and `charts` (SVG). `error`: why a model cannot be built. Nothing here prints.
+//! `run` (a model walked and measured: `walk`, `Simulation`, `NotWalking`). `error`: why a model cannot
+//! be built. Nothing here prints; a walk's JSON, CSV, text and charts are `render::text::walk` and
+//! `render::charts::walk`.
 
 pub mod body;
 pub mod contact;
