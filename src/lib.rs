@@ -14,7 +14,7 @@
 //! study      a given cam with changed links: step length, four-bar drive, tolerances
 //! optimize   link lengths: the cam problem, roller choice, Pareto, the optimized design
 //! export     manufacturing drawings: DXF, SVG, CSV of the cams; interchange files
-//! render     the run's engineering report: report.html (minijinja, inline SVG)
+//! render     what people read: text, CSV and JSON tables, SVG charts, report.html (minijinja)
 //! jobs       one function per command: run (the main job), cam, check, export, optimize, study, ...
 //! ```
 //!
