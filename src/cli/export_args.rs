@@ -3,7 +3,7 @@
 use super::failure::context;
 use clap::{Args, ValueEnum};
 use gaitcam::core::units::{parse_si, Dimension};
-use gaitcam::export::{ContourForm, DrawingUnits, ExportOptions, Formats, KeyStandard};
+use gaitcam::export::{self, ContourForm, DrawingUnits, ExportOptions, Formats, KeyStandard};
 use gaitcam::jobs::export::ExportRequest;
 use std::path::PathBuf;
 
@@ -62,7 +62,7 @@ pub struct ExportArgs {
     #[arg(long, value_enum, default_value = "mm")]
     units: UnitsArg,
     /// Largest distance of the exported arcs from the exact flanks, with its unit.
-    #[arg(long, default_value = "0.01 mm")]
+    #[arg(long, default_value = export::DEFAULT_TOLERANCE_TEXT)]
     tolerance: String,
     /// Bore (shaft) diameter, with its unit (default: hip-cam.shaft.diameter, or the shaft diameter the
     /// strength checks selected: the smallest preferred size that passes them).
@@ -72,13 +72,13 @@ pub struct ExportArgs {
     #[arg(long, value_enum)]
     keyway: Option<KeywayArg>,
     /// CMM point spacing along each flank (arc length), with its unit.
-    #[arg(long, default_value = "0.5 mm")]
+    #[arg(long, default_value = export::DEFAULT_SPACING_TEXT)]
     spacing: String,
     /// Decimals of the CMM point lists' numbers.
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = export::DEFAULT_DECIMALS)]
     decimals: u32,
     /// Largest sagitta of the chord DXF's chords against the exact curves, with its unit.
-    #[arg(long, default_value = "0.01 mm")]
+    #[arg(long, default_value = export::DEFAULT_CHORD_TOLERANCE_TEXT)]
     chord_tolerance: String,
     /// DXF contours as arcs and lines, or as polylines with bulges.
     #[arg(long, value_enum, default_value = "arcs")]

@@ -17,7 +17,9 @@ use crate::cli::printer::Printer;
 use clap::{Args, Subcommand};
 use gaitcam::core::units::{parse_si, Dimension};
 use gaitcam::design::Override;
-use gaitcam::jobs::study::step_length::{step_length, StepLengthRequest};
+use gaitcam::jobs::study::step_length::{
+    step_length, StepLengthRequest, DEFAULT_OFFSETS_TEXT, DEFAULT_VARIABLE_TEXT,
+};
 use gaitcam::render::text::study::step_length_csv;
 use gaitcam::render::text::study::step_length_text;
 use gaitcam::study::StudyVariable;
@@ -51,13 +53,13 @@ pub struct StepLengthArgs {
     design: Option<PathBuf>,
     /// What to change: r1, r3, r4, hip-x, hip-y or guide-offset (e); with `--joint knee` the knee
     /// linkage's (hip-x and hip-y then move the knee pivot).
-    #[arg(long, visible_alias = "variable", default_value = "r4")]
+    #[arg(long, visible_alias = "variable", default_value = DEFAULT_VARIABLE_TEXT)]
     link: StudyVariable,
     /// Offsets from the design's value, lengths with units, comma-separated.
     #[arg(
         long,
         allow_hyphen_values = true,
-        default_value = "-5mm,-2mm,0mm,2mm,5mm"
+        default_value = DEFAULT_OFFSETS_TEXT
     )]
     offsets: String,
     /// The joint whose linkage is changed: hip, or knee (a design with a `[knee-cam]`).

@@ -59,7 +59,10 @@ pub use exported::{CurveFit, Export, LegExport};
 pub use keyway::{keyway_for_bore, KeyStandard, Keyway, DEFAULT_BORE_DIAMETER_M};
 pub use knee::with_knee_cams;
 pub use marks::{marked_cam_drawing, DrawingChecks, Verdict, NOT_FOR_MANUFACTURE};
-pub use options::{ContourForm, DrawingUnits, ExportOptions, Formats};
+pub use options::{
+    ContourForm, DrawingUnits, ExportOptions, Formats, DEFAULT_CHORD_TOLERANCE_TEXT,
+    DEFAULT_DECIMALS, DEFAULT_SPACING_TEXT, DEFAULT_TOLERANCE_TEXT,
+};
 pub use points_csv::points_csv;
 pub use profile::{fit_curve, Curve, CurveError, FittedCurve};
 pub use sheet::{cam_drawing, CamSheet};

@@ -131,11 +131,21 @@ impl Default for ExportOptions {
             contour: ContourForm::Arcs,
             formats: Formats::default(),
             cmm_spacing_m: 5e-4,
-            cmm_decimals: 4,
+            cmm_decimals: DEFAULT_DECIMALS,
             chord_tolerance_m: 1e-5,
         }
     }
 }
+
+/// The command line's defaults, as it shows and parses them: [`ExportOptions::default`]'s chordal
+/// tolerance, CMM spacing, CMM decimals and chord tolerance (held equal by a test).
+pub const DEFAULT_TOLERANCE_TEXT: &str = "0.01 mm";
+/// See [`DEFAULT_TOLERANCE_TEXT`].
+pub const DEFAULT_SPACING_TEXT: &str = "0.5 mm";
+/// See [`DEFAULT_TOLERANCE_TEXT`].
+pub const DEFAULT_DECIMALS: u32 = 4;
+/// See [`DEFAULT_TOLERANCE_TEXT`].
+pub const DEFAULT_CHORD_TOLERANCE_TEXT: &str = "0.01 mm";
 
 /// Largest chordal tolerance accepted, m: 1 mm is far coarser than any cam is made to.
 const CHORDAL_TOLERANCE_MAX_M: f64 = 1e-3;
@@ -202,5 +212,22 @@ impl ExportOptions {
             });
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod default_text_tests {
+    use super::*;
+    use crate::core::units::{parse_si, Dimension};
+
+    /// The command line's default texts are the library's defaults: one value, shown once.
+    #[test]
+    fn the_command_lines_defaults_are_the_options_defaults() {
+        let d = ExportOptions::default();
+        let len = |t| parse_si(t, Dimension::Length).unwrap();
+        assert_eq!(len(DEFAULT_TOLERANCE_TEXT), d.chordal_tolerance_m);
+        assert_eq!(len(DEFAULT_SPACING_TEXT), d.cmm_spacing_m);
+        assert_eq!(len(DEFAULT_CHORD_TOLERANCE_TEXT), d.chord_tolerance_m);
+        assert_eq!(DEFAULT_DECIMALS, d.cmm_decimals);
     }
 }

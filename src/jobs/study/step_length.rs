@@ -13,6 +13,12 @@ use crate::study::{
 };
 use std::path::PathBuf;
 
+/// The study's default variable and offsets, as the command line shows and parses them: the crank r4
+/// moved by -5 to +5 mm.
+pub const DEFAULT_VARIABLE_TEXT: &str = "r4";
+/// See [`DEFAULT_VARIABLE_TEXT`].
+pub const DEFAULT_OFFSETS_TEXT: &str = "-5mm,-2mm,0mm,2mm,5mm";
+
 /// What to change.
 #[derive(Debug, Clone)]
 pub struct StepLengthRequest {
