@@ -26,10 +26,10 @@ use gaitcam::design::{load_design, Design, DesignSource};
 use gaitcam::optimize::pareto::pareto_front;
 use gaitcam::optimize::problem::CamProblem;
 use gaitcam::optimize::roller::optimize_design;
-use gaitcam::optimize::sqp::{self, SqpResult, SqpSettings};
 use gaitcam::optimize::{
     build_problem, limits_from_checks, optimize, LoadLimits, OptimizeSpec, Progress,
 };
+use gaitcam::solve::sqp::{self, SqpResult, SqpSettings};
 use gaitcam::stages::analysis::Analysis;
 use gaitcam::stages::trajectory::HipTrajectories;
 

@@ -10,6 +10,7 @@
 //! kinematics                       vector-loop and four-bar solvers (nalgebra)
 //! strength                         strength checks on mechanism states and loads, one shape per part
 //! dynamics (engine)                walking model, contact, integrators, joint moments
+//! solve                            solvers generic over the problem: SQP, multi-start, swarm, phase one
 //! design                           design file: parse, validate, resolve to SI
 //! trajectory                       both legs' hip (knee, ankle) trajectories from a design
 //! forceplate                       force-plate recordings to vertical and friction force
@@ -18,7 +19,7 @@
 //! drive                            strength and drive checks of a design's cams, drive parts
 //! analysis                         one design analysed once: trajectories, loads, cams, checks
 //! study                            a given cam with changed links: forward, step length, four-bar
-//! optimize                         link lengths: multi-start or swarm (argmin) + SQP (dual QP, clarabel)
+//! optimize                         link lengths: the cam problem (solve's traits) and its workflow
 //! export                           manufacturing drawings: DXF, SVG, CSV of the cams
 //! report                           the run's engineering report: report.html (minijinja, inline SVG)
 //! pipeline                         the main job: every stage on one design, then all files written
@@ -44,6 +45,7 @@ pub mod math;
 pub mod optimize;
 pub mod pipeline;
 pub mod render;
+pub mod solve;
 pub mod stages;
 pub mod study;
 

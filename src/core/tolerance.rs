@@ -122,18 +122,18 @@ pub const QP_TOLERANCE: f64 = 1e-11;
 
 /// The SQP subproblem's dual active-set solve gives a variable the problem is linear in (a zero row of
 /// the Hessian model) the curvature |grad_j| / (this * box width_j): strictly convex, with the
-/// unconstrained step at most this many box widths (optimize::sqp::subproblem).
+/// unconstrained step at most this many box widths (solve::sqp::subproblem).
 pub const QP_LINEAR_REACH: f64 = 1e3;
 
 /// The SQP subproblem starts its working set with the rows within this of their limit (g_i >= -this,
-/// scaled constraint units); rows the step violates join it (optimize::sqp::subproblem).
+/// scaled constraint units); rows the step violates join it (solve::sqp::subproblem).
 pub const QP_WORKING_SET_MARGIN: f64 = 0.005;
 
 /// The optimizer keeps |c| / r3 below 1 - this: a linkage closer to the assembly limit has a near-infinite
 /// pressure angle and is useless anyway.
 pub const ASSEMBLY_MARGIN: f64 = 1e-3;
 
-/// Phase one of the optimizer (optimize::phase_one) moves a start that does not assemble until every
+/// Phase one of the optimizer (solve::phase_one) moves a start that does not assemble until every
 /// sample has (c / r3)^2 at most (1 - ASSEMBLY_MARGIN)^2 - this: inside the region where the cam problem
 /// is defined, with room for the main problem's first steps.
 pub const PHASE_ONE_DEPTH: f64 = 0.05;

@@ -552,10 +552,10 @@ pub struct VariableBounds {
 #[serde(rename_all = "kebab-case")]
 pub enum GlobalMethod {
     /// The local SQP method from the starting design and from `starts` Halton points, in parallel,
-    /// through phase one where a start does not assemble (`optimize::multistart`).
+    /// through phase one where a start does not assemble (`solve::multistart`).
     Multistart,
     /// argmin's particle swarm on an exact-penalty cost, then the SQP method from its best point
-    /// (`optimize::global`).
+    /// (`solve::swarm`).
     Swarm,
     /// Not a design-file word: the local method from a neighbouring problem's optimum and the starting
     /// design (`optimize::continuation`), as the Pareto front's inner points and the roller choice's

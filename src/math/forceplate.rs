@@ -346,7 +346,7 @@ mod tests {
     /// noise of 1 mV standard deviation (seeded), horizontal channels zero.
     fn noisy(n: usize, z: impl Fn(usize) -> f64) -> Recording {
         use rand::{Rng, SeedableRng};
-        let mut rng = rand::rngs::StdRng::seed_from_u64(25);
+        let mut rng = rand_chacha::ChaCha12Rng::seed_from_u64(25);
         let mut gauss = || {
             // Box-Muller.
             let (u, v): (f64, f64) = (rng.random::<f64>().max(1e-300), rng.random());

@@ -6,10 +6,10 @@
 //! as given; the best feasible run wins as in the multi-start (`outcome_of_runs`), whose report it shares
 //! with the method named [`GlobalMethod::Neighbours`].
 
-use super::multistart::run_from;
 use super::{build_problem, LoadLimits, OptimizeError, OptimizeOutcome, OptimizeSpec};
 use crate::design::Design;
 use crate::design::GlobalMethod;
+use crate::solve::multistart::run_from;
 
 /// The normalised variables of an outcome's optimum (the start its neighbours take).
 pub fn optimum_point(spec: &OptimizeSpec, o: &OptimizeOutcome) -> Vec<f64> {

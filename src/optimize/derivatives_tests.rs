@@ -2,11 +2,13 @@
 //! the statics: `problem::CamProblem::first_order`) against central differences of its values, and its
 //! values against the f64 evaluation to round-off.
 
-use super::sqp::SmoothProblem;
-use super::{build_problem, limits_from_checks, CamProblem, OptimizeSpec};
+use super::problem::CamProblem;
+use super::{build_problem, limits_from_checks, OptimizeSpec};
 use crate::design::{load_design, DesignSource};
+use crate::solve::problem::SmoothProblem;
 use crate::stages::analysis::Analysis;
 use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha12Rng;
 
 /// The built-in design with all five continuous variables, the given overrides, and the analysis the
 /// problem borrows its trajectories from.
@@ -25,7 +27,7 @@ fn five_variable_design(more: &[&str]) -> (crate::design::Design, OptimizeSpec, 
 
 /// Random points of the box near the start where the linkage assembles, lifted to the epigraph.
 fn feasible_points(p: &CamProblem, xi0: &[f64], count: usize, seed: u64) -> Vec<Vec<f64>> {
-    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let mut rng = ChaCha12Rng::seed_from_u64(seed);
     let mut out = Vec::new();
     while out.len() < count {
         let xi: Vec<f64> = xi0

@@ -3,12 +3,15 @@
 //! strength checks.
 
 use super::*;
-use crate::core::legs::Leg;
+use crate::core::legs::{Joint, Leg};
 use crate::design::DesignVariable;
 use crate::stages::analysis::Analysis;
 use crate::stages::cam::knee_tests::{forward_solve_error_rad, knee_design};
+use crate::stages::cam::stride_fractions;
 use crate::stages::cam::{run_cam_stage, CamSettings};
 use crate::stages::trajectory::knee_trajectories;
+use serde::Serialize;
+use std::sync::Arc;
 
 fn quiet() -> Arc<dyn Fn(Progress) + Send + Sync> {
     Arc::new(|_| {})

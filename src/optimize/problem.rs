@@ -13,11 +13,11 @@ use super::evaluate::{
     evaluate, evaluate_candidate, Candidate, Evaluation, LoadLimits, NoAssembly,
 };
 use super::samples::Samples;
-use super::sqp::{FirstOrder, SmoothProblem};
 use super::variables::{apply, Bounded, VariableAccess};
 use crate::core::scalar::Real;
 use crate::core::scalar::{gradient, seeded, Dual};
 use crate::design::ObjectiveTerm;
+use crate::solve::problem::{FirstOrder, SmoothProblem};
 use crate::stages::cam::CamSettings;
 use nalgebra::{DMatrix, DVector};
 use std::sync::atomic::{AtomicUsize, Ordering};

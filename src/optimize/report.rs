@@ -4,11 +4,13 @@
 
 use super::evaluate::Group;
 use super::problem::CamProblem;
-use super::sqp::{SqpResult, SqpStop};
 use super::variables::VariableAccess;
 use super::{OptimizeError, OptimizeSpec};
 use crate::design::Design;
 use crate::design::ObjectiveTerm;
+use crate::solve::global::GlobalPhase;
+use crate::solve::problem::GlobalProblem;
+use crate::solve::sqp::{SqpResult, SqpStop};
 use crate::stages::cam::CamSettings;
 use serde::Serialize;
 
@@ -239,19 +241,18 @@ pub(super) fn candidate(problem: &CamProblem, xi: &[f64]) -> CandidateReport {
     }
 }
 
-/// Assembles the outcome from the phases.
-#[allow(clippy::too_many_arguments)]
+/// Assembles the outcome from the phases (`swarm`: the global phase, either method; `runs`: the local
+/// runs, best first, with the evaluations before each; `evaluations`: all of them).
 pub(super) fn build(
     problem: &CamProblem,
     _design: &Design,
     spec: &OptimizeSpec,
     xi0: &[f64],
-    swarm: &super::global::GlobalPhase,
-    global_evaluations: usize,
+    swarm: &GlobalPhase,
     runs: Vec<(usize, usize, SqpResult)>,
     evaluations: usize,
-    _tol: f64,
 ) -> Result<OptimizeOutcome, OptimizeError> {
+    let global_evaluations = swarm.evaluations;
     let n = problem.vars.len();
     let start = candidate(problem, xi0);
     let best = runs.first().map(|(_, _, r)| r);
@@ -281,7 +282,7 @@ pub(super) fn build(
             objective: if swarm.best_cost.is_finite() {
                 swarm.best_cost
             } else {
-                super::global::penalty_cost(problem, xi0)
+                problem.penalty_cost(xi0)
             },
             infeasibility: 0.0,
             evaluations: global_evaluations,

@@ -471,7 +471,7 @@ mod tests {
             let roller = o.rollers.iter().find(|t| t.chosen).unwrap();
             let r0 = first_roller.get_or_insert_with(|| roller.designation.clone());
             assert_eq!(&roller.designation, r0, "seed {seed}");
-            crate::optimize::multistart::tests::assert_same_optimum(seed, &o.outcome, &mut first);
+            crate::optimize::run::tests::assert_same_optimum(seed, &o.outcome, &mut first);
         }
     }
 

@@ -105,7 +105,7 @@ fn devices(dir: &Path) -> Vec<String> {
 }
 
 /// One override, drawn by `rng`.
-fn mutation(rng: &mut rand::rngs::StdRng, devices: &[String]) -> String {
+fn mutation(rng: &mut rand_chacha::ChaCha12Rng, devices: &[String]) -> String {
     match rng.random_range(0..10) {
         0..=5 => {
             let (field, unit, value) = FIELDS[rng.random_range(0..FIELDS.len())];
@@ -143,7 +143,7 @@ fn mutation(rng: &mut rand::rngs::StdRng, devices: &[String]) -> String {
 
 /// `count` seeded sets of one or two overrides.
 fn mutations(seed: u64, count: usize, devices: &[String]) -> Vec<Vec<String>> {
-    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let mut rng = rand_chacha::ChaCha12Rng::seed_from_u64(seed);
     (0..count)
         .map(|_| {
             let n = rng.random_range(1..=2);

@@ -1,14 +1,14 @@
 //! The seeded Monte Carlo over as-built machines (docs/tolerance.md, "Sampling").
 //!
-//! Sample i draws its deviations from its own generator, `StdRng` (ChaCha12, rand 0.9 as locked in
-//! Cargo.lock) keyed by (seed, i): the draws do not depend on the order or the thread the samples run
-//! in, so any thread count gives the same bytes. Every sample draws the same 17 numbers u in [0, 1) in
-//! the same order (right leg's 8 features, left leg's 8, the guide clearance), and a tolerance T maps u
-//! to T (2 u - 1), uniform over the band (0 when T = 0), the clearance C to C u: changing one tolerance
-//! changes no other draw.
+//! Sample i draws its deviations from its own generator, ChaCha12 (`rand_chacha::ChaCha12Rng`, a
+//! stream its crate keeps fixed, unlike rand's `StdRng`) keyed by (seed, i): the draws do not depend
+//! on the order or the thread the samples run in, so any thread count gives the same bytes. Every
+//! sample draws the same 17 numbers u in [0, 1) in the same order (right leg's 8 features, left leg's
+//! 8, the guide clearance), and a tolerance T maps u to T (2 u - 1), uniform over the band (0 when
+//! T = 0), the clearance C to C u: changing one tolerance changes no other draw.
 
-use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha12Rng;
 use serde::Serialize;
 
 use super::as_built::{AsBuilt, AsBuiltStop, Deviations, Feature, LegCam, Pose, FEATURES};
@@ -17,11 +17,11 @@ use crate::design::ManufacturingTolerances;
 use crate::math::kinematics::{wrap_angle_rad, SliderCrank};
 
 /// The generator of sample `index` of a study seeded with `seed`.
-pub fn sample_rng(seed: u64, index: usize) -> StdRng {
+pub fn sample_rng(seed: u64, index: usize) -> ChaCha12Rng {
     let mut key = [0u8; 32];
     key[..8].copy_from_slice(&seed.to_le_bytes());
     key[8..16].copy_from_slice(&(index as u64).to_le_bytes());
-    StdRng::from_seed(key)
+    ChaCha12Rng::from_seed(key)
 }
 
 /// One sample's draws: each leg's deviations (right, left) and the guide clearance, in metres.

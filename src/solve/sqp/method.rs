@@ -1,172 +1,15 @@
-//! A trust-region SQP method (Sl1QP, Fletcher, *Practical Methods of Optimization*, ch. 12.4) for
-//! smooth problems
-//!
-//! ```text
-//! minimise f(x)  subject to  g_i(x) <= 0,  lo <= x <= hi
-//! ```
-//!
-//! Each iteration solves the quadratic subproblem (by Goldfarb and Idnani's dual active-set method, or
-//! clarabel for the elastic case: `subproblem`):
-//!
-//! ```text
-//! minimise  grad f' d + 1/2 d' B d + nu sum s_i
-//! subject to g + J d <= s,  s >= 0,  |d|_inf <= Delta,  lo <= x + d <= hi
-//! ```
-//!
-//! (elastic slacks s keep it feasible when the linearised constraints are not), accepts the step when the
-//! exact penalty phi(x) = f + nu sum max(0, g_i) decreases by more than a tenth of the predicted decrease
-//! (`SqpSettings::accept_ratio`), adapts the trust radius Delta, and takes B from the damped BFGS
-//! update of the Lagrangian's Hessian (or by finite differences, convexified), with the subproblem's
-//! multipliers. Gradients are the problem's exact ones where it has them, else central finite
-//! differences, evaluated in parallel. The result carries the KKT residuals: stationarity
-//! |grad f + J' lambda| (projected on the bounds), feasibility max(0, g) and complementarity
-//! max |lambda_i g_i|.
-//!
-//! `solve` runs the iterations of `Sqp`, each in named steps: the Hessian model at a new point or new
-//! multipliers (`linearization`), the subproblem with the penalty weight raised while it pays for slack
-//! at a feasible point (`subproblem`), the KKT test (`kkt`), then the step: predicted decrease, trial
-//! point with a second-order correction, acceptance and the trust radius (`trust_region`). The
-//! constants of the trust region and of the penalty are `SqpSettings` fields (`settings`).
-
-mod dual_qp;
-mod elastic_qp;
-mod kkt;
-mod linearization;
-mod settings;
-mod subproblem;
-mod trust_region;
-
-#[cfg(test)]
-mod tests;
-
-pub use settings::{HessianModel, SqpSettings, SqpSettingsError};
+//! The SQP method's iterations (module `sqp`): `solve` and the state `Sqp` carried from one iteration to
+//! the next, each iteration in named steps whose bodies live beside it (`linearization`, `subproblem`,
+//! `kkt`, `trust_region`).
 
 use nalgebra::DMatrix;
 
-use kkt::max_violation;
-use linearization::{
+use super::kkt::max_violation;
+use super::linearization::{
     damped_bfgs, lagrangian_gradient, lagrangian_hessian, linearize, Linearization,
 };
-
-/// A smooth constrained problem. `evaluate` returns `None` where the model is undefined (for a linkage:
-/// it does not assemble); the method then shrinks its step.
-pub trait SmoothProblem: Sync {
-    /// Number of variables.
-    fn dimension(&self) -> usize;
-    /// Lower and upper bounds of the variables.
-    fn bounds(&self) -> (Vec<f64>, Vec<f64>);
-    /// Objective and constraint values g (feasible where every g_i <= 0).
-    fn evaluate(&self, x: &[f64]) -> Option<(f64, Vec<f64>)>;
-    /// Variables in which the objective and every constraint are linear (their Hessian rows are zero and
-    /// need no finite differences). Default: none.
-    fn linear_variables(&self) -> Vec<bool> {
-        vec![false; self.dimension()]
-    }
-    /// Whether `first_order` gives the exact first derivatives (one evaluation a linearisation instead
-    /// of 1 + 2n by central differences). Default: no.
-    fn has_derivatives(&self) -> bool {
-        false
-    }
-    /// The values at `x` with their exact first derivatives (`None` where the model is undefined);
-    /// called only when `has_derivatives`.
-    fn first_order(&self, _x: &[f64]) -> Option<FirstOrder> {
-        None
-    }
-}
-
-/// A problem's values at one point with their exact first derivatives.
-#[derive(Debug, Clone)]
-pub struct FirstOrder {
-    /// Objective value f.
-    pub f: f64,
-    /// Constraint values g.
-    pub g: Vec<f64>,
-    /// Gradient of f.
-    pub grad: nalgebra::DVector<f64>,
-    /// Jacobian of g (one row per constraint).
-    pub jac: DMatrix<f64>,
-}
-
-/// Why the SQP method stopped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SqpStop {
-    /// The KKT conditions hold within tolerance.
-    Converged,
-    /// The trust region shrank below round-off without progress.
-    StepTooSmall,
-    /// The iteration cap was reached.
-    MaxIterations,
-    /// The model is undefined at the start point.
-    UndefinedStart,
-    /// The quadratic subproblem could not be solved.
-    SubproblemFailed,
-}
-
-/// One iteration's record.
-#[derive(Debug, Clone, serde::Serialize)]
-pub struct SqpIterate {
-    /// Iteration number.
-    pub iteration: usize,
-    /// Objective value.
-    pub objective: f64,
-    /// Largest constraint violation max(0, g).
-    pub infeasibility: f64,
-    /// Trust radius after the iteration.
-    pub radius: f64,
-    /// Stationarity residual.
-    pub stationarity: f64,
-    /// Problem evaluations of this run so far.
-    pub evaluations: usize,
-}
-
-/// The SQP result.
-#[derive(Debug, Clone, serde::Serialize)]
-pub struct SqpResult {
-    /// The final point.
-    pub x: Vec<f64>,
-    /// Objective there.
-    pub objective: f64,
-    /// Constraint values there.
-    #[serde(skip)]
-    pub constraints: Vec<f64>,
-    /// Multipliers of the constraints.
-    #[serde(skip)]
-    pub multipliers: Vec<f64>,
-    /// |grad f + J' lambda|_inf, projected on the bounds.
-    pub stationarity: f64,
-    /// max(0, g_i).
-    pub infeasibility: f64,
-    /// max |lambda_i g_i|.
-    pub complementarity: f64,
-    /// Why it stopped.
-    pub stop: SqpStop,
-    /// Iterations taken.
-    pub iterations: usize,
-    /// Problem evaluations used.
-    pub evaluations: usize,
-    /// The history.
-    pub history: Vec<SqpIterate>,
-}
-
-impl SqpResult {
-    /// The result when the model is undefined at the (clamped) start point `x`, after one evaluation.
-    fn undefined_start(x: Vec<f64>) -> Self {
-        SqpResult {
-            x,
-            objective: f64::NAN,
-            constraints: Vec::new(),
-            multipliers: Vec::new(),
-            stationarity: f64::NAN,
-            infeasibility: f64::NAN,
-            complementarity: f64::NAN,
-            stop: SqpStop::UndefinedStart,
-            iterations: 0,
-            evaluations: 1,
-            history: Vec::new(),
-        }
-    }
-}
+use super::{HessianModel, SqpIterate, SqpResult, SqpSettings, SqpStop};
+use crate::solve::problem::SmoothProblem;
 
 /// Runs the SQP method from `x0`.
 pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) -> SqpResult {
@@ -193,42 +36,42 @@ pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) 
 }
 
 /// The state of an SQP run from one iteration to the next.
-struct Sqp<'a, P> {
-    problem: &'a P,
-    settings: &'a SqpSettings,
+pub(super) struct Sqp<'a, P> {
+    pub(super) problem: &'a P,
+    pub(super) settings: &'a SqpSettings,
     /// Number of variables.
-    n: usize,
+    pub(super) n: usize,
     /// Lower bounds of the variables.
-    lo: Vec<f64>,
+    pub(super) lo: Vec<f64>,
     /// Upper bounds of the variables.
-    hi: Vec<f64>,
+    pub(super) hi: Vec<f64>,
     /// The current point.
-    x: Vec<f64>,
+    pub(super) x: Vec<f64>,
     /// The linearisation at `x`.
-    lin: Linearization,
+    pub(super) lin: Linearization,
     /// The Hessian model B.
-    b: DMatrix<f64>,
+    pub(super) b: DMatrix<f64>,
     /// The point and multipliers (concatenated) B was computed at (finite-difference model).
-    hessian_at: Option<Vec<f64>>,
+    pub(super) hessian_at: Option<Vec<f64>>,
     /// The previous point and its linearisation, after a step was accepted (BFGS model).
-    previous: Option<(Vec<f64>, Linearization)>,
+    pub(super) previous: Option<(Vec<f64>, Linearization)>,
     /// BFGS updates made so far.
-    bfgs_updates: usize,
+    pub(super) bfgs_updates: usize,
     /// Linearisations of this iteration's trial points (problems with exact derivatives: the trial's
     /// evaluation gives its linearisation, so an accepted step costs no further evaluation).
-    trial_linearizations: Vec<(Vec<f64>, Linearization)>,
+    pub(super) trial_linearizations: Vec<(Vec<f64>, Linearization)>,
     /// Trust radius Delta (infinity norm).
-    radius: f64,
+    pub(super) radius: f64,
     /// Penalty weight nu.
-    nu: f64,
+    pub(super) nu: f64,
     /// Multiplier estimates of the constraints.
-    lambda: Vec<f64>,
+    pub(super) lambda: Vec<f64>,
     /// The last subproblem's active set, where the next one's starts.
-    active_hint: Vec<usize>,
+    pub(super) active_hint: Vec<usize>,
     /// Problem evaluations so far.
-    evaluations: usize,
+    pub(super) evaluations: usize,
     /// One record per iteration.
-    history: Vec<SqpIterate>,
+    pub(super) history: Vec<SqpIterate>,
 }
 
 impl<'a, P: SmoothProblem> Sqp<'a, P> {

@@ -19,7 +19,8 @@ use nalgebra::{DMatrix, DVector};
 use super::dual_qp::{solve_dual_qp, Constraints};
 use super::elastic_qp::elastic_subproblem;
 use super::kkt::max_violation;
-use super::{SmoothProblem, Sqp};
+use super::method::Sqp;
+use crate::solve::problem::SmoothProblem;
 
 /// A solution of the subproblem.
 pub(super) struct QpStep {

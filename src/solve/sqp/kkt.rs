@@ -2,7 +2,9 @@
 //! the bounds, complementarity, and the convergence test built from them.
 
 use super::linearization::{lagrangian_gradient, Linearization};
-use super::{SmoothProblem, Sqp, SqpSettings};
+use super::method::Sqp;
+use super::SqpSettings;
+use crate::solve::problem::SmoothProblem;
 
 /// Total violation sum max(0, g_i).
 pub(super) fn violation(g: &[f64]) -> f64 {
