@@ -5,7 +5,7 @@
 use super::problem::CamProblem;
 use super::{build_problem, limits_from_checks, OptimizeSpec};
 use crate::design::{load_design, DesignSource};
-use crate::solve::problem::SmoothProblem;
+use crate::solve::sqp::SmoothProblem;
 use crate::stages::analysis::Analysis;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha12Rng;

@@ -3,7 +3,8 @@
 //!
 //! Method (docs/optimize.md): the cam problem (`problem`, `evaluate`, `samples`, built by `build`)
 //! uses the closed form of the vector loop at the design's samples, and implements the solvers' traits
-//! (`solve::problem`: `problem` the SQP form, `search` what the global phase reads); the solvers are
+//! (`problem`: the SQP form, `solve::sqp::SmoothProblem`; `search`: what the global phase reads,
+//! `solve::problem::GlobalProblem`); the solvers are
 //! `solve`'s, generic over the problem: a seeded global phase, by default the multi-start of the
 //! local method from the starting design and screened Halton points in parallel
 //! (`solve::multistart`), or argmin's particle swarm on an exact-penalty cost followed by the local

@@ -17,7 +17,7 @@ use super::variables::{apply, Bounded, VariableAccess};
 use crate::core::scalar::Real;
 use crate::core::scalar::{gradient, seeded, Dual};
 use crate::design::ObjectiveTerm;
-use crate::solve::problem::{FirstOrder, SmoothProblem};
+use crate::solve::sqp::{FirstOrder, SmoothProblem};
 use crate::stages::cam::CamSettings;
 use nalgebra::{DMatrix, DVector};
 use std::sync::atomic::{AtomicUsize, Ordering};

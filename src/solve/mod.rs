@@ -1,7 +1,7 @@
 //! Solvers, generic over the problem (layer `solve`: above `math`, below `design`; it imports only
-//! `core`). The problem's side is two small traits (`problem`): `SmoothProblem`, the SQP method's
-//! form (objective and constraints, with exact first derivatives where the problem has them), and
-//! `GlobalProblem`, what the global phase adds (the design variables' box, a penalty cost, the lift of
+//! `core`). The problem's side is two small traits: `sqp::SmoothProblem`, the SQP method's form
+//! (objective and constraints, with exact first derivatives where the problem has them), and
+//! `problem::GlobalProblem`, what the global phase adds (the design variables' box, a penalty cost, the lift of
 //! a design point to the SQP form, restoration rows). The cam problem that implements them, and its
 //! workflow, are `optimize`'s.
 //!

@@ -11,8 +11,8 @@
 //! that, so the main problem starts inside the region where it is defined. The rows are smooth; the SQP
 //! method solves it with central differences.
 
-use super::problem::{GlobalProblem, SmoothProblem};
-use super::sqp::{self, SqpResult, SqpSettings};
+use super::problem::GlobalProblem;
+use super::sqp::{self, SmoothProblem, SqpResult, SqpSettings};
 use crate::core::tolerance::{EPIGRAPH_MAX, PHASE_ONE_DEPTH};
 
 /// The phase-one problem of a problem: its design variables and t.

@@ -1,62 +1,18 @@
 //! What the solvers read of a problem: two small traits, the problem's side of every method in this
 //! folder (as argmin's `CostFunction` and `Gradient` are its solvers'), and the progress they report.
 //!
-//! - [`SmoothProblem`], the SQP method's form (`sqp`):
-//!
-//!   ```text
-//!   minimise f(x)  subject to  g_i(x) <= 0,  lo <= x <= hi
-//!   ```
-//!
-//!   values at f64, and where the problem has them, exact first derivatives ([`FirstOrder`], e.g. from
-//!   dual numbers, `core::scalar::Dual`), else central differences.
+//! - `sqp::SmoothProblem`, the SQP method's form (`sqp/problem.rs`: objective and constraints at f64,
+//!   with exact first derivatives where the problem has them, `sqp::FirstOrder`), which `sqp` reads
+//!   alone (it imports nothing else of `solve`);
 //! - [`GlobalProblem`], what the global phase adds (`multistart`, `swarm`, `phase_one`): the design
 //!   variables, the first `design_dimension()` of x, in the box of their bounds; the point x a design
 //!   point lifts to (e.g. epigraph variables at their values); a penalty cost finite everywhere in the
 //!   box; and restoration rows, defined everywhere, that phase one drives below zero where the model is
 //!   undefined.
 
-use nalgebra::{DMatrix, DVector};
+use super::sqp::SmoothProblem;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
-
-/// A smooth constrained problem. `evaluate` returns `None` where the model is undefined (for a linkage:
-/// it does not assemble); the method then shrinks its step.
-pub trait SmoothProblem: Sync {
-    /// Number of variables.
-    fn dimension(&self) -> usize;
-    /// Lower and upper bounds of the variables.
-    fn bounds(&self) -> (Vec<f64>, Vec<f64>);
-    /// Objective and constraint values g (feasible where every g_i <= 0).
-    fn evaluate(&self, x: &[f64]) -> Option<(f64, Vec<f64>)>;
-    /// Variables in which the objective and every constraint are linear (their Hessian rows are zero and
-    /// need no finite differences). Default: none.
-    fn linear_variables(&self) -> Vec<bool> {
-        vec![false; self.dimension()]
-    }
-    /// Whether `first_order` gives the exact first derivatives (one evaluation a linearisation instead
-    /// of 1 + 2n by central differences). Default: no.
-    fn has_derivatives(&self) -> bool {
-        false
-    }
-    /// The values at `x` with their exact first derivatives (`None` where the model is undefined);
-    /// called only when `has_derivatives`.
-    fn first_order(&self, _x: &[f64]) -> Option<FirstOrder> {
-        None
-    }
-}
-
-/// A problem's values at one point with their exact first derivatives.
-#[derive(Debug, Clone)]
-pub struct FirstOrder {
-    /// Objective value f.
-    pub f: f64,
-    /// Constraint values g.
-    pub g: Vec<f64>,
-    /// Gradient of f.
-    pub grad: DVector<f64>,
-    /// Jacobian of g (one row per constraint).
-    pub jac: DMatrix<f64>,
-}
 
 /// A smooth problem the global phase searches: over its design variables xi, the first
 /// `design_dimension()` of the SQP form's variables, in the box of their bounds (`bounds()`).

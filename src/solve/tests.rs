@@ -13,8 +13,8 @@
 
 use super::multistart::{from_multistart, halton_starts, multistart, run_from};
 use super::phase_one::restore;
-use super::problem::{FirstOrder, GlobalProblem, SearchProgress, SmoothProblem};
-use super::sqp::{self, SqpSettings, SqpStop};
+use super::problem::{GlobalProblem, SearchProgress};
+use super::sqp::{self, FirstOrder, SmoothProblem, SqpSettings, SqpStop};
 use super::swarm::{local_after_swarm, particle_swarm, SwarmSettings};
 use crate::core::scalar::{gradient, seeded, Dual, Real};
 use nalgebra::{DMatrix, DVector};

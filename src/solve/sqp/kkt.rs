@@ -3,8 +3,8 @@
 
 use super::linearization::{lagrangian_gradient, Linearization};
 use super::method::Sqp;
+use super::SmoothProblem;
 use super::SqpSettings;
-use crate::solve::problem::SmoothProblem;
 
 /// Total violation sum max(0, g_i).
 pub(super) fn violation(g: &[f64]) -> f64 {

@@ -6,7 +6,7 @@
 use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
 
-use crate::solve::problem::SmoothProblem;
+use super::SmoothProblem;
 
 /// The problem at one point: objective f and constraints g with the gradient of f and the Jacobian of g.
 #[derive(Clone)]

@@ -8,8 +8,8 @@ use super::kkt::max_violation;
 use super::linearization::{
     damped_bfgs, lagrangian_gradient, lagrangian_hessian, linearize, Linearization,
 };
+use super::SmoothProblem;
 use super::{HessianModel, SqpIterate, SqpResult, SqpSettings, SqpStop};
-use crate::solve::problem::SmoothProblem;
 
 /// Runs the SQP method from `x0`.
 pub fn solve<P: SmoothProblem>(problem: &P, x0: &[f64], settings: &SqpSettings) -> SqpResult {

@@ -31,13 +31,15 @@
 //! Files: `method` (`solve` and the iteration), `result` (what a run returns), `settings` (validated
 //! constants), and the iteration's steps: `linearization` (values, derivatives, the Hessian model),
 //! `subproblem` with its two QP solvers (`dual_qp`: Goldfarb-Idnani; `elastic_qp`: clarabel), `kkt`,
-//! `trust_region`. The problem's side is `solve::problem::SmoothProblem`.
+//! `trust_region`; the problem's side, `problem` (`SmoothProblem`, `FirstOrder`). It imports nothing
+//! of `solve` but itself.
 
 mod dual_qp;
 mod elastic_qp;
 mod kkt;
 mod linearization;
 mod method;
+mod problem;
 mod result;
 mod settings;
 mod subproblem;
@@ -47,5 +49,6 @@ mod trust_region;
 mod tests;
 
 pub use method::solve;
+pub use problem::{FirstOrder, SmoothProblem};
 pub use result::{SqpIterate, SqpResult, SqpStop};
 pub use settings::{HessianModel, SqpSettings, SqpSettingsError};

@@ -20,7 +20,7 @@ use super::dual_qp::{solve_dual_qp, Constraints};
 use super::elastic_qp::elastic_subproblem;
 use super::kkt::max_violation;
 use super::method::Sqp;
-use crate::solve::problem::SmoothProblem;
+use super::SmoothProblem;
 
 /// A solution of the subproblem.
 pub(super) struct QpStep {

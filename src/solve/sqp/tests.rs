@@ -1,7 +1,6 @@
 //! Tests of the SQP method on small problems with known solutions.
 
 use super::*;
-use crate::solve::problem::SmoothProblem;
 
 /// Powell's example of the Maratos effect (Nocedal & Wright, Example 15.4): min 2 (x^2 + y^2 - 1) - x
 /// on the unit circle (two inequalities), optimum (1, 0), multiplier of the circle 3/2. Started on the

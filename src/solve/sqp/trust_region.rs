@@ -7,7 +7,7 @@ use nalgebra::DVector;
 use super::kkt::violation;
 use super::linearization::linearize;
 use super::method::Sqp;
-use crate::solve::problem::SmoothProblem;
+use super::SmoothProblem;
 
 /// The penalty function at the current point and the decrease its model predicts along a step.
 #[derive(Debug, Clone, Copy)]
