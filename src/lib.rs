@@ -9,10 +9,11 @@
 //! io         bounded input reads; atomic writes and run folders; SVG charts
 //! math       gait fits (rustfft, clarabel), linkage kinematics (nalgebra), strength formulas, the
 //!            walking dynamics' engine, force-plate recordings
+//! solve      solvers generic over the problem: SQP (dual QP, clarabel), multi-start, swarm, phase one
 //! design     design file: parse, validate, resolve to SI
 //! stages     a design's trajectories, the PGO walked (its loads), cams and drive checks; one analysis
 //! study      a given cam with changed links: step length, four-bar drive, tolerances
-//! optimize   link lengths: the cam problem, roller choice, Pareto, the optimized design
+//! optimize   link lengths: the cam problem (solve's traits), roller choice, Pareto, the optimized design
 //! export     manufacturing drawings: DXF, SVG, CSV of the cams; interchange files
 //! render     what people read: text, CSV and JSON tables, SVG charts, report.html (minijinja)
 //! jobs       one function per command: run (the main job), cam, check, export, optimize, study, ...
@@ -38,6 +39,7 @@ pub mod jobs;
 pub mod math;
 pub mod optimize;
 pub mod render;
+pub mod solve;
 pub mod stages;
 pub mod study;
 
