@@ -65,7 +65,7 @@ fn sqp_from_start(problem: &CamProblem, xi0: &[f64]) -> SqpResult {
 /// Prints the evaluation counts, the phase times and the SQP-from-start result once.
 fn report(design: &Design, traj: &HipTrajectories, spec: &OptimizeSpec, limits: &LoadLimits) {
     let o = optimize(design, traj, spec, limits, no_progress()).expect("optimize runs");
-    let value = |v: &gaitcam::optimize::report::VariableValue| {
+    let value = |v: &gaitcam::optimize::outcome::VariableValue| {
         format!("{} {:.9} mm", v.name, 1e3 * v.value_si)
     };
     let vars: Vec<String> = o.optimum.variables.iter().map(value).collect();

@@ -2,8 +2,8 @@
 //! scaled by the starting design's values, and the starting point; and the starting design's report
 //! under the same problem (`evaluate_start`).
 
+use super::outcome::{self, CandidateReport};
 use super::problem::CamProblem;
-use super::report::{self, CandidateReport};
 use super::samples;
 use super::variables::VariableAccess;
 use super::{joint, LoadLimits, OptimizeError, OptimizeSpec};
@@ -70,5 +70,5 @@ pub fn evaluate_start(
     limits: &LoadLimits,
 ) -> Result<CandidateReport, OptimizeError> {
     let (problem, xi0) = build_problem(design, spec, limits, traj)?;
-    Ok(report::candidate(&problem, &xi0))
+    Ok(outcome::candidate(&problem, &xi0))
 }

@@ -10,7 +10,7 @@
 //! (`solve::multistart`), or argmin's particle swarm on an exact-penalty cost followed by the local
 //! method (`solve::swarm`); the local method is a trust-region SQP method with exact first
 //! derivatives, damped BFGS and a dual active-set QP subproblem (`solve::sqp`), converging to a KKT
-//! point; the result reports its feasibility and optimality residuals (`report`). `run` runs them on
+//! point; the result reports its feasibility and optimality residuals (`outcome`). `run` runs them on
 //! a design's cam. Neighbouring problems (a Pareto front's points, the later rollers of a roller
 //! choice) start from a neighbour's optimum instead (`continuation`). The optimized design is then
 //! re-checked by the full synthesis (`recheck`).
@@ -27,10 +27,10 @@ mod error;
 pub mod evaluate;
 pub mod joint;
 pub mod limits;
+pub mod outcome;
 pub mod pareto;
 pub mod problem;
 pub mod recheck;
-pub mod report;
 pub mod roller;
 mod run;
 pub mod samples;
@@ -48,7 +48,7 @@ pub use build::{build_problem, evaluate_start};
 pub use error::OptimizeError;
 pub use evaluate::{ContactLimit, Group, LoadLimits};
 pub use limits::{limits_from_checks, limits_of};
-pub use report::{CandidateReport, OptimizeOutcome, Status};
+pub use outcome::{CandidateReport, OptimizeOutcome, Status};
 pub use run::{optimize, Progress};
 pub use spec::OptimizeSpec;
 pub use variables::{Bounded, VariableAccess};

@@ -3,8 +3,8 @@
 //! local SQP method (`solve::sqp`), and the outcome's report (`report`); with its progress.
 
 use super::build::build_problem;
+use super::outcome::{self, OptimizeOutcome};
 use super::problem::CamProblem;
-use super::report::{self, OptimizeOutcome};
 use super::{LoadLimits, OptimizeError, OptimizeSpec};
 use crate::design::Design;
 use crate::design::GlobalMethod;
@@ -93,7 +93,7 @@ pub(crate) fn outcome_of_runs(
         progress(Progress::Local { start: *k });
     }
     let evaluations = problem.evaluations();
-    report::build(
+    outcome::build(
         problem,
         design,
         spec,
@@ -132,7 +132,7 @@ pub fn optimize(
     let global = swarm::particle_swarm(&problem, swarm_settings, search.clone())?;
     let runs = swarm::local_after_swarm(&problem, &xi0, &global, &settings, tol, &*search);
     let evaluations = problem.evaluations();
-    report::build(&problem, design, spec, &xi0, &global, runs, evaluations)
+    outcome::build(&problem, design, spec, &xi0, &global, runs, evaluations)
 }
 
 #[cfg(test)]

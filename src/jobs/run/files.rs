@@ -232,11 +232,11 @@ pub(super) fn optimize_files(
     });
     out.push(OutputFile {
         name: "optimize_history.csv".into(),
-        bytes: crate::optimize::report::history_csv(outcome).into_bytes(),
+        bytes: crate::optimize::outcome::history_csv(outcome).into_bytes(),
     });
     out.push(OutputFile {
         name: "optimize_convergence.svg".into(),
-        bytes: crate::io::plot::render_svg_stack(&crate::optimize::report::history_charts(
+        bytes: crate::io::plot::render_svg_stack(&crate::optimize::outcome::history_charts(
             outcome,
             &design.name,
         ))?
