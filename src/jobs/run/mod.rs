@@ -16,6 +16,7 @@ use crate::io::output::{
     check_folder_target, check_replaceable, refuse_inputs_inside, replace_folder, OutputFile,
     WriteError,
 };
+use crate::render::html::WhyNotMade;
 use crate::stages::analysis::{Analysis, AnalysisError, LoadStage};
 use crate::stages::cam::CamStage;
 use crate::stages::trajectory::HipTrajectories;
@@ -270,8 +271,6 @@ pub fn run(
 
     progress("writing the report");
     // The report shows a study that was not made by its reason.
-    let pareto = studies.pareto.clone().map_err(|e| e.to_string());
-    let step_length = studies.step_length.clone().map_err(|e| e.to_string());
     let source_name = Path::new(&source.name)
         .file_name()
         .map_or_else(|| source.name.clone(), |n| n.to_string_lossy().into_owned());
@@ -281,8 +280,8 @@ pub fn run(
         analysis: &analysis,
         dynamics: Some(&dynamics),
         optimizer: Some((&optimizer.optimized, &optimizer.recheck)),
-        pareto: Some(&pareto),
-        step_length: Some(&step_length),
+        pareto: Some(studies.pareto.as_deref().map_err(|e| e as WhyNotMade)),
+        step_length: Some(studies.step_length.as_ref().map_err(|e| e as WhyNotMade)),
         drawings_error: drawings_error.as_deref(),
         files: &outputs,
         stage_summaries: &summaries,

@@ -16,7 +16,7 @@ pub mod verdict;
 mod view;
 
 pub use hints::what_to_change;
-pub use page::{render, report_html, ReportError, ReportInput, REPORT_FILE};
+pub use page::{render, report_html, ReportError, ReportInput, WhyNotMade, REPORT_FILE};
 pub use view::{CheckLine, ReportView, StudyView};
 
 #[cfg(test)]

@@ -11,6 +11,9 @@ use crate::optimize::roller::Optimized;
 use crate::stages::analysis::Analysis;
 use crate::study::StepLengthStudy;
 
+/// Why a study of the run was not made: the run's own error, shown by its message.
+pub type WhyNotMade<'a> = &'a (dyn std::error::Error + Send + Sync);
+
 /// The report's file name in a run folder.
 pub const REPORT_FILE: &str = "report.html";
 
@@ -32,10 +35,10 @@ pub struct ReportInput<'a> {
     pub optimizer: Option<(&'a Optimized, &'a Recheck)>,
     /// The optimizer's Pareto front (`optimize_pareto.json`), or why it could not be made; `None` when
     /// the run did not ask for it.
-    pub pareto: Option<&'a Result<Vec<ParetoPoint>, String>>,
+    pub pareto: Option<Result<&'a [ParetoPoint], WhyNotMade<'a>>>,
     /// The step-length study (`step_length.json`), or why it could not be made; `None` when the run did
     /// not ask for it.
-    pub step_length: Option<&'a Result<StepLengthStudy, String>>,
+    pub step_length: Option<Result<&'a StepLengthStudy, WhyNotMade<'a>>>,
     /// Why the cam drawings could not be made, if so.
     pub drawings_error: Option<&'a str>,
     /// The files the run writes besides the report, in order (their SVG charts are embedded).

@@ -2,6 +2,7 @@
 //! same values the run serialises to `optimize_pareto.json` and `step_length.json`, every number in its
 //! display unit ([`crate::core::units::DisplayUnit`]: mm, kN, deg), with the charts the run wrote.
 
+use super::page::WhyNotMade;
 use super::view::{chart, row, StudyView};
 use crate::core::legs::Leg;
 use crate::core::units::{display, DisplayUnit};
@@ -43,10 +44,13 @@ fn yes(b: bool) -> String {
 }
 
 /// The Pareto front: one row per design, from the smallest cam to the least follower force.
-pub fn pareto_view(front: &Result<Vec<ParetoPoint>, String>, files: &[OutputFile]) -> StudyView {
+pub fn pareto_view(
+    front: Result<&[ParetoPoint], WhyNotMade<'_>>,
+    files: &[OutputFile],
+) -> StudyView {
     let front = match front {
         Ok(f) => f,
-        Err(e) => return not_made(e, PARETO_JSON),
+        Err(e) => return not_made(&e.to_string(), PARETO_JSON),
     };
     let names: Vec<&str> = front
         .first()
@@ -110,13 +114,13 @@ fn joint_cells<'a>(
 /// design with a knee cam also both knees' figures and the knee-flexed step length (after the hip's
 /// columns, so a hip-only design's table is unchanged).
 pub fn step_length_view(
-    study: &Result<StepLengthStudy, String>,
+    study: Result<&StepLengthStudy, WhyNotMade<'_>>,
     files: &[OutputFile],
     walk: Option<&crate::math::dynamics::Simulation>,
 ) -> StudyView {
     let s = match study {
         Ok(s) => s,
-        Err(e) => return not_made(e, STEP_LENGTH_JSON),
+        Err(e) => return not_made(&e.to_string(), STEP_LENGTH_JSON),
     };
     let legs: Vec<_> = s.design_legs.iter().map(|l| l.leg).collect();
     // Each leg's range and angle at heel strike of one joint (`joint_cells`): its headings.
