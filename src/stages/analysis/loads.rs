@@ -133,7 +133,7 @@ impl LoadStage {
 /// A walk's histories by leg: they come in the order of its model's `leg_names`, the first its data leg.
 fn walk_loads(walk: &Simulation, histories: [LoadHistory; 2]) -> LegLoads {
     let first = Leg::from_name(walk.model.leg_names[0])
-        .expect("the walking model names its legs by Leg::name (dynamics::simulate)");
+        .expect("the walking model names its legs by Leg::name (stages::walk::walking_model)");
     LegLoads::of_first_and_other(first, histories)
 }
 
