@@ -1,4 +1,5 @@
-//! The check record: what a check is (value, limit, sense, margin), why one was not evaluated, a list of them.
+//! The check record: what a check is (value, limit, sense, margin), why one was not evaluated, a
+//! list of them.
 
 use serde::Serialize;
 

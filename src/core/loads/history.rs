@@ -1,4 +1,5 @@
-//! The load history of one stride (the joint moment, the follower force) and its reading from a CSV table.
+//! The load history of one stride (the joint moment, the follower force) and its reading from a CSV
+//! table.
 
 use serde::Serialize;
 

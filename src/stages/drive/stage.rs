@@ -1,4 +1,5 @@
-//! The drive stage: a design's cams turned into the strength module's states and input, both legs' strength and drive checks.
+//! The drive stage: a design's cams turned into the strength module's states and input, both legs'
+//! strength and drive checks.
 
 use crate::core::legs::{Joint, Leg, LegMap};
 use crate::core::loads::{LegLoads, LoadHistory};
