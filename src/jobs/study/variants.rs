@@ -1,5 +1,5 @@
 //! `gaitcam study variants` (the study's PGO variants walked side by side) and `gaitcam study release`
-//! (the foot release's start and duration swept), from `dynamics::variants`.
+//! (the foot release's start and duration swept), from `stages::walk::variants`.
 
 use super::failure::StudyJobError;
 use crate::design::Design;
