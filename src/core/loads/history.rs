@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use crate::core::legs::{Leg, LegMap};
+use crate::core::legs::{Joint, Leg, LegMap};
 use crate::core::tolerance;
 
 /// Bad load data (a field out of range, a malformed hip-moment CSV).
@@ -84,11 +84,11 @@ pub enum LoadSource {
     Simulated {
         /// The PGO variant walked (`dynamics::settings::Variant::name`).
         variant: &'static str,
-        /// The leg ("right" or "left").
-        leg: &'static str,
-        /// The joint whose moment it is ("hip" or "knee"); left out of the JSON for the hip.
+        /// The leg (serialised "right" or "left").
+        leg: Leg,
+        /// The joint whose moment it is (serialised "hip" or "knee"); left out of the JSON for the hip.
         #[serde(skip_serializing_if = "is_hip")]
-        joint: &'static str,
+        joint: Joint,
         /// Start of the simulated stride the samples come from, s.
         from_s: f64,
         /// End of that stride, s.
@@ -96,17 +96,17 @@ pub enum LoadSource {
     },
 }
 
-fn is_hip(joint: &&'static str) -> bool {
-    *joint == "hip"
+fn is_hip(joint: &Joint) -> bool {
+    *joint == Joint::Hip
 }
 
 impl LoadSource {
-    /// The joint whose moment the history holds: "hip", or "knee" for a knee cam's.
-    pub fn joint(&self) -> &'static str {
+    /// The joint whose moment the history holds: the hip, or the knee for a knee cam's.
+    pub fn joint(&self) -> Joint {
         match self {
-            LoadSource::Simulated { joint, .. } => joint,
-            LoadSource::LoadCaseKneeEnvelope => "knee",
-            _ => "hip",
+            LoadSource::Simulated { joint, .. } => *joint,
+            LoadSource::LoadCaseKneeEnvelope => Joint::Knee,
+            _ => Joint::Hip,
         }
     }
 
@@ -136,7 +136,9 @@ impl std::fmt::Display for LoadSource {
                 to_s,
             } => write!(
                 f,
-                "the walking dynamics of the {variant} PGO ({leg} {joint} joint moment, stride from {from_s:.3} s to {to_s:.3} s)"
+                "the walking dynamics of the {variant} PGO ({leg} {joint} joint moment, stride from {from_s:.3} s to {to_s:.3} s)",
+                leg = leg.name(),
+                joint = joint.name()
             ),
         }
     }

@@ -9,6 +9,7 @@
 
 use super::inverse::Sample;
 use super::model::WalkingModel;
+use crate::core::legs::Leg;
 use serde::Serialize;
 
 /// A contact interval at least this fraction of the stride long is a main contact (stance lasts about 60 %
@@ -21,8 +22,8 @@ pub const EDGE_STANCE_LOAD_BW: f64 = 0.2;
 /// One contact interval of one foot.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Contact {
-    /// "right" or "left".
-    pub leg: &'static str,
+    /// The foot (serialised "right" or "left").
+    pub leg: Leg,
     /// Start, s.
     pub start_s: f64,
     /// End, s.
@@ -45,9 +46,9 @@ pub struct Contact {
 /// Moments and powers of one joint of one leg over the steady window.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct JointFigures {
-    /// "right" or "left".
-    pub leg: &'static str,
-    /// "hip", "knee" or "ankle".
+    /// The leg (serialised "right" or "left").
+    pub leg: Leg,
+    /// "hip", "knee" or "ankle" (the ankle is no cam's [`crate::core::legs::Joint`]).
     pub joint: &'static str,
     /// Largest |moment|, N*m.
     pub moment_peak_n_m: f64,
@@ -236,7 +237,7 @@ pub fn contacts(model: &WalkingModel, samples: &[Sample], from: usize, l: usize)
         let run = &samples[start..i];
         let f = |s: &Sample| s.legs[l].ground_force_n;
         out.push(Contact {
-            leg: model.leg_names[l],
+            leg: model.leg_order[l],
             start_s: samples[start].t_s,
             end_s: samples[i.min(samples.len() - 1)].t_s,
             peak_vertical_force_n: run.iter().map(|s| f(s).y).fold(0.0, f64::max),
@@ -265,10 +266,10 @@ fn mean(v: impl IntoIterator<Item = f64>) -> f64 {
 /// Joint names in the order of [`super::inverse::LegLoads::moments_n_m`].
 pub const JOINTS: [&str; 3] = ["hip", "knee", "ankle"];
 
-/// Moments and powers of every joint over `steady`, the legs named by `leg_names`.
-pub fn joint_figures(leg_names: [&'static str; 2], steady: &[Sample]) -> Vec<JointFigures> {
+/// Moments and powers of every joint over `steady`, sample leg `l` being `leg_order[l]`.
+pub fn joint_figures(leg_order: [Leg; 2], steady: &[Sample]) -> Vec<JointFigures> {
     let mut out = Vec::new();
-    for (l, leg) in leg_names.into_iter().enumerate() {
+    for (l, leg) in leg_order.into_iter().enumerate() {
         for (j, joint) in JOINTS.iter().enumerate() {
             let m = || steady.iter().map(|s| s.legs[l].moments_n_m[j]);
             let p = || steady.iter().map(|s| s.legs[l].powers_w[j]);
@@ -341,7 +342,7 @@ pub fn figures(
     };
     let mut steps = Vec::new();
     let mut strides = Vec::new();
-    for (l, leg) in model.leg_names.into_iter().enumerate() {
+    for (l, leg) in model.leg_order.into_iter().enumerate() {
         let own: Vec<&Contact> = stances.iter().filter(|c| c.leg == leg).collect();
         for c in &own {
             if let Some(s) = at(c.start_s) {
@@ -360,11 +361,11 @@ pub fn figures(
     let in_main = |t: f64, l: usize| {
         main_any
             .iter()
-            .any(|c| c.leg == model.leg_names[l] && c.start_s <= t && t <= c.end_s)
+            .any(|c| c.leg == model.leg_order[l] && c.start_s <= t && t <= c.end_s)
     };
     let double = 100.0
         * mean(stances.iter().map(|c| {
-            let other = if c.leg == model.leg_names[0] { 1 } else { 0 };
+            let other = if c.leg == model.leg_order[0] { 1 } else { 0 };
             steady
                 .iter()
                 .filter(|s| s.t_s >= c.start_s && s.t_s < c.end_s && in_main(s.t_s, other))
@@ -421,7 +422,7 @@ pub fn figures(
             ),
         });
     }
-    let joints = joint_figures(model.leg_names, steady);
+    let joints = joint_figures(model.leg_order, steady);
     let peak = |j: &str| {
         joints
             .iter()
@@ -486,8 +487,8 @@ pub fn figures(
 /// foot's stances) in the steady window, m; negative when the sole touches the ground there.
 pub fn min_swing_clearance_m(sim: &super::Simulation) -> f64 {
     let mut least = f64::INFINITY;
-    for (l, leg) in sim.model.leg_names.iter().enumerate() {
-        let own: Vec<&Contact> = sim.stances.iter().filter(|c| c.leg == *leg).collect();
+    for (l, leg) in sim.model.leg_order.into_iter().enumerate() {
+        let own: Vec<&Contact> = sim.stances.iter().filter(|c| c.leg == leg).collect();
         for w in own.windows(2) {
             let (a, b) = (w[0].end_s, w[1].start_s);
             let (a, b) = (a + 0.1 * (b - a), b - 0.1 * (b - a));

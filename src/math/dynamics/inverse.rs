@@ -54,7 +54,7 @@ pub struct Sample {
     pub com_m: V2,
     /// Both legs' poses relative to the hip.
     pub poses: [LegPose; 2],
-    /// Both legs' loads, in the order of [`super::model::WalkingModel::leg_names`].
+    /// Both legs' loads, in the order of [`super::model::WalkingModel::leg_order`].
     pub legs: [LegLoads; 2],
     /// Balance (torso constraint) torque, N*m, counter-clockwise on the upper body.
     pub balance_torque_n_m: f64,

@@ -12,6 +12,7 @@ use super::body::Body;
 use super::contact::{friction, normal_force};
 use super::motion::{leg_pose, sole_points, Kinematic, LegPose, LegSeries, SoleShift};
 use super::settings::{FrictionLaw, Orthosis, Sole, Variant};
+use crate::core::legs::Leg;
 use crate::core::scalar::V2;
 use crate::core::units::STANDARD_GRAVITY_M_PER_S2;
 use serde::Serialize;
@@ -21,9 +22,9 @@ use serde::Serialize;
 pub struct WalkingModel {
     /// The scaled body.
     pub body: Body,
-    /// Names of the two legs, index 0 the data as given (the trajectory's `data-leg`), 1 the other.
-    pub leg_names: [&'static str; 2],
-    /// Joint angle series of the two legs, in the order of `leg_names`.
+    /// The two legs, index 0 the data as given (the trajectory's `data-leg`), 1 the other.
+    pub leg_order: [Leg; 2],
+    /// Joint angle series of the two legs, in the order of `leg_order`.
     pub legs: [LegSeries; 2],
     /// Stride fraction at which each leg's gait data start (its heel strike in the data): 0 for the
     /// data leg, the opposite-leg shift for the other.

@@ -7,6 +7,7 @@ use super::integrate::{integrate, Divergence};
 use super::inverse::{sample, Sample};
 use super::model::WalkingModel;
 use super::settings::{DynamicsSettings, FrictionLaw, Integrator};
+use crate::core::legs::Leg;
 use serde::Serialize;
 
 /// The study's window from rest.
@@ -88,8 +89,8 @@ pub enum NotWalking {
     /// The run ended, but a foot made no stance (a ground contact of at least
     /// [`figures::MAIN_CONTACT_FRACTION`] of the stride wholly inside the steady window).
     NoStance {
-        /// The foot without a stance.
-        leg: &'static str,
+        /// The foot without a stance (serialised "right" or "left").
+        leg: Leg,
         /// The steady window, s.
         from_s: f64,
         /// Its end, s.
@@ -120,7 +121,8 @@ impl std::fmt::Display for NotWalking {
                 ..
             } => write!(
                 f,
-                "the walk yields no stance: the {leg} foot never leaves the ground from t = {from_s:.3} to {to_s:.3} s (the strides after the first); the body sinks onto its soles instead of walking (a sole too soft for the body's weight?)"
+                "the walk yields no stance: the {leg} foot never leaves the ground from t = {from_s:.3} to {to_s:.3} s (the strides after the first); the body sinks onto its soles instead of walking (a sole too soft for the body's weight?)",
+                leg = leg.name()
             ),
             NotWalking::NoStance {
                 leg,
@@ -132,7 +134,8 @@ impl std::fmt::Display for NotWalking {
             } => write!(
                 f,
                 "the walk yields no stance: the {leg} foot's longest ground contact from t = {from_s:.3} to {to_s:.3} s (the strides after the first) lasts {longest_contact_s:.3} s, less than a stance ({stance_min_s:.3} s, {:.0} % of the stride); the body bounces or slides instead of walking",
-                100.0 * figures::MAIN_CONTACT_FRACTION
+                100.0 * figures::MAIN_CONTACT_FRACTION,
+                leg = leg.name()
             ),
             NotWalking::NotFinite { figure } => write!(
                 f,
@@ -157,7 +160,7 @@ fn not_walking(model: &WalkingModel, sim: &Simulation, duration_s: f64) -> Optio
         .iter()
         .position(|s| s.t_s >= model.stride_s - 1e-12)
         .unwrap_or(sim.samples.len());
-    for (l, leg) in model.leg_names.into_iter().enumerate() {
+    for (l, leg) in model.leg_order.into_iter().enumerate() {
         if sim.stances.iter().any(|c| c.leg == leg) {
             continue;
         }

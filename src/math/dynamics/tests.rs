@@ -7,6 +7,7 @@ use super::model::{HipState, WalkingModel};
 use super::motion::LegSeries;
 use super::settings::{ContactPoint, DynamicsSettings, FrictionLaw, Sole};
 use super::*;
+use crate::core::legs::Leg;
 use crate::core::units::STANDARD_GRAVITY_M_PER_S2 as G;
 use crate::design::{load_design, Design, DesignSource};
 use crate::math::gait::FourierSeries;
@@ -51,7 +52,7 @@ fn standing_point_mass(c: ContactPoint) -> WalkingModel {
     };
     WalkingModel {
         body: body::hanavan_body(73.5, 1.755).unwrap(),
-        leg_names: ["left", "right"],
+        leg_order: [Leg::Left, Leg::Right],
         legs: [leg(), leg()],
         leg_phase: [0.0, 0.5],
         sole: Sole {

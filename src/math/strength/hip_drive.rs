@@ -75,7 +75,7 @@ pub(super) fn peak_by(phases: &[PhaseLoads], value: impl Fn(&PhaseLoads) -> f64)
 }
 
 fn load_basis(loads: &LoadHistory) -> String {
-    let joint = loads.source.joint();
+    let joint = loads.source.joint().name();
     let how = match &loads.moment {
         JointMoment::Envelope { peak_n_m } => format!(
             "{joint} moment envelope: |M| = {peak_n_m} N*m applied at every phase (no {joint}-moment curve given); \

@@ -1,6 +1,7 @@
 //! SVG charts of a run: ground forces against Winter's measured curves, the contact timeline, joint moments
 //! and powers, the centre-of-mass path and a stick figure of one stride.
 
+use crate::core::legs::Leg;
 use crate::io::plot::{render_svg, Chart, PlotError, Series};
 use crate::math::dynamics::figures::{winter_grf, JOINTS};
 use crate::math::dynamics::inverse::Sample;
@@ -53,7 +54,7 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
         let mut series: Vec<Series> = (0..2)
             .map(|l| {
                 Series::line(
-                    format!("{} foot, gaitcam", sim.model.leg_names[l]),
+                    format!("{} foot, gaitcam", sim.model.leg_order[l].name()),
                     per_leg(sim, l, |s| s.legs[l].ground_force_n[pick] / weight),
                 )
             })
@@ -78,20 +79,20 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
                list: &[crate::math::dynamics::figures::Contact]|
      -> Vec<(f64, f64)> {
         list.iter()
-            .filter(|c| c.leg == sim.model.leg_names[leg])
+            .filter(|c| c.leg == sim.model.leg_order[leg])
             .flat_map(|c| [(c.start_s, level), (c.end_s, level)])
             .collect()
     };
     let mut series = Vec::new();
-    for (l, leg) in sim.model.leg_names.iter().enumerate() {
+    for (l, leg) in sim.model.leg_order.into_iter().enumerate() {
         let level = 2.0 - l as f64;
         series.push(Series::segments(
-            format!("{leg} stance"),
+            format!("{} stance", leg.name()),
             bar(l, level, &sim.stances),
         ));
-        if sim.stances.iter().chain(&sim.scuffs).any(|c| c.leg == *leg) {
+        if sim.stances.iter().chain(&sim.scuffs).any(|c| c.leg == leg) {
             series.push(Series::segments(
-                format!("{leg} scuffs"),
+                format!("{} scuffs", leg.name()),
                 bar(l, level - 0.2, &sim.scuffs),
             ));
         }
@@ -101,7 +102,8 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
         render_svg(&Chart {
             title: format!(
                 "{design}: contact timeline (steady strides; 2 = {}, 1 = {})",
-                sim.model.leg_names[0], sim.model.leg_names[1]
+                sim.model.leg_order[0].name(),
+                sim.model.leg_order[1].name()
             ),
             x_label: "time (s)".into(),
             y_label: "foot".into(),
@@ -119,7 +121,7 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
         ("joint_powers.svg", "joint powers", "power (W)", false),
     ] {
         let mut series = Vec::new();
-        for (l, leg) in sim.model.leg_names.iter().enumerate() {
+        for (l, leg) in sim.model.leg_order.map(Leg::name).into_iter().enumerate() {
             for (j, joint) in JOINTS.iter().enumerate() {
                 series.push(Series::line(
                     format!("{leg} {joint}"),
@@ -205,8 +207,8 @@ pub fn charts(design: &str, sim: &Simulation) -> Result<Vec<(String, String)>, P
             ),
             y_label: "height (m)".into(),
             series: vec![
-                Series::segments(format!("{} leg", sim.model.leg_names[0]), given),
-                Series::segments(format!("{} leg", sim.model.leg_names[1]), other),
+                Series::segments(format!("{} leg", sim.model.leg_order[0].name()), given),
+                Series::segments(format!("{} leg", sim.model.leg_order[1].name()), other),
                 Series::line("ground", vec![(-0.6, 0.0), (x_end + 0.6, 0.0)]),
             ],
             equal_aspect: true,

@@ -2,6 +2,7 @@
 //! CSV (one row per output sample, fixed precision) and the text table with the study's and the measured
 //! figures beside gaitcam's.
 
+use crate::core::legs::Leg;
 use crate::math::dynamics::figures::{Contact, Figures, JointFigures};
 use crate::math::dynamics::settings::{ContactPoint, FrictionLaw};
 use crate::math::dynamics::{FrictionRun, Simulation, StudyWindow};
@@ -286,13 +287,13 @@ pub fn json<'a>(design: &'a str, sim: &'a Simulation) -> DynamicsJson<'a> {
 pub fn csv(sim: &Simulation) -> String {
     let mut out =
         String::from("t_s,stride,hip_x_m,hip_y_m,hip_vx_m_per_s,hip_vy_m_per_s,com_x_m,com_y_m");
-    for leg in sim.model.leg_names {
+    for leg in sim.model.leg_order.map(Leg::name) {
         let _ = write!(
             out,
             ",{leg}_fx_n,{leg}_fy_n,{leg}_cop_x_m,{leg}_penetration_m"
         );
     }
-    for leg in sim.model.leg_names {
+    for leg in sim.model.leg_order.map(Leg::name) {
         for j in crate::math::dynamics::figures::JOINTS {
             let _ = write!(out, ",{leg}_{j}_deg");
         }
@@ -463,7 +464,7 @@ pub fn text(design: &str, sim: &Simulation) -> String {
         let _ = writeln!(
             out,
             "{:<6} {:<6} {:>14.1} {:>14.1} {:>12.1} {:>12.1}",
-            j.leg,
+            j.leg.name(),
             j.joint,
             j.moment_peak_n_m,
             j.moment_mean_abs_n_m,

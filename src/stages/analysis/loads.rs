@@ -130,11 +130,9 @@ impl LoadStage {
     }
 }
 
-/// A walk's histories by leg: they come in the order of its model's `leg_names`, the first its data leg.
+/// A walk's histories by leg: they come in the order of its model's `leg_order`, the first its data leg.
 fn walk_loads(walk: &Simulation, histories: [LoadHistory; 2]) -> LegLoads {
-    let first = Leg::from_name(walk.model.leg_names[0])
-        .expect("the walking model names its legs by Leg::name (stages::walk::walking_model)");
-    LegLoads::of_first_and_other(first, histories)
+    LegLoads::of_first_and_other(walk.model.leg_order[0], histories)
 }
 
 /// The load case's history for both legs. A curve is given in the data leg's cycle (0 at its heel
@@ -279,7 +277,7 @@ pub fn release_test_force_check(design: &Design, loads: &LoadStage) -> Option<Ch
 
 /// "loads, <label>: <source>: peak <joint> moment M N*m[, peak <joint> power P W]".
 fn moment_line(label: &str, h: &LoadHistory) -> String {
-    let joint = h.source.joint();
+    let joint = h.source.joint().name();
     format!(
         "loads, {label}: {}: peak {joint} moment {:.1} N*m{}",
         h.source,

@@ -3,7 +3,7 @@
 //! case's knee moment, and the hip's checks with and without the knee cam.
 
 use super::*;
-use crate::core::legs::Leg;
+use crate::core::legs::{Joint, Leg};
 use crate::design::Design;
 use crate::design::{load_design, DesignSource};
 use crate::math::strength::load_path::{drive_moment_n_m, normal_force_magnitude_n};
@@ -55,7 +55,7 @@ fn the_knee_follower_force_does_the_knee_moments_work() {
     for cam in &cams.legs {
         let r = &stage.knee[cam.leg];
         let history = loads.of(cam.leg);
-        assert_eq!(history.source.joint(), "knee");
+        assert_eq!(history.source.joint(), Joint::Knee);
         let states = drive_states(cam, &cams.settings);
         assert_eq!(r.hip_drive.phases.len(), states.len());
         let mut largest = 0.0f64;
@@ -85,8 +85,7 @@ fn the_knee_follower_force_does_the_knee_moments_work() {
     let walk = a.loads.walk().unwrap();
     let period = d.gait.stride_period_s;
     let from = (walk.settings.strides - 1) as f64 * period;
-    for (l, name) in walk.model.leg_names.iter().enumerate() {
-        let leg = Leg::BOTH.into_iter().find(|g| g.name() == *name).unwrap();
+    for (l, leg) in walk.model.leg_order.into_iter().enumerate() {
         let traj = knee.trajectories.leg(leg);
         let moment = &loads.of(leg).moment;
         let mut compared = 0;
@@ -100,7 +99,8 @@ fn the_knee_follower_force_does_the_knee_moments_work() {
             let engine = s.legs[l].powers_w[1];
             assert!(
                 (power - engine).abs() <= 1e-6 * engine.abs().max(1.0),
-                "{name} t = {t}: {power} vs {engine}"
+                "{} t = {t}: {power} vs {engine}",
+                leg.name()
             );
             compared += 1;
         }

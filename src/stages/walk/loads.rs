@@ -15,13 +15,13 @@ use crate::core::loads::{JointMoment, LoadHistory, LoadSource, MomentSample};
 use crate::math::dynamics::inverse::Sample;
 use crate::math::dynamics::Simulation;
 
-/// The hip's loads of both legs, in the order of the model's `leg_names`, from the last simulated stride.
+/// The hip's loads of both legs, in the order of the model's `leg_order`, from the last simulated stride.
 pub fn load_histories(sim: &Simulation) -> [LoadHistory; 2] {
     joint_load_histories(sim, Joint::Hip)
 }
 
 /// One joint's loads of both legs (the hip's for the hip cam, the knee's for a knee cam), in the order of
-/// the model's `leg_names`, from the last simulated stride: the engine's moment of that joint, conjugate to
+/// the model's `leg_order`, from the last simulated stride: the engine's moment of that joint, conjugate to
 /// its flexion (`inverse`), so that M dtheta4/dt is the engine's joint power.
 pub fn joint_load_histories(sim: &Simulation, joint: Joint) -> [LoadHistory; 2] {
     let j = match joint {
@@ -53,8 +53,8 @@ pub fn joint_load_histories(sim: &Simulation, joint: Joint) -> [LoadHistory; 2] 
         LoadHistory {
             source: LoadSource::Simulated {
                 variant: sim.model.variant.name(),
-                leg: sim.model.leg_names[l],
-                joint: joint.name(),
+                leg: sim.model.leg_order[l],
+                joint,
                 from_s: from,
                 to_s: to,
             },
@@ -118,7 +118,7 @@ mod tests {
             let LoadSource::Simulated { variant, leg, .. } = h.source else {
                 panic!("simulated");
             };
-            assert_eq!((variant, leg), ("foot-release", sim.model.leg_names[l]));
+            assert_eq!((variant, leg), ("foot-release", sim.model.leg_order[l]));
             // A straight-legged PGO: the hip moment is hundreds of N*m (docs/dynamics.md).
             assert!(h.moment.peak_n_m() > 200.0, "{}", h.moment.peak_n_m());
             assert!(h.ground_force_peak_n > 700.0);

@@ -53,7 +53,7 @@ pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
             .unwrap_or_else(|| flat_foot_inclination(&pgo.drive, gait.stride_period_s));
         return Ok(WalkingModel {
             body,
-            leg_names: hip.data_order().map(|l| l.name()),
+            leg_order: hip.data_order(),
             legs: pgo.legs,
             leg_phase: [0.0, 0.5],
             sole: s.sole.clone(),
@@ -86,7 +86,7 @@ pub fn walking_model(design: &Design) -> Result<WalkingModel, DynamicsError> {
         .unwrap_or_else(|| flat_foot_inclination(&legs[0], gait.stride_period_s));
     Ok(WalkingModel {
         body,
-        leg_names: hip.data_order().map(|l| l.name()),
+        leg_order: hip.data_order(),
         legs,
         leg_phase: [0.0, left_phase],
         sole: s.sole.clone(),
