@@ -35,11 +35,6 @@ impl Leg {
         }
     }
 
-    /// The leg named `name` ("right" or "left", [`Leg::name`]).
-    pub fn from_name(name: &str) -> Option<Leg> {
-        Leg::BOTH.into_iter().find(|l| l.name() == name)
-    }
-
     /// The other leg.
     pub fn other(self) -> Leg {
         match self {

@@ -510,6 +510,31 @@ mod tests {
         assert_eq!(envelope.shifted(phase), envelope);
     }
 
+    /// Issue 26: the simulated source's leg and joint are typed (`Leg`, `Joint`) and serialise as the
+    /// strings they replace, the hip's joint left out; its text names them the same way.
+    #[test]
+    fn a_simulated_source_names_its_leg_and_joint_as_before() {
+        let source = |joint| LoadSource::Simulated {
+            variant: "foot-release",
+            leg: Leg::Left,
+            joint,
+            from_s: 4.4,
+            to_s: 5.5,
+        };
+        assert_eq!(
+            serde_json::to_string(&source(Joint::Hip)).unwrap(),
+            r#"{"kind":"simulated","variant":"foot-release","leg":"left","from_s":4.4,"to_s":5.5}"#
+        );
+        assert_eq!(
+            serde_json::to_string(&source(Joint::Knee)).unwrap(),
+            r#"{"kind":"simulated","variant":"foot-release","leg":"left","joint":"knee","from_s":4.4,"to_s":5.5}"#
+        );
+        assert_eq!(source(Joint::Knee).joint(), Joint::Knee);
+        assert!(source(Joint::Knee)
+            .to_string()
+            .contains("(left knee joint moment, stride from 4.400 s to 5.500 s)"));
+    }
+
     #[test]
     fn csv_reads_and_rejects() {
         let s =

@@ -452,3 +452,54 @@ fn the_engine_and_the_kinematics_import_nothing_above_math() {
     }
     assert!(found.is_empty(), "{found:#?}");
 }
+
+/// Issue 26: contacts and joint figures carry a typed `Leg`, which `dynamics.json` writes as the
+/// string it replaces ("right", "left"), and NoStance names its foot the same way.
+#[test]
+fn contacts_and_joint_figures_name_their_legs_as_before() {
+    let contact = figures::Contact {
+        leg: Leg::Right,
+        start_s: 1.0,
+        end_s: 1.5,
+        peak_vertical_force_n: 800.0,
+        peak_propulsive_force_n: 150.0,
+        peak_braking_force_n: 120.0,
+        slip_m: 0.0,
+        start_fraction: 0.0,
+        complete: true,
+    };
+    assert_eq!(
+        serde_json::to_string(&contact).unwrap(),
+        r#"{"leg":"right","start_s":1.0,"end_s":1.5,"peak_vertical_force_n":800.0,"peak_propulsive_force_n":150.0,"peak_braking_force_n":120.0,"slip_m":0.0,"start_fraction":0.0}"#
+    );
+    let joint = figures::JointFigures {
+        leg: Leg::Left,
+        joint: "ankle",
+        moment_peak_n_m: 1.0,
+        moment_mean_abs_n_m: 0.5,
+        power_peak_w: 2.0,
+        power_mean_w: 0.0,
+        power_mean_abs_w: 1.0,
+    };
+    let json = serde_json::to_string(&joint).unwrap();
+    assert!(
+        json.starts_with(r#"{"leg":"left","joint":"ankle","#),
+        "{json}"
+    );
+    let why = NotWalking::NoStance {
+        leg: Leg::Left,
+        from_s: 1.1,
+        to_s: 5.5,
+        longest_contact_s: 0.1,
+        stance_min_s: 0.275,
+        never_lifts: false,
+    };
+    assert!(serde_json::to_string(&why)
+        .unwrap()
+        .starts_with(r#"{"kind":"no-stance","leg":"left","#));
+    assert!(
+        why.to_string()
+            .contains("the left foot's longest ground contact"),
+        "{why}"
+    );
+}
